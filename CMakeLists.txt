@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(cograsp VERSION 0.1.0 DESCRIPTION "Time-optimal cooperative grasping: planner, tables, firmware, HAL, SIL"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(cmake/warnings.cmake)
+
+# The firmware's generic code is header-only and included as "firmware/...", "hal/...", etc.
+add_library(cograsp_firmware_headers INTERFACE)
+target_include_directories(cograsp_firmware_headers INTERFACE ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(firmware)
+
+if(CMAKE_CROSSCOMPILING)
+  # A cross build (cmake/arm-none-eabi.cmake) makes only the controller's objects and images.
+  return()
+endif()
+
+option(COGRASP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+if(COGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# The host CLI lands at <build>/cograsp (build/host/cograsp for the default preset).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_subdirectory(planner_host)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,65 @@
+// Forward kinematics of a chain: every link frame and the tool frame, relative to the chain's base.
+#pragma once
+
+#include "firmware/model/chain.hpp"
+
+namespace cograsp::model {
+
+// Rotation by angle q about the unit axis a, given sin q and cos q (Rodrigues' formula):
+// R = cos q I + sin q [a]x + (1 - cos q) a a^T.
+template <class Real>
+constexpr num::Mat3<Real> axis_rotation(const num::Vec3<Real>& a, const num::SinCos<Real>& sc) {
+  const Real c = sc.cos;
+  const Real s = sc.sin;
+  const Real omc = num::one<Real>() - c;
+  const Real ox = num::narrow<Real>(omc * a.x);
+  const Real oy = num::narrow<Real>(omc * a.y);
+  const Real oz = num::narrow<Real>(omc * a.z);
+  const Real sx = num::narrow<Real>(s * a.x);
+  const Real sy = num::narrow<Real>(s * a.y);
+  const Real sz = num::narrow<Real>(s * a.z);
+  const Real xy = num::narrow<Real>(ox * a.y);
+  const Real xz = num::narrow<Real>(ox * a.z);
+  const Real yz = num::narrow<Real>(oy * a.z);
+  return {{{c + num::narrow<Real>(ox * a.x), xy - sz, xz + sy},
+           {xy + sz, c + num::narrow<Real>(oy * a.y), yz - sx},
+           {xz - sy, yz + sx, c + num::narrow<Real>(oz * a.z)}}};
+}
+
+// a ∘ b: the pose b (given in frame a) expressed in a's reference frame.
+template <class Q>
+constexpr Pose<Q> compose(const Pose<Q>& a, const Pose<Q>& b) {
+  using Real = typename Q::Real;
+  using Length = typename Q::Length;
+  return {num::mul<Real>(a.rotation, b.rotation), a.origin + num::narrow_v<Length>(a.rotation * b.origin)};
+}
+
+// Frame i relative to frame i-1 at the joint angles q.
+template <class Q, int N>
+constexpr void joint_transforms(const Chain<Q, N>& chain, const JointVector<typename Q::Angle, N>& q,
+                                Array<Pose<Q>, N>& local) {
+  using Real = typename Q::Real;
+  for (int i = 0; i < N; ++i) {
+    const JointGeometry<Q>& j = chain.joints[i];
+    const num::Mat3<Real> turn = axis_rotation(j.axis, num::sin_cos<Real>(q[i]));
+    local[i] = {num::mul<Real>(j.rotation, turn), j.origin};
+  }
+}
+
+template <class Q, int N>
+struct ChainKinematics {
+  Array<Pose<Q>, N> local;  // frame i in frame i-1
+  Array<Pose<Q>, N> frame;  // frame i in the base frame
+  Pose<Q> tool;                  // tool frame in the base frame
+};
+
+template <class Q, int N>
+constexpr void forward_kinematics(const Chain<Q, N>& chain, const JointVector<typename Q::Angle, N>& q,
+                                  ChainKinematics<Q, N>& out) {
+  joint_transforms(chain, q, out.local);
+  out.frame[0] = out.local[0];
+  for (int i = 1; i < N; ++i) out.frame[i] = compose(out.frame[i - 1], out.local[i]);
+  out.tool = compose(out.frame[N - 1], chain.tool);
+}
+
+}  // namespace cograsp::model

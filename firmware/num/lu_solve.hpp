@@ -1,0 +1,50 @@
+// Solve A X = B for a small square A by Gaussian elimination with partial pivoting.
+//
+// A fixed number of steps whatever the data: the pivot search scans every candidate row, rows are
+// exchanged through indices chosen with comparisons (no early exit), so the instruction count does
+// not depend on the values. A singular A gives a zero pivot; `pivot_min` lets the caller see how
+// close A came to that.
+#pragma once
+
+#include "firmware/num/matrix.hpp"
+
+namespace cograsp::num {
+
+template <class T>
+struct SolveReport {
+  T pivot_min;  // smallest |pivot| met: 0 for a singular matrix
+};
+
+template <class T>
+constexpr T abs_value(const T& x) {
+  return select(sign(x) < 0, -x, x);
+}
+
+template <class T, int N, int K>
+constexpr SolveReport<T> lu_solve(Matrix<T, N, N> A, Matrix<T, N, K>& B) {
+  T pivot_min = zero<T>();
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    for (int r = k + 1; r < N; ++r) p = abs_value(A(r, k)) > abs_value(A(p, k)) ? r : p;
+    std::swap(A.a[k], A.a[p]);
+    std::swap(B.a[k], B.a[p]);
+    const T pivot = A(k, k);
+    const T mag = abs_value(pivot);
+    pivot_min = (k == 0 || mag < pivot_min) ? mag : pivot_min;
+    for (int r = k + 1; r < N; ++r) {
+      const T l = ScalarOps<T>::div(A(r, k), pivot);
+      for (int c = k; c < N; ++c) A(r, c) = A(r, c) - narrow<T>(l * A(k, c));
+      for (int c = 0; c < K; ++c) B(r, c) = B(r, c) - narrow<T>(l * B(k, c));
+    }
+  }
+  for (int k = N - 1; k >= 0; --k) {
+    for (int c = 0; c < K; ++c) {
+      auto acc = B(k, c);
+      for (int j = k + 1; j < N; ++j) acc = acc - narrow<T>(A(k, j) * B(j, c));
+      B(k, c) = ScalarOps<T>::div(acc, A(k, k));
+    }
+  }
+  return {pivot_min};
+}
+
+}  // namespace cograsp::num

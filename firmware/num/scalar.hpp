@@ -1,0 +1,72 @@
+// Scalar operations that the generic algorithms use, dispatched by type.
+//
+// The robot model and the controller are written once and instantiated with `double` (host) and with
+// fixed-point quantity types (firmware). Every place where a value changes its representation is
+// spelled out with `narrow<Out>(x)`: a no-op for double, a rounding and saturating shift for fixed
+// point. Specialisations for other scalar types live beside those types (see fixed.hpp).
+#pragma once
+
+namespace cograsp::num {
+
+// Narrow<Out, In>::apply converts a value (often a wide product) into the representation Out.
+template <class Out, class In>
+struct Narrow;
+
+template <>
+struct Narrow<double, double> {
+  static constexpr double apply(double x) { return x; }
+};
+
+// Representation change, explicit at every use.
+template <class Out, class In>
+constexpr Out narrow(const In& x) {
+  return Narrow<Out, In>::apply(x);
+}
+
+// Elementary functions of a scalar type. The primary template is empty on purpose: a type without
+// a specialisation cannot be used where these are needed.
+template <class T>
+struct ScalarOps;
+
+template <class T>
+struct SinCos {
+  T sin;
+  T cos;
+};
+
+// sin and cos of an angle, in the representation Out (for fixed point: the dimensionless format).
+template <class Out, class Angle>
+constexpr SinCos<Out> sin_cos(const Angle& a) {
+  return ScalarOps<Angle>::template sin_cos<Out>(a);
+}
+
+// x / 2, exact for double, round-to-nearest for fixed point.
+template <class T>
+constexpr T half(const T& x) {
+  return ScalarOps<T>::half(x);
+}
+
+// Branch-free selection: a if c else b. Fixed-point types implement it without a jump.
+template <class T>
+constexpr T select(bool c, const T& a, const T& b) {
+  return ScalarOps<T>::select(c, a, b);
+}
+
+// Sign of x as -1, 0 or +1 in the representation T.
+template <class T>
+constexpr int sign(const T& x) {
+  return ScalarOps<T>::sign(x);
+}
+
+template <class T>
+constexpr T zero() {
+  return ScalarOps<T>::zero();
+}
+
+// The unit of a dimensionless type (for fixed point only formats that can hold 1 provide it).
+template <class T>
+constexpr T one() {
+  return ScalarOps<T>::one();
+}
+
+}  // namespace cograsp::num

@@ -1,0 +1,10 @@
+# Host side: input files, the robot description, the planner and the command line.
+add_library(cograsp_io STATIC io/yaml_reader.cpp)
+target_link_libraries(cograsp_io PUBLIC cograsp_firmware_headers yaml-cpp PRIVATE cograsp_warnings)
+
+add_library(cograsp_robot STATIC robot/load_urdf.cpp robot/drive_file.cpp robot/robot_description.cpp
+                                 robot/rigid_body.cpp robot/model_report.cpp)
+target_link_libraries(cograsp_robot PUBLIC cograsp_io cograsp_firmware_headers nlohmann_json::nlohmann_json
+                                    PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge cograsp_warnings)
+
+add_subdirectory(cli)

@@ -1,0 +1,18 @@
+// Registration of the subcommands. Each add_*_command declares its options and sets the action that
+// runs after parsing.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace cograsp::cli {
+
+struct Commands {
+  std::function<int()> action;
+  int run() const { return action ? action() : 2; }
+};
+
+void add_model_command(CLI::App& app, Commands& commands);
+
+}  // namespace cograsp::cli

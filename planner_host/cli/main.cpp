@@ -1,0 +1,28 @@
+// cograsp: the host command line. Each subcommand is a thin layer over a library function; no
+// algorithm lives here. Exit codes: 0 success, 1 a check failed, 2 bad input or usage.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "planner_host/cli/commands.hpp"
+#include "planner_host/io/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cograsp: time-optimal cooperative grasping with two robots (planner, tables, SIL bench)"};
+  app.set_version_flag("--version", std::string("cograsp ") + COGRASP_VERSION);
+  app.require_subcommand(1);
+  cograsp::cli::Commands commands;
+  cograsp::cli::add_model_command(app, commands);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return commands.run();
+  } catch (const cograsp::io::InputError& e) {
+    std::cerr << "cograsp: error: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,117 @@
+#include "planner_host/io/yaml_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+
+namespace cograsp::io {
+
+YamlNode YamlNode::load_file(const std::string& file) {
+  std::ifstream probe(file);
+  if (!probe) throw input_error(file, 0, "", "cannot open file");
+  try {
+    return YamlNode(YAML::LoadFile(file), file, "");
+  } catch (const YAML::Exception& e) {
+    throw input_error(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg);
+  }
+}
+
+int YamlNode::line() const {
+  const YAML::Mark m = node_.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+InputError YamlNode::error(const std::string& message) const { return input_error(file_, line(), path_, message); }
+
+void YamlNode::expect_map() const {
+  if (!node_.IsMap()) throw error("expected a map");
+}
+
+void YamlNode::expect_sequence(std::size_t min_size) const {
+  if (!node_.IsSequence()) throw error("expected a list");
+  if (node_.size() < min_size) throw error("expected at least " + std::to_string(min_size) + " entries");
+}
+
+bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  expect_map();
+  const std::string child = path_.empty() ? key : path_ + "." + key;
+  YAML::Node value = node_[key];
+  if (!value) throw input_error(file_, line(), child, "missing");
+  return YamlNode(value, file_, child);
+}
+
+YamlNode YamlNode::at(std::size_t index) const {
+  expect_sequence();
+  if (index >= node_.size()) throw error("has no entry " + std::to_string(index));
+  return YamlNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+std::size_t YamlNode::size() const { return node_.size(); }
+
+std::vector<std::string> YamlNode::keys() const {
+  expect_map();
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
+  expect_map();
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      const std::string child = path_.empty() ? key : path_ + "." + key;
+      const YAML::Mark m = kv.first.Mark();
+      throw input_error(file_, m.is_null() ? line() : m.line + 1, child, "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+double YamlNode::as_double() const {
+  if (!node_.IsScalar()) throw error("expected a number");
+  double v = 0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    throw error("expected a number, got '" + node_.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) throw error("expected a finite number, got '" + node_.Scalar() + "'");
+  return v;
+}
+
+int YamlNode::as_int() const {
+  if (!node_.IsScalar()) throw error("expected an integer");
+  try {
+    return node_.as<int>();
+  } catch (const YAML::Exception&) {
+    throw error("expected an integer, got '" + node_.Scalar() + "'");
+  }
+}
+
+bool YamlNode::as_bool() const {
+  if (!node_.IsScalar()) throw error("expected true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw error("expected true or false, got '" + node_.Scalar() + "'");
+  }
+}
+
+std::string YamlNode::as_string() const {
+  if (!node_.IsScalar()) throw error("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<double> YamlNode::as_doubles(std::size_t count) const {
+  if (!node_.IsSequence() || node_.size() != count) throw error("expected a list of " + std::to_string(count) + " numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(at(i).as_double());
+  return out;
+}
+
+}  // namespace cograsp::io

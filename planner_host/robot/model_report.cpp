@@ -1,0 +1,88 @@
+#include "planner_host/robot/model_report.hpp"
+
+#include <utility>
+
+#include "firmware/model/jacobian.hpp"
+#include "firmware/model/mass_matrix.hpp"
+#include "firmware/model/rnea.hpp"
+#include "firmware/num/scalar_double.hpp"
+#include "planner_host/io/input_error.hpp"
+
+namespace cograsp::robot {
+namespace {
+
+template <int N>
+nlohmann::json report(const RobotDescription& robot, const ModelQuery& query) {
+  const model::Chain<Q, N> chain = make_chain<N>(robot, query.drives);
+  model::RneaInput<Q, N> in{};
+  for (int i = 0; i < N; ++i) {
+    in.q[i] = query.q[i];
+    in.qd[i] = query.qd.empty() ? 0.0 : query.qd[i];
+    in.qdd[i] = query.qdd.empty() ? 0.0 : query.qdd[i];
+  }
+  in.gravity = {0.0, 0.0, -9.81};
+  in.tool_wrench = {num::Vec3<double>::zero(), num::Vec3<double>::zero()};
+
+  model::ChainKinematics<Q, N> k{};
+  model::forward_kinematics(chain, in.q, k);
+  model::Jacobian<Q, N> J{};
+  model::jacobian(chain, k, J);
+  model::JointMatrix<double, N> M{};
+  model::mass_matrix(chain, k.local, M);
+  model::JointVector<double, N> tau{}, gravity{};
+  model::rnea(chain, k.local, in, tau);
+  model::RneaInput<Q, N> still = in;
+  still.qd.fill(0.0);
+  still.qdd.fill(0.0);
+  model::rnea(chain, k.local, still, gravity);
+
+  nlohmann::json fk = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r)
+    fk.push_back({k.tool.rotation.m[r][0], k.tool.rotation.m[r][1], k.tool.rotation.m[r][2], k.tool.origin[r]});
+  fk.push_back({0.0, 0.0, 0.0, 1.0});
+  nlohmann::json jac = nlohmann::json::array();
+  for (int r = 0; r < 6; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < N; ++c) row.push_back(r < 3 ? J.linear[c][r] : J.angular[c][r - 3]);
+    jac.push_back(row);
+  }
+  nlohmann::json out;
+  out["robot"] = robot.name;
+  out["base_link"] = robot.base_link;
+  out["tip_link"] = robot.tip_link;
+  out["joints"] = N;
+  out["drives"] = query.drives == DriveModel::with_drives;
+  out["fk"] = fk;
+  out["jacobian"] = jac;
+  out["mass_matrix"] = M;
+  out["gravity"] = gravity;
+  out["tau"] = tau;
+  return out;
+}
+
+template <int... Ns>
+nlohmann::json dispatch(const RobotDescription& robot, const ModelQuery& query, std::integer_sequence<int, Ns...>) {
+  nlohmann::json out;
+  const int n = static_cast<int>(robot.joints.size());
+  ((n == Ns + 1 ? (out = report<Ns + 1>(robot, query), true) : false) || ...);
+  return out;
+}
+
+void check_length(const std::vector<double>& v, std::size_t n, const char* option, bool optional) {
+  if ((optional && v.empty()) || v.size() == n) return;
+  throw io::input_error(option, 0, "", "expected " + std::to_string(n) + " comma-separated values (one per joint), got " +
+                                           std::to_string(v.size()));
+}
+
+}  // namespace
+
+nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& query) {
+  const std::size_t n = robot.joints.size();
+  if (n > 7) throw io::input_error(robot.urdf_file, 0, "", "chains of at most 7 joints are supported, this has " + std::to_string(n));
+  check_length(query.q, n, "--q", false);
+  check_length(query.qd, n, "--qd", true);
+  check_length(query.qdd, n, "--qdd", true);
+  return dispatch(robot, query, std::make_integer_sequence<int, 7>{});
+}
+
+}  // namespace cograsp::robot

@@ -1,1 +1,28 @@
+include(GoogleTest)
 
+# cograsp_test(<name> SOURCES ... [LIBS ...] [LABELS ...]): one GoogleTest executable, each test case
+# registered with ctest and labelled (unit, integration, vm, qemu).
+function(cograsp_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} cograsp_test_support GTest::gtest_main cograsp_warnings)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+add_library(cograsp_test_support INTERFACE)
+target_include_directories(cograsp_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cograsp_test_support INTERFACE COGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cograsp_test_support INTERFACE GTest::gtest)
+
+cograsp_test(model_test
+  SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
+  LIBS cograsp_robot LABELS unit)
+cograsp_test(robot_test
+  SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
+  LIBS cograsp_robot LABELS unit)
+
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format.clang_format PROPERTIES LABELS unit)

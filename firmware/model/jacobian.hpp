@@ -22,8 +22,7 @@ struct ToolAcceleration {
 
 // The axis of joint i in the base frame.
 template <class Q, int N>
-constexpr num::Vec3<typename Q::Real> joint_axis(const Chain<Q, N>& chain, const ChainKinematics<Q, N>& k,
-                                                 int i) {
+constexpr num::Vec3<typename Q::Real> joint_axis(const Chain<Q, N>& chain, const ChainKinematics<Q, N>& k, int i) {
   return num::narrow_v<typename Q::Real>(k.frame[i].rotation * chain.joints[i].axis);
 }
 
@@ -48,8 +47,8 @@ constexpr ToolAcceleration<Q> jdot_qdot(const Chain<Q, N>& chain, const ChainKin
   using Length = typename Q::Length;
 
   // Acceleration of the point at offset r from a frame origin moving with (a, w, dw).
-  auto point_acceleration = [](const num::Vec3<LinAcc>& a, const num::Vec3<AngVel>& w,
-                               const num::Vec3<AngAcc>& dw, const num::Vec3<Length>& r) {
+  auto point_acceleration = [](const num::Vec3<LinAcc>& a, const num::Vec3<AngVel>& w, const num::Vec3<AngAcc>& dw,
+                               const num::Vec3<Length>& r) {
     const num::Vec3<LinVel> wr = num::narrow_v<LinVel>(num::cross(w, r));
     return a + num::narrow_v<LinAcc>(num::cross(dw, r)) + num::narrow_v<LinAcc>(num::cross(w, wr));
   };

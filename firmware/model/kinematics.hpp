@@ -50,7 +50,7 @@ template <class Q, int N>
 struct ChainKinematics {
   Array<Pose<Q>, N> local;  // frame i in frame i-1
   Array<Pose<Q>, N> frame;  // frame i in the base frame
-  Pose<Q> tool;                  // tool frame in the base frame
+  Pose<Q> tool;             // tool frame in the base frame
 };
 
 template <class Q, int N>

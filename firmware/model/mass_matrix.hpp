@@ -52,9 +52,8 @@ constexpr void mass_matrix(const Chain<Q, N>& chain, const Array<Pose<Q>, N>& lo
     const num::Vec3<MassMoment> Rh = num::narrow_v<MassMoment>(R * h[i]);
     const num::Vec3<MassMoment> mp = num::narrow_v<MassMoment>(num::scale(m[i], p));
     const num::Mat3<Inertia> RTheta = num::mul<Inertia>(R, Theta[i]);
-    Theta[i - 1] = Theta[i - 1] + num::mul<Inertia>(RTheta, num::transpose(R)) +
-                   detail::point_inertia<Inertia>(Rh, p) + detail::point_inertia<Inertia>(p, Rh) +
-                   detail::point_inertia<Inertia>(mp, p);
+    Theta[i - 1] = Theta[i - 1] + num::mul<Inertia>(RTheta, num::transpose(R)) + detail::point_inertia<Inertia>(Rh, p) +
+                   detail::point_inertia<Inertia>(p, Rh) + detail::point_inertia<Inertia>(mp, p);
     h[i - 1] = h[i - 1] + Rh + mp;
     m[i - 1] = m[i - 1] + m[i];
   }

@@ -13,7 +13,7 @@ struct RneaInput {
   JointVector<typename Q::AngularVelocity, N> qd;
   JointVector<typename Q::AngularAcceleration, N> qdd;
   num::Vec3<typename Q::LinearAcceleration> gravity;  // in the base frame, e.g. (0, 0, -9.81)
-  ToolWrench<Q> tool_wrench;                           // exerted by the tool, tool frame
+  ToolWrench<Q> tool_wrench;                          // exerted by the tool, tool frame
 };
 
 // Friction torque of a drive at joint velocity qd (joint side): viscous plus Coulomb, the latter zero
@@ -22,7 +22,8 @@ template <class Q>
 constexpr typename Q::Torque drive_friction(const DriveParams<Q>& d, const typename Q::AngularVelocity& qd) {
   using Torque = typename Q::Torque;
   const int s = num::sign(qd);
-  const Torque coulomb = num::select(s > 0, d.coulomb_positive, num::select(s < 0, d.coulomb_negative, num::zero<Torque>()));
+  const Torque coulomb =
+      num::select(s > 0, d.coulomb_positive, num::select(s < 0, d.coulomb_negative, num::zero<Torque>()));
   return num::narrow<Torque>(d.viscous * qd) + coulomb;
 }
 

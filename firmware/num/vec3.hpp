@@ -64,9 +64,7 @@ constexpr auto cross(const Vec3<A>& a, const Vec3<B>& b) -> Vec3<decltype(a.y * 
 
 template <class Out, class In>
 struct Narrow<Vec3<Out>, Vec3<In>> {
-  static constexpr Vec3<Out> apply(const Vec3<In>& v) {
-    return {narrow<Out>(v.x), narrow<Out>(v.y), narrow<Out>(v.z)};
-  }
+  static constexpr Vec3<Out> apply(const Vec3<In>& v) { return {narrow<Out>(v.x), narrow<Out>(v.y), narrow<Out>(v.z)}; }
 };
 
 // Element-wise narrowing of a vector: narrow_v<Torque>(cross(r, f)).

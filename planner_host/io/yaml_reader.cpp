@@ -20,7 +20,9 @@ int YamlNode::line() const {
   return m.is_null() ? 0 : m.line + 1;
 }
 
-InputError YamlNode::error(const std::string& message) const { return input_error(file_, line(), path_, message); }
+InputError YamlNode::error(const std::string& message) const {
+  return input_error(file_, line(), path_, message);
+}
 
 void YamlNode::expect_map() const {
   if (!node_.IsMap()) throw error("expected a map");
@@ -31,7 +33,9 @@ void YamlNode::expect_sequence(std::size_t min_size) const {
   if (node_.size() < min_size) throw error("expected at least " + std::to_string(min_size) + " entries");
 }
 
-bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 YamlNode YamlNode::operator[](const std::string& key) const {
   expect_map();
@@ -47,7 +51,9 @@ YamlNode YamlNode::at(std::size_t index) const {
   return YamlNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
 }
 
-std::size_t YamlNode::size() const { return node_.size(); }
+std::size_t YamlNode::size() const {
+  return node_.size();
+}
 
 std::vector<std::string> YamlNode::keys() const {
   expect_map();
@@ -108,7 +114,8 @@ std::string YamlNode::as_string() const {
 }
 
 std::vector<double> YamlNode::as_doubles(std::size_t count) const {
-  if (!node_.IsSequence() || node_.size() != count) throw error("expected a list of " + std::to_string(count) + " numbers");
+  if (!node_.IsSequence() || node_.size() != count)
+    throw error("expected a list of " + std::to_string(count) + " numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) out.push_back(at(i).as_double());
   return out;

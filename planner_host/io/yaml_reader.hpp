@@ -15,7 +15,8 @@ namespace cograsp::io {
 // A node together with where it came from, so that errors can say so.
 class YamlNode {
  public:
-  YamlNode(YAML::Node node, std::string file, std::string path) : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  YamlNode(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
   // Parses a whole file (throws InputError when it cannot be read or is not YAML).
   static YamlNode load_file(const std::string& file);
@@ -27,7 +28,7 @@ class YamlNode {
 
   bool has(const std::string& key) const;
   YamlNode operator[](const std::string& key) const;  // required key of a map
-  YamlNode at(std::size_t index) const;                // element of a sequence
+  YamlNode at(std::size_t index) const;               // element of a sequence
   std::size_t size() const;
 
   // Keys of a map, in file order; throws if this is not a map.

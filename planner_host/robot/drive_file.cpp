@@ -27,7 +27,8 @@ DriveData read_drive(const io::YamlNode& n) {
   DriveData d;
   const io::YamlNode g = n["gear_ratio"];
   d.gear_ratio = g.as_double();
-  if (!(std::abs(d.gear_ratio) > 0)) throw g.error("must be non-zero (its sign gives the direction), got " + g.as_string());
+  if (!(std::abs(d.gear_ratio) > 0))
+    throw g.error("must be non-zero (its sign gives the direction), got " + g.as_string());
   d.rotor_inertia_kg_m2 = positive(n["rotor_inertia_kg_m2"]);
   d.viscous_N_m_s_per_rad = non_negative(n["viscous_friction_N_m_s_per_rad"]);
   const io::YamlNode c = n["coulomb_friction_N_m"];
@@ -69,7 +70,8 @@ void load_drive_file(const std::string& drive_file, RobotDescription& robot) {
     j.has_drive = true;
   }
   for (const std::string& key : joints.keys())
-    if (!known.count(key)) throw joints[key].error("no such joint on the chain " + robot.base_link + " -> " + robot.tip_link);
+    if (!known.count(key))
+      throw joints[key].error("no such joint on the chain " + robot.base_link + " -> " + robot.tip_link);
   robot.drive_file = drive_file;
 }
 

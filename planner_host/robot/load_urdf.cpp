@@ -2,11 +2,11 @@
 
 #include <console_bridge/console.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 #include "firmware/model/kinematics.hpp"
 #include "firmware/num/scalar_double.hpp"
@@ -60,13 +60,20 @@ model::BodyInertia<Q> body_of(const urdf::Link& link) {
 
 const char* type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -79,11 +86,14 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model)
-    throw io::input_error(urdf_file, 0, "", "not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
+    throw io::input_error(urdf_file, 0, "",
+                          "not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
 
   const auto link_named = [&](const std::string& name, const char* role) {
     urdf::LinkConstSharedPtr link = model->getLink(name);
-    if (!link) throw io::input_error(urdf_file, 0, std::string("<link name=\"") + name + "\">", std::string(role) + " link not found");
+    if (!link)
+      throw io::input_error(urdf_file, 0, std::string("<link name=\"") + name + "\">",
+                            std::string(role) + " link not found");
     return link;
   };
   link_named(base_link, "base");
@@ -121,7 +131,8 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
     }
     if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS)
       throw io::input_error(urdf_file, 0, element,
-                            std::string("unsupported joint type '") + type_name(joint.type) + "' (revolute, continuous or fixed expected)");
+                            std::string("unsupported joint type '") + type_name(joint.type) +
+                                "' (revolute, continuous or fixed expected)");
     const Vec3 axis{joint.axis.x, joint.axis.y, joint.axis.z};
     const double norm = std::sqrt(num::dot(axis, axis));
     if (!(norm > 1e-9)) throw io::input_error(urdf_file, 0, element, "joint axis has zero length");
@@ -133,7 +144,8 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
     constexpr double inf = std::numeric_limits<double>::infinity();
     j.limits = {-inf, inf, inf, inf};
     if (joint.limits) {
-      if (joint.type == urdf::Joint::REVOLUTE) j.limits.lower_rad = joint.limits->lower, j.limits.upper_rad = joint.limits->upper;
+      if (joint.type == urdf::Joint::REVOLUTE)
+        j.limits.lower_rad = joint.limits->lower, j.limits.upper_rad = joint.limits->upper;
       if (joint.limits->velocity > 0) j.limits.velocity_rad_s = joint.limits->velocity;
       if (joint.limits->effort > 0) j.limits.effort_N_m = joint.limits->effort;
     }

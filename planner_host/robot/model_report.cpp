@@ -70,15 +70,18 @@ nlohmann::json dispatch(const RobotDescription& robot, const ModelQuery& query, 
 
 void check_length(const std::vector<double>& v, std::size_t n, const char* option, bool optional) {
   if ((optional && v.empty()) || v.size() == n) return;
-  throw io::input_error(option, 0, "", "expected " + std::to_string(n) + " comma-separated values (one per joint), got " +
-                                           std::to_string(v.size()));
+  throw io::input_error(
+      option, 0, "",
+      "expected " + std::to_string(n) + " comma-separated values (one per joint), got " + std::to_string(v.size()));
 }
 
 }  // namespace
 
 nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& query) {
   const std::size_t n = robot.joints.size();
-  if (n > 7) throw io::input_error(robot.urdf_file, 0, "", "chains of at most 7 joints are supported, this has " + std::to_string(n));
+  if (n > 7)
+    throw io::input_error(robot.urdf_file, 0, "",
+                          "chains of at most 7 joints are supported, this has " + std::to_string(n));
   check_length(query.q, n, "--q", false);
   check_length(query.qd, n, "--qd", true);
   check_length(query.qdd, n, "--qdd", true);

@@ -8,7 +8,9 @@ namespace cograsp::robot {
 using Mat3 = num::Mat3<double>;
 using Vec3 = num::Vec3<double>;
 
-model::BodyInertia<Q> zero_body() { return {0.0, Vec3::zero(), Mat3{}}; }
+model::BodyInertia<Q> zero_body() {
+  return {0.0, Vec3::zero(), Mat3{}};
+}
 
 model::BodyInertia<Q> transform_body(const model::BodyInertia<Q>& body, const model::Pose<Q>& b_in_a) {
   const Mat3& R = b_in_a.rotation;

@@ -28,18 +28,18 @@ struct TorqueSpeedPoint {
 
 // Drive data on the motor side, as data sheets give them (see docs/robot-model.md for the file).
 struct DriveData {
-  double gear_ratio = 0;                    // motor turns per joint turn, sign = direction
-  double rotor_inertia_kg_m2 = 0;           // J_m
-  double viscous_N_m_s_per_rad = 0;         // B
-  double coulomb_positive_N_m = 0;          // T_c+ (>= 0)
-  double coulomb_negative_N_m = 0;          // T_c- (<= 0)
+  double gear_ratio = 0;                       // motor turns per joint turn, sign = direction
+  double rotor_inertia_kg_m2 = 0;              // J_m
+  double viscous_N_m_s_per_rad = 0;            // B
+  double coulomb_positive_N_m = 0;             // T_c+ (>= 0)
+  double coulomb_negative_N_m = 0;             // T_c- (<= 0)
   std::vector<TorqueSpeedPoint> torque_speed;  // joint side; empty: constant effort limit
 };
 
 struct JointDescription {
   std::string name;
   model::JointGeometry<Q> geometry;
-  model::BodyInertia<Q> body;   // link and every link fixed to it
+  model::BodyInertia<Q> body;  // link and every link fixed to it
   JointLimits limits;
   double urdf_damping_N_m_s_per_rad = 0;  // <dynamics damping>, joint side
   double urdf_friction_N_m = 0;           // <dynamics friction>, joint side

@@ -1,0 +1,30 @@
+# The command line as a user meets it: exit codes and messages.
+# cograsp_cli_test(<name> EXIT <code> [OUTPUT <regex>] ARGS ...): runs `cograsp ARGS`, expects the
+# exit code and (if given) the regex in stdout+stderr.
+function(cograsp_cli_test name)
+  cmake_parse_arguments(T "" "EXIT;OUTPUT" "ARGS" ${ARGN})
+  list(JOIN T_ARGS "|" args)  # ctest would split a ;-list
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:cograsp> "-DARGS=${args}" -DEXPECT_EXIT=${T_EXIT}
+                   "-DEXPECT_OUTPUT=${T_OUTPUT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS integration)
+endfunction()
+
+set(robots ${PROJECT_SOURCE_DIR}/examples/robots)
+set(qn 0,0.7853981633974483,3.141592653589793,0,0.7853981633974483,0)
+cograsp_cli_test(version EXIT 0 OUTPUT "cograsp ${PROJECT_VERSION}" ARGS --version)
+cograsp_cli_test(help EXIT 0 OUTPUT "model" ARGS --help)
+cograsp_cli_test(no_subcommand EXIT 2 ARGS)
+cograsp_cli_test(model_puma_gravity EXIT 0 OUTPUT "\"gravity\": \\[[^]]*31\\.6398"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn})
+cograsp_cli_test(model_racer3_drives EXIT 0 OUTPUT "\"drives\": true"
+                 ARGS model ${robots}/racer3.urdf --base base_link --tip flange --q 0,0.1,0.2,0.3,0.4,0.5
+                      --qd 1,1,1,1,1,1 --qdd 1,2,3,4,5,6 --drives ${robots}/racer3.drives.yaml)
+cograsp_cli_test(model_missing_file EXIT 2 OUTPUT "nothere.urdf: cannot open"
+                 ARGS model nothere.urdf --base a --tip b --q 0)
+cograsp_cli_test(model_bad_tip EXIT 2 OUTPUT "<link name=\"hand\">: tip link not found"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip hand --q ${qn})
+cograsp_cli_test(model_wrong_q_length EXIT 2 OUTPUT "--q: expected 6 comma-separated values"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q 0,1)
+cograsp_cli_test(model_bad_drive_file EXIT 2 OUTPUT "racer3.drives.yaml.*for robot 'racer3'"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn} --drives ${robots}/racer3.drives.yaml)

@@ -17,6 +17,9 @@ target_link_libraries(cograsp_test_support INTERFACE GTest::gtest)
 cograsp_test(model_test
   SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
   LIBS cograsp_robot LABELS unit)
+cograsp_test(num_test
+  SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp
+  LIBS cograsp_firmware_headers LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)

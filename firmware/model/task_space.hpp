@@ -1,5 +1,5 @@
 // The task-space mass matrix Λ = J^-T M J^-1 of eq. (5), collocated at the tool, for a
-// non-redundant (6-joint) chain.
+// non-redundant (6-joint) chain; and its diagonal, which is what eq. (38) needs (M_E = k_M diag Λ).
 #pragma once
 
 #include "firmware/model/jacobian.hpp"
@@ -8,27 +8,31 @@
 
 namespace cograsp::model {
 
-// J as a plain 6x6 matrix (rows vx vy vz wx wy wz). Needs one representation for lengths and
-// dimensionless entries; a fixed-point caller scales the linear rows first.
+// J as a plain 6x6 matrix of one representation T (rows vx vy vz wx wy wz): the linear rows in
+// m/rad and the angular rows in rad/rad share T's format.
 template <class T, class Q>
 constexpr num::Matrix<T, 6, 6> jacobian_matrix(const Jacobian<Q, 6>& J) {
   num::Matrix<T, 6, 6> m{};
   for (int j = 0; j < 6; ++j)
     for (int r = 0; r < 3; ++r) {
-      m(r, j) = J.linear[j][r];
-      m(r + 3, j) = J.angular[j][r];
+      m(r, j) = num::narrow<T>(J.linear[j][r]);
+      m(r + 3, j) = num::narrow<T>(J.angular[j][r]);
     }
   return m;
 }
 
-// Λ from J and M (both at the same q). Returns the smallest pivot of the solve with J as a
-// measure of how close q is to a singularity.
+// X = J^-1 by one elimination with six right-hand sides. Returns the smallest pivot met, a measure
+// of how close q is to a singularity (0 when J is singular).
 template <class T>
-constexpr T task_space_mass_matrix(const num::Matrix<T, 6, 6>& J, const JointMatrix<T, 6>& M,
-                                   num::Matrix<T, 6, 6>& Lambda) {
-  num::Matrix<T, 6, 6> Jinv = num::identity<T, 6>();
-  const T pivot_min = num::lu_solve(J, Jinv).pivot_min;
-  // Λ = X^T M X with X = J^-1.
+constexpr T inverse_jacobian(const num::Matrix<T, 6, 6>& J, num::Matrix<T, 6, 6>& Jinv) {
+  Jinv = num::identity<T, 6>();
+  return num::lu_solve(J, Jinv).pivot_min;
+}
+
+// Full Λ = X^T M X from X = J^-1 (host use: one representation for everything).
+template <class T>
+constexpr void task_space_mass_matrix(const num::Matrix<T, 6, 6>& Jinv, const JointMatrix<T, 6>& M,
+                                      num::Matrix<T, 6, 6>& Lambda) {
   num::Matrix<T, 6, 6> MX = num::Matrix<T, 6, 6>::zero();
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
@@ -37,7 +41,25 @@ constexpr T task_space_mass_matrix(const num::Matrix<T, 6, 6>& J, const JointMat
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       for (int k = 0; k < 6; ++k) Lambda(i, j) = Lambda(i, j) + num::narrow<T>(Jinv(k, i) * MX(k, j));
-  return pivot_min;
+}
+
+// diag(Λ)_k = x_k^T M x_k, x_k the k-th column of X = J^-1 (units kg for the linear rows, kg m^2
+// for the angular ones). TMX holds the entries of M x_k, TL the result.
+template <class TMX, class TL, class T, class TM>
+constexpr Array<TL, 6> task_space_mass_diagonal(const num::Matrix<T, 6, 6>& Jinv, const JointMatrix<TM, 6>& M) {
+  Array<TL, 6> d{};
+  for (int k = 0; k < 6; ++k) {
+    Array<TMX, 6> Mx{};
+    for (int i = 0; i < 6; ++i) {
+      auto acc = M[i][0] * Jinv(0, k);
+      for (int j = 1; j < 6; ++j) acc = acc + M[i][j] * Jinv(j, k);
+      Mx[i] = num::narrow<TMX>(acc);
+    }
+    auto acc = Jinv(0, k) * Mx[0];
+    for (int i = 1; i < 6; ++i) acc = acc + Jinv(i, k) * Mx[i];
+    d[k] = num::narrow<TL>(acc);
+  }
+  return d;
 }
 
 }  // namespace cograsp::model

@@ -1,4 +1,5 @@
-// Solve A X = B for a small square A by Gaussian elimination with partial pivoting.
+// Solve A X = B for a small square A by Gaussian elimination with partial pivoting, dividing only
+// once per pivot (into its reciprocal).
 //
 // A fixed number of steps whatever the data: the pivot search scans every candidate row, rows are
 // exchanged through indices chosen with comparisons (no early exit), so the instruction count does
@@ -23,6 +24,7 @@ constexpr T abs_value(const T& x) {
 template <class T, int N, int K>
 constexpr SolveReport<T> lu_solve(Matrix<T, N, N> A, Matrix<T, N, K>& B) {
   T pivot_min = zero<T>();
+  std::array<T, N> inverse_pivot{};
   for (int k = 0; k < N; ++k) {
     int p = k;
     for (int r = k + 1; r < N; ++r) p = abs_value(A(r, k)) > abs_value(A(p, k)) ? r : p;
@@ -31,8 +33,9 @@ constexpr SolveReport<T> lu_solve(Matrix<T, N, N> A, Matrix<T, N, K>& B) {
     const T pivot = A(k, k);
     const T mag = abs_value(pivot);
     pivot_min = (k == 0 || mag < pivot_min) ? mag : pivot_min;
+    inverse_pivot[k] = ScalarOps<T>::div(one<T>(), pivot);  // N divisions in all; the rest multiplies
     for (int r = k + 1; r < N; ++r) {
-      const T l = ScalarOps<T>::div(A(r, k), pivot);
+      const T l = narrow<T>(A(r, k) * inverse_pivot[k]);
       for (int c = k; c < N; ++c) A(r, c) = A(r, c) - narrow<T>(l * A(k, c));
       for (int c = 0; c < K; ++c) B(r, c) = B(r, c) - narrow<T>(l * B(k, c));
     }
@@ -41,7 +44,7 @@ constexpr SolveReport<T> lu_solve(Matrix<T, N, N> A, Matrix<T, N, K>& B) {
     for (int c = 0; c < K; ++c) {
       auto acc = B(k, c);
       for (int j = k + 1; j < N; ++j) acc = acc - narrow<T>(A(k, j) * B(j, c));
-      B(k, c) = ScalarOps<T>::div(acc, A(k, k));
+      B(k, c) = narrow<T>(acc * inverse_pivot[k]);
     }
   }
   return {pivot_min};

@@ -176,8 +176,11 @@ TEST_P(Dynamics, TaskSpaceMassMatrixInvertsToJacobianTimesInverseMassTimesJacobi
     const Vec6 q = random_configuration(rng_, robot_);
     const auto J = model::jacobian_matrix<double>(jac(chain_, q));
     const Mat6 M = mass(chain_, q);
-    num::Matrix<double, 6, 6> Lambda{};
-    const double pivot = model::task_space_mass_matrix(J, M, Lambda);
+    num::Matrix<double, 6, 6> Jinv{}, Lambda{};
+    const double pivot = model::inverse_jacobian(J, Jinv);
+    model::task_space_mass_matrix(Jinv, M, Lambda);
+    const auto diagonal = model::task_space_mass_diagonal<double, double>(Jinv, M);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[i], Lambda(i, i), 1e-9 * std::abs(Lambda(i, i)));
     if (pivot < 1e-3) continue;  // too close to a singularity for a meaningful comparison
     num::Matrix<double, 6, 6> Mm{}, X{};
     for (int i = 0; i < 6; ++i)

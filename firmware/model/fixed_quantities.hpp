@@ -1,0 +1,29 @@
+// The controller's fixed-point formats, one per quantity: Fixed<F> holds raw / 2^F in 32 bits, so
+// the range is ±2^(31-F) and the resolution 2^-F. Why each format is what it is, and why nothing
+// overflows within the shipped robots' limits: docs/fixed-point-scaling.md (checked by
+// tests/unit/model/scaling_plan_test.cpp).
+#pragma once
+
+#include "firmware/num/fixed_math.hpp"
+
+namespace cograsp::model {
+
+struct FixedQuantities {
+  using Real = num::Fixed<30>;                 // ±2           9.3e-10
+  using Angle = num::Fixed<25>;                // ±64 rad      3.0e-8 rad
+  using AngularVelocity = num::Fixed<24>;      // ±128 rad/s   6.0e-8 rad/s
+  using AngularAcceleration = num::Fixed<18>;  // ±8192 rad/s² 3.8e-6 rad/s²
+  using Length = num::Fixed<28>;               // ±8 m         3.7e-9 m
+  using LinearVelocity = num::Fixed<24>;       // ±128 m/s     6.0e-8 m/s
+  using LinearAcceleration = num::Fixed<17>;   // ±16384 m/s²  7.6e-6 m/s²
+  using Mass = num::Fixed<24>;                 // ±128 kg      6.0e-8 kg
+  using MassMoment = num::Fixed<24>;           // ±128 kg m    6.0e-8 kg m
+  using Inertia = num::Fixed<24>;              // ±128 kg m²   6.0e-8 kg m²
+  using AngularMomentum = num::Fixed<20>;      // ±2048 kg m²/s
+  using Force = num::Fixed<16>;                // ±32768 N     1.5e-5 N
+  using Torque = num::Fixed<20>;               // ±2048 N m    9.5e-7 N m
+  using Damping = num::Fixed<24>;              // ±128 N m s/rad
+  using Ratio = num::Fixed<20>;                // ±2048
+};
+
+}  // namespace cograsp::model

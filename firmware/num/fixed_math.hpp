@@ -1,0 +1,150 @@
+// Division, square root, sine and cosine on fixed-point values, in constant time: fixed iteration
+// counts, no tables, no data-dependent branches (selections compile to conditional moves), no
+// hidden state. Error bounds are measured in tests/unit/num/fixed_math_test.cpp.
+#pragma once
+
+#include "firmware/num/fixed.hpp"
+
+namespace cograsp::num {
+
+namespace detail {
+
+// round(n / d) for n < 2^63, d < 2^31, as an unsigned value clamped to 2^32 - 1; 0 / 0 = 0 and
+// n / 0 = the clamp. Restoring division, one quotient bit per step.
+constexpr std::uint64_t divide_rounded(std::uint64_t n, std::uint64_t d) {
+  const bool too_large = (n >> 32) >= d;  // quotient >= 2^32 (includes d == 0)
+  std::uint64_t r = n;
+  std::uint64_t q = 0;
+  for (int bit = 31; bit >= 0; --bit) {
+    const std::uint64_t t = d << bit;
+    const std::uint64_t take = r >= t ? 1u : 0u;
+    r -= t & (0 - take);
+    q |= take << bit;
+  }
+  q += (2 * r >= d) ? 1u : 0u;
+  q = too_large ? 0xFFFFFFFFu : q;
+  return n == 0 ? 0 : q;
+}
+
+// round(sqrt(n)) for any 64-bit n, bit pair by bit pair.
+constexpr std::uint64_t sqrt_rounded(std::uint64_t n) {
+  std::uint64_t rem = n;
+  std::uint64_t root = 0;
+  std::uint64_t bit = std::uint64_t{1} << 62;
+  for (int i = 0; i < 32; ++i) {
+    const std::uint64_t t = root + bit;
+    const bool take = rem >= t;
+    rem -= take ? t : 0;
+    root = (root >> 1) + (take ? bit : 0);
+    bit >>= 2;
+  }
+  return root + (rem > root ? 1u : 0u);  // n - root^2 = rem; round up iff rem >= root + 1/4
+}
+
+constexpr std::int32_t apply_sign(std::uint64_t magnitude, bool negative) {
+  const std::int64_t m = static_cast<std::int64_t>(magnitude > 0x80000000u ? 0x80000000u : magnitude);
+  return saturate32(negative ? -m : m);
+}
+
+}  // namespace detail
+
+// a / b in the format Out, rounded to nearest (ties away from zero), saturated; x / 0 saturates
+// toward the sign of x, 0 / 0 = 0.
+template <int Out, int A, int B>
+constexpr Fixed<Out> div(Fixed<A> a, Fixed<B> b) {
+  constexpr int shift = Out - A + B;
+  static_assert(shift >= 0 && shift <= 32, "div: choose Out so that 0 <= Out - A + B <= 32");
+  const bool negative = (a.raw < 0) != (b.raw < 0);
+  const std::uint64_t n = static_cast<std::uint64_t>(a.raw < 0 ? -std::int64_t{a.raw} : a.raw) << shift;
+  const std::uint64_t d = static_cast<std::uint64_t>(b.raw < 0 ? -std::int64_t{b.raw} : b.raw);
+  // |b.raw| = 2^31 only for INT32_MIN; halve both so that d < 2^31 (exact: n stays even).
+  const bool big = d >> 31;
+  return Fixed<Out>{detail::apply_sign(detail::divide_rounded(big ? n >> 1 : n, big ? d >> 1 : d), negative)};
+}
+
+// sqrt(x) in the format Out, rounded to nearest; 0 for x <= 0.
+template <int Out, int F>
+constexpr Fixed<Out> sqrt(Fixed<F> x) {
+  constexpr int shift = 2 * Out - F;
+  static_assert(shift >= 0 && shift <= 32, "sqrt: choose Out so that 0 <= 2 Out - F <= 32");
+  const std::uint64_t n = static_cast<std::uint64_t>(x.raw < 0 ? 0 : x.raw) << shift;
+  return Fixed<Out>{detail::saturate32(static_cast<std::int64_t>(detail::sqrt_rounded(n)))};
+}
+
+namespace detail {
+
+// round(2^(64 - F) / (2 pi)): multiplies an angle's raw value into its phase, 2^64 per turn.
+template <int F>
+consteval std::uint64_t phase_per_raw() {
+  const long double two_pi = 6.283185307179586476925286766559L;
+  long double k = 1.0L;
+  for (int i = 0; i < 64 - F; ++i) k *= 2.0L;
+  return static_cast<std::uint64_t>(k / two_pi + 0.5L);
+}
+
+constexpr std::int64_t mul_q31(std::int64_t a, std::int64_t b) {
+  return (a * b + (std::int64_t{1} << 30)) >> 31;
+}
+
+}  // namespace detail
+
+// sin and cos of an angle in the format Out (at most 30 fraction bits so that 1 is representable).
+//
+// The angle becomes a phase modulo one turn (2^64 per turn: this modular wrap is the range
+// reduction, not an overflow), split into a quadrant and r in [-pi/4, pi/4) in Q1.31, where
+// near-minimax polynomials give sin r = r + r^3 P(r^2) and cos r = 1 + r^2 Q(r^2)
+// (scripts/tools/trig_coefficients.py; approximation error below 1.4e-11).
+template <int Out, int F>
+constexpr SinCos<Fixed<Out>> sin_cos(Fixed<F> angle) {
+  static_assert(Out <= 30, "sin_cos: the output format must hold 1");
+  const std::uint64_t phase =
+      static_cast<std::uint64_t>(static_cast<std::int64_t>(angle.raw)) * detail::phase_per_raw<F>();
+  // Centre each quadrant on its axis (+1/8 turn) and round the 2^-34-turn position (+2^29).
+  const std::uint64_t p = phase + (std::uint64_t{1} << 61) + (std::uint64_t{1} << 29);
+  const unsigned quadrant = static_cast<unsigned>(p >> 62);
+  const std::int64_t t = static_cast<std::int64_t>((p >> 30) & 0xFFFFFFFFu) - (std::int64_t{1} << 31);
+  constexpr std::int64_t quarter_pi_q31 = 1686629713;  // round(pi/4 * 2^31)
+  const std::int64_t r = detail::mul_q31(t, quarter_pi_q31);
+  const std::int64_t z = detail::mul_q31(r, r);
+
+  std::int64_t ps = 5852;  // P, highest degree first, Q1.31
+  ps = -426063 + detail::mul_q31(ps, z);
+  ps = 17895694 + detail::mul_q31(ps, z);
+  ps = -357913941 + detail::mul_q31(ps, z);
+  const std::int64_t s = r + detail::mul_q31(detail::mul_q31(r, z), ps);
+
+  std::int64_t qc = -585;  // Q, highest degree first, Q1.31
+  qc = 53257 + detail::mul_q31(qc, z);
+  qc = -2982615 + detail::mul_q31(qc, z);
+  qc = 89478485 + detail::mul_q31(qc, z);
+  qc = -1073741824 + detail::mul_q31(qc, z);
+  const std::int64_t c = (std::int64_t{1} << 31) + detail::mul_q31(z, qc);
+
+  // Quadrant k turns (s, c) into (sin, cos): k=0 (s, c), 1 (c, -s), 2 (-s, -c), 3 (-c, s).
+  const bool swap = quadrant & 1u;
+  const bool negate_sin = quadrant & 2u;
+  const bool negate_cos = ((quadrant ^ (quadrant >> 1)) & 1u) != 0;
+  const std::int64_t sin_q31 = swap ? c : s;
+  const std::int64_t cos_q31 = swap ? s : c;
+  return {Fixed<Out>{detail::rescale(negate_sin ? -sin_q31 : sin_q31, 31 - Out)},
+          Fixed<Out>{detail::rescale(negate_cos ? -cos_q31 : cos_q31, 31 - Out)}};
+}
+
+template <int F>
+struct ScalarOps<Fixed<F>> {
+  template <class Out>
+  static constexpr SinCos<Out> sin_cos(Fixed<F> a) {
+    return num::sin_cos<Out::fraction_bits>(a);
+  }
+  static constexpr Fixed<F> half(Fixed<F> x) { return Fixed<F>{detail::rescale(x.raw, 1)}; }
+  static constexpr Fixed<F> select(bool c, Fixed<F> a, Fixed<F> b) { return c ? a : b; }
+  static constexpr int sign(Fixed<F> x) { return (x.raw > 0) - (x.raw < 0); }
+  static constexpr Fixed<F> zero() { return Fixed<F>{0}; }
+  static constexpr Fixed<F> one() {
+    static_assert(F <= 30, "one(): the format cannot hold 1");
+    return Fixed<F>{std::int32_t{1} << F};
+  }
+  static constexpr Fixed<F> div(Fixed<F> a, Fixed<F> b) { return num::div<F>(a, b); }
+};
+
+}  // namespace cograsp::num

@@ -16,6 +16,7 @@ target_link_libraries(cograsp_test_support INTERFACE GTest::gtest)
 
 cograsp_test(model_test
   SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
+          unit/model/fixed_model_test.cpp unit/model/scaling_plan_test.cpp
   LIBS cograsp_robot LABELS unit)
 cograsp_test(num_test
   SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp

@@ -21,7 +21,7 @@ struct FixedQuantities {
   using Inertia = num::Fixed<24>;              // ±128 kg m²   6.0e-8 kg m²
   using AngularMomentum = num::Fixed<20>;      // ±2048 kg m²/s
   using Force = num::Fixed<16>;                // ±32768 N     1.5e-5 N
-  using Torque = num::Fixed<20>;               // ±2048 N m    9.5e-7 N m
+  using Torque = num::Fixed<18>;               // ±8192 N m    3.8e-6 N m
   using Damping = num::Fixed<24>;              // ±128 N m s/rad
   using Ratio = num::Fixed<20>;                // ±2048
 };

@@ -6,24 +6,29 @@
 namespace cograsp::model {
 
 // Rotation by angle q about the unit axis a, given sin q and cos q (Rodrigues' formula):
-// R = cos q I + sin q [a]x + (1 - cos q) a a^T.
+// R = cos q I + sin q [a]x + (1 - cos q) a a^T, arranged so that no partial sum leaves [-1, 1]
+// (1 - cos q alone reaches 2, which a fixed-point rotation format need not hold):
+// diagonal c (1 - a_i^2) + a_i^2, off-diagonal (a_i a_j - c a_i a_j) ± s a_k.
 template <class Real>
 constexpr num::Mat3<Real> axis_rotation(const num::Vec3<Real>& a, const num::SinCos<Real>& sc) {
   const Real c = sc.cos;
   const Real s = sc.sin;
-  const Real omc = num::one<Real>() - c;
-  const Real ox = num::narrow<Real>(omc * a.x);
-  const Real oy = num::narrow<Real>(omc * a.y);
-  const Real oz = num::narrow<Real>(omc * a.z);
+  const Real one = num::one<Real>();
+  const Real xx = num::narrow<Real>(a.x * a.x);
+  const Real yy = num::narrow<Real>(a.y * a.y);
+  const Real zz = num::narrow<Real>(a.z * a.z);
+  const Real xy = num::narrow<Real>(a.x * a.y);
+  const Real xz = num::narrow<Real>(a.x * a.z);
+  const Real yz = num::narrow<Real>(a.y * a.z);
+  const Real vxy = xy - num::narrow<Real>(c * xy);  // (1 - c) a_x a_y
+  const Real vxz = xz - num::narrow<Real>(c * xz);
+  const Real vyz = yz - num::narrow<Real>(c * yz);
   const Real sx = num::narrow<Real>(s * a.x);
   const Real sy = num::narrow<Real>(s * a.y);
   const Real sz = num::narrow<Real>(s * a.z);
-  const Real xy = num::narrow<Real>(ox * a.y);
-  const Real xz = num::narrow<Real>(ox * a.z);
-  const Real yz = num::narrow<Real>(oy * a.z);
-  return {{{c + num::narrow<Real>(ox * a.x), xy - sz, xz + sy},
-           {xy + sz, c + num::narrow<Real>(oy * a.y), yz - sx},
-           {xz - sy, yz + sx, c + num::narrow<Real>(oz * a.z)}}};
+  return {{{num::narrow<Real>(c * (one - xx)) + xx, vxy - sz, vxz + sy},
+           {vxy + sz, num::narrow<Real>(c * (one - yy)) + yy, vyz - sx},
+           {vxz - sy, vyz + sx, num::narrow<Real>(c * (one - zz)) + zz}}};
 }
 
 // a ∘ b: the pose b (given in frame a) expressed in a's reference frame.

@@ -1,4 +1,5 @@
-// Test helpers: a double chain converted parameter by parameter into the fixed-point formats.
+// Test helpers: a double chain converted parameter by parameter into another quantity policy (the
+// fixed-point formats, or the range probes), and back.
 #pragma once
 
 #include "firmware/model/chain.hpp"
@@ -10,16 +11,26 @@ namespace cograsp::test {
 
 using FQ = model::FixedQuantities;
 
+// from_double<T>(x): rounds into a fixed-point format; other scalar types construct from x.
 template <class T>
-num::Vec3<T> to_fixed_v(const num::Vec3<double>& v) {
-  return {num::to_fixed_as<T>(v.x), num::to_fixed_as<T>(v.y), num::to_fixed_as<T>(v.z)};
+T from_double(double x) {
+  if constexpr (requires { num::to_fixed_as<T>(x).raw; }) {
+    return num::to_fixed_as<T>(x);
+  } else {
+    return T::make(x);
+  }
 }
 
 template <class T>
-num::Mat3<T> to_fixed_m(const num::Mat3<double>& m) {
+num::Vec3<T> from_double_v(const num::Vec3<double>& v) {
+  return {from_double<T>(v.x), from_double<T>(v.y), from_double<T>(v.z)};
+}
+
+template <class T>
+num::Mat3<T> from_double_m(const num::Mat3<double>& m) {
   num::Mat3<T> r{};
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.m[i][j] = num::to_fixed_as<T>(m.m[i][j]);
+    for (int j = 0; j < 3; ++j) r.m[i][j] = from_double<T>(m.m[i][j]);
   return r;
 }
 
@@ -28,21 +39,35 @@ num::Vec3<double> to_double_v(const num::Vec3<T>& v) {
   return {num::to_double(v.x), num::to_double(v.y), num::to_double(v.z)};
 }
 
+template <class T>
+num::Mat3<double> to_double_m(const num::Mat3<T>& m) {
+  num::Mat3<double> r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.m[i][j] = num::to_double(m.m[i][j]);
+  return r;
+}
+
+template <class Q, int N>
+model::Chain<Q, N> convert_chain(const model::Chain<model::DoubleQuantities, N>& c) {
+  model::Chain<Q, N> f{};
+  for (int i = 0; i < N; ++i) {
+    f.joints[i] = {from_double_m<typename Q::Real>(c.joints[i].rotation),
+                   from_double_v<typename Q::Length>(c.joints[i].origin),
+                   from_double_v<typename Q::Real>(c.joints[i].axis)};
+    f.bodies[i] = {from_double<typename Q::Mass>(c.bodies[i].mass), from_double_v<typename Q::Length>(c.bodies[i].com),
+                   from_double_m<typename Q::Inertia>(c.bodies[i].inertia_com)};
+    const auto& d = c.drives[i];
+    f.drives[i] = {from_double<typename Q::Ratio>(d.gear_ratio), from_double<typename Q::Inertia>(d.rotor_inertia),
+                   from_double<typename Q::Damping>(d.viscous), from_double<typename Q::Torque>(d.coulomb_positive),
+                   from_double<typename Q::Torque>(d.coulomb_negative)};
+  }
+  f.tool = {from_double_m<typename Q::Real>(c.tool.rotation), from_double_v<typename Q::Length>(c.tool.origin)};
+  return f;
+}
+
 template <int N>
 model::Chain<FQ, N> to_fixed_chain(const model::Chain<model::DoubleQuantities, N>& c) {
-  model::Chain<FQ, N> f{};
-  for (int i = 0; i < N; ++i) {
-    f.joints[i] = {to_fixed_m<FQ::Real>(c.joints[i].rotation), to_fixed_v<FQ::Length>(c.joints[i].origin),
-                   to_fixed_v<FQ::Real>(c.joints[i].axis)};
-    f.bodies[i] = {num::to_fixed_as<FQ::Mass>(c.bodies[i].mass), to_fixed_v<FQ::Length>(c.bodies[i].com),
-                   to_fixed_m<FQ::Inertia>(c.bodies[i].inertia_com)};
-    const auto& d = c.drives[i];
-    f.drives[i] = {num::to_fixed_as<FQ::Ratio>(d.gear_ratio), num::to_fixed_as<FQ::Inertia>(d.rotor_inertia),
-                   num::to_fixed_as<FQ::Damping>(d.viscous), num::to_fixed_as<FQ::Torque>(d.coulomb_positive),
-                   num::to_fixed_as<FQ::Torque>(d.coulomb_negative)};
-  }
-  f.tool = {to_fixed_m<FQ::Real>(c.tool.rotation), to_fixed_v<FQ::Length>(c.tool.origin)};
-  return f;
+  return convert_chain<FQ>(c);
 }
 
 }  // namespace cograsp::test

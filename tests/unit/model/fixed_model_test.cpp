@@ -1,0 +1,103 @@
+// The robot model instantiated with the controller's fixed-point formats, held against the double
+// instantiation of the same source on 100,000 random Racer 3 states within its joint limits, the
+// paper's Table I velocity limits and the accelerations Table I allows (tests/support/paper_limits.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "tests/support/chain_eval.hpp"
+#include "tests/support/fixed_chain.hpp"
+#include "tests/support/paper_limits.hpp"
+
+namespace cograsp::test {
+namespace {
+
+struct Worst {
+  double position_m = 0, orientation_rad = 0, jacobian = 0, jdot_linear = 0, jdot_angular = 0;
+  std::array<double, 6> torque_fraction{};  // |Δτ_j| / Table I limit of joint j
+};
+
+TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
+  const robot::RobotDescription r = racer3();
+  const Chain6 cd = robot::make_chain<6>(r, robot::DriveModel::with_drives);
+  const model::Chain<FQ, 6> cf = to_fixed_chain(cd);
+  // Both instantiations see the same parameters: the double one gets the fixed-point values back.
+  Chain6 cq{};
+  for (int i = 0; i < 6; ++i) {
+    cq.joints[i] = {to_double_m(cf.joints[i].rotation), to_double_v(cf.joints[i].origin),
+                    to_double_v(cf.joints[i].axis)};
+    cq.bodies[i] = {num::to_double(cf.bodies[i].mass), to_double_v(cf.bodies[i].com),
+                    to_double_m(cf.bodies[i].inertia_com)};
+    const auto& d = cf.drives[i];
+    cq.drives[i] = {num::to_double(d.gear_ratio), num::to_double(d.rotor_inertia), num::to_double(d.viscous),
+                    num::to_double(d.coulomb_positive), num::to_double(d.coulomb_negative)};
+  }
+  cq.tool = {to_double_m(cf.tool.rotation), to_double_v(cf.tool.origin)};
+
+  const auto acc = table1_acceleration();
+  std::mt19937 rng(2026);
+  Worst w;
+  for (int trial = 0; trial < 100'000; ++trial) {
+    model::JointVector<FQ::Angle, 6> q{};
+    model::JointVector<FQ::AngularVelocity, 6> qd{};
+    model::JointVector<FQ::AngularAcceleration, 6> qdd{};
+    Vec6 dq{}, dqd{}, dqdd{};
+    for (int j = 0; j < 6; ++j) {
+      const auto& l = r.joints[j].limits;
+      q[j] = num::to_fixed_as<FQ::Angle>(std::uniform_real_distribution<double>(l.lower_rad, l.upper_rad)(rng));
+      qd[j] = num::to_fixed_as<FQ::AngularVelocity>(
+          std::uniform_real_distribution<double>(-kTable1Velocity[j], kTable1Velocity[j])(rng));
+      qdd[j] = num::to_fixed_as<FQ::AngularAcceleration>(std::uniform_real_distribution<double>(-acc[j], acc[j])(rng));
+      dq[j] = num::to_double(q[j]), dqd[j] = num::to_double(qd[j]), dqdd[j] = num::to_double(qdd[j]);
+    }
+    // Fixed point.
+    model::ChainKinematics<FQ, 6> kf{};
+    model::forward_kinematics(cf, q, kf);
+    model::Jacobian<FQ, 6> Jf{};
+    model::jacobian(cf, kf, Jf);
+    const auto af = model::jdot_qdot(cf, kf, qd);
+    model::JointVector<FQ::Torque, 6> tf{};
+    const num::Vec3<FQ::LinearAcceleration> gravity{FQ::LinearAcceleration{0}, FQ::LinearAcceleration{0},
+                                                    num::fixed_constant<17>(-9.81)};
+    model::rnea(cf, kf.local, model::RneaInput<FQ, 6>{q, qd, qdd, gravity, {{}, {}}}, tf);
+    // Double.
+    const auto kd = fk(cq, dq);
+    const auto Jd = jac(cq, dq);
+    const auto ad = model::jdot_qdot(cq, kd, dqd);
+    const Vec6 td = rnea(cq, dq, dqd, dqdd, {0, 0, num::to_double(gravity.z)});
+
+    const V3 dp = to_double_v(kf.tool.origin) - kd.tool.origin;
+    w.position_m = std::max(w.position_m, std::sqrt(num::dot(dp, dp)));
+    const auto E = num::mul<double>(to_double_m(kf.tool.rotation), num::transpose(kd.tool.rotation));
+    const V3 axis_sin{E.m[2][1] - E.m[1][2], E.m[0][2] - E.m[2][0], E.m[1][0] - E.m[0][1]};  // 2 sin θ · axis
+    w.orientation_rad = std::max(w.orientation_rad, 0.5 * std::sqrt(num::dot(axis_sin, axis_sin)));
+    for (int j = 0; j < 6; ++j)
+      for (int a = 0; a < 3; ++a) {
+        w.jacobian = std::max({w.jacobian, std::abs(num::to_double(Jf.linear[j][a]) - Jd.linear[j][a]),
+                               std::abs(num::to_double(Jf.angular[j][a]) - Jd.angular[j][a])});
+      }
+    for (int a = 0; a < 3; ++a) {
+      w.jdot_linear = std::max(w.jdot_linear, std::abs(num::to_double(af.linear[a]) - ad.linear[a]));
+      w.jdot_angular = std::max(w.jdot_angular, std::abs(num::to_double(af.angular[a]) - ad.angular[a]));
+    }
+    for (int j = 0; j < 6; ++j)
+      w.torque_fraction[j] = std::max(w.torque_fraction[j], std::abs(num::to_double(tf[j]) - td[j]) / kTable1Torque[j]);
+  }
+  std::printf(
+      "fixed vs double, worst of 100000 Racer 3 states: position %.3g m, orientation %.3g rad, Jacobian %.3g,\n"
+      "  J̇q̇ linear %.3g m/s², angular %.3g rad/s², torque [%% of Table I]:",
+      w.position_m, w.orientation_rad, w.jacobian, w.jdot_linear, w.jdot_angular);
+  for (double f : w.torque_fraction) std::printf(" %.2g", 100 * f);
+  std::printf("\n");
+  RecordProperty("worst_position_m", std::to_string(w.position_m));
+  RecordProperty("worst_orientation_rad", std::to_string(w.orientation_rad));
+  RecordProperty("worst_jacobian", std::to_string(w.jacobian));
+  EXPECT_LE(w.position_m, 10e-6);
+  EXPECT_LE(w.orientation_rad, 1e-5);
+  EXPECT_LE(w.jacobian, 1e-5);
+  for (int j = 0; j < 6; ++j) EXPECT_LE(w.torque_fraction[j], 0.0005) << "joint " << j + 1;
+}
+
+}  // namespace
+}  // namespace cograsp::test

@@ -38,6 +38,10 @@ find_package(benchmark REQUIRED)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(planner_host)
+option(COGRASP_CROSS "Also build the Cortex-M firmware trees (symbol checks, qemu tests)" ON)
+if(COGRASP_CROSS)
+  include(cmake/firmware_cross_builds.cmake)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,2 +1,8 @@
 # The controller's code. Generic parts (num/, model/) are header-only and shared with the host
-# through cograsp_firmware_headers.
+# through cograsp_firmware_headers; cograsp_firmware_model is the fixed-point model compiled once.
+add_library(cograsp_firmware_model STATIC model/fixed_model.cpp)
+target_link_libraries(cograsp_firmware_model PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
+
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(targets)
+endif()

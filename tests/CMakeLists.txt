@@ -26,6 +26,9 @@ cograsp_test(robot_test
   LIBS cograsp_robot LABELS unit)
 
 add_subdirectory(cli)
+if(COGRASP_CROSS)
+  add_subdirectory(firmware)
+endif()
 add_subdirectory(bench)
 
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

@@ -1,0 +1,32 @@
+# The firmware where it runs: symbol checks of the cross builds and host-vs-qemu test vectors.
+add_executable(arith_vectors_host arith_vectors_main.cpp)
+target_link_libraries(arith_vectors_host PRIVATE cograsp_firmware_model cograsp_warnings)
+
+foreach(core IN LISTS COGRASP_CORES)
+  set(dir ${COGRASP_FIRMWARE_DIR_${core}})
+  set(soft OFF)
+  if(core STREQUAL "m4-soft")
+    set(soft ON)
+  endif()
+  add_test(NAME firmware.symbols_${core}
+           COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=${soft}
+                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/firmware/targets/arith_vectors.elf"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+  set_tests_properties(firmware.symbols_${core} PROPERTIES LABELS unit)
+endforeach()
+
+set(canary ${COGRASP_FIRMWARE_DIR_m4-soft}/firmware/targets/CMakeFiles/symbol_check_canary.dir/__/__/tests/firmware/symbol_check_canary.cpp.obj)
+add_test(NAME firmware.symbols_canary_is_flagged
+         COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=ON -DEXPECT_FAIL=ON -DFILES=${canary}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+set_tests_properties(firmware.symbols_canary_is_flagged PROPERTIES LABELS unit)
+
+foreach(pair "m7;mps2-an500" "m4;mps2-an386" "m4-soft;mps2-an386")
+  list(GET pair 0 core)
+  list(GET pair 1 machine)
+  add_test(NAME qemu.arith_vectors_${core}
+           COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:arith_vectors_host> -DQEMU=${COGRASP_QEMU_ARM} -DMACHINE=${machine}
+                   -DIMAGE=${COGRASP_FIRMWARE_DIR_${core}}/firmware/targets/arith_vectors.elf
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_vectors.cmake)
+  set_tests_properties(qemu.arith_vectors_${core} PROPERTIES LABELS qemu TIMEOUT 180)
+endforeach()

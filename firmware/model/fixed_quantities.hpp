@@ -20,8 +20,8 @@ struct FixedQuantities {
   using MassMoment = num::Fixed<24>;           // ±128 kg m    6.0e-8 kg m
   using Inertia = num::Fixed<24>;              // ±128 kg m²   6.0e-8 kg m²
   using AngularMomentum = num::Fixed<20>;      // ±2048 kg m²/s
-  using Force = num::Fixed<16>;                // ±32768 N     1.5e-5 N
-  using Torque = num::Fixed<18>;               // ±8192 N m    3.8e-6 N m
+  using Force = num::Fixed<15>;                // ±65536 N     3.1e-5 N
+  using Torque = num::Fixed<16>;               // ±32768 N m   1.5e-5 N m
   using Damping = num::Fixed<24>;              // ±128 N m s/rad
   using Ratio = num::Fixed<20>;                // ±2048
 };

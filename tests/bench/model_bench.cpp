@@ -113,7 +113,7 @@ const FixedFixture& fixed_fixture() {
 void BM_FixedRnea(benchmark::State& state) {
   const FixedFixture& f = fixed_fixture();
   const num::Vec3<FQ::LinearAcceleration> g{FQ::LinearAcceleration{0}, FQ::LinearAcceleration{0},
-                                            num::fixed_constant<17>(-9.81)};
+                                            num::fixed_constant<FQ::LinearAcceleration::fraction_bits>(-9.81)};
   std::size_t i = 0;
   model::JointVector<FQ::Torque, 6> tau{};
   for (auto _ : state) {

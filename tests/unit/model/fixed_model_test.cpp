@@ -59,7 +59,7 @@ TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
     const auto af = model::jdot_qdot(cf, kf, qd);
     model::JointVector<FQ::Torque, 6> tf{};
     const num::Vec3<FQ::LinearAcceleration> gravity{FQ::LinearAcceleration{0}, FQ::LinearAcceleration{0},
-                                                    num::fixed_constant<17>(-9.81)};
+                                                    num::fixed_constant<FQ::LinearAcceleration::fraction_bits>(-9.81)};
     model::rnea(cf, kf.local, model::RneaInput<FQ, 6>{q, qd, qdd, gravity, {{}, {}}}, tf);
     // Double.
     const auto kd = fk(cq, dq);

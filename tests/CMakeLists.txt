@@ -26,6 +26,7 @@ cograsp_test(robot_test
   LIBS cograsp_robot LABELS unit)
 
 add_subdirectory(cli)
+add_subdirectory(compile)
 if(COGRASP_CROSS)
   add_subdirectory(firmware)
 endif()

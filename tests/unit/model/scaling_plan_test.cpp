@@ -92,8 +92,8 @@ struct Bounds {
          torque = 0;
 };
 
-Bounds analytic_bounds(const Chain6& c, const std::array<double, 6>& v, const std::array<double, 6>& a, double tool_force,
-                       double tool_moment) {
+Bounds analytic_bounds(const Chain6& c, const std::array<double, 6>& v, const std::array<double, 6>& a,
+                       double tool_force, double tool_moment) {
   Bounds b;
   double w = 0, alpha = 0, sum_v = 0, offsets = 0;
   std::array<double, 6> R{}, acc{}, rot{};
@@ -105,7 +105,8 @@ Bounds analytic_bounds(const Chain6& c, const std::array<double, 6>& v, const st
     R[k] = offsets + std::sqrt(num::dot(c.bodies[k].com, c.bodies[k].com));
     acc[k] = 9.81 + (alpha + w * w) * R[k];
     double I = 0;  // largest row sum of the COM inertia: bounds |Θ x| / |x|
-    for (const auto& row : c.bodies[k].inertia_com.m) I = std::max(I, std::abs(row[0]) + std::abs(row[1]) + std::abs(row[2]));
+    for (const auto& row : c.bodies[k].inertia_com.m)
+      I = std::max(I, std::abs(row[0]) + std::abs(row[1]) + std::abs(row[2]));
     rot[k] = I * alpha + w * I * w;
     b.linear_velocity = std::max(b.linear_velocity, w * R[k]);
   }
@@ -115,14 +116,16 @@ Bounds analytic_bounds(const Chain6& c, const std::array<double, 6>& v, const st
   b.linear_acceleration = 9.81 + (alpha + w * w) * R_tool;
   b.linear_velocity = std::max(b.linear_velocity, w * R_tool);
   std::array<double, 7> along{};  // along[k]: chain length from the base to joint k's origin (k = 6: the tool)
-  for (int k = 0; k < 6; ++k) along[k + 1] = along[k] + (k + 1 < 6 ? std::sqrt(num::dot(c.joints[k + 1].origin, c.joints[k + 1].origin))
-                                                                  : std::sqrt(num::dot(c.tool.origin, c.tool.origin)));
+  for (int k = 0; k < 6; ++k)
+    along[k + 1] = along[k] + (k + 1 < 6 ? std::sqrt(num::dot(c.joints[k + 1].origin, c.joints[k + 1].origin))
+                                         : std::sqrt(num::dot(c.tool.origin, c.tool.origin)));
   b.force = tool_force;
   for (int k = 0; k < 6; ++k) b.force += c.bodies[k].mass * acc[k];
   for (int i = 0; i < 6; ++i) {
     double n = tool_moment + (along[6] - along[i]) * tool_force;
     for (int k = i; k < 6; ++k)
-      n += (along[k] - along[i] + std::sqrt(num::dot(c.bodies[k].com, c.bodies[k].com))) * c.bodies[k].mass * acc[k] + rot[k];
+      n += (along[k] - along[i] + std::sqrt(num::dot(c.bodies[k].com, c.bodies[k].com))) * c.bodies[k].mass * acc[k] +
+           rot[k];
     b.torque = std::max(b.torque, n);
   }
   return b;
@@ -130,11 +133,13 @@ Bounds analytic_bounds(const Chain6& c, const std::array<double, 6>& v, const st
 
 TEST(ScalingPlan, AnalyticWorstCaseBoundsFitTheFormats) {
   const Chain6 c = robot::make_chain<6>(racer3(), robot::DriveModel::with_drives);
-  const Bounds b = analytic_bounds(c, kTable1Velocity, table1_acceleration(), 500 * std::sqrt(3.0), 50 * std::sqrt(3.0));
+  const Bounds b =
+      analytic_bounds(c, kTable1Velocity, table1_acceleration(), 500 * std::sqrt(3.0), 50 * std::sqrt(3.0));
   const auto range = [](int bits) { return std::ldexp(1.0, 31 - bits); };
-  std::printf("analytic bounds (Racer 3, Table I): |ω| %.4g rad/s, |α| %.4g rad/s², |v| %.4g m/s, |a| %.4g m/s², "
-              "|f| %.4g N, |n| %.4g N m\n",
-              b.angular_velocity, b.angular_acceleration, b.linear_velocity, b.linear_acceleration, b.force, b.torque);
+  std::printf(
+      "analytic bounds (Racer 3, Table I): |ω| %.4g rad/s, |α| %.4g rad/s², |v| %.4g m/s, |a| %.4g m/s², "
+      "|f| %.4g N, |n| %.4g N m\n",
+      b.angular_velocity, b.angular_acceleration, b.linear_velocity, b.linear_acceleration, b.force, b.torque);
   EXPECT_LT(b.angular_velocity, range(FQ::AngularVelocity::fraction_bits));
   EXPECT_LT(b.angular_acceleration, range(FQ::AngularAcceleration::fraction_bits));
   EXPECT_LT(b.linear_velocity, range(FQ::LinearVelocity::fraction_bits));

@@ -17,7 +17,7 @@ target_link_libraries(cograsp_test_support INTERFACE GTest::gtest)
 cograsp_test(model_test
   SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
           unit/model/fixed_model_test.cpp unit/model/scaling_plan_test.cpp
-  LIBS cograsp_robot LABELS unit)
+  LIBS cograsp_robot cograsp_firmware_model Eigen3::Eigen LABELS unit)
 cograsp_test(num_test
   SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp
   LIBS cograsp_firmware_headers LABELS unit)
@@ -32,5 +32,7 @@ if(COGRASP_CROSS)
 endif()
 add_subdirectory(bench)
 
-add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
-set_tests_properties(format.clang_format PROPERTIES LABELS unit)
+if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
+  add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(format.clang_format PROPERTIES LABELS unit)
+endif()

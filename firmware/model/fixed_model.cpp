@@ -12,5 +12,7 @@ template void rnea<FixedQuantities, 6>(const FixedChain6&, const Array<Pose<Fixe
 template void mass_matrix<FixedQuantities, 6>(const FixedChain6&, const Array<Pose<FixedQuantities>, 6>&,
                                               JointMatrix<FixedQuantities::Inertia, 6>&);
 template JacobianEntry inverse_jacobian<JacobianEntry>(const JacobianMatrix&, JacobianMatrix&);
+template FixedTaskMass task_space_mass_diagonal<TaskMomentLinear, TaskMomentAngular, TaskMassLinear, TaskMassAngular>(
+    const JacobianMatrix&, const JointMatrix<FixedQuantities::Inertia, 6>&);
 
 }  // namespace cograsp::model

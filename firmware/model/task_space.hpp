@@ -43,12 +43,20 @@ constexpr void task_space_mass_matrix(const num::Matrix<T, 6, 6>& Jinv, const Jo
       for (int k = 0; k < 6; ++k) Lambda(i, j) = Lambda(i, j) + num::narrow<T>(Jinv(k, i) * MX(k, j));
 }
 
-// diag(Λ)_k = x_k^T M x_k, x_k the k-th column of X = J^-1 (units kg for the linear rows, kg m^2
-// for the angular ones). TMX holds the entries of M x_k, TL the result.
-template <class TMX, class TL, class T, class TM>
-constexpr Array<TL, 6> task_space_mass_diagonal(const num::Matrix<T, 6, 6>& Jinv, const JointMatrix<TM, 6>& M) {
-  Array<TL, 6> d{};
-  for (int k = 0; k < 6; ++k) {
+// The diagonal of Λ: m_1..m_3 in kg (linear rows), m_4..m_6 in kg m^2 (angular rows).
+template <class Linear, class Angular>
+struct TaskSpaceMassDiagonal {
+  Array<Linear, 3> linear;
+  Array<Angular, 3> angular;
+};
+
+// diag(Λ)_k = x_k^T M x_k, x_k the k-th column of X = J^-1. TMXv and TMXw hold the entries of M x_k
+// for the linear and the angular columns, TLv and TLw the results.
+template <class TMXv, class TMXw, class TLv, class TLw, class T, class TM>
+constexpr TaskSpaceMassDiagonal<TLv, TLw> task_space_mass_diagonal(const num::Matrix<T, 6, 6>& Jinv,
+                                                                   const JointMatrix<TM, 6>& M) {
+  auto row_of = [&](auto mx_type, int k) {
+    using TMX = decltype(mx_type);
     Array<TMX, 6> Mx{};
     for (int i = 0; i < 6; ++i) {
       auto acc = M[i][0] * Jinv(0, k);
@@ -57,7 +65,12 @@ constexpr Array<TL, 6> task_space_mass_diagonal(const num::Matrix<T, 6, 6>& Jinv
     }
     auto acc = Jinv(0, k) * Mx[0];
     for (int i = 1; i < 6; ++i) acc = acc + Jinv(i, k) * Mx[i];
-    d[k] = num::narrow<TL>(acc);
+    return acc;
+  };
+  TaskSpaceMassDiagonal<TLv, TLw> d{};
+  for (int k = 0; k < 3; ++k) {
+    d.linear[k] = num::narrow<TLv>(row_of(TMXv{}, k));
+    d.angular[k] = num::narrow<TLw>(row_of(TMXw{}, k + 3));
   }
   return d;
 }

@@ -115,10 +115,11 @@ void run_arith_vectors(Sink& sink, int count) {
     h.add(sc.sin.raw);
     h.add(sc.cos.raw);
   });
-  run(sink, "lu_solve_6x6_q24", count / 100, 10, [](XorShift& r, Fnv64& h) {
+  run(sink, "lu_solve_6x6_q21", count / 100, 10, [](XorShift& r, Fnv64& h) {
     model::JacobianMatrix A{}, X{};
     for (auto& row : A.a)
-      for (auto& x : row) x = Fixed<24>{static_cast<std::int32_t>(static_cast<std::int64_t>(r.next()) >> 40)};
+      for (auto& x : row)
+        x = model::JacobianEntry{static_cast<std::int32_t>(static_cast<std::int64_t>(r.next()) >> 43)};
     const auto pivot = model::inverse_jacobian(A, X);
     h.add(pivot.raw);
     for (const auto& row : X.a)

@@ -179,8 +179,11 @@ TEST_P(Dynamics, TaskSpaceMassMatrixInvertsToJacobianTimesInverseMassTimesJacobi
     num::Matrix<double, 6, 6> Jinv{}, Lambda{};
     const double pivot = model::inverse_jacobian(J, Jinv);
     model::task_space_mass_matrix(Jinv, M, Lambda);
-    const auto diagonal = model::task_space_mass_diagonal<double, double>(Jinv, M);
-    for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[i], Lambda(i, i), 1e-9 * std::abs(Lambda(i, i)));
+    const auto diagonal = model::task_space_mass_diagonal<double, double, double, double>(Jinv, M);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(diagonal.linear[i], Lambda(i, i), 1e-9 * std::abs(Lambda(i, i)));
+      EXPECT_NEAR(diagonal.angular[i], Lambda(i + 3, i + 3), 1e-9 * std::abs(Lambda(i + 3, i + 3)));
+    }
     if (pivot < 1e-3) continue;  // too close to a singularity for a meaningful comparison
     num::Matrix<double, 6, 6> Mm{}, X{};
     for (int i = 0; i < 6; ++i)

@@ -3,9 +3,11 @@
 // paper's Table I velocity limits and the accelerations Table I allows (tests/support/paper_limits.hpp).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 
+#include "firmware/model/fixed_model.hpp"
 #include "tests/support/chain_eval.hpp"
 #include "tests/support/fixed_chain.hpp"
 #include "tests/support/paper_limits.hpp"
@@ -97,6 +99,66 @@ TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
   EXPECT_LE(w.orientation_rad, 1e-5);
   EXPECT_LE(w.jacobian, 1e-5);
   for (int j = 0; j < 6; ++j) EXPECT_LE(w.torque_fraction[j], 0.0005) << "joint " << j + 1;
+}
+
+// J^-1 by the fixed-size elimination and diag Λ (eq. 38) in fixed point against double, on random
+// Racer 3 configurations where the condition number of J (m and rad) is at most 100, the domain the
+// planner keeps the robots in (there |J^-1| <= 44, diag Λ <= 1480 kg and 38 kg m²).
+TEST(FixedModel, InverseJacobianAndTaskSpaceMassDiagonalMatchDouble) {
+  const robot::RobotDescription r = racer3();
+  const Chain6 cd = robot::make_chain<6>(r, robot::DriveModel::with_drives);
+  const model::FixedChain6 cf = to_fixed_chain(cd);
+  std::mt19937 rng(7);
+  double worst_inverse = 0, worst_lambda = 0;
+  int used = 0;
+  for (int trial = 0; trial < 20'000; ++trial) {
+    model::JointVector<FQ::Angle, 6> q{};
+    Vec6 dq{};
+    for (int j = 0; j < 6; ++j) {
+      const auto& l = r.joints[j].limits;
+      q[j] = num::to_fixed_as<FQ::Angle>(std::uniform_real_distribution<double>(l.lower_rad, l.upper_rad)(rng));
+      dq[j] = num::to_double(q[j]);
+    }
+    const auto Jd = model::jacobian_matrix<double>(jac(cd, dq));
+    num::Matrix<double, 6, 6> Xd{};
+    Eigen::Matrix<double, 6, 6> E;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) E(i, j) = Jd(i, j);
+    const auto sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(E).singularValues();
+    if (sigma(0) / sigma(5) > 100) continue;
+    ++used;
+    model::inverse_jacobian(Jd, Xd);
+    double scale = 0;
+    for (const auto& row : Xd.a)
+      for (double x : row) scale = std::max(scale, std::abs(x));
+    const Mat6 Md = mass(cd, dq);
+    const auto Ld = model::task_space_mass_diagonal<double, double, double, double>(Xd, Md);
+
+    model::FixedKinematics6 k{};
+    model::forward_kinematics(cf, q, k);
+    model::FixedJacobian6 Jf{};
+    model::jacobian(cf, k, Jf);
+    model::JacobianMatrix Xf{};
+    model::inverse_jacobian(model::jacobian_matrix<model::JacobianEntry>(Jf), Xf);
+    model::JointMatrix<FQ::Inertia, 6> Mf{};
+    model::mass_matrix(cf, k.local, Mf);
+    const auto Lf = model::task_space_mass_diagonal<model::TaskMomentLinear, model::TaskMomentAngular,
+                                                    model::TaskMassLinear, model::TaskMassAngular>(Xf, Mf);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        worst_inverse = std::max(worst_inverse, std::abs(num::to_double(Xf(i, j)) - Xd(i, j)) / scale);
+    for (int i = 0; i < 3; ++i) {
+      const double el = std::abs(num::to_double(Lf.linear[i]) - Ld.linear[i]) / Ld.linear[i];
+      const double ea = std::abs(num::to_double(Lf.angular[i]) - Ld.angular[i]) / Ld.angular[i];
+      worst_lambda = std::max({worst_lambda, el, ea});
+    }
+  }
+  std::printf("fixed vs double on %d configurations: J^-1 %.3g of its largest entry, diag Λ %.3g relative\n", used,
+              worst_inverse, worst_lambda);
+  EXPECT_GT(used, 10000);
+  // Any elimination loses about cond(J) x its relative resolution: 100 x 4.8e-7 for J in Q10.21.
+  EXPECT_LE(worst_inverse, 1e-4);
+  EXPECT_LE(worst_lambda, 1e-3);  // M_E = k_M diag Λ is a tuning quantity: 0.1 % is ample
 }
 
 }  // namespace

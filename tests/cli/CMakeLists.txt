@@ -28,3 +28,14 @@ cograsp_cli_test(model_wrong_q_length EXIT 2 OUTPUT "--q: expected 6 comma-separ
                  ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q 0,1)
 cograsp_cli_test(model_bad_drive_file EXIT 2 OUTPUT "racer3.drives.yaml.*for robot 'racer3'"
                  ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn} --drives ${robots}/racer3.drives.yaml)
+set(data ${PROJECT_SOURCE_DIR}/tests/data)
+cograsp_cli_test(model_malformed_xml EXIT 2 OUTPUT "malformed.urdf: not a valid URDF"
+                 ARGS model ${data}/malformed.urdf --base a --tip a --q 0)
+cograsp_cli_test(model_not_one_chain EXIT 2 OUTPUT "tip link is not below base link 'link_3'"
+                 ARGS model ${robots}/puma560.urdf --base link_3 --tip link_2 --q 0)
+cograsp_cli_test(model_unsupported_joint EXIT 2 OUTPUT "<joint name=\"rail\">: unsupported joint type 'prismatic'"
+                 ARGS model ${data}/prismatic.urdf --base base --tip carriage --q 0)
+cograsp_cli_test(model_non_positive_drive_value EXIT 2
+                 OUTPUT "puma560_zero_inertia.drives.yaml:6: joints.joint_3.rotor_inertia_kg_m2: must be > 0"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn}
+                      --drives ${data}/puma560_zero_inertia.drives.yaml)

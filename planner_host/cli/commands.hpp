@@ -14,5 +14,6 @@ struct Commands {
 };
 
 void add_model_command(CLI::App& app, Commands& commands);
+void add_check_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cograsp::cli::Commands commands;
   cograsp::cli::add_model_command(app, commands);
+  cograsp::cli::add_check_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,30 @@
+#include <iostream>
+#include <memory>
+
+#include "planner_host/cli/commands.hpp"
+#include "planner_host/scenario/scenario.hpp"
+#include "planner_host/task/check_report.hpp"
+
+namespace cograsp::cli {
+
+void add_check_command(CLI::App& app, Commands& commands) {
+  struct Options {
+    std::string scenario;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate a scenario and summarise what its path asks of the robots");
+  cmd->add_option("SCENARIO", o->scenario, "Scenario file (YAML, docs/scenario.md)")->required();
+  cmd->add_flag("--json", o->json, "Print the summary as JSON");
+  cmd->callback([&commands, o] {
+    commands.action = [o] {
+      const scenario::Scenario s = scenario::load_scenario(o->scenario);
+      const task::TaskModel model(s);
+      const nlohmann::json report = task::check_report(model);
+      std::cout << (o->json ? report.dump(2) + "\n" : task::format_check_report(report));
+      return 0;
+    };
+  });
+}
+
+}  // namespace cograsp::cli

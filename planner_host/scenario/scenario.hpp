@@ -1,0 +1,101 @@
+// A cooperative-grasping scenario as the planner takes it: two robots, the object and its grasp,
+// the contact, the object's path, the limits and the planner's and controller's settings.
+// Loaded and validated from YAML by load_scenario (schema: docs/scenario.md). SI units throughout.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "firmware/model/chain.hpp"
+#include "planner_host/robot/robot_description.hpp"
+
+namespace cograsp::scenario {
+
+using Q = model::DoubleQuantities;
+using Pose = model::Pose<Q>;
+using Vec3 = num::Vec3<double>;
+using Mat3 = num::Mat3<double>;
+using Vec6 = std::array<double, 6>;
+
+struct JointLimits {
+  Vec6 velocity_rad_s{};
+  Vec6 acceleration_rad_s2{};
+  Vec6 jerk_rad_s3{};
+  Vec6 torque_N_m{};                // at rest
+  bool torque_from_drives = false;  // the drive file's torque-speed curves, scaled to torque_N_m at rest
+};
+
+struct RobotSetup {
+  std::string name;
+  robot::RobotDescription robot;  // with its drive file
+  Pose base_in_world;
+  Pose tool_in_flange;   // contact frame in the tip link frame: x along the surface normal, away from the object
+  Vec6 initial_q_rad{};  // selects the inverse-kinematics branch
+  JointLimits limits;
+};
+
+struct Grasp {
+  Vec3 r_SE_m;  // from the COM to the contact point, object frame
+  Mat3 R_SE;    // contact frame in the object frame
+};
+
+// The object frame has its origin at the centre of mass S (the path is that of S, eq. 15).
+struct ObjectSpec {
+  double mass_kg = 0;
+  Mat3 inertia_kg_m2{};  // Θ_S about the COM, object-frame axes
+  std::array<Grasp, 2> grasps;
+};
+
+struct ContactSpec {
+  double friction_coefficient = 0;  // μ
+  double normal_force_min_N = 0;
+  double normal_force_max_N = 0;
+  double penetration_m = 0;  // virtual penetration Δx
+  double grasp_force_N = 0;  // k_1 Δx: the internal force the penetration stands for
+};
+
+struct Waypoint {
+  Vec3 position_m;  // of the object frame's origin, world
+  Mat3 rotation;    // object frame in the world
+};
+
+struct PathSpec {
+  std::string interpolation = "quintic_spline";
+  std::vector<Waypoint> waypoints;
+  double rotation_length_m_per_rad = 0.1;  // weight of rotation in the chord-length parameterisation
+};
+
+struct PlannerSettings {
+  int N_s = 102;
+  int N_z = 1020;
+  int N_ch = 10;
+  double period_s = 400e-6;
+  double condition_limit = 100;  // of J (m, rad): beyond it a path point counts as singular
+};
+
+struct AdmittanceSettings {
+  double k_M = 1;
+  Vec6 xi{4, 4, 4, 4, 4, 4};
+  Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  Vec3 gravity_m_s2{0, 0, -9.81};
+  std::array<RobotSetup, 2> robots;
+  ObjectSpec object;
+  ContactSpec contact;
+  PathSpec path;
+  double power_min_W = 0;
+  double power_max_W = 0;
+  PlannerSettings planner;
+  AdmittanceSettings admittance;
+};
+
+// Reads and validates a scenario; file names inside are relative to the scenario's folder.
+// Throws io::InputError naming the file, line and key.
+Scenario load_scenario(const std::string& file);
+
+}  // namespace cograsp::scenario

@@ -39,3 +39,10 @@ cograsp_cli_test(model_non_positive_drive_value EXIT 2
                  OUTPUT "puma560_zero_inertia.drives.yaml:6: joints.joint_3.rotor_inertia_kg_m2: must be > 0"
                  ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn}
                       --drives ${data}/puma560_zero_inertia.drives.yaml)
+cograsp_cli_test(check_paper_moderate EXIT 0 OUTPUT "scenario paper_moderate .*: OK.*robot left: reachable"
+                 ARGS check ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml)
+cograsp_cli_test(check_paper_fast_json EXIT 0 OUTPUT "\"max_condition_number\""
+                 ARGS check ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --json)
+cograsp_cli_test(check_missing_file EXIT 2 OUTPUT "nothere.yaml: cannot open file" ARGS check nothere.yaml)
+cograsp_cli_test(check_not_a_scenario EXIT 2 OUTPUT "racer3.drives.yaml:[0-9]+: joints: unknown key"
+                 ARGS check ${robots}/racer3.drives.yaml)

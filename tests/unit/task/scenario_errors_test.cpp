@@ -1,0 +1,111 @@
+// Bad scenarios: every error names the file, the line and the key (or the robot, joint and s).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "planner_host/io/input_error.hpp"
+#include "planner_host/scenario/scenario.hpp"
+#include "planner_host/task/task_model.hpp"
+#include "tests/support/robots.hpp"
+
+namespace cograsp::scenario {
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The paper scenario with one text replacement, written to a temporary file (robot files by absolute path).
+std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = read(test::source_path("examples/paper_moderate.yaml"));
+  const std::string robots = test::source_path("examples/robots/");
+  for (std::size_t p; (p = text.find(" robots/")) != std::string::npos;) text.replace(p, 8, " " + robots);
+  if (!from.empty()) {
+    const std::size_t p = text.find(from);
+    EXPECT_NE(p, std::string::npos) << "the scenario has no '" << from << "'";
+    if (p != std::string::npos) text.replace(p, from.size(), to);
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_scenario_" + name + ".yaml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Loading (and walking the path) fails with a message that contains every fragment.
+void expect_error(const std::string& file, std::initializer_list<std::string> fragments) {
+  try {
+    const Scenario s = load_scenario(file);
+    const task::TaskModel m(s);
+    FAIL() << "no error for " << file;
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(file, 0), 0u) << what;  // starts with the file name
+    for (const auto& f : fragments) EXPECT_TRUE(std::regex_search(what, std::regex(f))) << what << "\n  lacks: " << f;
+  }
+}
+
+TEST(ScenarioErrors, TheShippedScenariosLoad) {
+  EXPECT_NO_THROW(load_scenario(test::source_path("examples/paper_moderate.yaml")));
+  EXPECT_NO_THROW(load_scenario(test::source_path("examples/paper_fast.yaml")));
+  EXPECT_NO_THROW(load_scenario(variant("unchanged", "", "")));
+}
+
+TEST(ScenarioErrors, UnknownKey) {
+  expect_error(variant("unknown", "  mass_kg: 1.6", "  mass_kg: 1.6\n  colour: red"),
+               {R"(:\d+: object\.colour: unknown key)"});
+}
+
+TEST(ScenarioErrors, MissingField) {
+  expect_error(variant("missing", "  mass_kg: 1.6", ""), {R"(:\d+: object\.mass_kg: missing)"});
+}
+
+TEST(ScenarioErrors, WrongType) {
+  expect_error(variant("type", "mass_kg: 1.6", "mass_kg: heavy"),
+               {R"(:\d+: object\.mass_kg: expected a number, got 'heavy')"});
+  expect_error(variant("list", "N_s: 102", "N_s: [1, 2]"), {R"(planner\.N_s: expected an integer)"});
+}
+
+TEST(ScenarioErrors, NonPhysicalValues) {
+  expect_error(variant("mass", "mass_kg: 1.6", "mass_kg: -1.6"), {R"(object\.mass_kg: must be > 0, got -1.6)"});
+  expect_error(variant("inertia", "[0.006, 0.002, 0.004]", "[0.006, 0.001, 0.004]"),
+               {R"(:\d+: object\.inertia_kg_m2: not a physical inertia)"});
+  expect_error(variant("mu", "friction: {friction_angle_deg: 28, safety_factor: 0.9}", "friction: {coefficient: 0}"),
+               {R"(contact\.friction\.coefficient: must be > 0)"});
+  expect_error(variant("fn", "{min: 80, max: 120}", "{min: 120, max: 80}"),
+               {R"(:\d+: contact\.normal_force_N: min must be below max)"});
+  expect_error(variant("power", "{min: -2000, max: 1200}", "{min: 100, max: 1200}"),
+               {R"(power_W: expected min < 0 < max)"});
+}
+
+TEST(ScenarioErrors, WaypointOutOfReach) {
+  // The first waypoint 1.4 m up: beyond both robots' reach.
+  expect_error(variant("reach", "{xyz_m: [0.0, 0.00, 0.50], rpy_deg: [0, 0, 0]}",
+                       "{xyz_m: [0.0, 0.00, 1.40], rpy_deg: [0, 0, 0]}"),
+               {R"(path: robot 'left': the contact pose at s = 0 is out of reach from initial_q)"});
+}
+
+TEST(ScenarioErrors, SingularConfiguration) {
+  // A strict limit on the condition number makes the start configuration count as singular.
+  expect_error(
+      variant("singular", "condition_limit: 100", "condition_limit: 5"),
+      {R"(robot 'left': singular configuration at s = 0 \(condition number of J [0-9.]+ > planner\.condition_limit 5\))"});
+}
+
+TEST(ScenarioErrors, JointLimitCrossed) {
+  // A copy of the Racer 3 whose first joint may turn by ±0.1 rad only: the carry needs more.
+  std::string urdf = read(test::source_path("examples/robots/racer3.urdf"));
+  urdf.replace(urdf.find(R"(lower="-2.966" upper="2.966")"), 28, R"(lower="-0.1" upper="0.1")");
+  const std::string narrow = (std::filesystem::temp_directory_path() / "cograsp_racer3_narrow.urdf").string();
+  std::ofstream(narrow) << urdf;
+  expect_error(
+      variant("limit", test::source_path("examples/robots/") + "racer3.urdf\n    drives", narrow + "\n    drives"),
+      {R"(robot 'left': joint_1 leaves its range \[-0\.1, 0\.1\] rad at s = [0-9.]+)"});
+}
+
+}  // namespace
+}  // namespace cograsp::scenario

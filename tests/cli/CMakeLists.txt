@@ -44,5 +44,5 @@ cograsp_cli_test(check_paper_moderate EXIT 0 OUTPUT "scenario paper_moderate .*:
 cograsp_cli_test(check_paper_fast_json EXIT 0 OUTPUT "\"max_condition_number\""
                  ARGS check ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --json)
 cograsp_cli_test(check_missing_file EXIT 2 OUTPUT "nothere.yaml: cannot open file" ARGS check nothere.yaml)
-cograsp_cli_test(check_not_a_scenario EXIT 2 OUTPUT "racer3.drives.yaml:[0-9]+: joints: unknown key"
+cograsp_cli_test(check_not_a_scenario EXIT 2 OUTPUT "racer3.drives.yaml:[0-9]+: robot: unknown key"
                  ARGS check ${robots}/racer3.drives.yaml)

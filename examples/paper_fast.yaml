@@ -54,7 +54,10 @@ object:
 contact:
   friction: {friction_angle_deg: 28, safety_factor: 0.9}   # [paper] μ = 0.9 tan 28° = 0.479
   normal_force_N: {min: 80, max: 120}                      # [paper]
-  grasp: {penetration_m: 0.012}                            # [paper] Δx = 12 mm, k1 Δx = 120 N
+  # The paper's Δx = 12 mm with k1 = 1e4 N/m stands for 120 N, the upper bound of its own normal-force
+  # band: at rest (36) would be active already, leaving no room for any acceleration along the grasp
+  # axis. Assumed: Δx = 10 mm, 100 N, the middle of the band.
+  grasp: {penetration_m: 0.010}
 
 # Assumed path (the paper shows it only in its video): lift by 12 cm, carry 20 cm sideways and turn
 # the box by 30° about the vertical, translation and rotation together, inside both workspaces.

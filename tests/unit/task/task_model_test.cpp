@@ -169,6 +169,7 @@ TEST_F(PaperTask, AtRestTheHandsCarryTheWeightAndSqueezeWithTheGraspForce) {
     EXPECT_NEAR(c.hC(2), 0.5 * weight, 1e-9);
     // The faces are vertical and opposite: the normal force at rest is the grasp force.
     EXPECT_NEAR(c.normal.c, scenario_->contact.grasp_force_N, 1e-9);
+    EXPECT_NEAR(scenario_->contact.grasp_force_N, 100.0, 1e-9);  // k1 Δx = 1e4 N/m x 10 mm
     // The weight is carried by friction, well inside the cone: |f_T| = m g / 2 < μ f_N.
     EXPECT_NEAR(std::hypot(c.tangential1.c, c.tangential2.c), 0.5 * weight, 1e-9);
     EXPECT_LT(p.friction_cone(r, 0, 0), 0.0);

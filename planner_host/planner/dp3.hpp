@@ -1,0 +1,50 @@
+// DP3: time-optimal path following with jerk limits by dynamic programming (section V.C, after
+// Kaserer, Gattringer, Müller 2019). Grid s_0..s_{N_s-1}, N_z values of z = ṡ² per grid point from 0
+// up to the velocity-limit curve. A transition from (s_k, z_i) to (s_{k+1}, z_j) is the segment that
+// continues the best incoming segment of (s_k, z_i) with continuous z, z', z'' and ends at z_j; every
+// constraint is checked at the N_ch checkpoints inside it, its time is ∫ ds/√z. The first segment
+// leaves rest and the last arrives at rest under bounded path jerk (segment.hpp).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner_host/planner/problem.hpp"
+#include "planner_host/planner/segment.hpp"
+
+namespace cograsp::planner {
+
+struct Dp3Options {
+  int N_z = 1020;
+  int threads = 2;
+  bool check_jerk = true;
+  std::function<void(int stage, int stages)> progress;  // called after every stage
+};
+
+struct SpeedProfile {
+  std::vector<Segment> segments;  // N_s - 1, in order
+  std::vector<double> z;          // at the grid points
+  double duration_s = 0;
+  double duration() const { return duration_s; }
+};
+
+struct Infeasible {
+  double s = 0;
+  std::string reason;  // the constraint that leaves no feasible z
+};
+
+struct Dp3Result {
+  std::optional<SpeedProfile> profile;
+  Infeasible infeasible;  // when there is no profile
+  long transitions_checked = 0;
+};
+
+Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options);
+
+// The constraint that the most favourable z violates least at sample `x` (z' = z'' = 0): what to
+// say when no z is feasible there.
+std::string explain_infeasible(const Problem& problem, const Sample& x, double z_max);
+
+}  // namespace cograsp::planner

@@ -1,0 +1,105 @@
+#include "planner_host/planner/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cograsp::planner {
+
+double TorqueCurve::at(double qd) const {
+  if (speed.empty()) return INFINITY;
+  const double v = std::abs(qd);
+  if (v >= speed.back()) return torque.back();
+  std::size_t k = 1;
+  while (speed[k] < v) ++k;
+  return torque[k - 1] + (torque[k] - torque[k - 1]) * (v - speed[k - 1]) / (speed[k] - speed[k - 1]);
+}
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::velocity:
+      return "velocity";
+    case Kind::acceleration:
+      return "acceleration";
+    case Kind::jerk:
+      return "jerk";
+    case Kind::torque:
+      return "torque";
+    case Kind::power:
+      return "power";
+    case Kind::normal_force:
+      return "normal force";
+    case Kind::friction_cone:
+      return "friction cone";
+  }
+  return "?";
+}
+
+double Problem::z_velocity_limit(const Sample& x) const {
+  double z = INFINITY;
+  for (int j = 0; j < n_joints; ++j) {
+    const double d = std::abs(x.joints[j].dq);
+    if (d > 1e-12) z = std::min(z, (limits[j].velocity / d) * (limits[j].velocity / d));
+  }
+  return z;
+}
+
+namespace {
+
+// Calls f(kind, index, value, limit) for every constraint; value and limit >= 0 except where noted.
+// Returns early when f returns false.
+template <class F>
+bool each_constraint(const Problem& p, const Sample& x, double z, double dz, double ddz, bool jerk, F&& f) {
+  const double rz = std::sqrt(std::max(z, 0.0));
+  for (int j = 0; j < p.n_joints; ++j) {
+    const JointCoefficients& c = x.joints[j];
+    const JointLimit& l = p.limits[j];
+    if (!f(Kind::velocity, j, std::abs(c.dq) * rz, l.velocity)) return false;
+    if (!f(Kind::acceleration, j, std::abs(c.ddq * z + 0.5 * c.dq * dz), l.acceleration)) return false;
+    if (jerk && !f(Kind::jerk, j, std::abs((c.dddq * z + 1.5 * c.ddq * dz + 0.5 * c.dq * ddz) * rz), l.jerk))
+      return false;
+    if (!l.torque.speed.empty() &&
+        !f(Kind::torque, j, std::abs(c.ta * dz + c.tb * z + c.tc + c.td * rz), l.torque.at(c.dq * rz)))
+      return false;
+  }
+  if (p.has_power) {
+    const double P = (x.pa * dz + x.pb * z + x.pc) * rz + x.pd * z;
+    if (!f(Kind::power, -1, P >= 0 ? P : -P, P >= 0 ? p.power_max : -p.power_min)) return false;
+  }
+  for (int i = 0; i < p.n_contacts; ++i) {
+    const ContactCoefficients& c = x.contacts[i];
+    const double fN = c.na * dz + c.nb * z + c.nc;
+    // Normal force within [min, max]: as a use of the band around its centre.
+    const double mid = 0.5 * (p.normal_min + p.normal_max), half = 0.5 * (p.normal_max - p.normal_min);
+    if (!f(Kind::normal_force, i, std::abs(fN - mid), half)) return false;
+    const double t1 = c.ta1 * dz + c.tb1 * z + c.tc1, t2 = c.ta2 * dz + c.tb2 * z + c.tc2;
+    if (!f(Kind::friction_cone, i, std::sqrt(t1 * t1 + t2 * t2), c.mu * std::max(fN, 0.0))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Problem::feasible(const Sample& x, double z, double dz, double ddz, bool check_jerk) const {
+  return each_constraint(*this, x, z, dz, ddz, check_jerk,
+                         [](Kind, int, double value, double limit) { return value <= limit; });
+}
+
+Ratio Problem::worst(const Sample& x, double z, double dz, double ddz, bool with_jerk) const {
+  Ratio w{-INFINITY, Kind::velocity, 0};
+  each_constraint(*this, x, z, dz, ddz, with_jerk, [&](Kind k, int i, double value, double limit) {
+    const double r = limit > 0 ? value / limit : (value > 0 ? INFINITY : 0.0);
+    if (r > w.value) w = {r, k, i};
+    return true;
+  });
+  return w;
+}
+
+std::string Problem::describe(const Ratio& r) const {
+  const std::string what = kind_name(r.kind);
+  if (r.kind == Kind::power) return "power of both robots";
+  if (r.kind == Kind::normal_force || r.kind == Kind::friction_cone)
+    return what + " at the contact of " + contact_names[r.index];
+  return what + " of robot '" + limits[r.index].robot + "' " + limits[r.index].joint;
+}
+
+}  // namespace cograsp::planner

@@ -1,0 +1,81 @@
+// The time-optimal path-following problem (30)–(37) in the form the solvers take: the coefficients
+// of every constraint at the samples s_k + c h / N_ch (grid points and checkpoints), and the limits.
+// Built from a cooperative-grasping task (both robots, the object, the contacts) or from a single
+// robot's joint-space path. With z = ṡ², every constraint at a sample is a function of
+// (z, z', z'') only; `ratios` returns each one's use of its limit (<= 1: satisfied).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cograsp::planner {
+
+constexpr int kMaxJoints = 12;
+constexpr int kMaxContacts = 2;
+
+struct JointCoefficients {
+  double dq = 0, ddq = 0, dddq = 0;       // q', q'', q''' (31)–(33)
+  double ta = 0, tb = 0, tc = 0, td = 0;  // Q = ta z' + tb z + tc + td √z (34)
+};
+
+struct ContactCoefficients {
+  double na = 0, nb = 0, nc = 0;                                // f_N = na z' + nb z + nc (36)
+  double ta1 = 0, tb1 = 0, tc1 = 0, ta2 = 0, tb2 = 0, tc2 = 0;  // tangential components
+  double mu = 0;                                                // the cone (37) from these and μ
+};
+
+struct Sample {
+  double s = 0;
+  std::array<JointCoefficients, kMaxJoints> joints{};
+  double pa = 0, pb = 0, pc = 0, pd = 0;  // P = (pa z' + pb z + pc) √z + pd z (35)
+  std::array<ContactCoefficients, kMaxContacts> contacts{};
+};
+
+// A motor characteristic: the torque limit as a piecewise-linear function of |q̇|.
+struct TorqueCurve {
+  std::vector<double> speed, torque;  // empty: no torque limit
+  double at(double qd) const;
+};
+
+struct JointLimit {
+  std::string robot, joint;
+  double velocity = 0, acceleration = 0, jerk = 0;  // > 0
+  TorqueCurve torque;
+};
+
+// What limits a constraint: for reports and the infeasibility message.
+enum class Kind { velocity, acceleration, jerk, torque, power, normal_force, friction_cone };
+const char* kind_name(Kind k);
+
+struct Ratio {
+  double value = 0;  // use of the limit: |x| / limit, or for the cone |f_T| / (μ f_N)
+  Kind kind = Kind::velocity;
+  int index = 0;  // joint or contact
+};
+
+struct Problem {
+  int n_joints = 0;
+  int n_contacts = 0;
+  std::vector<JointLimit> limits;  // n_joints
+  bool has_power = false;
+  double power_min = 0, power_max = 0;
+  double normal_min = 0, normal_max = 0;
+  std::vector<std::string> contact_names;
+  int N_s = 0, N_ch = 0;
+  std::vector<Sample> samples;  // (N_s - 1) N_ch + 1, at s = i / ((N_s - 1) N_ch)
+
+  double h() const { return 1.0 / (N_s - 1); }
+  const Sample& sample(int k, int c) const { return samples[k * N_ch + c]; }  // grid point k, checkpoint c
+
+  // The largest z that (31) allows at a sample (the velocity-limit curve).
+  double z_velocity_limit(const Sample& x) const;
+  // True when every constraint holds at (z, z', z'') (early exit on the first violation).
+  bool feasible(const Sample& x, double z, double dz, double ddz, bool check_jerk = true) const;
+  // The largest use of a limit and which constraint it is.
+  Ratio worst(const Sample& x, double z, double dz, double ddz, bool with_jerk = true) const;
+  // Describes a constraint for messages: "torque of robot 'left' joint_3".
+  std::string describe(const Ratio& r) const;
+};
+
+}  // namespace cograsp::planner

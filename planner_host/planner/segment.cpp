@@ -1,0 +1,175 @@
+#include "planner_host/planner/segment.hpp"
+
+#include <algorithm>
+
+namespace cograsp::planner {
+namespace {
+
+// 8-point Gauss–Legendre on [0, 1].
+constexpr std::array<double, 8> kGaussX{0.019855071751231856, 0.10166676129318664, 0.2372337950418355,
+                                        0.4082826787521751,   0.5917173212478249,  0.7627662049581645,
+                                        0.8983332387068134,   0.9801449282487681};
+constexpr std::array<double, 8> kGaussW{0.05061426814518813, 0.11119051722668724, 0.15685332293894363,
+                                        0.18134189168918100, 0.18134189168918100, 0.15685332293894363,
+                                        0.11119051722668724, 0.05061426814518813};
+
+double det3(const double M[3][3]) {
+  return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+}
+
+// For a stop of duration T: the coefficients p that meet distance h, speed v and acceleration a
+// at τ = T (s̈ = -p''(τ) since τ = T - t), and the mismatch of the path jerk p'''(T) there.
+double stop_residual(double T, double h, double v, double a, double jerk, std::array<double, 3>& p) {
+  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+  const double A[3][3] = {{T3, T4, T5}, {3 * T2, 4 * T3, 5 * T4}, {6 * T, 12 * T2, 20 * T3}};
+  const double b[3] = {h, v, -a};
+  const double D = det3(A);
+  for (int k = 0; k < 3; ++k) {
+    double M[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M[i][j] = (j == k) ? b[i] : A[i][j];
+    p[k] = det3(M) / D;
+  }
+  return 6 * p[0] + 24 * p[1] * T + 60 * p[2] * T2 - jerk;
+}
+
+double poly_p(const std::array<double, 3>& p, double t) {
+  return ((p[2] * t + p[1]) * t + p[0]) * t * t * t;
+}
+double poly_dp(const std::array<double, 3>& p, double t) {
+  return ((5 * p[2] * t + 4 * p[1]) * t + 3 * p[0]) * t * t;
+}
+double poly_ddp(const std::array<double, 3>& p, double t) {
+  return ((20 * p[2] * t + 12 * p[1]) * t + 6 * p[0]) * t;
+}
+double poly_dddp(const std::array<double, 3>& p, double t) {
+  return (60 * p[2] * t + 24 * p[1]) * t + 6 * p[0];
+}
+
+}  // namespace
+
+Segment Segment::cubic(const ZState& f, double z_end, double h) {
+  Segment s;
+  s.h_ = h;
+  s.c_ = {f.z, f.dz, 0.5 * f.ddz, (z_end - f.z - f.dz * h - 0.5 * f.ddz * h * h) / (h * h * h)};
+  return s;
+}
+
+Segment Segment::start(double z_end, double h) {
+  Segment s;
+  s.shape_ = Shape::start;
+  s.h_ = h;
+  s.T_ = 3 * h / std::sqrt(z_end);
+  s.jerk_ = 6 * h / (s.T_ * s.T_ * s.T_);
+  return s;
+}
+
+bool Segment::stop(const ZState& e, double h, Segment& out) {
+  if (!(e.z > 0)) return false;
+  const double v = std::sqrt(e.z), a = 0.5 * e.dz, jerk = 0.5 * e.ddz * v;
+  // Scan durations around h/v for the first sign change of the jerk mismatch, then bisect.
+  const double T0 = 0.2 * h / v, T1 = 20 * h / v;
+  const int n = 200;
+  std::array<double, 3> p{};
+  double prev_T = T0, prev_r = stop_residual(T0, h, v, a, jerk, p);
+  for (int i = 1; i <= n; ++i) {
+    const double T = T0 * std::pow(T1 / T0, static_cast<double>(i) / n);
+    const double r = stop_residual(T, h, v, a, jerk, p);
+    if ((r > 0) != (prev_r > 0)) {
+      double lo = prev_T, hi = T, rlo = prev_r;
+      for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const double rm = stop_residual(mid, h, v, a, jerk, p);
+        if ((rm > 0) == (rlo > 0)) {
+          lo = mid, rlo = rm;
+        } else {
+          hi = mid;
+        }
+      }
+      Segment s;
+      s.shape_ = Shape::stop;
+      s.h_ = h;
+      s.T_ = 0.5 * (lo + hi);
+      stop_residual(s.T_, h, v, a, jerk, s.p_);
+      // The speed must stay positive until rest: p'(τ) > 0 on (0, T].
+      bool moving = true;
+      for (int k = 1; k <= 64 && moving; ++k) moving = poly_dp(s.p_, s.T_ * k / 64) > 0;
+      if (moving) {
+        out = s;
+        return true;
+      }
+    }
+    prev_T = T, prev_r = r;
+  }
+  return false;
+}
+
+double Segment::tau_at(double d) const {
+  // p(τ) = d by safeguarded Newton; p increases on [0, T].
+  double lo = 0, hi = T_, tau = T_ * std::cbrt(std::clamp(d / h_, 0.0, 1.0));
+  for (int it = 0; it < 60; ++it) {
+    const double f = poly_p(p_, tau) - d;
+    if (std::abs(f) <= 1e-16 * h_) break;
+    (f > 0 ? hi : lo) = tau;
+    const double dp = poly_dp(p_, tau);
+    double next = dp > 0 ? tau - f / dp : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    tau = next;
+  }
+  return tau;
+}
+
+ZState Segment::at(double sigma) const {
+  switch (shape_) {
+    case Shape::polynomial: {
+      const auto& c = c_;
+      const double x = sigma;
+      return {c[0] + x * (c[1] + x * (c[2] + x * c[3])), c[1] + x * (2 * c[2] + x * 3 * c[3]), 2 * c[2] + x * 6 * c[3]};
+    }
+    case Shape::start: {
+      if (sigma <= 0) return {0, 0, INFINITY};
+      const double t = std::cbrt(6 * sigma / jerk_);  // time from rest
+      const double v = 0.5 * jerk_ * t * t;           // ṡ
+      return {v * v, 2 * jerk_ * t, 4 / (t * t)};
+    }
+    case Shape::stop: {
+      const double d = h_ - sigma;
+      if (d <= 0) return {0, 0, INFINITY};
+      const double tau = tau_at(d);
+      const double v = poly_dp(p_, tau);  // ṡ, and s̈ = -p'', s⃛ = p''' (τ runs backwards)
+      return {v * v, -2 * poly_ddp(p_, tau), 2 * poly_dddp(p_, tau) / v};
+    }
+  }
+  return {};
+}
+
+double Segment::time_to(double sigma) const {
+  if (shape_ == Shape::start) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
+  if (shape_ == Shape::stop) return T_ - tau_at(std::max(h_ - sigma, 0.0));
+  double t = 0;
+  for (int i = 0; i < 8; ++i) t += kGaussW[i] / std::sqrt(at(kGaussX[i] * sigma).z);
+  return t * sigma;
+}
+
+double Segment::duration() const {
+  return shape_ == Shape::polynomial ? time_to(h_) : T_;
+}
+
+double Segment::sigma_at_time(double t) const {
+  if (shape_ == Shape::start) return jerk_ * t * t * t / 6;
+  if (shape_ == Shape::stop) return h_ - poly_p(p_, std::clamp(T_ - t, 0.0, T_));
+  // Newton on time_to(σ) = t, dσ/dt = √z; safeguarded to [0, h].
+  double lo = 0, hi = h_, sigma = h_ * std::clamp(t / duration(), 0.0, 1.0);
+  for (int it = 0; it < 60; ++it) {
+    const double f = time_to(sigma) - t;
+    if (std::abs(f) < 1e-14) break;
+    (f > 0 ? hi : lo) = sigma;
+    double next = sigma - f * std::sqrt(at(sigma).z);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    sigma = next;
+  }
+  return sigma;
+}
+
+}  // namespace cograsp::planner

@@ -1,0 +1,48 @@
+// One DP3 segment: z = ṡ² over [s_k, s_k + h] as a function of σ = s - s_k.
+//   polynomial: z(σ) a cubic that continues z, z', z'' of the incoming segment and ends at a grid value;
+//   start:      leaving rest under constant path jerk j: s = j t³/6, so z = (j t²/2)² grows like
+//               σ^(4/3), which no polynomial in σ follows; its duration is exact, T = 3h/√z(h);
+//   stop:       arriving at rest at s_k + h with zero acceleration: with τ the time to go, the
+//               distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵, coefficients and duration T chosen so that
+//               z, z', z'' continue the incoming segment; its duration is exact too.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+namespace cograsp::planner {
+
+struct ZState {
+  double z = 0, dz = 0, ddz = 0;  // z, z', z'' (derivatives in s)
+};
+
+class Segment {
+ public:
+  enum class Shape { polynomial, start, stop };
+
+  // A cubic from `from` (z, z', z'') to z = z_end at σ = h.
+  static Segment cubic(const ZState& from, double z_end, double h);
+  // From rest at σ = 0 to z = z_end at σ = h (z_end > 0).
+  static Segment start(double z_end, double h);
+  // From `entry` (z > 0) at σ = 0 to rest at σ = h; false when no duration matches the entry.
+  static bool stop(const ZState& entry, double h, Segment& out);
+
+  ZState at(double sigma) const;
+  ZState end() const { return at(h_); }
+  double duration() const;               // ∫ dσ / √z over the segment
+  double time_to(double sigma) const;    // ∫_0^σ dσ / √z
+  double sigma_at_time(double t) const;  // inverse of time_to, t within [0, duration]
+  Shape shape() const { return shape_; }
+  double length() const { return h_; }
+
+ private:
+  double tau_at(double distance_to_go) const;  // stop: the time to go at that distance
+  Shape shape_ = Shape::polynomial;
+  double h_ = 0;
+  std::array<double, 4> c_{};  // polynomial: z = c0 + c1 σ + c2 σ² + c3 σ³
+  double jerk_ = 0;            // start: path jerk s⃛
+  double T_ = 0;               // start, stop: duration
+  std::array<double, 3> p_{};  // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
+};
+
+}  // namespace cograsp::planner

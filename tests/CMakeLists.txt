@@ -24,6 +24,9 @@ cograsp_test(num_test
 cograsp_test(task_test
   SOURCES unit/task/grasp_test.cpp unit/task/path_test.cpp unit/task/task_model_test.cpp unit/task/scenario_errors_test.cpp
   LIBS cograsp_task LABELS unit)
+cograsp_test(planner_test
+  SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp
+  LIBS cograsp_planner LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)

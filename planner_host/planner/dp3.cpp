@@ -1,5 +1,7 @@
 #include "planner_host/planner/dp3.hpp"
 
+#include "planner_host/planner/reachability.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,27 +11,117 @@ namespace cograsp::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEnvelopeMargin = 1.02;
+constexpr int kEndStages = 20;
+constexpr int kBins = 8;  // bands of z' per node  // the start may reach, and the stop may leave from, this many stages
 
 struct Node {
   double time = kInf;
-  int pred = -1;
-  ZState state;  // of the incoming segment at its end
+  int pred = -1;  // node index at stage pred_stage (-1: from rest)
+  int pred_stage = -1;
+  ZState state;       // of the incoming segment at its end
+  bool safe = false;  // the state can still brake below the controllable envelope (see `safe`)
+
+  // Safe arrivals win over unsafe ones, then the earlier one.
+  bool better_than(const Node& o) const { return safe != o.safe ? safe : time < o.time; }
 };
 
-// Checks a segment at the checkpoints of grid interval k; false at the first violation or z <= 0.
-bool segment_feasible(const Problem& p, int k, const Segment& seg, bool jerk) {
+// Keeping one arrival per node, the fastest one tends to carry the most acceleration (or, braking,
+// the most deceleration), and so may be unable to remove it in time: every node would then hold a
+// doomed state. A state counts as safe when (1) removing its acceleration at the path's jerk limit
+// keeps z below the controllable envelope of the second-order problem (the largest z from which rest
+// at s = 1 is reachable), and (2) from there it can still come to rest by s = 1 under the path's
+// jerk and deceleration limits (the shortest jerk-limited stopping distance fits). The path limits
+// are those of the joint limits along q' (exact for straight joint-space lines, an estimate
+// elsewhere); safety only ranks arrivals, every segment is still checked against all constraints.
+class Safety {
+ public:
+  Safety(const Problem& p, const std::vector<double>& z_controllable) : zc_(z_controllable) {
+    const int n = static_cast<int>(p.samples.size());
+    jerk_.resize(n);
+    decel_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      double J = kInf, A = kInf;
+      for (int j = 0; j < p.n_joints; ++j) {
+        const double d = std::abs(p.samples[i].joints[j].dq);
+        if (d > 1e-9) J = std::min(J, p.limits[j].jerk / d), A = std::min(A, p.limits[j].acceleration / d);
+      }
+      jerk_[i] = J;
+      decel_[i] = A;
+    }
+  }
+
+  bool safe(double s, const ZState& x) const {
+    if (zc_.empty()) return true;
+    const double a = 0.5 * x.dz, v = std::sqrt(std::max(x.z, 0.0));
+    const int i = index(s);
+    const double J = jerk_[i], A = decel_[i];
+    if (a <= 0) return x.z <= envelope(s) * (1 + 1e-9) && stopping_distance(v, -a, A, J) <= (1 - s) * (1 + 1e-6);
+    const double tau = a / J;
+    const double v_peak = v + a * a / (2 * J);
+    const double s_peak = s + v * tau + 0.5 * a * tau * tau - J * tau * tau * tau / 6;
+    return s_peak < 1 && v_peak * v_peak <= envelope(s_peak) * (1 + 1e-9) &&
+           stopping_distance(v_peak, 0.0, A, J) <= (1 - s_peak) * (1 + 1e-6);
+  }
+
+  // The shortest distance to rest from speed v and deceleration d >= 0 under deceleration limit A
+  // and jerk limit J: raise the deceleration (to A at most), hold it, lower it to zero as the speed
+  // reaches zero. Infinite when the deceleration cannot be removed before the speed is gone.
+  static double stopping_distance(double v, double d, double A, double J) {
+    if (d * d / (2 * J) > v) return kInf;
+    double dp = std::sqrt(J * v + 0.5 * d * d);
+    double t2 = 0;
+    if (dp > A) {
+      dp = std::max(A, d);
+      t2 = std::max(0.0, (v - (dp * dp - d * d) / (2 * J) - dp * dp / (2 * J)) / dp);
+    }
+    const double t1 = (dp - d) / J, t3 = dp / J;
+    const double x1 = v * t1 - 0.5 * d * t1 * t1 - J * t1 * t1 * t1 / 6;
+    const double v1 = v - d * t1 - 0.5 * J * t1 * t1;
+    const double x2 = v1 * t2 - 0.5 * dp * t2 * t2;
+    const double v2 = v1 - dp * t2;
+    const double x3 = v2 * t3 - 0.5 * dp * t3 * t3 + J * t3 * t3 * t3 / 6;
+    return x1 + x2 + x3;
+  }
+
+ private:
+  int index(double s) const {
+    return std::clamp(static_cast<int>(std::lround(s * (zc_.size() - 1))), 0, static_cast<int>(zc_.size()) - 1);
+  }
+  double envelope(double s) const {
+    const double x = std::clamp(s, 0.0, 1.0) * (zc_.size() - 1);
+    const int i = std::min(static_cast<int>(x), static_cast<int>(zc_.size()) - 2);
+    const double f = x - i;
+    return (1 - f) * zc_[i] + f * zc_[i + 1];
+  }
+  const std::vector<double>& zc_;
+  std::vector<double> jerk_, decel_;
+};
+
+// Checks a segment that starts at grid point k and spans `n` grid intervals at all their
+// checkpoints; false at the first violation or where z <= 0 short of a stop's end.
+bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool jerk) {
   const double h = p.h();
-  for (int c = p.N_ch; c >= 1; --c) {  // the end first: most transitions fail there
+  const int last = n * p.N_ch;
+  for (int c = last; c >= 1; --c) {  // the end first: most transitions fail there
     const ZState zs = seg.at(c * h / p.N_ch);
-    if (!(zs.z > 0) && !(c == p.N_ch && seg.shape() == Segment::Shape::stop)) return false;
-    if (!p.feasible(p.sample(k, c), zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
+    if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
+    if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
+  }
+  // At a rest point z'' is infinite but the joint jerk is q' times the path jerk: check it there.
+  if (jerk && seg.shape() != Segment::Shape::polynomial) {
+    const bool at_end = seg.shape() == Segment::Shape::stop;
+    const Sample& x = p.samples[k * p.N_ch + (at_end ? last : 0)];
+    const double sj = std::abs(seg.path_jerk(at_end ? seg.length() : 0.0));
+    for (int j = 0; j < p.n_joints; ++j)
+      if (std::abs(x.joints[j].dq) * sj > p.limits[j].jerk) return false;
   }
   return true;
 }
 
 // A conservative window of end values: along the segment |z''| stays below the jerk limit's bound
 // Z2 (for the most restrictive joint), so |z_end - z_pred| <= (|z0''| + Z2) h²/6; doubled for safety.
-double window(const Problem& p, const Sample& x, const ZState& from, double h) {
+double window(const Problem& p, const Sample& x, const ZState& from, double h, double* z2 = nullptr) {
   double Z2 = kInf;
   const double rz = std::sqrt(std::max(from.z, 1e-12));
   for (int j = 0; j < p.n_joints; ++j) {
@@ -38,6 +130,7 @@ double window(const Problem& p, const Sample& x, const ZState& from, double h) {
     if (d < 1e-9) continue;
     Z2 = std::min(Z2, 2 * (p.limits[j].jerk / rz + std::abs(c.dddq) * from.z + 1.5 * std::abs(c.ddq * from.dz)) / d);
   }
+  if (z2) *z2 = Z2;
   return 2 * (std::abs(from.ddz) + Z2) * h * h / 6;
 }
 
@@ -55,6 +148,7 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
 Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   Dp3Result result;
   const int Ns = p.N_s, Nz = o.N_z;
+  const int kBins = std::max(1, o.slope_bands);
   const double h = p.h();
   if (Ns < 4 || Nz < 2) {
     result.infeasible = {0, "DP3 needs N_s >= 4 and N_z >= 2"};
@@ -68,40 +162,96 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
       return result;
     }
   }
+  // No jerk-limited motion is faster than the second-order one: its controllable envelope bounds z
+  // (with a margin for its different discretisation), and the N_z values span only up to it.
+  const SecondOrderResult envelope = solve_second_order(p);
+  const Safety safety(p, envelope.z_controllable);
+  if (!envelope.z_controllable.empty())
+    for (int k = 1; k + 1 < Ns; ++k) zmax[k] = std::min(zmax[k], kEnvelopeMargin * envelope.z_controllable[k * p.N_ch]);
   auto z_of = [&](int k, int i) { return zmax[k] * i / (Nz - 1); };
-  std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nz));
+  // Each node (s_k, z_j) holds `slope_bands` arrivals, one per band of z': an arrival rising from below
+  // and one falling from above are different states, and keeping only the earlier one (always the
+  // falling one) would leave a profile that can never rise again. The bands split the z' that the
+  // second-order constraints admit there.
+  std::vector<double> dz_range(Ns, 1.0);
+  for (int k = 0; k < Ns; ++k) {
+    double R = 0;
+    for (double f : {0.1, 0.4, 0.7, 0.95}) {
+      const Interval I = admissible_dz(p, p.sample(k, 0), f * zmax[k]);
+      if (I.lo <= I.hi) R = std::max({R, std::abs(I.lo), std::abs(I.hi)});
+    }
+    dz_range[k] = R > 0 && std::isfinite(R) ? R : 1.0;
+  }
+  auto slot = [&](int k, int j, double dz) {
+    const int b = std::clamp(static_cast<int>(std::floor((dz / dz_range[k] + 1) * 0.5 * kBins)), 0, kBins - 1);
+    return j * kBins + b;
+  };
+  const int Nslots = Nz * kBins;
+  std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nslots));
 
-  // Stage 1: leaving rest.
-  for (int j = 1; j < Nz; ++j) {
-    const Segment seg = Segment::start(z_of(1, j), h);
-    if (!segment_feasible(p, 0, seg, o.check_jerk)) continue;
-    nodes[1][j] = {seg.duration(), 0, seg.end()};
+  // Leaving rest: one constant-jerk segment into any of the first stages (its natural length is
+  // not a grid interval; the DP picks the best).
+  const int reach = std::max(1, std::min(kEndStages, (Ns - 2) / 2));
+  for (int k = 1; k <= reach; ++k)
+    for (int j = 1; j < Nz; ++j) {
+      const Segment seg = Segment::start(z_of(k, j), k * h);
+      if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
+      const Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
+      Node& to = nodes[k][slot(k, j, arrival.state.dz)];
+      if (arrival.better_than(to)) to = arrival;
+    }
+  bool started = false;
+  for (int k = 1; k <= reach; ++k)
+    for (const Node& n : nodes[k]) started = started || std::isfinite(n.time);
+  if (!started) {
+    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p, p.sample(0, 0), zmax[1])};
+    return result;
   }
 
-  // Stages 2 .. N_s - 2: cubic continuations.
+  // Stages 2 .. N_s - 2: cubic continuations. Each node is a bucket of width Δz around its grid
+  // value that keeps the exact state (z, z', z'') of its best arrival. A grid of end values as
+  // coarse as the buckets would move z'' in steps of 6 Δz / h² (several times what the jerk limit
+  // allows at the paper's grid), so the end values tried from a node are spaced finer: by 1/K of the
+  // z'' range that the jerk limit allows, across the jerk window around the continuation's prediction.
+  constexpr int K = 10;
   long checked = 0;
   for (int k = 1; k + 1 <= Ns - 2; ++k) {
     const int threads = std::max(1, o.threads);
-    std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nz));
+    std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nslots));
     std::vector<long> counts(threads, 0);
+    const double dz_next = zmax[k + 1] / (Nz - 1);
     auto work = [&](int t) {
-      for (int i = 1 + t; i < Nz; i += threads) {
+      for (int i = kBins + t; i < Nslots; i += threads) {
         const Node& from = nodes[k][i];
         if (!std::isfinite(from.time)) continue;
-        const ZState start{z_of(k, i), from.state.dz, from.state.ddz};
+        const ZState& start = from.state;
         const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
-        const double w = window(p, p.sample(k, 0), start, h);
-        const double dzj = zmax[k + 1] / (Nz - 1);
-        const int lo = std::max(1, static_cast<int>(std::floor((pred - w) / dzj)));
-        const int hi = std::min(Nz - 1, static_cast<int>(std::ceil((pred + w) / dzj)));
-        for (int j = lo; j <= hi; ++j) {
-          const double zj = z_of(k + 1, j);
-          const Segment seg = Segment::cubic(start, zj, h);
-          ++counts[t];
-          if (!segment_feasible(p, k, seg, o.check_jerk)) continue;
-          const double time = from.time + seg.duration();
-          Node& to = local[t][j];
-          if (time < to.time) to = {time, i, seg.end()};
+        double Z2 = 0;
+        const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
+        const double step = std::max(std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1]);
+        const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
+        // Outward from the prediction in both directions; the feasible end values form an interval
+        // around it in practice, so each direction stops at its first failure after a success.
+        for (int dir : {+1, -1}) {
+          bool found = false;
+          for (int q = (dir > 0 ? 0 : -1); q <= m && q >= -m; q += dir) {
+            const double z_end = pred + q * step;
+            if (!(z_end > 0) || z_end > zmax[k + 1]) {
+              if (found) break;
+              continue;
+            }
+            const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
+            const Segment seg = Segment::cubic(start, z_end, h);
+            ++counts[t];
+            if (!segment_feasible(p, k, 1, seg, o.check_jerk)) {
+              if (found) break;
+              continue;
+            }
+            found = true;
+            const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
+            Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
+            if (arrival.better_than(to)) to = arrival;
+          }
         }
       }
     };
@@ -112,10 +262,10 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     bool any = false;
     for (int t = 0; t < threads; ++t) {
       checked += counts[t];
-      for (int j = 1; j < Nz; ++j)
-        if (local[t][j].time < nodes[k + 1][j].time) nodes[k + 1][j] = local[t][j];
+      for (int j = kBins; j < Nslots; ++j)
+        if (std::isfinite(local[t][j].time) && local[t][j].better_than(nodes[k + 1][j])) nodes[k + 1][j] = local[t][j];
     }
-    for (int j = 1; j < Nz; ++j) any = any || std::isfinite(nodes[k + 1][j].time);
+    for (int j = kBins; j < Nslots; ++j) any = any || std::isfinite(nodes[k + 1][j].time);
     if (!any) {
       const Sample& x = p.sample(k + 1, 0);
       result.infeasible = {x.s, explain_infeasible(p, x, zmax[k + 1])};
@@ -125,43 +275,52 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     if (o.progress) o.progress(k + 1, Ns - 1);
   }
 
-  // The stop: from stage N_s - 2 to rest at s = 1.
-  int best = -1;
+  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state there.
+  int best = -1, best_stage = -1;
   double best_time = kInf;
-  for (int i = 1; i < Nz; ++i) {
-    const Node& from = nodes[Ns - 2][i];
-    if (!std::isfinite(from.time)) continue;
-    Segment seg;
-    if (!Segment::stop({z_of(Ns - 2, i), from.state.dz, from.state.ddz}, h, seg)) continue;
-    if (!segment_feasible(p, Ns - 2, seg, o.check_jerk)) continue;
-    if (from.time + seg.duration() < best_time) best_time = from.time + seg.duration(), best = i;
-  }
+  for (int k = std::max(1, Ns - 1 - reach); k <= Ns - 2; ++k)
+    for (int i = kBins; i < Nslots; ++i) {
+      const Node& from = nodes[k][i];
+      if (!std::isfinite(from.time)) continue;
+      Segment seg;
+      if (!Segment::stop(from.state, (Ns - 1 - k) * h, seg)) continue;
+      if (from.time + seg.duration() >= best_time) continue;
+      if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
+      best_time = from.time + seg.duration(), best = i, best_stage = k;
+    }
   result.transitions_checked = checked;
   if (best < 0) {
-    const Sample& x = p.sample(Ns - 1, 0);
-    result.infeasible = {x.s,
-                         "cannot come to rest at the end: " + explain_infeasible(p, p.sample(Ns - 2, 0), zmax[Ns - 2])};
+    const Sample& x = p.sample(Ns - 2, 0);
+    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p, x, zmax[Ns - 2])};
     return result;
   }
 
   // Back along the predecessors, rebuilding each segment exactly as it was chosen.
   SpeedProfile prof;
   prof.duration_s = best_time;
-  std::vector<int> idx(Ns, 0);
-  idx[Ns - 2] = best;
-  for (int k = Ns - 2; k >= 2; --k) idx[k - 1] = nodes[k][idx[k]].pred;
-  prof.z.resize(Ns, 0.0);
-  for (int k = 1; k <= Ns - 2; ++k) prof.z[k] = z_of(k, idx[k]);
-  prof.segments.push_back(Segment::start(prof.z[1], h));
-  for (int k = 1; k + 1 <= Ns - 2; ++k) {
-    const Node& from = nodes[k][idx[k]];
-    const ZState start{prof.z[k], from.state.dz, from.state.ddz};
-    prof.segments.push_back(Segment::cubic(start, prof.z[k + 1], h));
+  std::vector<std::pair<int, int>> chain;  // (stage, node) from the last before the stop back to the first
+  for (int k = best_stage, i = best; k >= 1;) {
+    chain.emplace_back(k, i);
+    const Node& n = nodes[k][i];
+    if (n.pred < 0) break;
+    i = n.pred, k = n.pred_stage;
+  }
+  std::reverse(chain.begin(), chain.end());
+  const auto [k1, i1] = chain.front();
+  prof.segments.push_back(Segment::start(nodes[k1][i1].state.z, k1 * h));
+  prof.segment_start.push_back(0.0);
+  for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
+    const auto [k, i] = chain[c];
+    const auto [kn, in] = chain[c + 1];
+    prof.segments.push_back(Segment::cubic(nodes[k][i].state, nodes[kn][in].state.z, h));
+    prof.segment_start.push_back(k * h);
   }
   Segment last;
-  const Node& entry = nodes[Ns - 2][idx[Ns - 2]];
-  Segment::stop({prof.z[Ns - 2], entry.state.dz, entry.state.ddz}, h, last);
+  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last);
   prof.segments.push_back(last);
+  prof.segment_start.push_back(best_stage * h);
+  prof.z.assign(Ns, 0.0);
+  for (const auto& [k, i] : chain) prof.z[k] = nodes[k][i].state.z;
   result.profile = std::move(prof);
   return result;
 }

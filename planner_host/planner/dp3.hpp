@@ -3,7 +3,8 @@
 // up to the velocity-limit curve. A transition from (s_k, z_i) to (s_{k+1}, z_j) is the segment that
 // continues the best incoming segment of (s_k, z_i) with continuous z, z', z'' and ends at z_j; every
 // constraint is checked at the N_ch checkpoints inside it, its time is ∫ ds/√z. The first segment
-// leaves rest and the last arrives at rest under bounded path jerk (segment.hpp).
+// leaves rest and the last arrives at rest under bounded path jerk (segment.hpp); each may span
+// several grid intervals, so that the DP can choose their natural lengths.
 #pragma once
 
 #include <functional>
@@ -20,12 +21,14 @@ struct Dp3Options {
   int N_z = 1020;
   int threads = 2;
   bool check_jerk = true;
+  int slope_bands = 1;  // arrivals kept per node, by band of z' (1: one per node, the plain DP3)
   std::function<void(int stage, int stages)> progress;  // called after every stage
 };
 
 struct SpeedProfile {
-  std::vector<Segment> segments;  // N_s - 1, in order
-  std::vector<double> z;          // at the grid points
+  std::vector<Segment> segments;      // in order: a start, cubics of one grid interval each, a stop
+  std::vector<double> segment_start;  // s where each segment begins
+  std::vector<double> z;              // at the grid points (0 inside the start and stop segments)
   double duration_s = 0;
   double duration() const { return duration_s; }
 };

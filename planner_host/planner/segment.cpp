@@ -144,6 +144,13 @@ ZState Segment::at(double sigma) const {
   return {};
 }
 
+double Segment::path_jerk(double sigma) const {
+  if (shape_ == Shape::start) return jerk_;
+  if (shape_ == Shape::stop) return poly_dddp(p_, tau_at(std::max(h_ - sigma, 0.0)));
+  const ZState z = at(sigma);
+  return 0.5 * z.ddz * std::sqrt(std::max(z.z, 0.0));
+}
+
 double Segment::time_to(double sigma) const {
   if (shape_ == Shape::start) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
   if (shape_ == Shape::stop) return T_ - tau_at(std::max(h_ - sigma, 0.0));

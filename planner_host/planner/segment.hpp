@@ -28,6 +28,8 @@ class Segment {
   static bool stop(const ZState& entry, double h, Segment& out);
 
   ZState at(double sigma) const;
+  // The path jerk at sigma (= z'' sqrt(z) / 2, finite also at a rest point, where z'' is not).
+  double path_jerk(double sigma) const;
   ZState end() const { return at(h_); }
   double duration() const;               // ∫ dσ / √z over the segment
   double time_to(double sigma) const;    // ∫_0^σ dσ / √z

@@ -22,6 +22,7 @@ struct JointLimits {
   Vec6 velocity_rad_s{};
   Vec6 acceleration_rad_s2{};
   Vec6 jerk_rad_s3{};
+  bool has_torque = true;           // joint-space scenarios may leave the torque unconstrained
   Vec6 torque_N_m{};                // at rest
   bool torque_from_drives = false;  // the drive file's torque-speed curves, scaled to torque_N_m at rest
 };

@@ -1,0 +1,49 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "planner_host/cli/commands.hpp"
+#include "planner_host/planner/plan.hpp"
+
+namespace cograsp::cli {
+
+void add_plan_command(CLI::App& app, Commands& commands) {
+  struct Options {
+    std::string scenario, out;
+    planner::PlanOptions plan;
+    bool plots = true;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Time-optimal jerk-limited motion (DP3) for a scenario, into a plan directory");
+  cmd->add_option("SCENARIO", o->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--out", o->out, "Plan directory (plan.json, trajectory.csv, plots)")->required();
+  cmd->add_option("--N_s", o->plan.N_s, "Path grid points (default: the scenario's)");
+  cmd->add_option("--N_z", o->plan.N_z, "Values of z per grid point (default: the scenario's)");
+  cmd->add_option("--N_ch", o->plan.N_ch, "Checkpoints per segment (default: the scenario's)");
+  cmd->add_option("--threads", o->plan.threads, "Threads for DP3")->capture_default_str();
+  cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")->capture_default_str();
+  cmd->add_flag("!--no-plots", o->plots, "Skip the PNG plots");
+  cmd->callback([&commands, o] {
+    commands.action = [o] {
+      o->plan.progress = [](const std::string& m) { std::cerr << "plan: " << m << '\n'; };
+      auto task = planner::load_plan_task(o->scenario);
+      try {
+        const planner::PlanResult r = planner::make_plan(*task, o->plan);
+        const auto plan = planner::write_plan(o->out, *task, r, o->plan);
+        if (o->plots && !planner::write_plan_plots(o->out)) std::cerr << "plan: warning: plots not written\n";
+        std::printf(
+            "%s: t_e = %.4f s (DP3), second-order bound %.4f s, jerk limits cost %.1f %%; DP3 %.3f s, %ld transitions "
+            "-> %s\n",
+            task->name().c_str(), r.profile.duration_s, r.bound.duration_s, plan["jerk_price_percent"].get<double>(),
+            r.solve_time_s, r.transitions, o->out.c_str());
+        return 0;
+      } catch (const planner::Infeasibility& e) {
+        std::cerr << "cograsp: infeasible: " << o->scenario << ": " << e.what() << '\n';
+        return 3;
+      }
+    };
+  });
+}
+
+}  // namespace cograsp::cli

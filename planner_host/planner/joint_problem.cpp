@@ -1,0 +1,112 @@
+#include "planner_host/planner/joint_problem.hpp"
+
+#include <cmath>
+
+#include "firmware/model/rnea.hpp"
+
+namespace cograsp::planner {
+
+JointPath::JointPath(const scenario::JointScenario& s)
+    : waypoints_(s.waypoints_rad), linear_(s.interpolation == "linear") {
+  if (linear_) return;
+  std::vector<double> knots{0.0};
+  for (std::size_t k = 1; k < waypoints_.size(); ++k) {
+    double d = 0;
+    for (int j = 0; j < 6; ++j)
+      d += (waypoints_[k][j] - waypoints_[k - 1][j]) * (waypoints_[k][j] - waypoints_[k - 1][j]);
+    knots.push_back(knots.back() + std::sqrt(d));
+  }
+  for (double& k : knots) k /= knots.back();
+  std::vector<num::Vec3<double>> a, b;
+  for (const auto& w : waypoints_) a.push_back({w[0], w[1], w[2]}), b.push_back({w[3], w[4], w[5]});
+  first_ = std::make_unique<path::QuinticSpline>(knots, a);
+  second_ = std::make_unique<path::QuinticSpline>(knots, b);
+}
+
+task::JointPathPoint JointPath::at(double s) const {
+  task::JointPathPoint p;
+  if (linear_) {
+    for (int j = 0; j < 6; ++j) {
+      p.q[j] = waypoints_[0][j] + s * (waypoints_[1][j] - waypoints_[0][j]);
+      p.dq[j] = waypoints_[1][j] - waypoints_[0][j];
+    }
+    return p;
+  }
+  const auto a = first_->expand<3>(s), b = second_->expand<3>(s);
+  for (int j = 0; j < 6; ++j) {
+    const auto& e = j < 3 ? a[j] : b[j - 3];
+    p.q[j] = e.derivative(0), p.dq[j] = e.derivative(1), p.ddq[j] = e.derivative(2), p.dddq[j] = e.derivative(3);
+  }
+  return p;
+}
+
+Sample joint_sample(const scenario::JointScenario& s, const task::Chain6& chain, const task::JointPathPoint& jp) {
+  Sample x;
+  task::Chain6 inertial = chain;
+  for (auto& d : inertial.drives) d.viscous = d.coulomb_positive = d.coulomb_negative = 0.0;
+  const math::Vec3 g = num::transpose_times(s.robot.base_in_world.rotation, s.gravity_m_s2);
+  auto rnea = [](const task::Chain6& c, const task::Vec6d& q, const task::Vec6d& qd, const task::Vec6d& qdd,
+                 math::Vec3 gravity) {
+    task::Vec6d tau{};
+    model::rnea(c, model::RneaInput<task::Q, 6>{q, qd, qdd, gravity, {math::Vec3::zero(), math::Vec3::zero()}}, tau);
+    return tau;
+  };
+  const task::Vec6d zero{};
+  const task::Vec6d Mq1 = rnea(inertial, jp.q, zero, jp.dq, math::Vec3::zero());
+  const task::Vec6d b = rnea(inertial, jp.q, jp.dq, jp.ddq, math::Vec3::zero());
+  const task::Vec6d c = rnea(inertial, jp.q, zero, zero, g);
+  for (int j = 0; j < 6; ++j) {
+    const auto& d = chain.drives[j];
+    const double coulomb = jp.dq[j] > 0 ? d.coulomb_positive : (jp.dq[j] < 0 ? d.coulomb_negative : 0.0);
+    x.joints[j] = {jp.dq[j], jp.ddq[j], jp.dddq[j], 0.5 * Mq1[j], b[j], c[j] + coulomb, d.viscous * jp.dq[j]};
+    x.pa += x.joints[j].ta * jp.dq[j];
+    x.pb += x.joints[j].tb * jp.dq[j];
+    x.pc += x.joints[j].tc * jp.dq[j];
+    x.pd += x.joints[j].td * jp.dq[j];
+  }
+  return x;
+}
+
+Problem build_joint_problem(const scenario::JointScenario& s, const JointPath& path, int N_s, int N_ch) {
+  Problem p;
+  p.n_joints = 6;
+  p.N_s = N_s;
+  p.N_ch = N_ch;
+  p.has_power = s.has_power;
+  p.power_min = s.power_min_W;
+  p.power_max = s.power_max_W;
+  const task::RobotKinematics rk(s.robot);
+  const auto& rs = s.robot;
+  for (int j = 0; j < 6; ++j) {
+    JointLimit l;
+    l.robot = rs.name;
+    l.joint = rs.robot.joints[j].name;
+    l.velocity = rs.limits.velocity_rad_s[j];
+    l.acceleration = rs.limits.acceleration_rad_s2[j];
+    l.jerk = rs.limits.jerk_rad_s3[j];
+    if (rs.limits.has_torque) {
+      if (rs.limits.torque_from_drives) {
+        const auto& joint = rs.robot.joints[j];
+        for (const auto& pt : joint.drive.torque_speed) {
+          l.torque.speed.push_back(pt.speed_rad_s);
+          l.torque.torque.push_back(rs.limits.torque_N_m[j] * pt.torque_N_m /
+                                    joint.drive.torque_speed.front().torque_N_m);
+        }
+      } else {
+        l.torque.speed = {0.0};
+        l.torque.torque = {rs.limits.torque_N_m[j]};
+      }
+    }
+    p.limits.push_back(l);
+  }
+  const int n = (N_s - 1) * N_ch + 1;
+  for (int i = 0; i < n; ++i) {
+    const double si = static_cast<double>(i) / (n - 1);
+    Sample x = joint_sample(s, rk.chain(), path.at(si));
+    x.s = si;
+    p.samples.push_back(x);
+  }
+  return p;
+}
+
+}  // namespace cograsp::planner

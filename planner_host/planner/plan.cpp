@@ -1,0 +1,213 @@
+#include "planner_host/planner/plan.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "planner_host/io/input_error.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw io::input_error(path, 0, "", "cannot write");
+    out << text;
+    if (!out.flush()) throw io::input_error(path, 0, "", "cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
+  const scenario::PlannerSettings& st = task.settings();
+  const int N_s = o.N_s ? o.N_s : st.N_s, N_z = o.N_z ? o.N_z : st.N_z, N_ch = o.N_ch ? o.N_ch : st.N_ch;
+  PlanResult r;
+  auto t0 = std::chrono::steady_clock::now();
+  if (o.progress)
+    o.progress("sampling the constraint coefficients at " + std::to_string((N_s - 1) * N_ch + 1) + " points");
+  r.problem = task.problem(N_s, N_ch);
+  for (auto& l : r.problem.limits) l.jerk *= o.jerk_scale;
+  r.sample_time_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  Dp3Options d;
+  d.N_z = N_z;
+  d.threads = o.threads;
+  int last = -1;
+  d.progress = [&](int stage, int stages) {
+    const int pct = 100 * stage / stages;
+    if (o.progress && pct / 10 != last / 10)
+      o.progress("DP3: stage " + std::to_string(stage) + "/" + std::to_string(stages));
+    last = pct;
+  };
+  const Dp3Result dp = solve_dp3(r.problem, d);
+  r.solve_time_s = seconds_since(t0);
+  r.transitions = dp.transitions_checked;
+  if (!dp.profile) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.4g", dp.infeasible.s);
+    throw Infeasibility("no feasible motion: at s = " + std::string(s) + ", " + dp.infeasible.reason);
+  }
+  r.profile = *dp.profile;
+
+  t0 = std::chrono::steady_clock::now();
+  if (o.progress) o.progress("second-order bound (no jerk limits)");
+  r.bound = solve_second_order(r.problem);
+  r.bound_time_s = seconds_since(t0);
+  return r;
+}
+
+std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double h, double period) {
+  std::vector<ProfileSample> out;
+  const int n = static_cast<int>(std::ceil(prof.duration_s / period - 1e-9));
+  std::size_t k = 0;
+  double t_seg = 0;  // time at the beginning of segment k
+  (void)h;
+  for (int i = 0; i <= n; ++i) {
+    const double t = std::min(i * period, prof.duration_s);
+    while (k + 1 < prof.segments.size() && t > t_seg + prof.segments[k].duration())
+      t_seg += prof.segments[k++].duration();
+    const Segment& seg = prof.segments[k];
+    const double sigma = std::clamp(seg.sigma_at_time(t - t_seg), 0.0, seg.length());
+    ZState z = seg.at(sigma);
+    if (i == n) z = {0, 0, 0};  // at rest at the end
+    const double s = std::min(1.0, prof.segment_start[k] + sigma);
+    const double jerk = i == n ? seg.path_jerk(seg.length()) : seg.path_jerk(sigma);
+    out.push_back({i * period, i == n ? 1.0 : s, std::sqrt(std::max(z.z, 0.0)), 0.5 * z.dz, jerk, z.z, z.dz, z.ddz});
+  }
+  return out;
+}
+
+nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o) {
+  std::filesystem::create_directories(dir);
+  const Problem& p = r.problem;
+  const double h = p.h();
+  const double period = task.settings().period_s;
+
+  // The active constraint of every segment: the largest use of a limit at its checkpoints.
+  nlohmann::json segments = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.profile.segments.size(); ++k) {
+    const Segment& seg = r.profile.segments[k];
+    const double s0 = r.profile.segment_start[k];
+    const int first = static_cast<int>(std::lround(s0 / h * p.N_ch));
+    const int count = static_cast<int>(std::lround(seg.length() / h * p.N_ch));
+    Ratio worst{-1, Kind::velocity, 0};
+    for (int c = 1; c <= count; ++c) {
+      const ZState z = seg.at(c * h / p.N_ch);
+      const Ratio w = p.worst(p.samples[first + c], z.z, z.dz, z.ddz, std::isfinite(z.ddz));
+      if (w.value > worst.value) worst = w;
+    }
+    const char* shape =
+        seg.shape() == Segment::Shape::start ? "start" : (seg.shape() == Segment::Shape::stop ? "stop" : "cubic");
+    segments.push_back({{"s", {s0, s0 + seg.length()}},
+                        {"z", {seg.at(0).z, seg.end().z}},
+                        {"shape", shape},
+                        {"duration_s", seg.duration()},
+                        {"active", p.describe(worst)},
+                        {"ratio", worst.value}});
+  }
+
+  // trajectory.csv
+  const std::vector<ProfileSample> samples = sample_profile(r.profile, h, period);
+  const int R = task.robots();
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "t,s,sdot,sddot";
+  for (int rb = 1; rb <= R; ++rb)
+    for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
+      for (int j = 1; j <= 6; ++j) csv << ",r" << rb << "_" << q << j;
+  csv << ",power";
+  if (task.has_contacts())
+    for (int rb = 1; rb <= R; ++rb) csv << ",r" << rb << "_fN,r" << rb << "_fT";
+  csv << "\n";
+  double min_active = INFINITY, above_90 = 0;
+  for (const ProfileSample& x : samples) {
+    const PathState st = task.at(x.s);
+    const double z = x.z, dz = x.dz, rz = std::sqrt(z);
+    csv << x.t << "," << x.s << "," << x.sdot << "," << x.sddot;
+    for (int rb = 0; rb < R; ++rb) {
+      const task::JointPathPoint& jp = st.robots[rb];
+      for (int j = 0; j < 6; ++j) csv << "," << jp.q[j];
+      for (int j = 0; j < 6; ++j) csv << "," << jp.dq[j] * rz;
+      for (int j = 0; j < 6; ++j) csv << "," << jp.ddq[j] * z + 0.5 * jp.dq[j] * dz;
+      // The joint jerk (eq. 2) as q3 sdot^3 + 3 q2 sdot sddot + q1 sdddot: exact also at rest.
+      for (int j = 0; j < 6; ++j)
+        csv << "," << jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot;
+      for (int j = 0; j < 6; ++j) {
+        const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
+        csv << "," << c.ta * dz + c.tb * z + c.tc + c.td * rz;
+      }
+    }
+    const Sample& c = st.coefficients;
+    csv << "," << (c.pa * dz + c.pb * z + c.pc) * rz + c.pd * z;
+    if (task.has_contacts())
+      for (int rb = 0; rb < R; ++rb) {
+        const ContactCoefficients& f = c.contacts[rb];
+        const double t1 = f.ta1 * dz + f.tb1 * z + f.tc1, t2 = f.ta2 * dz + f.tb2 * z + f.tc2;
+        csv << "," << f.na * dz + f.nb * z + f.nc << "," << std::hypot(t1, t2);
+      }
+    csv << "\n";
+    // How close the motion runs to its limits (z > 0: moving; rest is at the grasp's own limits).
+    if (x.z > 0) {
+      const double w = p.worst(c, z, dz, 2 * x.sdddot / rz, true).value;
+      min_active = std::min(min_active, w);
+      above_90 += (w >= 0.9);
+    }
+  }
+  write_file_atomically(dir + "/trajectory.csv", csv.str());
+
+  nlohmann::json limits = nlohmann::json::array();
+  for (const JointLimit& l : p.limits) {
+    limits.push_back({{"robot", l.robot},
+                      {"joint", l.joint},
+                      {"velocity_rad_s", l.velocity},
+                      {"acceleration_rad_s2", l.acceleration},
+                      {"jerk_rad_s3", l.jerk},
+                      {"torque_speed_rad_s", l.torque.speed},
+                      {"torque_N_m", l.torque.torque}});
+  }
+  nlohmann::json plan;
+  plan["scenario"] = task.name();
+  plan["scenario_file"] = std::filesystem::absolute(task.scenario_file()).string();
+  plan["duration_s"] = r.profile.duration_s;
+  plan["lower_bound_s"] = r.bound.feasible ? nlohmann::json(r.bound.duration_s) : nlohmann::json(nullptr);
+  plan["jerk_price_percent"] = r.bound.feasible ? 100 * (r.profile.duration_s / r.bound.duration_s - 1) : 0.0;
+  plan["grid"] = {{"N_s", p.N_s}, {"N_z", o.N_z ? o.N_z : task.settings().N_z}, {"N_ch", p.N_ch}};
+  plan["period_s"] = period;
+  plan["samples"] = samples.size();
+  plan["solve_time_s"] = r.solve_time_s;
+  plan["sample_time_s"] = r.sample_time_s;
+  plan["bound_time_s"] = r.bound_time_s;
+  plan["transitions_checked"] = r.transitions;
+  plan["jerk_scale"] = o.jerk_scale;
+  plan["closest_to_limits"] = {
+      {"min_over_time_of_largest_ratio", min_active},
+      {"fraction_of_time_above_0.9", samples.size() > 1 ? above_90 / (samples.size() - 2) : 0.0}};
+  plan["limits"] = {
+      {"joints", limits},
+      {"power_W", p.has_power ? nlohmann::json({p.power_min, p.power_max}) : nlohmann::json(nullptr)},
+      {"normal_force_N", p.n_contacts ? nlohmann::json({p.normal_min, p.normal_max}) : nlohmann::json(nullptr)}};
+  plan["segments"] = segments;
+  write_file_atomically(dir + "/plan.json", plan.dump(2) + "\n");
+  return plan;
+}
+
+bool write_plan_plots(const std::string& dir) {
+  const std::string script = std::string(COGRASP_SOURCE_DIR) + "/scripts/plot_plan.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace cograsp::planner

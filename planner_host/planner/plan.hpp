@@ -1,0 +1,56 @@
+// `cograsp plan`: DP3 and the second-order bound for a scenario, and the plan directory
+// (plan.json, trajectory.csv at the controller period, plots), written to temporary names first.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "planner_host/planner/dp3.hpp"
+#include "planner_host/planner/plan_task.hpp"
+#include "planner_host/planner/reachability.hpp"
+
+namespace cograsp::planner {
+
+// No feasible motion: names the s and the constraint (exit code 3 in the CLI).
+class Infeasibility : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlanResult {
+  Problem problem;
+  SpeedProfile profile;
+  SecondOrderResult bound;
+  double sample_time_s = 0;  // building the problem (coefficients at every checkpoint)
+  double solve_time_s = 0;   // DP3
+  double bound_time_s = 0;
+  long transitions = 0;
+};
+
+struct PlanOptions {
+  int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's
+  int threads = 2;
+  double jerk_scale = 1;  // multiplies every jerk limit (1e3: effectively none)
+  std::function<void(const std::string&)> progress;
+};
+
+PlanResult make_plan(PlanTask& task, const PlanOptions& options);
+
+// One trajectory sample at time t of a profile.
+struct ProfileSample {
+  double t, s, sdot, sddot, sdddot, z, dz, ddz;
+};
+std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double h, double period);
+
+// plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.
+nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options);
+
+// Runs scripts/plot_plan.py on a plan directory; false (with a warning) when matplotlib is missing.
+bool write_plan_plots(const std::string& dir);
+
+// Writes `text` to path through a temporary file and a rename.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace cograsp::planner

@@ -1,0 +1,37 @@
+// What `cograsp plan` plans for: a cooperative-grasping scenario (two robots and an object) or a
+// joint-space scenario (one robot). Both give the sampled problem and, at any s, the joint path and
+// the constraint coefficients for writing and checking the trajectory.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner_host/planner/problem.hpp"
+#include "planner_host/scenario/scenario.hpp"
+#include "planner_host/task/robot_kinematics.hpp"
+
+namespace cograsp::planner {
+
+struct PathState {
+  std::vector<task::JointPathPoint> robots;  // q(s), q', q'', q''' per robot
+  Sample coefficients;
+};
+
+class PlanTask {
+ public:
+  virtual ~PlanTask() = default;
+  virtual const std::string& scenario_file() const = 0;
+  virtual const std::string& name() const = 0;
+  virtual const scenario::PlannerSettings& settings() const = 0;
+  virtual int robots() const = 0;
+  virtual bool has_contacts() const = 0;
+  virtual Problem problem(int N_s, int N_ch) const = 0;
+  // Non-const: the inverse kinematics continues from the previous call (call with increasing s).
+  virtual PathState at(double s) = 0;
+};
+
+// Loads a scenario file of either mode; throws io::InputError.
+std::unique_ptr<PlanTask> load_plan_task(const std::string& scenario_file);
+
+}  // namespace cograsp::planner

@@ -1,0 +1,25 @@
+// Reading the fields that scenario files share (poses, joint vectors with rad/deg variants, robots).
+#pragma once
+
+#include <string>
+
+#include "planner_host/io/yaml_reader.hpp"
+#include "planner_host/scenario/scenario.hpp"
+
+namespace cograsp::scenario::fields {
+
+Vec3 read_vec3(const io::YamlNode& n);
+// One of `rad_key` or `deg_key` present in `parent` (exactly one): which.
+const char* pick(const io::YamlNode& parent, const char* rad_key, const char* deg_key);
+Mat3 read_rotation(const io::YamlNode& parent);  // rpy_rad | rpy_deg | quaternion_xyzw (identity if none)
+Pose read_pose(const io::YamlNode& n);
+Vec6 read_vec6(const io::YamlNode& n);
+Vec6 read_positive6(const io::YamlNode& parent, const char* rad_key, const char* deg_key);  // deg converted
+double positive(const io::YamlNode& n);
+int positive_int(const io::YamlNode& n, int min);
+std::string path_beside(const io::YamlNode& n, const std::string& scenario_file);
+// A robot entry; `torque_required` false lets limits.torque_N_m be absent (no torque constraint).
+RobotSetup read_robot(const io::YamlNode& n, const std::string& file, bool torque_required = true);
+void read_planner(const io::YamlNode& root, PlannerSettings& p);
+
+}  // namespace cograsp::scenario::fields

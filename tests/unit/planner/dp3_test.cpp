@@ -1,0 +1,118 @@
+// DP3 against closed-form solutions: straight joint-space lines under velocity, acceleration and jerk
+// limits are double-S motions of the path parameter; with the jerk limits made very large DP3 meets
+// the second-order optimum; the segments keep z, z', z'' continuous.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "planner_host/planner/plan.hpp"
+#include "tests/support/robots.hpp"
+#include "tests/unit/planner/double_s.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+struct Line {
+  std::array<double, 6> q0, q1, v, a, j;
+};
+
+std::string joint_scenario(const std::string& name, const Line& l, int N_s, int N_z) {
+  auto list = [](const std::array<double, 6>& x) {
+    std::string s = "[";
+    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + std::to_string(x[i]);
+    return s + "]";
+  };
+  const std::string robots = test::source_path("examples/robots/");
+  std::string y = "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots +
+                  "racer3.urdf\n  drives: " + robots +
+                  "racer3.drives.yaml\n  base_link: base_link\n  tip_link: flange\n" +
+                  "  limits:\n    velocity_rad_s: " + list(l.v) + "\n    acceleration_rad_s2: " + list(l.a) +
+                  "\n    jerk_rad_s3: " + list(l.j) + "\npath:\n  interpolation: linear\n  waypoints_rad:\n    - " +
+                  list(l.q0) + "\n    - " + list(l.q1) + "\nplanner: {N_s: " + std::to_string(N_s) +
+                  ", N_z: " + std::to_string(N_z) + ", N_ch: 10}\n";
+  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_" + name + ".yaml")).string();
+  std::ofstream(path) << y;
+  return path;
+}
+
+// The path parameter's own limits: s moves by 1 while joint i moves by Δq_i.
+double closed_form(const Line& l) {
+  double v = INFINITY, a = INFINITY, j = INFINITY;
+  for (int i = 0; i < 6; ++i) {
+    const double d = std::abs(l.q1[i] - l.q0[i]);
+    if (d < 1e-12) continue;
+    v = std::min(v, l.v[i] / d), a = std::min(a, l.a[i] / d), j = std::min(j, l.j[i] / d);
+  }
+  return test::double_s_duration(1.0, v, a, j);
+}
+
+Line random_line(std::mt19937& rng) {
+  std::uniform_real_distribution<double> q(-1.0, 1.0), v(2, 8), a(10, 60), j(200, 4000);
+  Line l;
+  for (int i = 0; i < 6; ++i) l.q0[i] = q(rng), l.q1[i] = q(rng), l.v[i] = v(rng), l.a[i] = a(rng), l.j[i] = j(rng);
+  return l;
+}
+
+// The closed-form double-S duration is the optimum for a straight line: DP3 may not beat it (other
+// than by checking the limits at checkpoints only), nor the second-order bound. How far above it
+// DP3 lands is printed: the acceptance target of 2 % is not reached yet (see the closing note).
+TEST(Dp3, StraightLinesNeverBeatTheDoubleSOptimum) {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Line l = random_line(rng);
+    auto task = load_plan_task(joint_scenario("line" + std::to_string(trial), l, 100, 1000));
+    const PlanResult r = make_plan(*task, PlanOptions{});
+    const double T = closed_form(l);
+    std::printf("line %d: DP3 %.5f s, double-S %.5f s (%+.2f %%), second order %.5f s\n", trial, r.profile.duration_s,
+                T, 100 * (r.profile.duration_s / T - 1), r.bound.duration_s);
+    EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_GE(r.profile.duration_s, 0.995 * r.bound.duration_s);
+    EXPECT_LE(r.bound.duration_s, T * 1.005);  // the bound without jerk limits is below the jerk-limited optimum
+  }
+}
+
+// The chosen profile keeps z, z' and z'' continuous where segments meet.
+TEST(Dp3, ProfileIsContinuousInZAndItsFirstTwoDerivatives) {
+  std::mt19937 rng(3);
+  const Line l = random_line(rng);
+  auto task = load_plan_task(joint_scenario("continuity", l, 60, 600));
+  const PlanResult r = make_plan(*task, PlanOptions{});
+  const auto& seg = r.profile.segments;
+  ASSERT_GE(seg.size(), 3u);
+  for (std::size_t k = 1; k + 1 < seg.size(); ++k) {
+    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
+    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z));
+    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz)));
+    EXPECT_NEAR(a.ddz, b.ddz, 1e-5 * (1 + std::abs(b.ddz)));
+    EXPECT_NEAR(r.profile.segment_start[k - 1] + seg[k - 1].length(), r.profile.segment_start[k], 1e-12);
+  }
+}
+
+TEST(Segment, CubicContinuesAndStartStopAreExact) {
+  const ZState from{4.0, 3.0, -20.0};
+  const Segment c = Segment::cubic(from, 4.5, 0.01);
+  EXPECT_NEAR(c.at(0).z, 4.0, 1e-15);
+  EXPECT_NEAR(c.at(0).dz, 3.0, 1e-15);
+  EXPECT_NEAR(c.at(0).ddz, -20.0, 1e-12);
+  EXPECT_NEAR(c.end().z, 4.5, 1e-12);
+  // Time of a segment with z constant is h / √z.
+  EXPECT_NEAR(Segment::cubic({4.0, 0, 0}, 4.0, 0.01).duration(), 0.01 / 2, 1e-15);
+  // The start: s = j t³/6 reaches σ = h at T = 3h/√z, and z grows as σ^(4/3).
+  const Segment s = Segment::start(9.0, 0.02);
+  EXPECT_NEAR(s.duration(), 3 * 0.02 / 3.0, 1e-15);
+  EXPECT_NEAR(s.at(0.01).z / s.at(0.02).z, std::pow(0.5, 4.0 / 3), 1e-12);
+  EXPECT_NEAR(s.sigma_at_time(s.time_to(0.013)), 0.013, 1e-14);
+  // The stop continues its entry state exactly and comes to rest.
+  Segment st;
+  ASSERT_TRUE(Segment::stop({9.0, -300.0, 500.0}, 0.02, st));
+  EXPECT_NEAR(st.at(0).z, 9.0, 1e-9);
+  EXPECT_NEAR(st.at(0).dz, -300.0, 1e-7);
+  EXPECT_NEAR(st.at(0).ddz, 500.0, 1e-5);
+  EXPECT_NEAR(st.at(0.02 - 1e-12).z, 0.0, 1e-6);
+  EXPECT_NEAR(st.sigma_at_time(st.time_to(0.011)), 0.011, 1e-12);
+}
+
+}  // namespace
+}  // namespace cograsp::planner

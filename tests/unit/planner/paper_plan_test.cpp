@@ -1,0 +1,77 @@
+// The paper's two scenarios plan: the motion respects every limit at points between the
+// checkpoints too (coefficients recomputed there), the fast jerk limits give the faster motion, and
+// a grasp that friction cannot hold is reported as infeasible, naming the constraint.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "planner_host/planner/plan.hpp"
+#include "tests/support/robots.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+struct Planned {
+  std::unique_ptr<PlanTask> task;
+  PlanResult result;
+};
+
+Planned plan_of(const std::string& file) {
+  Planned p{load_plan_task(file), {}};
+  p.result = make_plan(*p.task, PlanOptions{});
+  return p;
+}
+
+// The largest use of any limit along the profile, at 2000 instants between and at checkpoints,
+// with the coefficients recomputed from the task model at each s.
+double worst_ratio(Planned& p) {
+  const auto samples = sample_profile(p.result.profile, p.result.problem.h(), p.result.profile.duration_s / 2000);
+  double worst = 0;
+  for (const ProfileSample& x : samples) {
+    if (!(x.z > 0)) continue;
+    const PathState st = p.task->at(x.s);
+    const double ddz = 2 * x.sdddot / std::sqrt(x.z);
+    worst = std::max(worst, p.result.problem.worst(st.coefficients, x.z, x.dz, ddz, true).value);
+  }
+  return worst;
+}
+
+TEST(PaperPlan, BothScenariosPlanWithinTheLimitsAndFastIsFaster) {
+  Planned moderate = plan_of(test::source_path("examples/paper_moderate.yaml"));
+  Planned fast = plan_of(test::source_path("examples/paper_fast.yaml"));
+  const double wm = worst_ratio(moderate), wf = worst_ratio(fast);
+  std::printf("moderate: t_e %.4f s (bound %.4f s), largest use of a limit %.4f; fast: t_e %.4f s, %.4f\n",
+              moderate.result.profile.duration_s, moderate.result.bound.duration_s, wm, fast.result.profile.duration_s,
+              wf);
+  EXPECT_LE(wm, 1.01);
+  EXPECT_LE(wf, 1.01);
+  EXPECT_LT(fast.result.profile.duration_s, moderate.result.profile.duration_s);
+  EXPECT_GE(moderate.result.profile.duration_s, moderate.result.bound.duration_s);
+  EXPECT_GE(fast.result.profile.duration_s, fast.result.bound.duration_s);
+}
+
+TEST(PaperPlan, AGraspFrictionCannotHoldIsInfeasibleAtRest) {
+  std::ifstream in(test::source_path("examples/paper_moderate.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string robots = test::source_path("examples/robots/");
+  for (std::size_t pos; (pos = text.find(" robots/")) != std::string::npos;) text.replace(pos, 8, " " + robots);
+  const std::string from = "friction: {friction_angle_deg: 28, safety_factor: 0.9}";
+  text.replace(text.find(from), from.size(), "friction: {coefficient: 0.05}");  // μ f_N = 5 N < m g / 2
+  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_slippery.yaml").string();
+  std::ofstream(file) << text;
+  auto task = load_plan_task(file);
+  try {
+    make_plan(*task, PlanOptions{});
+    FAIL() << "planned a grasp that cannot hold";
+  } catch (const Infeasibility& e) {
+    EXPECT_NE(std::string(e.what()).find("at s = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("friction cone"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cograsp::planner

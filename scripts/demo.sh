@@ -13,6 +13,8 @@ for case in moderate fast; do
   "$cli" check examples/paper_${case}.yaml
   echo "== paper_${case}: time-optimal jerk-limited plan"
   "$cli" plan examples/paper_${case}.yaml --out "$out/paper_${case}"
+  echo "== paper_${case}: independent check of the trajectory"
+  "$cli" verify "$out/paper_${case}" | tail -n 1
 done
 echo
 echo "Plans, trajectories (400 us samples) and plots:"

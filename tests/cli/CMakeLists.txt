@@ -52,3 +52,17 @@ cograsp_cli_test(plan_missing_scenario EXIT 2 OUTPUT "nothere.yaml: cannot open 
                  ARGS plan nothere.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_none)
 cograsp_cli_test(plan_infeasible EXIT 3 OUTPUT "infeasible: .*at s = 0, cannot leave rest: friction cone"
                  ARGS plan ${data}/slippery.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_slippery --no-plots)
+# verify re-checks the plan written by plan_paper_fast (ctest runs them in order: FIXTURES).
+cograsp_cli_test(verify_paper_fast EXIT 0 OUTPUT "worst use of a limit: [0-9.]+ -> PASS"
+                 ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_fast)
+set_tests_properties(cli.plan_paper_fast PROPERTIES FIXTURES_SETUP plan_fast)
+set_tests_properties(cli.verify_paper_fast PROPERTIES FIXTURES_REQUIRED plan_fast)
+# A plan made with jerk limits 1000 times the scenario's breaks the scenario's jerk limits.
+cograsp_cli_test(plan_without_jerk_limits EXIT 0 OUTPUT "jerk limits cost"
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk
+                      --jerk-scale 1000 --no-plots)
+cograsp_cli_test(verify_catches_jerk EXIT 1 OUTPUT "jerk of robot .*EXCEEDED.*FAIL"
+                 ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk)
+set_tests_properties(cli.plan_without_jerk_limits PROPERTIES FIXTURES_SETUP plan_nojerk)
+set_tests_properties(cli.verify_catches_jerk PROPERTIES FIXTURES_REQUIRED plan_nojerk)
+cograsp_cli_test(verify_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS verify ${data})

@@ -1,0 +1,29 @@
+// `cograsp verify DIR`: re-checks a plan's trajectory.csv independently of the planner's
+// coefficient tables. Joint velocities, accelerations and jerks by finite differences of q(t);
+// torques by RNEA at those, plus the grasp wrench from the object's motion (its pose along the path
+// at s(t), differentiated in time, through the Newton–Euler equations and the wrench distribution
+// 19–22); contact forces from the same wrenches. Reports the worst use of every limit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cograsp::planner {
+
+struct LimitUse {
+  std::string constraint;  // e.g. "torque of robot 'left' joint_3"
+  double worst = 0;        // largest value / limit
+  double at_t = 0;
+};
+
+struct VerifyReport {
+  std::vector<LimitUse> uses;  // one per constraint kind and robot
+  double worst = 0;
+  bool passed() const { return worst <= 1.01; }  // the planner's checkpoints leave up to 1 %
+};
+
+// Throws io::InputError for a missing or malformed plan directory.
+VerifyReport verify_plan(const std::string& dir);
+std::string format_verify_report(const VerifyReport& r);
+
+}  // namespace cograsp::planner

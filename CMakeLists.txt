@@ -23,6 +23,9 @@ endif()
 option(COGRASP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 if(COGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12 reports false "maybe uninitialized" inside libstdc++ (std::regex, std::function) once the
+  # sanitizers' instrumentation changes inlining; the release build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

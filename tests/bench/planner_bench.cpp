@@ -1,0 +1,50 @@
+// DP3 solve time on the paper's scenario and how it grows with N_s and N_z (the problem, i.e. the
+// coefficients at every checkpoint, is built once per N_s outside the timing).
+// Target (issue 5): N_s = 102, N_z = 1020, N_ch = 10 with every constraint of both robots in <= 1 s.
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "planner_host/planner/dp3.hpp"
+#include "planner_host/planner/plan_task.hpp"
+#include "tests/support/robots.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+const Problem& problem(const std::string& name, int N_s) {
+  static std::map<std::pair<std::string, int>, Problem> cache;
+  auto key = std::make_pair(name, N_s);
+  if (!cache.count(key)) {
+    auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
+    cache[key] = task->problem(N_s, 10);
+  }
+  return cache[key];
+}
+
+void BM_Dp3(benchmark::State& state, const std::string& name) {
+  const Problem& p = problem(name, static_cast<int>(state.range(0)));
+  Dp3Options o;
+  o.N_z = static_cast<int>(state.range(1));
+  double te = 0;
+  for (auto _ : state) {
+    const Dp3Result r = solve_dp3(p, o);
+    te = r.profile ? r.profile->duration_s : -1;
+    state.counters["transitions"] = static_cast<double>(r.transitions_checked);
+  }
+  state.counters["t_e_s"] = te;
+}
+
+void grid(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
+  for (int Ns : {52, 102, 202}) b->Args({Ns, 1020});
+  for (int Nz : {510, 2040}) b->Args({102, Nz});
+}
+
+BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
+BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);
+
+}  // namespace
+}  // namespace cograsp::planner
+
+BENCHMARK_MAIN();

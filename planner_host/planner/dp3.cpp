@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEnvelopeMargin = 1.02;
+constexpr double kOptimumMargin = 1.05;
 constexpr int kEndStages = 20;
 constexpr int kBins = 8;  // bands of z' per node  // the start may reach, and the stop may leave from, this many stages
 
@@ -166,8 +167,14 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // (with a margin for its different discretisation), and the N_z values span only up to it.
   const SecondOrderResult envelope = solve_second_order(p);
   const Safety safety(p, envelope.z_controllable);
-  if (!envelope.z_controllable.empty())
-    for (int k = 1; k + 1 < Ns; ++k) zmax[k] = std::min(zmax[k], kEnvelopeMargin * envelope.z_controllable[k * p.N_ch]);
+  // Tighter still: the second-order optimum is the pointwise largest z of all profiles that meet
+  // (31), (32), (34)–(37); a jerk-limited profile is one of them, so it lies below (a margin covers
+  // the two discretisations). Spending the N_z values only there makes them finer.
+  if (envelope.feasible)
+    for (int k = 1; k + 1 < Ns; ++k) {
+      zmax[k] = std::min(zmax[k], kEnvelopeMargin * envelope.z_controllable[k * p.N_ch]);
+      zmax[k] = std::min(zmax[k], kOptimumMargin * std::max(envelope.z[k * p.N_ch], 1e-9));
+    }
   auto z_of = [&](int k, int i) { return zmax[k] * i / (Nz - 1); };
   // Each node (s_k, z_j) holds `slope_bands` arrivals, one per band of z': an arrival rising from below
   // and one falling from above are different states, and keeping only the earlier one (always the

@@ -66,3 +66,8 @@ cograsp_cli_test(verify_catches_jerk EXIT 1 OUTPUT "jerk of robot .*EXCEEDED.*FA
 set_tests_properties(cli.plan_without_jerk_limits PROPERTIES FIXTURES_SETUP plan_nojerk)
 set_tests_properties(cli.verify_catches_jerk PROPERTIES FIXTURES_REQUIRED plan_nojerk)
 cograsp_cli_test(verify_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS verify ${data})
+cograsp_cli_test(plan_joint_line EXIT 0 OUTPUT "joint_line: t_e = "
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --no-plots)
+cograsp_cli_test(verify_joint_line EXIT 0 OUTPUT "-> PASS" ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_joint)
+set_tests_properties(cli.plan_joint_line PROPERTIES FIXTURES_SETUP plan_joint)
+set_tests_properties(cli.verify_joint_line PROPERTIES FIXTURES_REQUIRED plan_joint)

@@ -86,6 +86,15 @@ constexpr void rnea(const Chain<Q, N>& chain, const Array<Pose<Q>, N>& local, co
   }
 }
 
+// The bias forces g(q̇, q) of eq. (1): everything but M q̈ (Coriolis, centrifugal, gravity, friction
+// and the tool wrench), i.e. RNEA at q̈ = 0.
+template <class Q, int N>
+constexpr void bias_forces(const Chain<Q, N>& chain, const Array<Pose<Q>, N>& local, RneaInput<Q, N> in,
+                           JointVector<typename Q::Torque, N>& bias) {
+  in.qdd.fill(num::zero<typename Q::AngularAcceleration>());
+  rnea(chain, local, in, bias);
+}
+
 template <class Q, int N>
 constexpr void rnea(const Chain<Q, N>& chain, const RneaInput<Q, N>& in, JointVector<typename Q::Torque, N>& tau) {
   Array<Pose<Q>, N> local{};

@@ -70,7 +70,9 @@ TEST_P(Dynamics, RneaIsMassMatrixTimesAccelerationPlusBias) {
     const Vec6 qdd = random_vector(rng_, 30.0);
     const Mat6 M = mass(chain_, q);
     const Vec6 tau = rnea(chain_, q, qd, qdd);
-    const Vec6 bias = rnea(chain_, q, qd, Vec6{});
+    Vec6 bias{};
+    model::bias_forces(chain_, fk(chain_, q).local,
+                       model::RneaInput<Q, 6>{q, qd, qdd, {0, 0, -9.81}, {V3::zero(), V3::zero()}}, bias);
     for (int i = 0; i < 6; ++i) {
       double Mqdd = 0;
       for (int j = 0; j < 6; ++j) Mqdd += M[i][j] * qdd[j];

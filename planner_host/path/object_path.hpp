@@ -19,6 +19,17 @@ struct PoseExpansion {
   num::Mat3<math::Jet<N>> rotation;
 };
 
+// The pose at the expansion point itself.
+template <int N>
+scenario::Pose value_of(const PoseExpansion<N>& e) {
+  scenario::Pose p{};
+  for (int a = 0; a < 3; ++a) {
+    p.origin[a] = e.position[a].value();
+    for (int b = 0; b < 3; ++b) p.rotation.m[a][b] = e.rotation.m[a][b].value();
+  }
+  return p;
+}
+
 // What the object's Newton–Euler equations (18) need at one s.
 struct ObjectKinematics {
   math::Vec3 r, dr, ddr, dddr;        // r_S and its first three derivatives in s

@@ -69,12 +69,11 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   return r;
 }
 
-std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double h, double period) {
+std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double period) {
   std::vector<ProfileSample> out;
   const int n = static_cast<int>(std::ceil(prof.duration_s / period - 1e-9));
   std::size_t k = 0;
   double t_seg = 0;  // time at the beginning of segment k
-  (void)h;
   for (int i = 0; i <= n; ++i) {
     const double t = std::min(i * period, prof.duration_s);
     while (k + 1 < prof.segments.size() && t > t_seg + prof.segments[k].duration())
@@ -120,7 +119,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   }
 
   // trajectory.csv
-  const std::vector<ProfileSample> samples = sample_profile(r.profile, h, period);
+  const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
   const int R = task.robots();
   std::ostringstream csv;
   csv.precision(10);

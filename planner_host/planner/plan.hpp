@@ -42,7 +42,7 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 struct ProfileSample {
   double t, s, sdot, sddot, sdddot, z, dz, ddz;
 };
-std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double h, double period);
+std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double period);
 
 // plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.
 nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options);

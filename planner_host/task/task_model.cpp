@@ -49,12 +49,7 @@ TaskModel::TaskModel(const scenario::Scenario& s) : scenario_(&s) {
       if (i > 0)
         for (int j = 0; j < 6; ++j) start[j] += dq[r][j] / kWalkPoints;
       const auto target = tool_target(r, si);
-      scenario::Pose pose{};
-      for (int a = 0; a < 3; ++a) {
-        pose.origin[a] = target.position[a].value();
-        for (int b = 0; b < 3; ++b) pose.rotation.m[a][b] = target.rotation.m[a][b].value();
-      }
-      const IkResult ik = robots_[r]->solve(pose, start);
+      const IkResult ik = robots_[r]->solve(path::value_of(target), start);
       if (!ik.converged)
         throw io::input_error(s.file, 0, "path",
                               who + ": the contact pose at s = " + fmt(si) + " is out of reach" +
@@ -112,13 +107,7 @@ Configuration TaskModel::configuration(double s) const {
   const int i = static_cast<int>(std::lround(clamped * kWalkPoints));
   Configuration q = walk_[i].second;
   for (int r = 0; r < 2; ++r) {
-    const auto target = tool_target(r, clamped);
-    scenario::Pose pose{};
-    for (int a = 0; a < 3; ++a) {
-      pose.origin[a] = target.position[a].value();
-      for (int b = 0; b < 3; ++b) pose.rotation.m[a][b] = target.rotation.m[a][b].value();
-    }
-    q[r] = robots_[r]->solve(pose, q[r]).q;
+    q[r] = robots_[r]->solve(path::value_of(tool_target(r, clamped)), q[r]).q;
   }
   return q;
 }
@@ -154,19 +143,9 @@ PathPoint TaskModel::at(double s, const Configuration& near) const {
   for (int r = 0; r < 2; ++r) {
     RobotCoefficients& rc = p.robots[r];
     const RobotKinematics& rk = *robots_[r];
-    const Vec6d q = rk.solve(
-                          [&] {
-                            const auto t = tool_target(r, s);
-                            scenario::Pose pose{};
-                            for (int a = 0; a < 3; ++a) {
-                              pose.origin[a] = t.position[a].value();
-                              for (int b = 0; b < 3; ++b) pose.rotation.m[a][b] = t.rotation.m[a][b].value();
-                            }
-                            return pose;
-                          }(),
-                          near[r])
-                        .q;
-    rc.joint = rk.derivatives(tool_target(r, s), q);
+    const auto target = tool_target(r, s);
+    const Vec6d q = rk.solve(path::value_of(target), near[r]).q;
+    rc.joint = rk.derivatives(target, q);
     rc.condition = rk.condition_number(q);
     rc.hA = A[r];
     rc.hB = B[r];

@@ -27,7 +27,7 @@ Planned plan_of(const std::string& file) {
 // The largest use of any limit along the profile, at 2000 instants between and at checkpoints,
 // with the coefficients recomputed from the task model at each s.
 double worst_ratio(Planned& p) {
-  const auto samples = sample_profile(p.result.profile, p.result.problem.h(), p.result.profile.duration_s / 2000);
+  const auto samples = sample_profile(p.result.profile, p.result.profile.duration_s / 2000);
   double worst = 0;
   for (const ProfileSample& x : samples) {
     if (!(x.z > 0)) continue;

@@ -29,21 +29,12 @@ class PaperTask : public ::testing::Test {
 scenario::Scenario* PaperTask::scenario_ = nullptr;
 TaskModel* PaperTask::model_ = nullptr;
 
-scenario::Pose value_of(const path::PoseExpansion<path::ObjectPath::kOrder>& t) {
-  scenario::Pose p{};
-  for (int a = 0; a < 3; ++a) {
-    p.origin[a] = t.position[a].value();
-    for (int b = 0; b < 3; ++b) p.rotation.m[a][b] = t.rotation.m[a][b].value();
-  }
-  return p;
-}
-
 TEST_F(PaperTask, InverseKinematicsReproducesTheContactPosesAlongThePath) {
   for (int i = 0; i <= 200; ++i) {
     const double s = i / 200.0;
     const Configuration q = model_->configuration(s);
     for (int r = 0; r < 2; ++r) {
-      const scenario::Pose want = value_of(model_->tool_target(r, s));
+      const scenario::Pose want = path::value_of(model_->tool_target(r, s));
       const scenario::Pose got = model_->robot(r).tool_in_world(q[r]);
       const math::Vec3 d = got.origin - want.origin;
       EXPECT_LT(std::sqrt(num::dot(d, d)), 1e-10) << "robot " << r << " s " << s;

@@ -1,5 +1,7 @@
 #include "planner_host/planner/joint_problem.hpp"
 
+#include "planner_host/planner/robot_limits.hpp"
+
 #include <cmath>
 
 #include "firmware/model/rnea.hpp"
@@ -76,29 +78,7 @@ Problem build_joint_problem(const scenario::JointScenario& s, const JointPath& p
   p.power_min = s.power_min_W;
   p.power_max = s.power_max_W;
   const task::RobotKinematics rk(s.robot);
-  const auto& rs = s.robot;
-  for (int j = 0; j < 6; ++j) {
-    JointLimit l;
-    l.robot = rs.name;
-    l.joint = rs.robot.joints[j].name;
-    l.velocity = rs.limits.velocity_rad_s[j];
-    l.acceleration = rs.limits.acceleration_rad_s2[j];
-    l.jerk = rs.limits.jerk_rad_s3[j];
-    if (rs.limits.has_torque) {
-      if (rs.limits.torque_from_drives) {
-        const auto& joint = rs.robot.joints[j];
-        for (const auto& pt : joint.drive.torque_speed) {
-          l.torque.speed.push_back(pt.speed_rad_s);
-          l.torque.torque.push_back(rs.limits.torque_N_m[j] * pt.torque_N_m /
-                                    joint.drive.torque_speed.front().torque_N_m);
-        }
-      } else {
-        l.torque.speed = {0.0};
-        l.torque.torque = {rs.limits.torque_N_m[j]};
-      }
-    }
-    p.limits.push_back(l);
-  }
+  p.limits = robot_limits(s.robot);
   const int n = (N_s - 1) * N_ch + 1;
   for (int i = 0; i < n; ++i) {
     const double si = static_cast<double>(i) / (n - 1);

@@ -1,5 +1,7 @@
 #include "planner_host/planner/task_problem.hpp"
 
+#include "planner_host/planner/robot_limits.hpp"
+
 namespace cograsp::planner {
 
 Sample task_sample(const task::PathPoint& p, double mu) {
@@ -31,25 +33,7 @@ Problem build_task_problem(const task::TaskModel& model, int N_s, int N_ch) {
   for (int r = 0; r < 2; ++r) {
     const scenario::RobotSetup& rs = s.robots[r];
     p.contact_names.push_back("robot '" + rs.name + "'");
-    for (int j = 0; j < 6; ++j) {
-      JointLimit l;
-      l.robot = rs.name;
-      l.joint = rs.robot.joints[j].name;
-      l.velocity = rs.limits.velocity_rad_s[j];
-      l.acceleration = rs.limits.acceleration_rad_s2[j];
-      l.jerk = rs.limits.jerk_rad_s3[j];
-      // The motor characteristic at its own points (constant: a single point).
-      if (rs.limits.torque_from_drives) {
-        for (const auto& pt : rs.robot.joints[j].drive.torque_speed) {
-          l.torque.speed.push_back(pt.speed_rad_s);
-          l.torque.torque.push_back(model.torque_limit(r, j, pt.speed_rad_s));
-        }
-      } else {
-        l.torque.speed = {0.0};
-        l.torque.torque = {rs.limits.torque_N_m[j]};
-      }
-      p.limits.push_back(l);
-    }
+    for (const JointLimit& l : robot_limits(rs)) p.limits.push_back(l);
   }
   const int n = (N_s - 1) * N_ch + 1;
   p.samples.reserve(n);

@@ -27,6 +27,9 @@ cograsp_test(task_test
 cograsp_test(planner_test
   SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp
   LIBS cograsp_planner LABELS unit)
+cograsp_test(tables_test
+  SOURCES unit/tables/crc32_test.cpp
+  LIBS cograsp_firmware_headers LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)

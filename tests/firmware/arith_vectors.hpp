@@ -8,6 +8,7 @@
 
 #include "firmware/model/fixed_model.hpp"
 #include "firmware/num/fixed_math.hpp"
+#include "tables/format/crc32.hpp"
 
 namespace cograsp::test {
 
@@ -124,6 +125,12 @@ void run_arith_vectors(Sink& sink, int count) {
     h.add(pivot.raw);
     for (const auto& row : X.a)
       for (const auto& x : row) h.add(x.raw);
+  });
+  // The table checksum over random byte blocks.
+  run(sink, "crc32_random_blocks", count / 100, 12, [](XorShift& r, Fnv64& h) {
+    std::uint8_t block[97];
+    for (auto& b : block) b = static_cast<std::uint8_t>(r.next());
+    h.add(tables::crc32(block, sizeof block));
   });
   // The model on chains of random parameters (bit identity, not physics): FK, J, J̇q̇, RNEA, M.
   run(sink, "model_random_chain", count / 100, 11, [](XorShift& r, Fnv64& h) {

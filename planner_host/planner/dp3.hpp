@@ -30,7 +30,6 @@ struct SpeedProfile {
   std::vector<double> segment_start;  // s where each segment begins
   std::vector<double> z;              // at the grid points (0 inside the start and stop segments)
   double duration_s = 0;
-  double duration() const { return duration_s; }
 };
 
 struct Infeasible {

@@ -146,16 +146,15 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
         csv << "," << jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot;
       for (int j = 0; j < 6; ++j) {
         const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
-        csv << "," << c.ta * dz + c.tb * z + c.tc + c.td * rz;
+        csv << "," << c.torque(z, dz, rz);
       }
     }
     const Sample& c = st.coefficients;
-    csv << "," << (c.pa * dz + c.pb * z + c.pc) * rz + c.pd * z;
+    csv << "," << c.power(z, dz, rz);
     if (task.has_contacts())
       for (int rb = 0; rb < R; ++rb) {
         const ContactCoefficients& f = c.contacts[rb];
-        const double t1 = f.ta1 * dz + f.tb1 * z + f.tc1, t2 = f.ta2 * dz + f.tb2 * z + f.tc2;
-        csv << "," << f.na * dz + f.nb * z + f.nc << "," << std::hypot(t1, t2);
+        csv << "," << f.normal(z, dz) << "," << f.tangential(z, dz);
       }
     csv << "\n";
     // How close the motion runs to its limits (z > 0: moving; rest is at the grasp's own limits).

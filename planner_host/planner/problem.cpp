@@ -57,22 +57,20 @@ bool each_constraint(const Problem& p, const Sample& x, double z, double dz, dou
     if (!f(Kind::acceleration, j, std::abs(c.ddq * z + 0.5 * c.dq * dz), l.acceleration)) return false;
     if (jerk && !f(Kind::jerk, j, std::abs((c.dddq * z + 1.5 * c.ddq * dz + 0.5 * c.dq * ddz) * rz), l.jerk))
       return false;
-    if (!l.torque.speed.empty() &&
-        !f(Kind::torque, j, std::abs(c.ta * dz + c.tb * z + c.tc + c.td * rz), l.torque.at(c.dq * rz)))
+    if (!l.torque.speed.empty() && !f(Kind::torque, j, std::abs(c.torque(z, dz, rz)), l.torque.at(c.dq * rz)))
       return false;
   }
   if (p.has_power) {
-    const double P = (x.pa * dz + x.pb * z + x.pc) * rz + x.pd * z;
+    const double P = x.power(z, dz, rz);
     if (!f(Kind::power, -1, P >= 0 ? P : -P, P >= 0 ? p.power_max : -p.power_min)) return false;
   }
   for (int i = 0; i < p.n_contacts; ++i) {
     const ContactCoefficients& c = x.contacts[i];
-    const double fN = c.na * dz + c.nb * z + c.nc;
+    const double fN = c.normal(z, dz);
     // Normal force within [min, max]: as a use of the band around its centre.
     const double mid = 0.5 * (p.normal_min + p.normal_max), half = 0.5 * (p.normal_max - p.normal_min);
     if (!f(Kind::normal_force, i, std::abs(fN - mid), half)) return false;
-    const double t1 = c.ta1 * dz + c.tb1 * z + c.tc1, t2 = c.ta2 * dz + c.tb2 * z + c.tc2;
-    if (!f(Kind::friction_cone, i, std::sqrt(t1 * t1 + t2 * t2), c.mu * std::max(fN, 0.0))) return false;
+    if (!f(Kind::friction_cone, i, c.tangential(z, dz), c.mu * std::max(fN, 0.0))) return false;
   }
   return true;
 }

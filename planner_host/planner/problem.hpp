@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -17,18 +18,26 @@ constexpr int kMaxContacts = 2;
 struct JointCoefficients {
   double dq = 0, ddq = 0, dddq = 0;       // q', q'', q''' (31)–(33)
   double ta = 0, tb = 0, tc = 0, td = 0;  // Q = ta z' + tb z + tc + td √z (34)
+  // With rz = √z passed in: the DP evaluates many constraints at one z.
+  double torque(double z, double dz, double rz) const { return ta * dz + tb * z + tc + td * rz; }
 };
 
 struct ContactCoefficients {
   double na = 0, nb = 0, nc = 0;                                // f_N = na z' + nb z + nc (36)
   double ta1 = 0, tb1 = 0, tc1 = 0, ta2 = 0, tb2 = 0, tc2 = 0;  // tangential components
   double mu = 0;                                                // the cone (37) from these and μ
+  double normal(double z, double dz) const { return na * dz + nb * z + nc; }
+  double tangential(double z, double dz) const {
+    const double t1 = ta1 * dz + tb1 * z + tc1, t2 = ta2 * dz + tb2 * z + tc2;
+    return std::sqrt(t1 * t1 + t2 * t2);
+  }
 };
 
 struct Sample {
   double s = 0;
   std::array<JointCoefficients, kMaxJoints> joints{};
   double pa = 0, pb = 0, pc = 0, pd = 0;  // P = (pa z' + pb z + pc) √z + pd z (35)
+  double power(double z, double dz, double rz) const { return (pa * dz + pb * z + pc) * rz + pd * z; }
   std::array<ContactCoefficients, kMaxContacts> contacts{};
 };
 

@@ -9,6 +9,7 @@
 
 #include "firmware/model/rnea.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/problem.hpp"
 #include "planner_host/scenario/joint_scenario.hpp"
 #include "planner_host/task/task_model.hpp"
 
@@ -86,16 +87,9 @@ class Uses {
   std::map<std::string, LimitUse> map_;
 };
 
-double torque_limit(const nlohmann::json& j, double qd) {
-  const auto& s = j["torque_speed_rad_s"];
-  const auto& t = j["torque_N_m"];
-  if (s.empty()) return INFINITY;
-  const double v = std::abs(qd);
-  if (v >= s.back().get<double>()) return t.back();
-  std::size_t k = 1;
-  while (s[k].get<double>() < v) ++k;
-  const double s0 = s[k - 1], s1 = s[k], t0 = t[k - 1], t1 = t[k];
-  return t0 + (t1 - t0) * (v - s0) / (s1 - s0);
+// The motor characteristic as plan.json records it.
+TorqueCurve torque_curve(const nlohmann::json& j) {
+  return {j["torque_speed_rad_s"].get<std::vector<double>>(), j["torque_N_m"].get<std::vector<double>>()};
 }
 
 }  // namespace
@@ -190,7 +184,10 @@ VerifyReport verify_plan(const std::string& dir) {
     const std::string who = "robot '" + joints[6 * rb]["robot"].get<std::string>() + "'";
     std::array<std::vector<double>, 6> q, qd, qdd, qddd;
     for (int j = 0; j < 6; ++j) {
-      q[j] = col("r" + std::to_string(rb + 1) + "_q" + std::to_string(j + 1));
+      // Appended piece by piece: GCC 12 reports a false -Wrestrict for chained string operator+.
+      std::string name = "r";
+      name.append(std::to_string(rb + 1)).append("_q").append(std::to_string(j + 1));
+      q[j] = col(name);
       qd[j] = differentiate(q[j], dt);
       qdd[j] = differentiate(qd[j], dt);
       qddd[j] = differentiate(qdd[j], dt);
@@ -225,7 +222,7 @@ VerifyReport verify_plan(const std::string& dir) {
         // The scenario's jerk limit: a plan made with --jerk-scale is held against the real one.
         if (i >= 2 && i + 2 < n)
           uses.add("jerk of " + name, qddd[j][i], jl["jerk_rad_s3"].get<double>() / jerk_scale, t[i]);
-        uses.add("torque of " + name, tau[j], torque_limit(jl, qd[j][i]), t[i]);
+        uses.add("torque of " + name, tau[j], torque_curve(jl).at(qd[j][i]), t[i]);
         power[i] += tau[j] * qd[j][i];
       }
     }

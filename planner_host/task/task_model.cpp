@@ -198,12 +198,4 @@ std::vector<PathPoint> TaskModel::grid(int n) const {
   return g;
 }
 
-double TaskModel::torque_limit(int r, int j, double qd) const {
-  const scenario::RobotSetup& rs = scenario_->robots[r];
-  const double at_rest = rs.limits.torque_N_m[j];
-  if (!rs.limits.torque_from_drives) return at_rest;
-  const auto& joint = rs.robot.joints[j];
-  return at_rest * robot::torque_limit(joint, qd) / robot::torque_limit(joint, 0.0);
-}
-
 }  // namespace cograsp::task

@@ -38,9 +38,6 @@ class TaskModel {
   // penetration Δx into the object along the contact normal (section V.B).
   path::PoseExpansion<path::ObjectPath::kOrder> tool_target(int r, double s) const;
 
-  // The velocity-dependent torque limit of robot r's joint j at joint speed |q̇| (motor characteristic).
-  double torque_limit(int r, int j, double qd_rad_s) const;
-
   // The walked points (s, configuration), for reports.
   const std::vector<std::pair<double, Configuration>>& walk() const { return walk_; }
 

@@ -14,6 +14,7 @@ add_library(cograsp_firmware_headers INTERFACE)
 target_include_directories(cograsp_firmware_headers INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(firmware)
+add_subdirectory(tables)
 
 if(CMAKE_CROSSCOMPILING)
   # A cross build (cmake/arm-none-eabi.cmake) makes only the controller's objects and images.
@@ -41,6 +42,7 @@ find_package(benchmark REQUIRED)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(planner_host)
+add_subdirectory(tables/compiler)
 option(COGRASP_CROSS "Also build the Cortex-M firmware trees (symbol checks, qemu tests)" ON)
 if(COGRASP_CROSS)
   include(cmake/firmware_cross_builds.cmake)

@@ -13,7 +13,7 @@ target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE co
 
 add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/plan_task.cpp
-                                   planner/plan.cpp planner/verify.cpp planner/robot_limits.cpp)
+                                   planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)
 target_compile_definitions(cograsp_planner PRIVATE COGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

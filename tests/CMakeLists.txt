@@ -28,8 +28,8 @@ cograsp_test(planner_test
   SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp
   LIBS cograsp_planner LABELS unit)
 cograsp_test(tables_test
-  SOURCES unit/tables/crc32_test.cpp
-  LIBS cograsp_firmware_headers LABELS unit)
+  SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp
+  LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)
@@ -40,6 +40,9 @@ if(COGRASP_CROSS)
   add_subdirectory(firmware)
 endif()
 add_subdirectory(bench)
+if(NOT COGRASP_SANITIZE)  # the fuzzer has its own sanitizers; once is enough
+  add_subdirectory(fuzz)
+endif()
 
 if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
   add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

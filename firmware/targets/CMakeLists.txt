@@ -11,7 +11,9 @@ function(cograsp_mps2_image name)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2/mps2.ld)
 endfunction()
 
-cograsp_mps2_image(arith_vectors ${PROJECT_SOURCE_DIR}/tests/firmware/arith_vectors_main.cpp)
+cograsp_mps2_image(arith_vectors ${PROJECT_SOURCE_DIR}/tests/firmware/arith_vectors_main.cpp
+                   ${PROJECT_SOURCE_DIR}/tests/firmware/vector_table.cpp)
+target_link_libraries(arith_vectors PRIVATE cograsp_tables_reader)
 
 # A deliberately bad object for the symbol checker's negative control: it must be flagged.
 add_library(symbol_check_canary OBJECT ${PROJECT_SOURCE_DIR}/tests/firmware/symbol_check_canary.cpp)

@@ -17,5 +17,6 @@ void add_model_command(CLI::App& app, Commands& commands);
 void add_check_command(CLI::App& app, Commands& commands);
 void add_plan_command(CLI::App& app, Commands& commands);
 void add_verify_command(CLI::App& app, Commands& commands);
+void add_table_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

@@ -9,50 +9,11 @@
 
 #include "firmware/model/rnea.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/problem.hpp"
-#include "planner_host/scenario/joint_scenario.hpp"
-#include "planner_host/task/task_model.hpp"
 
 namespace cograsp::planner {
 namespace {
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int column(const std::string& name, const std::string& file) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    throw io::input_error(file, 1, name, "column missing");
-  }
-};
-
-Csv read_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw io::input_error(file, 0, "", "cannot open");
-  Csv c;
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    std::vector<double> row;
-    std::stringstream ls(line);
-    for (std::string v; std::getline(ls, v, ',');) {
-      try {
-        row.push_back(std::stod(v));
-      } catch (...) {
-        throw io::input_error(file, n, "", "not a number: '" + v + "'");
-      }
-    }
-    if (row.size() != c.header.size())
-      throw io::input_error(file, n, "", "expected " + std::to_string(c.header.size()) + " values");
-    c.rows.push_back(row);
-  }
-  if (c.rows.size() < 5) throw io::input_error(file, 0, "", "too few samples to differentiate");
-  return c;
-}
 
 // k-th time derivative of a sampled signal by central differences (one-sided at the ends).
 std::vector<double> differentiate(const std::vector<double>& x, double dt) {
@@ -95,44 +56,23 @@ TorqueCurve torque_curve(const nlohmann::json& j) {
 }  // namespace
 
 VerifyReport verify_plan(const std::string& dir) {
-  const std::string plan_file = dir + "/plan.json";
-  std::ifstream pin(plan_file);
-  if (!pin) throw io::input_error(plan_file, 0, "", "cannot open (not a plan directory?)");
-  nlohmann::json plan;
-  try {
-    pin >> plan;
-  } catch (const std::exception& e) {
-    throw io::input_error(plan_file, 0, "", std::string("not valid JSON: ") + e.what());
-  }
-  const std::string csv_file = dir + "/trajectory.csv";
-  const Csv csv = read_csv(csv_file);
-  const double dt = plan.at("period_s").get<double>();
-  const std::string scenario_file = plan.at("scenario_file");
+  const PlanDirectory pd = read_plan_directory(dir);
+  const nlohmann::json& plan = pd.plan;
+  const Trajectory& csv = pd.trajectory;
+  if (csv.samples() < 5) throw io::input_error(csv.file, 0, "", "too few samples to differentiate");
+  const double dt = pd.period_s;
   const auto& joints = plan.at("limits").at("joints");
   const double jerk_scale = plan.value("jerk_scale", 1.0);
   const int R = static_cast<int>(joints.size()) / 6;
-  const std::size_t n = csv.rows.size();
-  auto col = [&](const std::string& name) {
-    const int c = csv.column(name, csv_file);
-    std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = csv.rows[i][c];
-    return v;
-  };
+  const std::size_t n = csv.samples();
+  auto col = [&](const std::string& name) { return csv.column(name); };
   const std::vector<double> t = col("t"), s = col("s");
 
   // The robots' chains and the object, from the scenario the plan was made for.
-  std::unique_ptr<scenario::Scenario> grasp;
-  std::unique_ptr<scenario::JointScenario> joint_space;
-  std::unique_ptr<task::TaskModel> model;
-  std::vector<std::unique_ptr<task::RobotKinematics>> robots;
-  if (scenario::scenario_mode(scenario_file) == "joint_space") {
-    joint_space = std::make_unique<scenario::JointScenario>(scenario::load_joint_scenario(scenario_file));
-    robots.push_back(std::make_unique<task::RobotKinematics>(joint_space->robot));
-  } else {
-    grasp = std::make_unique<scenario::Scenario>(scenario::load_scenario(scenario_file));
-    model = std::make_unique<task::TaskModel>(*grasp);
-  }
-  const math::Vec3 gravity = grasp ? grasp->gravity_m_s2 : joint_space->gravity_m_s2;
+  const PlanScenario scene(pd.scenario_file());
+  const scenario::Scenario* grasp = scene.grasp();
+  const task::TaskModel* model = scene.task_model();
+  const math::Vec3 gravity = scene.gravity_m_s2();
 
   // The object's wrench h_S from its motion in time (17), distributed (19)–(22).
   std::vector<std::array<task::Vec6, 2>> h(n);
@@ -180,7 +120,7 @@ VerifyReport verify_plan(const std::string& dir) {
   Uses uses;
   std::vector<double> power(n, 0.0);
   for (int rb = 0; rb < R; ++rb) {
-    const task::RobotKinematics& rk = grasp ? model->robot(rb) : *robots[rb];
+    const task::RobotKinematics& rk = scene.robot(rb);
     const std::string who = "robot '" + joints[6 * rb]["robot"].get<std::string>() + "'";
     std::array<std::vector<double>, 6> q, qd, qdd, qddd;
     for (int j = 0; j < 6; ++j) {

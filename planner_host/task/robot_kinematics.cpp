@@ -113,6 +113,35 @@ IkResult RobotKinematics::solve(const scenario::Pose& target, const Vec6d& q_sta
   return r;
 }
 
+ToolMotion RobotKinematics::tool_motion(const Vec6d& q, const Vec6d& dq, const Vec6d& ddq, const Vec6d& dddq) const {
+  // The joints as Taylor series in time, through the generic forward kinematics.
+  model::JointVector<J3, 6> qj{};
+  for (int j = 0; j < 6; ++j) qj[j].c = {q[j], dq[j], ddq[j] / 2, dddq[j] / 6};
+  model::ChainKinematics<JetQuantities, 6> k{};
+  model::forward_kinematics(jet_chain(chain_), qj, k);
+  ToolMotion m;
+  for (int d = 0; d <= kJetOrder; ++d)
+    for (int i = 0; i < 3; ++i) m.position[d][i] = k.tool.origin[i].derivative(d);
+  // R_k: the rotation's Taylor coefficients; Ω = R' Rᵀ = [ω]x with R' = Σ (k+1) R_{k+1} t^k.
+  std::array<num::Mat3<double>, kJetOrder + 1> Rk{};
+  for (int d = 0; d <= kJetOrder; ++d)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Rk[d].m[i][j] = k.tool.rotation.m[i][j].c[d];
+  m.rotation[0] = Rk[0];
+  m.rotation[1] = Rk[1];
+  for (int order = 0; order < kJetOrder; ++order) {
+    num::Mat3<double> W{};
+    for (int a = 0; a <= order; ++a) {
+      const num::Mat3<double> P = num::mul<double>(Rk[a + 1], num::transpose(Rk[order - a]));
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) W.m[i][j] += (a + 1) * P.m[i][j];
+    }
+    const double factorial = order == 2 ? 2.0 : 1.0;  // the order-th derivative is order! W
+    m.angular_velocity[order] = num::scale(factorial, math::vee(W));
+  }
+  return m;
+}
+
 template <int N>
 JointPathPoint RobotKinematics::derivatives(const path::PoseExpansion<N>& target, const Vec6d& q0) const {
   static_assert(N >= kJetOrder, "the tool path must be expanded to at least third order");

@@ -21,6 +21,14 @@ struct JointPathPoint {
   Vec6d q{}, dq{}, ddq{}, dddq{};
 };
 
+// The tool (contact frame) in the robot's base frame along a joint motion, with time derivatives:
+// position and its first three, rotation and its first, angular velocity and its first two.
+struct ToolMotion {
+  std::array<num::Vec3<double>, 4> position{};          // r, v, a, jerk
+  std::array<num::Mat3<double>, 2> rotation{};          // R, R'
+  std::array<num::Vec3<double>, 3> angular_velocity{};  // ω, ω', ω''
+};
+
 struct IkResult {
   Vec6d q{};
   double residual = 0;  // max of |position error| [m] and |rotation error| [rad]
@@ -37,6 +45,9 @@ class RobotKinematics {
   scenario::Pose tool_in_world(const Vec6d& q) const;
   Mat66 jacobian_world(const Vec6d& q) const;  // rows vx vy vz wx wy wz, at the contact origin
   double condition_number(const Vec6d& q) const;
+
+  // The tool's motion in the base frame for joint values and their first three time derivatives.
+  ToolMotion tool_motion(const Vec6d& q, const Vec6d& dq, const Vec6d& ddq, const Vec6d& dddq) const;
 
   // Newton's method from q_start to the tool pose `target` (world), residual <= tolerance.
   IkResult solve(const scenario::Pose& target, const Vec6d& q_start, double tolerance = 1e-10,

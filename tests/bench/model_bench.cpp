@@ -5,11 +5,13 @@
 #include <random>
 
 #include "firmware/model/fixed_model.hpp"
+#include "planner_host/robot/fixed_chain.hpp"
 #include "tests/support/chain_eval.hpp"
-#include "tests/support/fixed_chain.hpp"
 
 namespace cograsp::test {
 namespace {
+
+using namespace cograsp::robot;  // the chain conversions
 
 struct Fixture {
   Chain6 chain = robot::make_chain<6>(racer3(), robot::DriveModel::with_drives);

@@ -71,3 +71,35 @@ cograsp_cli_test(plan_joint_line EXIT 0 OUTPUT "joint_line: t_e = "
 cograsp_cli_test(verify_joint_line EXIT 0 OUTPUT "-> PASS" ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_joint)
 set_tests_properties(cli.plan_joint_line PROPERTIES FIXTURES_SETUP plan_joint)
 set_tests_properties(cli.verify_joint_line PROPERTIES FIXTURES_REQUIRED plan_joint)
+
+# Tables: plan -> table -> the firmware reader's interpolation against the plan at every sample,
+# for both paper scenarios and the joint-space example.
+cograsp_cli_test(plan_paper_moderate EXIT 0 OUTPUT "paper_moderate: t_e = "
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --no-plots)
+set_tests_properties(cli.plan_paper_moderate PROPERTIES FIXTURES_SETUP plan_moderate)
+foreach(p "fast;plan_fast" "moderate;plan_moderate" "joint;plan_joint")
+  list(GET p 0 name)
+  list(GET p 1 fixture)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${fixture})
+  cograsp_cli_test(table_compile_${name} EXIT 0 OUTPUT "table: [0-9]+ bytes, [0-9]+ knots every [0-9]+ samples.*-> .*table.bin"
+                   ARGS table compile ${dir})
+  cograsp_cli_test(table_verify_${name} EXIT 0 OUTPUT "integrity ok.*at every controller sample.*PASS"
+                   ARGS table verify ${dir}/table.bin --plan ${dir})
+  set_tests_properties(cli.table_compile_${name} PROPERTIES FIXTURES_REQUIRED ${fixture} FIXTURES_SETUP table_${name})
+  set_tests_properties(cli.table_verify_${name} PROPERTIES FIXTURES_REQUIRED "${fixture};table_${name}")
+endforeach()
+cograsp_cli_test(table_inspect EXIT 0 OUTPUT "robots 2, joints 6, contact signals yes, controller period 400 us.*joint_position"
+                 ARGS table inspect ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin)
+set_tests_properties(cli.table_inspect PROPERTIES FIXTURES_REQUIRED table_fast)
+# A table checked against another plan's robots, a file that is no table, a directory without a plan.
+cograsp_cli_test(table_verify_other_robots EXIT 1 OUTPUT "FAIL: made for other robots \\(model hash mismatch\\)"
+                 ARGS table verify ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_joint)
+set_tests_properties(cli.table_verify_other_robots PROPERTIES FIXTURES_REQUIRED "table_fast;plan_joint")
+cograsp_cli_test(table_inspect_not_a_table EXIT 1 OUTPUT "slippery.yaml: refused: not a cograsp table \\(magic is not CGTB\\)"
+                 ARGS table inspect ${data}/slippery.yaml)
+cograsp_cli_test(table_verify_missing EXIT 2 OUTPUT "nothere.bin: cannot open" ARGS table verify nothere.bin)
+cograsp_cli_test(table_compile_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS table compile ${data})
+cograsp_cli_test(table_compile_too_tight EXIT 1
+                 OUTPUT "no knot spacing of 1..64 samples reproduces the plan within the tolerances"
+                 ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --acceleration-tol 1e-9)
+set_tests_properties(cli.table_compile_too_tight PROPERTIES FIXTURES_REQUIRED plan_joint)

@@ -1,6 +1,13 @@
 # The firmware where it runs: symbol checks of the cross builds and host-vs-qemu test vectors.
-add_executable(arith_vectors_host arith_vectors_main.cpp)
-target_link_libraries(arith_vectors_host PRIVATE cograsp_firmware_model cograsp_warnings)
+add_executable(arith_vectors_host arith_vectors_main.cpp vector_table.cpp)
+target_link_libraries(arith_vectors_host PRIVATE cograsp_firmware_model cograsp_tables_reader cograsp_warnings)
+
+# vector_table.cpp is generated and committed (the cross build has no host tools): it must be what
+# the table builder makes today.
+add_test(NAME firmware.vector_table_is_current
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:table_seeds> -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/vector_table.cpp
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vector_table.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vector_table.cmake)
+set_tests_properties(firmware.vector_table_is_current PROPERTIES LABELS unit)
 
 foreach(core IN LISTS COGRASP_CORES)
   set(dir ${COGRASP_FIRMWARE_DIR_${core}})
@@ -10,7 +17,7 @@ foreach(core IN LISTS COGRASP_CORES)
   endif()
   add_test(NAME firmware.symbols_${core}
            COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=${soft}
-                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/firmware/targets/arith_vectors.elf"
+                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/targets/arith_vectors.elf"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
   set_tests_properties(firmware.symbols_${core} PROPERTIES LABELS unit)
 endforeach()

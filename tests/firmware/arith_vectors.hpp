@@ -9,22 +9,14 @@
 #include "firmware/model/fixed_model.hpp"
 #include "firmware/num/fixed_math.hpp"
 #include "tables/format/crc32.hpp"
+#include "tables/format/fnv1a.hpp"
 
 namespace cograsp::test {
 
-class Fnv64 {
- public:
-  void add(std::uint32_t word) {
-    for (int i = 0; i < 4; ++i) {
-      h_ ^= (word >> (8 * i)) & 0xFFu;
-      h_ *= 0x100000001B3ull;
-    }
-  }
-  void add(std::int32_t word) { add(static_cast<std::uint32_t>(word)); }
-  std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 0xCBF29CE484222325ull;
+// The results' hash: the tables' FNV-1a, fed whole words.
+struct Fnv64 : tables::Fnv1a64 {
+  void add(std::uint32_t word) { add_u32(word); }
+  void add(std::int32_t word) { add_u32(static_cast<std::uint32_t>(word)); }
 };
 
 class XorShift {

@@ -8,12 +8,14 @@
 #include <cstdio>
 
 #include "firmware/model/fixed_model.hpp"
+#include "planner_host/robot/fixed_chain.hpp"
 #include "tests/support/chain_eval.hpp"
-#include "tests/support/fixed_chain.hpp"
 #include "tests/support/paper_limits.hpp"
 
 namespace cograsp::test {
 namespace {
+
+using namespace cograsp::robot;  // the chain conversions
 
 struct Worst {
   double position_m = 0, orientation_rad = 0, jacobian = 0, jdot_linear = 0, jdot_angular = 0;

@@ -5,13 +5,15 @@
 
 #include <cstdio>
 
+#include "planner_host/robot/fixed_chain.hpp"
 #include "tests/support/chain_eval.hpp"
-#include "tests/support/fixed_chain.hpp"
 #include "tests/support/paper_limits.hpp"
 #include "tests/support/range_probe.hpp"
 
 namespace cograsp::test {
 namespace {
+
+using namespace cograsp::robot;  // the chain conversions
 
 using PQ = ProbeQuantities;
 

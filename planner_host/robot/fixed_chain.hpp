@@ -1,4 +1,4 @@
-// Test helpers: a double chain converted parameter by parameter into another quantity policy (the
+// A double chain converted parameter by parameter into another quantity policy (the
 // fixed-point formats, or the range probes), and back.
 #pragma once
 
@@ -7,7 +7,7 @@
 #include "firmware/model/quantities.hpp"
 #include "firmware/num/fixed_host.hpp"
 
-namespace cograsp::test {
+namespace cograsp::robot {
 
 using FQ = model::FixedQuantities;
 
@@ -70,4 +70,4 @@ model::Chain<FQ, N> to_fixed_chain(const model::Chain<model::DoubleQuantities, N
   return convert_chain<FQ>(c);
 }
 
-}  // namespace cograsp::test
+}  // namespace cograsp::robot

@@ -1,0 +1,96 @@
+#include <iostream>
+#include <memory>
+
+#include "planner_host/cli/commands.hpp"
+#include "planner_host/io/input_error.hpp"
+#include "tables/compiler/table_compiler.hpp"
+
+namespace cograsp::cli {
+namespace {
+
+struct TableOptions {
+  std::string path;
+  std::string plan;
+  double position = 1e-6, velocity = 1e-4, acceleration = 1e-2;
+  tables::Tolerances tolerances() const {
+    tables::Tolerances t;
+    for (int s : {0, 1}) t.limit[s] = {position, velocity, acceleration};
+    t.limit[2][0] = position;
+    t.limit[3][0] = velocity, t.limit[3][1] = acceleration;
+    return t;
+  }
+};
+
+void add_tolerances(CLI::App* cmd, TableOptions& o) {
+  cmd->add_option("--position-tol", o.position, "Largest position error, rad and m (also rotation entries)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity-tol", o.velocity, "Largest velocity error, rad/s and m/s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--acceleration-tol", o.acceleration, "Largest acceleration error, rad/s² and m/s²")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+// Errors of the table tools that are not input errors (no layout meets the tolerances, a value does
+// not fit its format): a failed check, exit 1.
+int guarded(const std::string& what, const std::function<int()>& f) {
+  try {
+    return f();
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "cograsp " << what << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace
+
+void add_table_command(CLI::App& app, Commands& commands) {
+  CLI::App* table = app.add_subcommand("table", "Compile a plan into the controller's interpolation table, check one");
+  table->require_subcommand(1);
+  auto o = std::make_shared<TableOptions>();
+
+  CLI::App* compile = table->add_subcommand("compile", "Plan directory -> DIR/table.bin and DIR/table.cpp");
+  compile->add_option("DIR", o->path, "Plan directory (plan.json, trajectory.csv)")->required();
+  add_tolerances(compile, *o);
+  compile->callback([&commands, o] {
+    commands.action = [o] {
+      return guarded("table compile", [o] {
+        const auto r = tables::compile_plan_directory(
+            o->path, o->tolerances(), [](const std::string& m) { std::cerr << "table: " << m << '\n'; });
+        std::cout << r.report << "-> " << o->path << "/table.bin, " << o->path << "/table.cpp\n";
+        return 0;
+      });
+    };
+  });
+
+  CLI::App* inspect = table->add_subcommand("inspect", "Print a table's header, signals and value ranges");
+  inspect->add_option("FILE", o->path, "table.bin")->required();
+  inspect->callback([&commands, o] {
+    commands.action = [o] {
+      const tables::TableCheck c = tables::inspect_table(o->path);
+      (c.passed ? std::cout : std::cerr) << c.report;
+      return c.passed ? 0 : 1;
+    };
+  });
+
+  CLI::App* verify = table->add_subcommand(
+      "verify", "Check a table's integrity and, with --plan, its models and interpolation error against the plan");
+  verify->add_option("FILE", o->path, "table.bin")->required();
+  verify->add_option("--plan", o->plan, "Plan directory the table was compiled from");
+  add_tolerances(verify, *o);
+  verify->callback([&commands, o] {
+    commands.action = [o] {
+      return guarded("table verify", [o] {
+        const tables::TableCheck c = tables::verify_table(o->path, o->plan, o->tolerances());
+        std::cout << c.report;
+        return c.passed ? 0 : 1;
+      });
+    };
+  });
+}
+
+}  // namespace cograsp::cli

@@ -1,0 +1,93 @@
+#include "planner_host/planner/plan_dir.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "planner_host/io/input_error.hpp"
+
+namespace cograsp::planner {
+
+int Trajectory::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  throw io::input_error(file, 1, name, "column missing");
+}
+
+std::vector<double> Trajectory::column(const std::string& name) const {
+  const int c = column_index(name);
+  std::vector<double> v(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i][c];
+  return v;
+}
+
+Trajectory read_trajectory(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw io::input_error(file, 0, "", "cannot open");
+  Trajectory c;
+  c.file = file;
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    std::vector<double> row;
+    std::stringstream ls(line);
+    for (std::string v; std::getline(ls, v, ',');) {
+      try {
+        row.push_back(std::stod(v));
+      } catch (...) {
+        throw io::input_error(file, n, "", "not a number: '" + v + "'");
+      }
+    }
+    if (row.size() != c.header.size())
+      throw io::input_error(file, n, "", "expected " + std::to_string(c.header.size()) + " values");
+    c.rows.push_back(row);
+  }
+  if (c.rows.size() < 5) throw io::input_error(file, 0, "", "too few samples (at least 5 expected)");
+  return c;
+}
+
+PlanScenario::PlanScenario(const std::string& scenario_file) : file_(scenario_file) {
+  if (scenario::scenario_mode(scenario_file) == "joint_space") {
+    joint_space_ = std::make_unique<scenario::JointScenario>(scenario::load_joint_scenario(scenario_file));
+    single_ = std::make_unique<task::RobotKinematics>(joint_space_->robot);
+  } else {
+    grasp_ = std::make_unique<scenario::Scenario>(scenario::load_scenario(scenario_file));
+    model_ = std::make_unique<task::TaskModel>(*grasp_);
+  }
+}
+
+PlanScenario::~PlanScenario() = default;
+
+int PlanScenario::robots() const {
+  return grasp_ ? 2 : 1;
+}
+
+const task::RobotKinematics& PlanScenario::robot(int r) const {
+  return grasp_ ? model_->robot(r) : *single_;
+}
+
+const scenario::Vec3& PlanScenario::gravity_m_s2() const {
+  return grasp_ ? grasp_->gravity_m_s2 : joint_space_->gravity_m_s2;
+}
+
+PlanDirectory read_plan_directory(const std::string& dir) {
+  PlanDirectory d;
+  d.dir = dir;
+  const std::string plan_file = dir + "/plan.json";
+  std::ifstream pin(plan_file);
+  if (!pin) throw io::input_error(plan_file, 0, "", "cannot open (not a plan directory?)");
+  try {
+    pin >> d.plan;
+    d.period_s = d.plan.at("period_s").get<double>();
+    (void)d.plan.at("scenario_file").get<std::string>();
+  } catch (const std::exception& e) {
+    throw io::input_error(plan_file, 0, "", std::string("not a plan.json of cograsp plan: ") + e.what());
+  }
+  d.trajectory = read_trajectory(dir + "/trajectory.csv");
+  return d;
+}
+
+}  // namespace cograsp::planner

@@ -1,0 +1,63 @@
+// A plan directory as `cograsp plan` wrote it, read back for the tools that take one (`verify`,
+// `table compile`, `sil`): plan.json, trajectory.csv and the scenario the plan was made for, with
+// its robots. Errors name the file, the line and the column.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner_host/scenario/joint_scenario.hpp"
+#include "planner_host/scenario/scenario.hpp"
+#include "planner_host/task/robot_kinematics.hpp"
+#include "planner_host/task/task_model.hpp"
+
+namespace cograsp::planner {
+
+// trajectory.csv: one row per controller sample.
+struct Trajectory {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column_index(const std::string& name) const;  // throws io::InputError naming the column
+  std::vector<double> column(const std::string& name) const;
+  std::size_t samples() const { return rows.size(); }
+};
+
+Trajectory read_trajectory(const std::string& file);
+
+// The scenario of a plan, of either mode, with the robots placed in the world.
+class PlanScenario {
+ public:
+  explicit PlanScenario(const std::string& scenario_file);
+  PlanScenario(PlanScenario&&) = default;
+  ~PlanScenario();
+
+  const std::string& file() const { return file_; }
+  int robots() const;
+  const task::RobotKinematics& robot(int r) const;
+  const scenario::Vec3& gravity_m_s2() const;
+  const scenario::Scenario* grasp() const { return grasp_.get(); }  // null in joint-space mode
+  const task::TaskModel* task_model() const { return model_.get(); }
+
+ private:
+  std::string file_;
+  std::unique_ptr<scenario::Scenario> grasp_;
+  std::unique_ptr<scenario::JointScenario> joint_space_;
+  std::unique_ptr<task::TaskModel> model_;
+  std::unique_ptr<task::RobotKinematics> single_;
+};
+
+struct PlanDirectory {
+  std::string dir;
+  nlohmann::json plan;
+  Trajectory trajectory;
+  double period_s = 0;
+  std::string scenario_file() const { return plan.at("scenario_file").get<std::string>(); }
+};
+
+// Reads plan.json and trajectory.csv of `dir`; throws io::InputError.
+PlanDirectory read_plan_directory(const std::string& dir);
+
+}  // namespace cograsp::planner

@@ -1,0 +1,92 @@
+#include "tables/compiler/plan_signals.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include "firmware/num/fixed_host.hpp"
+#include "planner_host/io/input_error.hpp"
+#include "planner_host/robot/fixed_chain.hpp"
+#include "tables/format/model_hash.hpp"
+
+namespace cograsp::tables {
+namespace {
+
+std::string column_name(int robot, const char* what, int joint) {
+  std::string n = "r";
+  n.append(std::to_string(robot + 1)).append("_").append(what);
+  if (joint > 0) n.append(std::to_string(joint));
+  return n;
+}
+
+}  // namespace
+
+void PlanSignals::extend_at_rest(std::size_t count) {
+  if (samples.empty()) return;
+  std::vector<RobotSample> rest = samples.back();
+  for (RobotSample& r : rest)
+    for (int s = 0; s < kSignalsPerRobot; ++s)
+      for (int o = 0; o < kMaxOrders; ++o)
+        for (double& v : r[s][o])
+          if (o > 0 || kSignalSpecs[s].kind == SignalKind::tool_angular_velocity) v = 0;  // rates
+  while (samples.size() < count) samples.push_back(rest);
+}
+
+PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario) {
+  const planner::Trajectory& csv = plan.trajectory;
+  PlanSignals out;
+  out.robots = scenario.robots();
+  out.contact = scenario.grasp() != nullptr;
+  out.period_us = static_cast<std::uint32_t>(std::lround(plan.period_s * 1e6));
+  if (std::abs(out.period_us * 1e-6 - plan.period_s) > 1e-12 || out.period_us == 0)
+    throw io::input_error(plan.dir + "/plan.json", 0, "period_s", "must be a whole number of microseconds");
+  const std::size_t n = csv.samples();
+  out.plan_samples = n;
+  out.samples.assign(n, std::vector<RobotSample>(static_cast<std::size_t>(out.robots)));
+  static const char* const kJointColumns[4] = {"q", "qd", "qdd", "qddd"};
+  for (int r = 0; r < out.robots; ++r) {
+    std::array<std::array<int, 6>, 4> col{};
+    for (int o = 0; o < 4; ++o)
+      for (int j = 0; j < 6; ++j) col[o][j] = csv.column_index(column_name(r, kJointColumns[o], j + 1));
+    const int fN = out.contact ? csv.column_index(column_name(r, "fN", 0)) : -1;
+    const task::RobotKinematics& robot = scenario.robot(r);
+    for (std::size_t i = 0; i < n; ++i) {
+      RobotSample& x = out.samples[i][r];
+      task::Vec6d q[4];
+      for (int o = 0; o < 4; ++o)
+        for (int j = 0; j < 6; ++j) q[o][j] = x[0][o][j] = csv.rows[i][col[o][j]];
+      const task::ToolMotion m = robot.tool_motion(q[0], q[1], q[2], q[3]);
+      for (int o = 0; o < 4; ++o)
+        for (int c = 0; c < 3; ++c) x[1][o][c] = m.position[o][c];
+      for (int o = 0; o < 2; ++o)
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) x[2][o][3 * a + b] = m.rotation[o].m[a][b];
+      for (int o = 0; o < 3; ++o)
+        for (int c = 0; c < 3; ++c) x[3][o][c] = m.angular_velocity[o][c];
+      x[4][0][0] = fN >= 0 ? csv.rows[i][fN] : 0.0;
+    }
+  }
+  return out;
+}
+
+std::uint64_t scenario_model_hash(const planner::PlanScenario& scenario) {
+  std::array<RobotModel, kMaxRobots> models{};
+  for (int r = 0; r < scenario.robots(); ++r) {
+    const task::RobotKinematics& k = scenario.robot(r);
+    models[r].chain = robot::to_fixed_chain(k.chain());
+    const num::Vec3<double> g = num::transpose_times(k.setup().base_in_world.rotation, scenario.gravity_m_s2());
+    models[r].gravity_in_base = robot::from_double_v<model::FixedQuantities::LinearAcceleration>(g);
+  }
+  return model_hash(models.data(), scenario.robots());
+}
+
+std::uint64_t file_hash(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw io::input_error(file, 0, "", "cannot open");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Fnv1a64 h;
+  h.add_bytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  return h.value();
+}
+
+}  // namespace cograsp::tables

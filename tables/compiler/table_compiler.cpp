@@ -1,0 +1,287 @@
+#include "tables/compiler/table_compiler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "firmware/num/fixed_host.hpp"
+#include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/plan.hpp"
+#include "tables/reader/table_interpolator.hpp"
+
+namespace cograsp::tables {
+namespace {
+
+const char* const kOrderNames[kSignalsPerRobot][3] = {
+    {"position", "velocity", "acceleration"},
+    {"position", "velocity", "acceleration"},
+    {"entries", "", ""},
+    {"velocity", "acceleration", ""},
+    {"force", "", ""},
+};
+const char* const kUnits[kSignalsPerRobot][3] = {
+    {"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"}, {"", "", ""}, {"rad/s", "rad/s2", ""}, {"N", "", ""}};
+
+// The interpolated reference as [signal][order][component] doubles, like RobotSample.
+RobotSample to_sample(const RobotReference& r) {
+  RobotSample x{};
+  for (int j = 0; j < 6; ++j)
+    x[0][0][j] = num::to_double(r.q[j]), x[0][1][j] = num::to_double(r.dq[j]), x[0][2][j] = num::to_double(r.ddq[j]);
+  for (int c = 0; c < 3; ++c) {
+    x[1][0][c] = num::to_double(r.position[c]);
+    x[1][1][c] = num::to_double(r.velocity[c]);
+    x[1][2][c] = num::to_double(r.acceleration[c]);
+    x[3][0][c] = num::to_double(r.angular_velocity[c]);
+    x[3][1][c] = num::to_double(r.angular_acceleration[c]);
+    for (int d = 0; d < 3; ++d) x[2][0][3 * c + d] = num::to_double(r.rotation.m[c][d]);
+  }
+  x[4][0][0] = num::to_double(r.normal_force);
+  return x;
+}
+
+std::string hex64(std::uint64_t v) {
+  char b[24];
+  std::snprintf(b, sizeof b, "0x%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
+
+std::string format_errors(const InterpolationError& e, const Tolerances& t, bool contact) {
+  std::string out;
+  char line[200];
+  for (int s = 0; s < signals_per_robot(contact); ++s)
+    for (int o = 0; o < kSignalSpecs[s].outputs; ++o) {
+      std::snprintf(line, sizeof line, "  %-22s %-13s worst %.3e %-6s (tolerance %.0e, t = %.4f s)\n",
+                    signal_name(kSignalSpecs[s].kind), kOrderNames[s][o], e.worst[s][o], kUnits[s][o], t.limit[s][o],
+                    e.at_t[s][o]);
+      out += line;
+    }
+  return out;
+}
+
+}  // namespace
+
+bool InterpolationError::within(const Tolerances& t, bool contact) const {
+  return worst_ratio(t, contact) <= 1.0;
+}
+
+double InterpolationError::worst_ratio(const Tolerances& t, bool contact) const {
+  double r = 0;
+  for (int s = 0; s < signals_per_robot(contact); ++s)
+    for (int o = 0; o < kSignalSpecs[s].outputs; ++o) r = std::max(r, worst[s][o] / t.limit[s][o]);
+  return r;
+}
+
+InterpolationError measure_interpolation(const std::vector<std::uint8_t>& table, const PlanSignals& sig,
+                                         std::uint64_t model_hash) {
+  TableView view;
+  const TableError e = view.open(table.data(), table.size(), {sig.robots, sig.contact, sig.period_us, model_hash});
+  if (e != TableError::ok) throw std::runtime_error(std::string("the reader refuses the table: ") + describe(e));
+  const TableInterpolator interp(view);
+  InterpolationError err;
+  std::array<RobotReference, kMaxRobots> ref{};
+  const std::size_t n = std::min<std::size_t>(sig.samples.size(), view.header().sample_count);
+  for (std::size_t i = 0; i < n; ++i) {
+    interp.at(static_cast<std::uint32_t>(i), ref.data());
+    for (int r = 0; r < sig.robots; ++r) {
+      const RobotSample got = to_sample(ref[r]);
+      for (int s = 0; s < signals_per_robot(sig.contact); ++s)
+        for (int o = 0; o < kSignalSpecs[s].outputs; ++o)
+          for (int c = 0; c < kSignalSpecs[s].components; ++c) {
+            const double d = std::abs(got[s][o][c] - sig.samples[i][r][s][o][c]);
+            if (d > err.worst[s][o]) err.worst[s][o] = d, err.at_t[s][o] = i * sig.period_us * 1e-6;
+          }
+    }
+  }
+  return err;
+}
+
+CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol) {
+  struct Candidate {
+    TableLayout layout;
+    std::size_t bytes;
+  };
+  std::vector<Candidate> candidates;
+  for (int extra = 0; extra <= 1; ++extra)
+    for (std::uint32_t m = 1; m <= kMaxKnotSpacing; ++m) {
+      const TableLayout l{m, extra};
+      candidates.push_back({l, table_size(signals.robots, signals.contact, signals.plan_samples, l)});
+    }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.bytes < b.bytes; });
+  CompileResult best;
+  double best_ratio = INFINITY;
+  InterpolationError best_error;
+  TableLayout best_layout;
+  for (const Candidate& c : candidates) {
+    ++best.candidates_tried;
+    PlanSignals s = signals;
+    s.extend_at_rest(std::size_t{knot_count(s.plan_samples, c.layout.knot_spacing) - 1} * c.layout.knot_spacing + 1);
+    std::vector<std::uint8_t> table = build_table(s, c.layout, id);
+    const InterpolationError e = measure_interpolation(table, s, id.model_hash);
+    const double ratio = e.worst_ratio(tol, signals.contact);
+    if (ratio < best_ratio) best_ratio = ratio, best_error = e, best_layout = c.layout;
+    if (ratio <= 1.0) {
+      best.table = std::move(table), best.layout = c.layout, best.error = e;
+      break;
+    }
+  }
+  if (best.table.empty()) {
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "no knot spacing of 1..%u samples reproduces the plan within the tolerances; the closest "
+                  "(spacing %u, %d extra orders) reaches %.2f times a tolerance:\n",
+                  kMaxKnotSpacing, best_layout.knot_spacing, best_layout.extra_orders, best_ratio);
+    throw std::runtime_error(what + format_errors(best_error, tol, signals.contact));
+  }
+  const std::uint32_t knots = knot_count(signals.plan_samples, best.layout.knot_spacing);
+  char head[300];
+  std::snprintf(head, sizeof head,
+                "table: %zu bytes, %u knots every %u samples (%.1f ms), Hermite of degree %d for positions "
+                "(%d extra orders), %zu candidate layouts tried\n",
+                best.table.size(), knots, best.layout.knot_spacing, best.layout.knot_spacing * signals.period_us * 1e-3,
+                2 * (3 + best.layout.extra_orders) - 1, best.layout.extra_orders, best.candidates_tried);
+  best.report = head + format_errors(best.error, tol, signals.contact);
+  return best;
+}
+
+std::string table_source(const std::vector<std::uint8_t>& t, const std::string& origin) {
+  std::ostringstream o;
+  o << "// An interpolation table (docs/table-format.md) as const data for the controller image.\n"
+    << "// Generated from " << origin << ": do not edit.\n"
+    << "#include \"tables/format/linked_table.hpp\"\n\n"
+    << "namespace cograsp::tables {\n\n"
+    << "// clang-format off\n"
+    << "alignas(4) const std::uint8_t kLinkedTable[" << t.size() << "] = {";
+  char b[8];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    std::snprintf(b, sizeof b, "0x%02x,", t[i]);
+    o << (i % 16 == 0 ? "\n    " : " ") << b;
+  }
+  o << "\n};\n// clang-format on\nconst std::size_t kLinkedTableSize = sizeof kLinkedTable;\n\n}  // namespace "
+       "cograsp::tables\n";
+  return o.str();
+}
+
+CompileResult compile_plan_directory(const std::string& dir, const Tolerances& tol,
+                                     const std::function<void(const std::string&)>& progress) {
+  const planner::PlanDirectory plan = planner::read_plan_directory(dir);
+  if (progress) progress("loading the scenario " + plan.scenario_file());
+  const planner::PlanScenario scenario(plan.scenario_file());
+  if (progress) progress("tool motion at " + std::to_string(plan.trajectory.samples()) + " samples");
+  const PlanSignals signals = plan_signals(plan, scenario);
+  const TableIdentity id{scenario_model_hash(scenario), file_hash(plan.scenario_file())};
+  if (progress) progress("choosing knot spacing and degree");
+  CompileResult r = compile_table(signals, id, tol);
+  const std::string bin(r.table.begin(), r.table.end());
+  planner::write_file_atomically(dir + "/table.bin", bin);
+  planner::write_file_atomically(dir + "/table.cpp", table_source(r.table, plan.scenario_file()));
+  r.report += "model hash " + hex64(id.model_hash) + ", scenario hash " + hex64(id.scenario_hash) + "\n";
+  return r;
+}
+
+std::vector<std::uint8_t> read_table_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw io::input_error(file, 0, "", "cannot open");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+namespace {
+
+std::string describe_header(const TableHeader& h) {
+  std::ostringstream o;
+  char b[200];
+  std::snprintf(b, sizeof b,
+                "format CGTB v%u, %u bytes\nrobots %d, joints 6, contact signals %s, controller period %u us\n"
+                "knots %u every %u samples (%.2f ms), %u samples = %.4f s, extra orders %d\n",
+                kVersion, h.total_size, h.robots, h.contact ? "yes" : "no", h.period_us, h.knot_count, h.knot_spacing,
+                h.knot_spacing * h.period_us * 1e-3, h.sample_count, (h.sample_count - 1) * h.period_us * 1e-6,
+                h.extra_orders);
+  o << b << "model hash " << hex64(h.model_hash) << ", scenario hash " << hex64(h.scenario_hash) << "\n";
+  return o.str();
+}
+
+}  // namespace
+
+TableCheck inspect_table(const std::string& file) {
+  const std::vector<std::uint8_t> t = read_table_file(file);
+  TableHeader h;
+  const TableError e = parse_table(t.data(), t.size(), h);
+  TableCheck c;
+  if (e != TableError::ok) {
+    c.report = file + ": refused: " + describe(e) + "\n";
+    return c;
+  }
+  c.passed = true;
+  c.report = file + ":\n" + describe_header(h);
+  // The directory with the range of every stored order over the knots.
+  TableView v;
+  (void)v.open(t.data(), t.size(), {h.robots, h.contact, h.period_us, h.model_hash});
+  char line[220];
+  c.report += "signals (robot, name, components, stored orders: Q format [min, max]):\n";
+  for (int r = 0; r < h.robots; ++r)
+    for (int s = 0; s < signals_per_robot(h.contact); ++s) {
+      const SignalSpec& sp = kSignalSpecs[s];
+      std::snprintf(line, sizeof line, "  %d  %-22s %d", r + 1, signal_name(sp.kind), sp.components);
+      c.report += line;
+      for (int o = 0; o < stored_orders(sp, h.extra_orders); ++o) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (std::uint32_t k = 0; k < h.knot_count; ++k)
+          for (int comp = 0; comp < sp.components; ++comp) {
+            const double x = std::ldexp(v.raw(k, r, s, o, comp), -sp.frac_bits[o]);
+            lo = std::min(lo, x), hi = std::max(hi, x);
+          }
+        std::snprintf(line, sizeof line, "  d%d: Q%d.%d [%.4g, %.4g]", o, 31 - sp.frac_bits[o], sp.frac_bits[o], lo,
+                      hi);
+        c.report += line;
+      }
+      c.report += "\n";
+    }
+  return c;
+}
+
+TableCheck verify_table(const std::string& file, const std::string& plan_dir, const Tolerances& tol) {
+  const std::vector<std::uint8_t> t = read_table_file(file);
+  TableHeader h;
+  TableCheck c;
+  const TableError e = parse_table(t.data(), t.size(), h);
+  if (e != TableError::ok) {
+    c.report = file + ": FAIL: " + describe(e) + "\n";
+    return c;
+  }
+  c.report = file + ": integrity ok (magic, version, sizes, CRC-32, directory, knots, rest at both ends)\n";
+  if (plan_dir.empty()) {
+    c.passed = true;
+    return c;
+  }
+  const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir);
+  const planner::PlanScenario scenario(plan.scenario_file());
+  const std::uint64_t model = scenario_model_hash(scenario);
+  if (model != h.model_hash) {
+    c.report += "FAIL: " + std::string(describe(TableError::model_mismatch)) + ": table " + hex64(h.model_hash) +
+                ", scenario " + plan.scenario_file() + " " + hex64(model) + "\n";
+    return c;
+  }
+  const std::uint64_t scen = file_hash(plan.scenario_file());
+  if (scen != h.scenario_hash) {
+    c.report += "FAIL: the scenario file " + plan.scenario_file() + " changed since the table was made (hash " +
+                hex64(scen) + ", table " + hex64(h.scenario_hash) + ")\n";
+    return c;
+  }
+  PlanSignals sig = plan_signals(plan, scenario);
+  if (sig.robots != h.robots || sig.contact != h.contact || sig.period_us != h.period_us ||
+      h.sample_count < sig.plan_samples) {
+    c.report += "FAIL: the table does not cover the plan (robots, contact signals, period or duration differ)\n";
+    return c;
+  }
+  sig.extend_at_rest(h.sample_count);
+  const InterpolationError err = measure_interpolation(t, sig, model);
+  c.passed = err.within(tol, sig.contact);
+  c.report += "interpolation against " + plan_dir + " at every controller sample:\n" +
+              format_errors(err, tol, sig.contact) + (c.passed ? "PASS\n" : "FAIL: a tolerance is exceeded\n");
+  return c;
+}
+
+}  // namespace cograsp::tables

@@ -1,0 +1,69 @@
+// `cograsp table compile|inspect|verify`: a plan directory into table.bin and table.cpp, with the
+// knot spacing and interpolation degree chosen so that the firmware's own interpolation reproduces
+// the plan within tolerances at every controller sample; and the checks of a table file.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tables/compiler/plan_signals.hpp"
+#include "tables/compiler/table_builder.hpp"
+
+namespace cograsp::tables {
+
+// Largest allowed |table - plan| per signal and output order (joint and tool: position, velocity,
+// acceleration; rotation entries; angular velocity and acceleration; normal force).
+struct Tolerances {
+  std::array<std::array<double, 3>, kSignalsPerRobot> limit{{
+      {1e-6, 1e-4, 1e-2},  // rad, rad/s, rad/s²
+      {1e-6, 1e-4, 1e-2},  // m, m/s, m/s²
+      {1e-6, 0, 0},        // rotation matrix entries
+      {1e-4, 1e-2, 0},     // rad/s, rad/s²
+      {0.5, 0, 0},         // N
+  }};
+};
+
+// The worst interpolation error per signal and output order, over every sample and robot.
+struct InterpolationError {
+  std::array<std::array<double, 3>, kSignalsPerRobot> worst{};
+  std::array<std::array<double, 3>, kSignalsPerRobot> at_t{};
+  bool within(const Tolerances& t, bool contact) const;
+  double worst_ratio(const Tolerances& t, bool contact) const;  // max error / tolerance
+};
+
+// The firmware reader and interpolator on `table` against the plan's values at every sample.
+// Throws std::runtime_error when the reader refuses the table.
+InterpolationError measure_interpolation(const std::vector<std::uint8_t>& table, const PlanSignals& signals,
+                                         std::uint64_t model_hash);
+
+struct CompileResult {
+  std::vector<std::uint8_t> table;
+  TableLayout layout;
+  InterpolationError error;
+  std::size_t candidates_tried = 0;
+  std::string report;  // what was chosen and why, for the terminal
+};
+
+// Chooses the smallest table within `tol` (spacing 1..64 samples, 0 or 1 extra orders).
+CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol);
+
+// The whole command: reads DIR, writes DIR/table.bin and DIR/table.cpp atomically.
+CompileResult compile_plan_directory(const std::string& dir, const Tolerances& tol,
+                                     const std::function<void(const std::string&)>& progress);
+
+// `table.cpp`: the same bytes as a const array for the controller image.
+std::string table_source(const std::vector<std::uint8_t>& table, const std::string& origin);
+
+struct TableCheck {
+  bool passed = false;
+  std::string report;
+};
+std::vector<std::uint8_t> read_table_file(const std::string& file);  // throws io::InputError
+TableCheck inspect_table(const std::string& file);
+// Integrity, and with a plan directory: model and scenario hashes and the interpolation error.
+TableCheck verify_table(const std::string& file, const std::string& plan_dir, const Tolerances& tol);
+
+}  // namespace cograsp::tables

@@ -1,0 +1,77 @@
+// Why a table was refused. The controller latches the code and stays in its safe state.
+#pragma once
+
+#include <cstdint>
+
+namespace cograsp::tables {
+
+enum class TableError : std::uint8_t {
+  ok = 0,
+  too_short,           // fewer bytes than a header and a CRC
+  bad_magic,           // not "CGTB"
+  bad_version,         // a format version this reader does not know
+  bad_header_size,     // header size field is not 64
+  size_mismatch,       // total size field differs from the bytes given (truncated or padded)
+  bad_crc,             // the bytes were changed
+  bad_robot_count,     // not 1..2, or not what the controller drives
+  bad_joint_count,     // not 6
+  wrong_period,        // made for another controller period
+  bad_knot_spacing,    // 0 or more than kMaxKnotSpacing samples
+  bad_knot_count,      // fewer than 2 or more than kMaxKnots knots
+  bad_sample_count,    // not (knot_count - 1) * knot_spacing + 1
+  bad_payload_layout,  // offsets, stride or payload size do not add up
+  bad_flags,           // unknown flag bits, or contact signals not as the controller expects
+  bad_extra_orders,    // extra orders not 0 or 1
+  model_mismatch,      // made for other robots (model hash)
+  signal_mismatch,     // directory: signal, robot, components, orders or Q format not as expected
+  knot_not_monotonic,  // a knot's sample index is not knot * spacing
+  not_at_rest,         // first or last knot moves: the motion must start and end at rest
+};
+
+constexpr const char* describe(TableError e) {
+  switch (e) {
+    case TableError::ok:
+      return "ok";
+    case TableError::too_short:
+      return "too short for a header and a CRC";
+    case TableError::bad_magic:
+      return "not a cograsp table (magic is not CGTB)";
+    case TableError::bad_version:
+      return "unknown format version";
+    case TableError::bad_header_size:
+      return "header size is not 64";
+    case TableError::size_mismatch:
+      return "size field differs from the file size (truncated or padded)";
+    case TableError::bad_crc:
+      return "CRC-32 mismatch (corrupted)";
+    case TableError::bad_robot_count:
+      return "robot count is not the controller's";
+    case TableError::bad_joint_count:
+      return "joints per robot is not 6";
+    case TableError::wrong_period:
+      return "made for another controller period";
+    case TableError::bad_knot_spacing:
+      return "knot spacing outside 1..64 samples";
+    case TableError::bad_knot_count:
+      return "knot count outside 2..2^20";
+    case TableError::bad_sample_count:
+      return "sample count does not match knots and spacing";
+    case TableError::bad_payload_layout:
+      return "payload offset, stride or size inconsistent";
+    case TableError::bad_flags:
+      return "flags unknown or contact signals not as expected";
+    case TableError::bad_extra_orders:
+      return "extra orders not 0 or 1";
+    case TableError::model_mismatch:
+      return "made for other robots (model hash mismatch)";
+    case TableError::signal_mismatch:
+      return "signal directory differs from the controller's (signals, orders, Q formats)";
+    case TableError::knot_not_monotonic:
+      return "knot sample indices not increasing by the spacing";
+    case TableError::not_at_rest:
+      return "first or last knot is not at rest";
+  }
+  return "unknown error";
+}
+
+}  // namespace cograsp::tables

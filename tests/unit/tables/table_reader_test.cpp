@@ -1,0 +1,219 @@
+// The table's firmware half against tables that are wrong in every way the format allows: every
+// single-byte corruption, every truncation, and each semantic check on its own (with a valid CRC).
+#include <gtest/gtest.h>
+
+#include "firmware/num/fixed_host.hpp"
+#include "tables/compiler/table_builder.hpp"
+#include "tables/format/crc32.hpp"
+#include "tables/reader/table_interpolator.hpp"
+#include "tests/support/synthetic_plan.hpp"
+
+namespace cograsp::tables {
+namespace {
+
+constexpr std::uint64_t kModel = 0x0123456789ABCDEFull;
+
+struct SmallTable {
+  PlanSignals signals;
+  TableLayout layout;
+  std::vector<std::uint8_t> bytes;
+  TableExpectation expected;
+};
+
+SmallTable small_table(int robots = 1, bool contact = false, TableLayout layout = {64, 0}) {
+  SmallTable t;
+  t.signals = test::synthetic_signals(robots, contact, 0.1024);  // 256 samples: whole knot intervals
+  t.layout = layout;
+  t.signals.extend_at_rest(
+      std::size_t{knot_count(t.signals.plan_samples, layout.knot_spacing) - 1} * layout.knot_spacing + 1);
+  t.bytes = build_table(t.signals, layout, {kModel, 42});
+  t.expected = {robots, contact, 400, kModel};
+  return t;
+}
+
+TableError open(const std::vector<std::uint8_t>& b, const TableExpectation& e) {
+  TableView v;
+  return v.open(b.data(), b.size(), e);
+}
+
+// Re-seals a table after an edit so that only the semantic checks can catch it.
+void reseal(std::vector<std::uint8_t>& b) {
+  const std::uint32_t crc = crc32(b.data(), b.size() - 4);
+  for (int i = 0; i < 4; ++i) b[b.size() - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+}
+
+TEST(TableReader, AcceptsWhatTheBuilderWrites) {
+  for (const bool contact : {false, true})
+    for (const int robots : {1, 2}) {
+      const SmallTable t = small_table(robots, contact);
+      EXPECT_EQ(open(t.bytes, t.expected), TableError::ok) << robots << " robots, contact " << contact;
+      EXPECT_EQ(t.bytes.size(), table_size(robots, contact, t.signals.plan_samples, t.layout));
+    }
+}
+
+TEST(TableReader, RejectsEverySingleByteCorruption) {
+  const SmallTable t = small_table();
+  ASSERT_LT(t.bytes.size(), 2000u);
+  std::vector<std::uint8_t> b = t.bytes;
+  long accepted = 0, tried = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const std::uint8_t original = b[i];
+    for (int v = 0; v < 256; ++v) {
+      if (v == original) continue;
+      b[i] = static_cast<std::uint8_t>(v);
+      ++tried;
+      accepted += open(b, t.expected) == TableError::ok;
+    }
+    b[i] = original;
+  }
+  EXPECT_EQ(accepted, 0) << "of " << tried << " corrupted tables";
+  EXPECT_EQ(tried, 255 * static_cast<long>(b.size()));
+}
+
+TEST(TableReader, RejectsEveryTruncationAndTrailingBytes) {
+  const SmallTable t = small_table();
+  for (std::size_t n = 0; n < t.bytes.size(); ++n) {
+    const std::vector<std::uint8_t> prefix(t.bytes.begin(), t.bytes.begin() + static_cast<std::ptrdiff_t>(n));
+    EXPECT_NE(open(prefix, t.expected), TableError::ok) << n << " bytes";
+  }
+  std::vector<std::uint8_t> longer = t.bytes;
+  longer.push_back(0);
+  EXPECT_EQ(open(longer, t.expected), TableError::size_mismatch);
+  EXPECT_EQ(open({}, t.expected), TableError::too_short);
+}
+
+TEST(TableReader, RefusesTablesForOtherRobotsPeriodsOrSignalSets) {
+  const SmallTable t = small_table(2, true);
+  TableExpectation e = t.expected;
+  e.model_hash ^= 1;
+  EXPECT_EQ(open(t.bytes, e), TableError::model_mismatch);
+  e = t.expected, e.period_us = 500;
+  EXPECT_EQ(open(t.bytes, e), TableError::wrong_period);
+  e = t.expected, e.robots = 1;
+  EXPECT_EQ(open(t.bytes, e), TableError::bad_robot_count);
+  e = t.expected, e.contact = false;
+  EXPECT_EQ(open(t.bytes, e), TableError::bad_flags);
+}
+
+// Each semantic check on its own: the field changed, the CRC recomputed.
+TEST(TableReader, EachCheckCatchesItsOwnField) {
+  const SmallTable t = small_table(2, true);
+  struct Case {
+    const char* what;
+    std::size_t at;
+    std::uint8_t value;
+    TableError expected;
+  };
+  const std::uint32_t payload = load_u32(t.bytes.data() + offset::payload_offset);
+  const std::uint32_t stride = load_u32(t.bytes.data() + offset::knot_stride);
+  const Case cases[] = {
+      {"magic", offset::magic, 'X', TableError::bad_magic},
+      {"version", offset::version, 2, TableError::bad_version},
+      {"header size", offset::header_size, 65, TableError::bad_header_size},
+      {"robots", offset::robots, 3, TableError::bad_robot_count},
+      {"joints", offset::joints, 7, TableError::bad_joint_count},
+      {"signal count", offset::signal_count, 9, TableError::signal_mismatch},
+      {"extra orders", offset::extra_orders, 2, TableError::bad_extra_orders},
+      {"period", offset::period_us + 3, 0x80, TableError::wrong_period},
+      {"knot spacing", offset::knot_spacing, 65, TableError::bad_knot_spacing},
+      {"knot count", offset::knot_count, 1, TableError::bad_knot_count},
+      {"sample count", offset::sample_count, 7, TableError::bad_sample_count},
+      {"payload offset", offset::payload_offset, 0, TableError::bad_payload_layout},
+      {"knot stride", offset::knot_stride, 0, TableError::bad_payload_layout},
+      {"flags", offset::flags + 1, 1, TableError::bad_flags},
+      {"signal kind", kHeaderSize + 0, 2, TableError::signal_mismatch},
+      {"signal robot", kHeaderSize + kDirectoryEntrySize * 5 + 1, 0, TableError::signal_mismatch},
+      {"Q format", kHeaderSize + 8, 24, TableError::signal_mismatch},
+      {"knot index", payload + stride, 7, TableError::knot_not_monotonic},
+      // Joint velocity of robot 1, joint 1, at the first knot: order 1 follows 6 positions.
+      {"first knot moves", payload + kKnotIndexSize + 4 * 6 + 1, 1, TableError::not_at_rest},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::uint8_t> b = t.bytes;
+    b[c.at] = c.value;
+    reseal(b);
+    EXPECT_EQ(open(b, t.expected), c.expected) << c.what << ": " << describe(open(b, t.expected));
+  }
+}
+
+TEST(TableReader, EveryErrorHasAReason) {
+  for (int e = 0; e <= static_cast<int>(TableError::not_at_rest); ++e)
+    EXPECT_STRNE(describe(static_cast<TableError>(e)), "unknown error") << e;
+}
+
+// Between knots every output stays within the Hermite remainder bound plus rounding:
+// |f^(k) - p_k| <= max|f^(k+2n)| (h/2)^(2n) / (2n)! with n orders k..K-1; a degree-7 motion's
+// positions are exact with one extra order (septic Hermite) up to the formats' rounding.
+TEST(TableInterpolation, ReproducesPolynomialsAndKeepsTheHermiteBound) {
+  for (const int extra : {0, 1}) {
+    const SmallTable t = small_table(1, false, {16, extra});
+    TableView v;
+    ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+    const TableInterpolator interp(v);
+    const double T = (t.signals.plan_samples - 1) * 400e-6, h = 16 * 400e-6;
+    double worst_q = 0, worst_dq = 0, worst_ddq = 0;
+    RobotReference ref{};
+    for (std::uint32_t i = 0; i < v.header().sample_count; ++i) {
+      interp.at(i, &ref);
+      for (int j = 0; j < 6; ++j) {
+        const auto& x = t.signals.samples[i][0][0];
+        worst_q = std::max(worst_q, std::abs(num::to_double(ref.q[j]) - x[0][j]));
+        worst_dq = std::max(worst_dq, std::abs(num::to_double(ref.dq[j]) - x[1][j]));
+        worst_ddq = std::max(worst_ddq, std::abs(num::to_double(ref.ddq[j]) - x[2][j]));
+      }
+    }
+    // Rounding: a few LSB of each format (Q6.25, Q7.24, Q13.18).
+    double bound[3] = {8 * std::ldexp(1, -25), 8 * std::ldexp(1, -24), 8 * std::ldexp(1, -18)};
+    {
+      // n = 3 + extra - k orders for output k: remainder with f^(k+2n) of A S(t/T), |A| <= 1 (zero
+      // for k + 2n > 7: positions with one extra order are exact).
+      auto max_derivative = [&](int k) {
+        double m = 0;
+        for (int i = 0; i <= 1000; ++i) m = std::max(m, std::abs(test::smoothstep7(i / 1000.0, k)));
+        return 1.0 * m / std::pow(T, k);
+      };
+      auto remainder = [&](int k, int n) {
+        if (k + 2 * n > 7) return 0.0;
+        double f = 1;
+        for (int i = 2; i <= 2 * n; ++i) f *= i;
+        return max_derivative(k + 2 * n) * std::pow(h / 2, 2 * n) / f;
+      };
+      for (int k = 0; k < 3; ++k) bound[k] += remainder(k, 3 + extra - k);
+    }
+    EXPECT_LE(worst_q, bound[0]) << "extra " << extra;
+    EXPECT_LE(worst_dq, bound[1]) << "extra " << extra;
+    EXPECT_LE(worst_ddq, bound[2]) << "extra " << extra;
+    if (extra == 0) {
+      EXPECT_GT(worst_ddq, 100 * std::ldexp(1, -18)) << "the linear q'' should show its error";
+    }
+  }
+}
+
+TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
+  const SmallTable t = small_table(1, false, {16, 1});
+  TableView v;
+  ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+  const TableInterpolator interp(v);
+  RobotReference last{}, beyond{};
+  interp.at(v.header().sample_count - 1, &last);
+  interp.at(0xFFFFFFFFu, &beyond);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_EQ(last.q[j], beyond.q[j]);
+    EXPECT_EQ(beyond.dq[j].raw, 0);
+  }
+}
+
+TEST(TableBuilder, RefusesValuesOutsideTheirFormat) {
+  PlanSignals s = test::synthetic_signals(1, false, 0.1);
+  s.samples[10][0][0][0][2] = 70;  // rad, beyond Q6.25
+  s.extend_at_rest(std::size_t{knot_count(s.plan_samples, 1) - 1} + 1);
+  try {
+    build_table(s, {1, 0}, {kModel, 0});
+    FAIL() << "no error";
+  } catch (const TableRangeError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_position of robot 1, component 3"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cograsp::tables

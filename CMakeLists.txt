@@ -13,8 +13,8 @@ include(cmake/warnings.cmake)
 add_library(cograsp_firmware_headers INTERFACE)
 target_include_directories(cograsp_firmware_headers INTERFACE ${PROJECT_SOURCE_DIR})
 
-add_subdirectory(firmware)
 add_subdirectory(tables)
+add_subdirectory(firmware)
 
 if(CMAKE_CROSSCOMPILING)
   # A cross build (cmake/arm-none-eabi.cmake) makes only the controller's objects and images.

@@ -3,6 +3,10 @@
 add_library(cograsp_firmware_model STATIC model/fixed_model.cpp)
 target_link_libraries(cograsp_firmware_model PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
 
+# The controller (admittance, position loop, supervisor) in fixed point over the table reader.
+add_library(cograsp_firmware_control STATIC control/fixed_controller.cpp)
+target_link_libraries(cograsp_firmware_control PUBLIC cograsp_firmware_model cograsp_tables_reader PRIVATE cograsp_warnings)
+
 if(CMAKE_CROSSCOMPILING)
   add_subdirectory(targets)
 endif()

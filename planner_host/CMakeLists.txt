@@ -18,3 +18,7 @@ target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohman
 target_compile_definitions(cograsp_planner PRIVATE COGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(cli)
+
+# The controller's configuration from a scenario (host): for tests, the SIL bench and the image.
+add_library(cograsp_controller_setup STATIC control/controller_setup.cpp)
+target_link_libraries(cograsp_controller_setup PUBLIC cograsp_table_compiler cograsp_firmware_control PRIVATE cograsp_warnings)

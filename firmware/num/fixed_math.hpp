@@ -137,6 +137,7 @@ struct ScalarOps<Fixed<F>> {
     return num::sin_cos<Out::fraction_bits>(a);
   }
   static constexpr Fixed<F> half(Fixed<F> x) { return Fixed<F>{detail::rescale(x.raw, 1)}; }
+  static constexpr Fixed<F> shift_down(Fixed<F> x, int n) { return Fixed<F>{detail::rescale(x.raw, n)}; }
   static constexpr Fixed<F> select(bool c, Fixed<F> a, Fixed<F> b) { return c ? a : b; }
   static constexpr int sign(Fixed<F> x) { return (x.raw > 0) - (x.raw < 0); }
   static constexpr Fixed<F> zero() { return Fixed<F>{0}; }
@@ -145,6 +146,21 @@ struct ScalarOps<Fixed<F>> {
     return Fixed<F>{std::int32_t{1} << F};
   }
   static constexpr Fixed<F> div(Fixed<F> a, Fixed<F> b) { return num::div<F>(a, b); }
+};
+
+template <int F>
+struct Constant<Fixed<F>> {
+  static consteval Fixed<F> make(double v) { return fixed_constant<F>(v); }
+};
+
+template <int Out, int A, int B>
+struct Divide<Fixed<Out>, Fixed<A>, Fixed<B>> {
+  static constexpr Fixed<Out> apply(Fixed<A> a, Fixed<B> b) { return num::div<Out>(a, b); }
+};
+
+template <int Out, int F>
+struct SquareRoot<Fixed<Out>, Fixed<F>> {
+  static constexpr Fixed<Out> apply(Fixed<F> x) { return num::sqrt<Out>(x); }
 };
 
 }  // namespace cograsp::num

@@ -58,6 +58,12 @@ constexpr int sign(const T& x) {
   return ScalarOps<T>::sign(x);
 }
 
+// x / 2^n for n >= 0 (fixed point: rounded).
+template <class T>
+constexpr T shift_down(const T& x, int n) {
+  return ScalarOps<T>::shift_down(x, n);
+}
+
 template <class T>
 constexpr T zero() {
   return ScalarOps<T>::zero();
@@ -67,6 +73,31 @@ constexpr T zero() {
 template <class T>
 constexpr T one() {
   return ScalarOps<T>::one();
+}
+
+// A constant of the representation T, known at compile time (fixed point: consteval rounding, so
+// no floating point reaches the image).
+template <class T>
+struct Constant;
+template <class T>
+consteval T constant(double v) {
+  return Constant<T>::make(v);
+}
+
+// a / b and sqrt(x) in the representation Out: exact for double, rounded (constant time) for fixed
+// point. Specialised beside each scalar type, like Narrow.
+template <class Out, class A, class B>
+struct Divide;
+template <class Out, class A, class B>
+constexpr Out divide(const A& a, const B& b) {
+  return Divide<Out, A, B>::apply(a, b);
+}
+
+template <class Out, class In>
+struct SquareRoot;
+template <class Out, class In>
+constexpr Out square_root(const In& x) {
+  return SquareRoot<Out, In>::apply(x);
 }
 
 }  // namespace cograsp::num

@@ -10,18 +10,21 @@
 
 namespace cograsp::tables {
 
-struct RobotReference {
-  using FQ = model::FixedQuantities;
-  model::JointVector<FQ::Angle, 6> q;                       // q_d, with the virtual penetration
-  model::JointVector<FQ::AngularVelocity, 6> dq;            // q'_d
-  model::JointVector<FQ::AngularAcceleration, 6> ddq;       // q''_d
-  num::Vec3<FQ::Length> position;                           // r_E,d
-  num::Vec3<FQ::LinearVelocity> velocity;                   // v_E,d
-  num::Vec3<FQ::LinearAcceleration> acceleration;           // v'_E,d
-  num::Mat3<FQ::Real> rotation;                             // R_E,d
-  num::Vec3<FQ::AngularVelocity> angular_velocity;          // ω_E,d
-  num::Vec3<FQ::AngularAcceleration> angular_acceleration;  // ω'_E,d
-  FQ::Force normal_force;                                   // planned f_N (zero without contact)
+template <class Q>
+struct RobotReferenceT {
+  model::JointVector<typename Q::Angle, 6> q;                       // q_d, with the virtual penetration
+  model::JointVector<typename Q::AngularVelocity, 6> dq;            // q'_d
+  model::JointVector<typename Q::AngularAcceleration, 6> ddq;       // q''_d
+  num::Vec3<typename Q::Length> position;                           // r_E,d
+  num::Vec3<typename Q::LinearVelocity> velocity;                   // v_E,d
+  num::Vec3<typename Q::LinearAcceleration> acceleration;           // v'_E,d
+  num::Mat3<typename Q::Real> rotation;                             // R_E,d
+  num::Vec3<typename Q::AngularVelocity> angular_velocity;          // ω_E,d
+  num::Vec3<typename Q::AngularAcceleration> angular_acceleration;  // ω'_E,d
+  typename Q::Force normal_force;                                   // planned f_N (zero without contact)
 };
+
+// What the table reader produces.
+using RobotReference = RobotReferenceT<model::FixedQuantities>;
 
 }  // namespace cograsp::tables

@@ -26,6 +26,8 @@ class TableInterpolator {
   const TableView& view() const { return *view_; }
   const TimeStep& knot_interval() const { return h_; }
 
+  std::uint32_t sample_count() const { return view_->header().sample_count; }
+
   // out[r] for every robot r of the table.
   void at(std::uint32_t sample, RobotReference* out) const;
 

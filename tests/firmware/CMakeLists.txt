@@ -17,7 +17,7 @@ foreach(core IN LISTS COGRASP_CORES)
   endif()
   add_test(NAME firmware.symbols_${core}
            COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=${soft}
-                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/targets/arith_vectors.elf"
+                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/libcograsp_firmware_control.a|${dir}/firmware/targets/arith_vectors.elf"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
   set_tests_properties(firmware.symbols_${core} PROPERTIES LABELS unit)
 endforeach()

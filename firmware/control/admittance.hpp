@@ -1,0 +1,164 @@
+// The task-space admittance of one robot, eqs. (6)–(10) with M_E from (38): from the table's desired
+// motion and the measured wrench, the compliant joint acceleration q''_c, integrated to q'_c and q_c.
+//
+// The gains are diagonal in the contact frame (k_1 along the contact normal: Δx = f_N / k_1), so
+// the errors and the wrench are taken into contact-frame coordinates, the admittance is applied
+// there, and its acceleration is turned back into the base frame. That is (6) in base coordinates
+// with the gain matrices R K_E Rᵀ, R D_E Rᵀ, R M_E Rᵀ of the moving contact frame.
+#pragma once
+
+#include "firmware/control/controller_config.hpp"
+#include "firmware/model/jacobian.hpp"
+#include "firmware/model/mass_matrix.hpp"
+#include "firmware/model/task_space.hpp"
+#include "tables/reader/reference.hpp"
+
+namespace cograsp::control {
+
+template <class P>
+struct AdmittanceState {
+  using Q = typename P::Model;
+  model::JointVector<typename Q::Angle, kJoints> q_c;
+  model::JointVector<typename Q::AngularVelocity, kJoints> dq_c;
+};
+
+// Everything one admittance step computes that the rest of the cycle (position loop, supervisor,
+// logging) uses again.
+template <class P>
+struct AdmittanceResult {
+  using Q = typename P::Model;
+  model::ChainKinematics<Q, kJoints> kinematics;  // at q_c
+  model::JointVector<typename Q::AngularAcceleration, kJoints> ddq_c;
+  num::Vec3<typename Q::Length> position_error;       // Δr in the contact frame
+  num::Vec3<typename Q::Real> rotation_error;         // log(R_d Rᵀ) in the contact frame
+  num::Vec3<typename P::TaskMassLinear> mass_linear;  // M_E diagonal (38)
+  num::Vec3<typename P::TaskMassAngular> mass_angular;
+  typename P::JacobianEntry pivot_min;  // of J(q_c): near zero at a singularity
+};
+
+namespace detail {
+
+// log(E) of a rotation close to the identity: θ/sin θ · vee((E - Eᵀ)/2), with θ/sin θ by its series
+// in s² = sin² θ (1 + s²/6 + 3 s⁴/40, relative error below 1e-3 up to θ = 30°). No branch, no
+// inverse trigonometry; larger errors trip the supervisor's following-error limit first.
+template <class Q>
+constexpr num::Vec3<typename Q::Real> rotation_log(const num::Mat3<typename Q::Real>& E) {
+  using Real = typename Q::Real;
+  const num::Vec3<Real> w{num::half(E.m[2][1] - E.m[1][2]), num::half(E.m[0][2] - E.m[2][0]),
+                          num::half(E.m[1][0] - E.m[0][1])};
+  const Real s2 = num::narrow<Real>(num::dot(w, w));
+  const Real c1 = num::narrow<Real>(s2 * num::narrow<Real>(s2 * num::constant<Real>(3.0 / 40.0)));
+  const Real factor = num::one<Real>() + num::narrow<Real>(s2 * num::constant<Real>(1.0 / 6.0)) + c1;
+  return num::narrow_v<Real>(num::scale(factor, w));
+}
+
+}  // namespace detail
+
+// One step of (10) for one robot. h is the wrench the tool exerts on the object, contact frame,
+// moment about the contact point (the measured one, bias removed).
+template <class P>
+constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotReferenceT<typename P::Model>& ref,
+                               const AdmittanceState<P>& s, const model::ToolWrench<typename P::Model>& h,
+                               AdmittanceResult<P>& out) {
+  using Q = typename P::Model;
+  using Real = typename Q::Real;
+  using Length = typename Q::Length;
+  using LinVel = typename Q::LinearVelocity;
+  using AngVel = typename Q::AngularVelocity;
+  using LinAcc = typename Q::LinearAcceleration;
+  using AngAcc = typename Q::AngularAcceleration;
+  using Force = typename Q::Force;
+  using Torque = typename Q::Torque;
+  using JE = typename P::JacobianEntry;
+
+  // Kinematics at the compliant configuration.
+  model::forward_kinematics(c.chain, s.q_c, out.kinematics);
+  const auto& k = out.kinematics;
+  const num::Mat3<Real>& R = k.tool.rotation;
+  model::Jacobian<Q, kJoints> J{};
+  model::jacobian(c.chain, k, J);
+  num::Matrix<JE, 6, 6> Jinv{};
+  out.pivot_min = model::inverse_jacobian(model::jacobian_matrix<JE>(J), Jinv);
+  num::Vec3<LinVel> v = num::Vec3<LinVel>::zero();
+  num::Vec3<AngVel> w = num::Vec3<AngVel>::zero();
+  for (int j = 0; j < kJoints; ++j) {
+    v += num::narrow_v<LinVel>(num::scale(s.dq_c[j], J.linear[j]));
+    w += num::narrow_v<AngVel>(num::scale(s.dq_c[j], J.angular[j]));
+  }
+  const model::ToolAcceleration<Q> jdqd = model::jdot_qdot(c.chain, k, s.dq_c);
+
+  // Δz_E, ΔV_E in contact-frame coordinates.
+  out.position_error = num::narrow_v<Length>(num::transpose_times(R, ref.position - k.tool.origin));
+  const num::Vec3<Real> rot_base = detail::rotation_log<Q>(num::mul<Real>(ref.rotation, num::transpose(R)));
+  out.rotation_error = num::narrow_v<Real>(num::transpose_times(R, rot_base));
+  const num::Vec3<LinVel> dv = num::narrow_v<LinVel>(num::transpose_times(R, ref.velocity - v));
+  const num::Vec3<AngVel> dw = num::narrow_v<AngVel>(num::transpose_times(R, ref.angular_velocity - w));
+
+  // M_E = k_M diag Λ_E (38), Λ_E with the contact-frame Jacobian J_E = diag(Rᵀ, Rᵀ) J, whose inverse
+  // is J^-1 diag(R, R).
+  model::JointMatrix<typename Q::Inertia, kJoints> M{};
+  model::mass_matrix(c.chain, k.local, M);
+  num::Matrix<JE, 6, 6> JEinv{};
+  for (int i = 0; i < 6; ++i)
+    for (int b = 0; b < 2; ++b)
+      for (int col = 0; col < 3; ++col) {
+        auto acc = Jinv(i, 3 * b) * R.m[0][col];
+        acc = acc + Jinv(i, 3 * b + 1) * R.m[1][col];
+        acc = acc + Jinv(i, 3 * b + 2) * R.m[2][col];
+        JEinv(i, 3 * b + col) = num::narrow<JE>(acc);
+      }
+  const auto lambda =
+      model::task_space_mass_diagonal<typename P::TaskMomentLinear, typename P::TaskMomentAngular,
+                                      typename P::TaskMassLinear, typename P::TaskMassAngular>(JEinv, M);
+
+  // u = M_E^-1 (D_E ΔV + K_E Δz - h), contact frame; d_i = 2 ξ_i sqrt(k_i) sqrt(m_i).
+  num::Vec3<LinAcc> u_lin{};
+  num::Vec3<AngAcc> u_ang{};
+  for (int i = 0; i < 3; ++i) {
+    const auto m_lin = num::narrow<typename P::TaskMassLinear>(c.k_M * lambda.linear[i]);
+    const auto m_ang = num::narrow<typename P::TaskMassAngular>(c.k_M * lambda.angular[i]);
+    out.mass_linear[i] = m_lin;
+    out.mass_angular[i] = m_ang;
+    const auto root_k_lin = num::square_root<typename P::RootLinearStiffness>(c.stiffness_linear[i]);
+    const auto root_m_lin = num::square_root<typename P::RootLinearMass>(m_lin);
+    const auto d_lin = num::narrow<typename P::LinearDamping>(
+        c.two_xi[i] * num::narrow<typename P::LinearDamping>(root_k_lin * root_m_lin));
+    const auto root_k_ang = num::square_root<typename P::RootAngularStiffness>(c.stiffness_angular[i]);
+    const auto root_m_ang = num::square_root<typename P::RootAngularMass>(m_ang);
+    const auto d_ang = num::narrow<typename P::AngularDamping>(
+        c.two_xi[i + 3] * num::narrow<typename P::AngularDamping>(root_k_ang * root_m_ang));
+    const Force f = num::narrow<Force>(d_lin * dv[i]) +
+                    num::narrow<Force>(c.stiffness_linear[i] * out.position_error[i]) - h.force[i];
+    const Torque m = num::narrow<Torque>(d_ang * dw[i]) +
+                     num::narrow<Torque>(c.stiffness_angular[i] * out.rotation_error[i]) - h.moment[i];
+    u_lin[i] = num::divide<LinAcc>(f, m_lin);
+    u_ang[i] = num::divide<AngAcc>(m, m_ang);
+  }
+
+  // Back to the base frame, plus the desired acceleration, minus J'q'_c: the task-space acceleration
+  // of (10); q''_c = J^-1 of it.
+  const num::Vec3<LinAcc> a_lin = num::narrow_v<LinAcc>(R * u_lin) + ref.acceleration - jdqd.linear;
+  const num::Vec3<AngAcc> a_ang = num::narrow_v<AngAcc>(R * u_ang) + ref.angular_acceleration - jdqd.angular;
+  for (int j = 0; j < kJoints; ++j) {
+    AngAcc acc = num::zero<AngAcc>();
+    for (int i = 0; i < 3; ++i) {
+      acc += num::narrow<AngAcc>(Jinv(j, i) * a_lin[i]);
+      acc += num::narrow<AngAcc>(Jinv(j, i + 3) * a_ang[i]);
+    }
+    out.ddq_c[j] = acc;
+  }
+}
+
+// Semi-implicit Euler: q'_c += q''_c dt, then q_c += q'_c dt.
+template <class P>
+constexpr void integrate(AdmittanceState<P>& s,
+                         const model::JointVector<typename P::Model::AngularAcceleration, kJoints>& ddq,
+                         typename P::Seconds dt) {
+  using Q = typename P::Model;
+  for (int j = 0; j < kJoints; ++j) {
+    s.dq_c[j] += num::narrow<typename Q::AngularVelocity>(ddq[j] * dt);
+    s.q_c[j] += num::narrow<typename Q::Angle>(s.dq_c[j] * dt);
+  }
+}
+
+}  // namespace cograsp::control

@@ -1,0 +1,59 @@
+// The controller's scalar policy: the robot model's quantities, the hardware interface's formats,
+// and the controller's own quantities (gains, task-space masses). Fixed point for the image, double
+// for the host reference; the controller is written once over either (controller.hpp).
+#pragma once
+
+#include "firmware/model/fixed_model.hpp"
+#include "firmware/model/fixed_quantities.hpp"
+#include "firmware/model/quantities.hpp"
+#include "hal/formats.hpp"
+
+namespace cograsp::control {
+
+struct FixedControl {
+  using Model = model::FixedQuantities;
+  using Hal = hal::FixedFormats;
+  using JacobianEntry = model::JacobianEntry;        // J and J^-1 entries, Q10.21
+  using TaskMassLinear = model::TaskMassLinear;      // diag Λ, kg, Q15.16
+  using TaskMassAngular = model::TaskMassAngular;    // diag Λ, kg m², Q7.24
+  using TaskMomentLinear = model::TaskMomentLinear;  // M x_k intermediates
+  using TaskMomentAngular = model::TaskMomentAngular;
+  using LinearStiffness = num::Fixed<14>;       // k_1..k_3, N/m, ±131072
+  using AngularStiffness = num::Fixed<16>;      // k_4..k_6, N m/rad, ±32768
+  using LinearDamping = num::Fixed<16>;         // d_1..d_3, N s/m, ±32768
+  using AngularDamping = num::Fixed<20>;        // d_4..d_6, N m s/rad, ±2048
+  using RootLinearStiffness = num::Fixed<22>;   // √k, ±512
+  using RootAngularStiffness = num::Fixed<24>;  // √k, ±128
+  using RootLinearMass = num::Fixed<23>;        // √m, ±256
+  using RootAngularMass = num::Fixed<27>;       // √m, ±16
+  using PositionGain = num::Fixed<12>;          // K_P, N m/rad, ±524288
+  using VelocityGain = num::Fixed<16>;          // K_D, N m s/rad, ±32768
+  using InverseGear = num::Fixed<30>;           // 1/G, |G| >= 1
+  using Seconds = num::Fixed<31>;               // the period, < 1 s
+  using Count = num::Fixed<0>;                  // cycle counts as numbers
+};
+
+struct DoubleControl {
+  using Model = model::DoubleQuantities;
+  using Hal = hal::DoubleFormats;
+  using JacobianEntry = double;
+  using TaskMassLinear = double;
+  using TaskMassAngular = double;
+  using TaskMomentLinear = double;
+  using TaskMomentAngular = double;
+  using LinearStiffness = double;
+  using AngularStiffness = double;
+  using LinearDamping = double;
+  using AngularDamping = double;
+  using RootLinearStiffness = double;
+  using RootAngularStiffness = double;
+  using RootLinearMass = double;
+  using RootAngularMass = double;
+  using PositionGain = double;
+  using VelocityGain = double;
+  using InverseGear = double;
+  using Seconds = double;
+  using Count = double;
+};
+
+}  // namespace cograsp::control

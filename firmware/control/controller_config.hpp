@@ -1,0 +1,65 @@
+// Everything the controller needs to know about one robot and the task, fixed at build time (the
+// image) or made from a scenario (the host): the chain, gravity, the drives, the F/T sensor's place,
+// the admittance (eqs. 6, 38), the position loop's gains and the supervisor's limits.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/control/control_formats.hpp"
+#include "firmware/model/chain.hpp"
+
+namespace cograsp::control {
+
+inline constexpr int kRobots = 2;
+inline constexpr int kJoints = 6;
+
+template <class P>
+struct RobotConfig {
+  using Q = typename P::Model;
+  model::Chain<Q, kJoints> chain;                     // tool = contact frame
+  num::Vec3<typename Q::LinearAcceleration> gravity;  // in the base frame
+  // Drives: 1/G (joint angle per motor angle, sign included) and the motor torque limit.
+  model::Array<typename P::InverseGear, kJoints> inverse_gear;
+  model::Array<typename P::Hal::MotorTorque, kJoints> motor_torque_limit;
+  // The F/T sensor frame in the contact frame.
+  num::Mat3<typename Q::Real> sensor_rotation;
+  num::Vec3<typename Q::Length> sensor_origin;
+  // Admittance, eq. (6) in the contact frame: K_E = diag(k), D_E = diag(2 ξ_i sqrt(k_i m_i)),
+  // M_E = k_M diag(Λ) (38). two_xi holds 2 ξ_i.
+  num::Vec3<typename P::LinearStiffness> stiffness_linear;
+  num::Vec3<typename P::AngularStiffness> stiffness_angular;
+  model::Array<typename Q::Ratio, 6> two_xi;
+  typename Q::Ratio k_M;
+  // Position loop: joint-side PD gains.
+  model::Array<typename P::PositionGain, kJoints> kp;
+  model::Array<typename P::VelocityGain, kJoints> kd;
+};
+
+template <class P>
+struct SupervisorConfig {
+  using Q = typename P::Model;
+  typename Q::Angle following_error_limit;             // |q_c - q| beyond it: fault
+  typename Q::Force grasp_force_min, grasp_force_max;  // safety band of the measured f_N while carrying
+  typename Q::Force press_tolerance;                   // press is done when |f_N - f_N,d(0)| stays below it
+  typename Q::Force ft_force_range;                    // |f| at or beyond it counts as out of range
+  typename Q::Torque ft_moment_range;
+  std::uint32_t ft_stale_cycles;        // F/T counter unchanged this many cycles: stale
+  std::uint32_t drive_timeout_cycles;   // drive feedback not fresh this many cycles: timeout
+  std::uint32_t enable_timeout_cycles;  // drives not all enabled after this many cycles
+  std::uint32_t tare_cycles_log2;       // F/T bias: the mean of 2^n samples before pressing
+  std::uint32_t press_settle_cycles;    // f_N within tolerance this many cycles ends the press
+  std::uint32_t press_timeout_cycles;
+  std::int32_t hold_torque_shift;       // in hold the torque limit is the drive limit / 2^shift
+  typename Q::Real singular_pivot_min;  // J^-1's smallest pivot below it: singular
+};
+
+template <class P>
+struct ControllerConfig {
+  RobotConfig<P> robots[kRobots];
+  SupervisorConfig<P> supervisor;
+  typename P::Seconds period;  // 400 µs
+  std::uint32_t period_us;
+  std::uint64_t model_hash;  // tables::model_hash of the robots, checked against the table's
+};
+
+}  // namespace cograsp::control

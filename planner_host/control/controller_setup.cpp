@@ -1,0 +1,117 @@
+#include "planner_host/control/controller_setup.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "firmware/model/mass_matrix.hpp"
+#include "firmware/num/fixed_host.hpp"
+#include "firmware/num/scalar_double.hpp"
+#include "planner_host/robot/fixed_chain.hpp"
+#include "tables/compiler/plan_signals.hpp"
+
+namespace cograsp::control_setup {
+namespace {
+
+using robot::from_double;
+using robot::from_double_m;
+using robot::from_double_v;
+
+}  // namespace
+
+control::ControllerConfig<control::DoubleControl> double_config(const planner::PlanScenario& scenario,
+                                                                const ControllerSettings& st) {
+  const scenario::Scenario* grasp = scenario.grasp();
+  if (grasp == nullptr)
+    throw std::invalid_argument("the controller needs a cooperative-grasping scenario (two robots)");
+  control::ControllerConfig<control::DoubleControl> c{};
+  const double w = 2 * M_PI * st.position_bandwidth_hz;
+  for (int r = 0; r < control::kRobots; ++r) {
+    const task::RobotKinematics& k = scenario.robot(r);
+    auto& rc = c.robots[r];
+    rc.chain = k.chain();
+    rc.gravity = num::transpose_times(k.setup().base_in_world.rotation, scenario.gravity_m_s2());
+    model::ChainKinematics<model::DoubleQuantities, 6> kin{};
+    model::forward_kinematics(rc.chain, k.setup().initial_q_rad, kin);
+    model::JointMatrix<double, 6> M{};
+    model::mass_matrix(rc.chain, kin.local, M);
+    for (int j = 0; j < 6; ++j) {
+      const double G = rc.chain.drives[j].gear_ratio;
+      if (std::abs(G) < 1) throw std::invalid_argument("drive gear ratio below 1 for robot " + k.setup().name);
+      rc.inverse_gear[j] = 1 / G;
+      rc.motor_torque_limit[j] = k.setup().limits.torque_N_m[j] / std::abs(G);
+      rc.kp[j] = w * w * M[j][j];
+      rc.kd[j] = 2 * w * M[j][j];
+    }
+    rc.sensor_rotation = num::identity3(1.0);  // the sensor frame is the contact frame (assumed)
+    rc.sensor_origin = {0, 0, 0};
+    const auto& a = grasp->admittance;
+    rc.stiffness_linear = {a.K_E[0], a.K_E[1], a.K_E[2]};
+    rc.stiffness_angular = {a.K_E[3], a.K_E[4], a.K_E[5]};
+    for (int i = 0; i < 6; ++i) rc.two_xi[i] = 2 * a.xi[i];
+    rc.k_M = a.k_M;
+  }
+  auto& s = c.supervisor;
+  s.following_error_limit = st.following_error_limit_rad;
+  s.grasp_force_min = grasp->contact.normal_force_min_N * st.grasp_force_min_fraction;
+  s.grasp_force_max = grasp->contact.normal_force_max_N * st.grasp_force_max_factor;
+  s.press_tolerance = st.press_tolerance_N;
+  s.ft_force_range = st.ft_force_range_N;
+  s.ft_moment_range = st.ft_moment_range_N_m;
+  s.ft_stale_cycles = st.ft_stale_cycles;
+  s.drive_timeout_cycles = st.drive_timeout_cycles;
+  s.enable_timeout_cycles = st.enable_timeout_cycles;
+  s.press_settle_cycles = st.press_settle_cycles;
+  s.press_timeout_cycles = st.press_timeout_cycles;
+  s.hold_torque_shift = st.hold_torque_shift;
+  s.singular_pivot_min = st.singular_pivot_min;
+  c.period = grasp->planner.period_s;
+  c.period_us = static_cast<std::uint32_t>(std::lround(grasp->planner.period_s * 1e6));
+  c.model_hash = tables::scenario_model_hash(scenario);
+  return c;
+}
+
+control::ControllerConfig<control::FixedControl> fixed_config(
+    const control::ControllerConfig<control::DoubleControl>& d) {
+  using P = control::FixedControl;
+  using Q = P::Model;
+  control::ControllerConfig<P> c{};
+  for (int r = 0; r < control::kRobots; ++r) {
+    const auto& a = d.robots[r];
+    auto& b = c.robots[r];
+    b.chain = robot::to_fixed_chain(a.chain);
+    b.gravity = from_double_v<Q::LinearAcceleration>(a.gravity);
+    for (int j = 0; j < 6; ++j) {
+      b.inverse_gear[j] = from_double<P::InverseGear>(a.inverse_gear[j]);
+      b.motor_torque_limit[j] = from_double<P::Hal::MotorTorque>(a.motor_torque_limit[j]);
+      b.kp[j] = from_double<P::PositionGain>(a.kp[j]);
+      b.kd[j] = from_double<P::VelocityGain>(a.kd[j]);
+    }
+    b.sensor_rotation = from_double_m<Q::Real>(a.sensor_rotation);
+    b.sensor_origin = from_double_v<Q::Length>(a.sensor_origin);
+    b.stiffness_linear = from_double_v<P::LinearStiffness>(a.stiffness_linear);
+    b.stiffness_angular = from_double_v<P::AngularStiffness>(a.stiffness_angular);
+    for (int i = 0; i < 6; ++i) b.two_xi[i] = from_double<Q::Ratio>(a.two_xi[i]);
+    b.k_M = from_double<Q::Ratio>(a.k_M);
+  }
+  const auto& s = d.supervisor;
+  auto& t = c.supervisor;
+  t.following_error_limit = from_double<Q::Angle>(s.following_error_limit);
+  t.grasp_force_min = from_double<Q::Force>(s.grasp_force_min);
+  t.grasp_force_max = from_double<Q::Force>(s.grasp_force_max);
+  t.press_tolerance = from_double<Q::Force>(s.press_tolerance);
+  t.ft_force_range = from_double<Q::Force>(s.ft_force_range);
+  t.ft_moment_range = from_double<Q::Torque>(s.ft_moment_range);
+  t.ft_stale_cycles = s.ft_stale_cycles;
+  t.drive_timeout_cycles = s.drive_timeout_cycles;
+  t.enable_timeout_cycles = s.enable_timeout_cycles;
+  t.press_settle_cycles = s.press_settle_cycles;
+  t.press_timeout_cycles = s.press_timeout_cycles;
+  t.hold_torque_shift = s.hold_torque_shift;
+  t.singular_pivot_min = from_double<Q::Real>(s.singular_pivot_min);
+  c.period = from_double<P::Seconds>(d.period);
+  c.period_us = d.period_us;
+  c.model_hash = d.model_hash;
+  return c;
+}
+
+}  // namespace cograsp::control_setup

@@ -1,0 +1,83 @@
+// The admittance law produces the admittance it promises: with an ideal position loop (the robot is
+// where q_c says), a step wrench along one contact-frame axis moves Δz along that axis as the
+// second-order system (6) with the controller's own m_i (38), d_i = 2 ξ_i sqrt(k_i m_i) and k_i does,
+// and leaves the other axes alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "firmware/control/admittance.hpp"
+#include "firmware/num/scalar_double.hpp"
+#include "planner_host/control/controller_setup.hpp"
+
+namespace cograsp::control {
+namespace {
+
+using P = DoubleControl;
+using Q = P::Model;
+
+// x(t) of m x'' + d x' + k x = H from rest, overdamped (ξ > 1).
+double step_response(double H, double m, double d, double k, double t) {
+  const double w = std::sqrt(k / m), xi = d / (2 * std::sqrt(k * m)), s = std::sqrt(xi * xi - 1);
+  const double l1 = w * (-xi + s), l2 = w * (-xi - s);
+  return H / k * (1 + (l2 * std::exp(l1 * t) - l1 * std::exp(l2 * t)) / (l1 - l2));
+}
+
+TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
+  const planner::PlanScenario scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  const ControllerConfig<P> config = control_setup::double_config(scenario);
+  const RobotConfig<P>& c = config.robots[0];
+  const task::Vec6d q0 = scenario.robot(0).setup().initial_q_rad;
+  model::ChainKinematics<Q, 6> k0{};
+  model::forward_kinematics(c.chain, q0, k0);
+  tables::RobotReferenceT<Q> ref{};
+  ref.position = k0.tool.origin;
+  ref.rotation = k0.tool.rotation;
+
+  const double dt = config.period;
+  for (int axis = 0; axis < 6; ++axis) {
+    AdmittanceState<P> s{};
+    s.q_c = q0;
+    model::ToolWrench<Q> h{};
+    const double H = axis < 3 ? 10.0 : 0.5;  // N, N m
+    (axis < 3 ? h.force[axis] : h.moment[axis - 3]) = H;
+    const double k = axis < 3 ? c.stiffness_linear[axis] : c.stiffness_angular[axis - 3];
+    AdmittanceResult<P> a{};
+    double worst = 0, worst_discrete = 0, worst_other = 0, m = 0, d = 0;
+    double x = 0, v = 0;  // the same semi-implicit Euler on the scalar equation
+    int steps = 1;
+    for (int n = 0; n <= steps; ++n) {
+      admittance_step(c, ref, s, h, a);
+      if (n == 0) {
+        m = axis < 3 ? a.mass_linear[axis] : a.mass_angular[axis - 3];
+        d = c.two_xi[axis] * std::sqrt(k * m);
+        const double xi = d / (2 * std::sqrt(k * m)), slow = std::sqrt(k / m) * (xi - std::sqrt(xi * xi - 1));
+        steps = static_cast<int>(12 / slow / dt);  // until the slow pole has decayed to e^-12
+      }
+      const double z[6] = {a.position_error[0], a.position_error[1], a.position_error[2],
+                           a.rotation_error[0], a.rotation_error[1], a.rotation_error[2]};
+      worst = std::max(worst, std::abs(z[axis] - step_response(H, m, d, k, n * dt)));
+      worst_discrete = std::max(worst_discrete, std::abs(z[axis] - x));
+      v += dt * (H - d * v - k * x) / m;
+      x += dt * v;
+      for (int o = 0; o < 6; ++o)
+        if (o != axis) worst_other = std::max(worst_other, std::abs(z[o]));
+      integrate(s, a.ddq_c, dt);
+    }
+    std::printf(
+        "axis %d: m = %.4g, d = %.4g, k = %.4g: |Δz - scalar Euler| <= %.2e, |Δz - continuous| <= %.2e of the step\n",
+        axis + 1, m, d, k, worst_discrete / (H / k), worst / (H / k));
+    const double settled = axis < 3 ? a.position_error[axis] : a.rotation_error[axis - 3];
+    // Against the scalar recurrence: what is left is M_E changing as the pose moves and the
+    // frames turning. Against the continuous response: plus the discretisation, largest on the
+    // stiff wrist axes (fast pole times 400 µs up to 0.8).
+    EXPECT_LT(worst_discrete, 0.005 * H / k) << "axis " << axis << ", m = " << m << ", d = " << d;
+    EXPECT_LT(worst, 0.02 * H / k) << "axis " << axis << ", m = " << m << ", d = " << d;
+    EXPECT_NEAR(settled, H / k, 1e-3 * H / k) << "axis " << axis;
+    EXPECT_LT(worst_other, 0.01 * H / k) << "axis " << axis << ": the other axes moved";
+  }
+}
+
+}  // namespace
+}  // namespace cograsp::control

@@ -1,0 +1,258 @@
+// Every fault the supervisor knows, injected into a controller running the moderate paper plan: the
+// expected mode and reason code in the very cycle the condition holds, and outputs that stay within
+// the drive limits whatever the inputs (full-scale and garbage sensor values, huge following errors).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+
+#include "tests/support/control_replay.hpp"
+
+namespace cograsp::test {
+namespace {
+
+using control::Fault;
+using control::Mode;
+
+class Supervisor : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const char* d = std::getenv("COGRASP_PLAN_DIR");
+    if (d) replay_ = new ControlReplay(d);
+  }
+  static void TearDownTestSuite() {
+    delete replay_;
+    replay_ = nullptr;
+  }
+  void SetUp() override {
+    if (!replay_) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+    ASSERT_EQ(replay_->table_status, tables::TableError::ok);
+    config_ = replay_->fixed_config;
+    controller_ = std::make_unique<control::FixedController>(config_, *replay_->interpolator);
+    controller_->boot(tables::TableError::ok);
+  }
+
+  // Nominal cycles until the controller is in `mode` (and `extra` cycles more).
+  void run_until(Mode mode, int extra = 0) {
+    for (int n = 0; n < 20000 && controller_->mode() != mode; ++n) step(replay_->inputs(*controller_));
+    ASSERT_EQ(controller_->mode(), mode);
+    for (int n = 0; n < extra; ++n) step(replay_->inputs(*controller_));
+    ASSERT_EQ(controller_->fault().fault, Fault::none);
+  }
+
+  control::FixedCycleOutputs step(const control::FixedCycleInputs& in) {
+    control::FixedCycleOutputs out{};
+    controller_->step(in, out);
+    // Whatever happened: every torque within its drive's limit, zero when not powered.
+    for (int r = 0; r < 2; ++r)
+      for (int j = 0; j < 6; ++j) {
+        const auto t = out.drives[r][j].torque, lim = config_.robots[r].motor_torque_limit[j];
+        EXPECT_LE(t, lim);
+        EXPECT_GE(t, -lim);
+      }
+    return out;
+  }
+
+  // One cycle with the nominal inputs changed by `edit`; returns its outputs.
+  control::FixedCycleOutputs inject(const std::function<void(control::FixedCycleInputs&)>& edit) {
+    control::FixedCycleInputs in = replay_->inputs(*controller_);
+    edit(in);
+    return step(in);
+  }
+
+  void expect(Mode mode, Fault fault, int robot = -1, int channel = -1) {
+    EXPECT_EQ(controller_->mode(), mode) << control::describe(controller_->mode());
+    EXPECT_EQ(controller_->fault().fault, fault) << control::describe(controller_->fault().fault);
+    if (robot >= 0) {
+      EXPECT_EQ(controller_->fault().robot, robot);
+    }
+    if (channel >= 0) {
+      EXPECT_EQ(controller_->fault().channel, channel);
+    }
+    EXPECT_EQ(controller_->fault().cycle + 1, controller_->cycle()) << "latched in the last cycle";
+  }
+
+  static ControlReplay* replay_;
+  control::FixedControllerConfig config_{};
+  std::unique_ptr<control::FixedController> controller_;
+};
+
+ControlReplay* Supervisor::replay_ = nullptr;
+
+using FixedForce = hal::FixedFormats::Force;
+using FixedMoment = hal::FixedFormats::Torque;
+
+TEST_F(Supervisor, RefusesATableForOtherRobotsAndNeverEnables) {
+  control::FixedControllerConfig other = config_;
+  other.model_hash ^= 1;
+  tables::TableView view;
+  const tables::TableError e = control::open_table(other, replay_->table.data(), replay_->table.size(), view);
+  EXPECT_EQ(e, tables::TableError::model_mismatch);
+  control::FixedController c(other, *replay_->interpolator);
+  c.boot(e);
+  control::FixedCycleOutputs out{};
+  c.step(replay_->inputs(c), out);
+  EXPECT_EQ(c.mode(), Mode::refused);
+  EXPECT_EQ(c.fault().fault, Fault::table_refused);
+  EXPECT_EQ(c.fault().table_error, static_cast<int>(tables::TableError::model_mismatch));
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_FALSE(out.drives[0][j].enable);
+    EXPECT_EQ(out.drives[0][j].torque.raw, 0);
+  }
+}
+
+TEST_F(Supervisor, RunsThroughEveryModeWithoutAFault) {
+  run_until(Mode::tare);
+  run_until(Mode::press);
+  run_until(Mode::follow);
+  run_until(Mode::hold_end, 10);
+}
+
+TEST_F(Supervisor, DriveFaultQuickStops) {
+  run_until(Mode::follow, 100);
+  const auto out = inject([](auto& in) { in.drives[1][2].status = hal::DriveStatus::fault; });
+  expect(Mode::quick_stop, Fault::drive_fault, 1, 2);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_TRUE(out.drives[0][j].quick_stop);
+    EXPECT_EQ(out.drives[0][j].torque.raw, 0);
+  }
+}
+
+TEST_F(Supervisor, DriveLeavingOperationEnabledQuickStops) {
+  run_until(Mode::press, 5);
+  inject([](auto& in) { in.drives[0][5].status = hal::DriveStatus::disabled; });
+  expect(Mode::quick_stop, Fault::drive_fault, 0, 5);
+}
+
+TEST_F(Supervisor, DriveTimeoutAfterItsCycles) {
+  run_until(Mode::follow, 10);
+  for (std::uint32_t n = 1; n < config_.supervisor.drive_timeout_cycles; ++n) {
+    inject([](auto& in) { in.drives[0][1].fresh = false; });
+    ASSERT_EQ(controller_->mode(), Mode::follow) << n;
+  }
+  inject([](auto& in) { in.drives[0][1].fresh = false; });
+  expect(Mode::quick_stop, Fault::drive_timeout, 0, 1);
+}
+
+TEST_F(Supervisor, DrivesThatNeverEnable) {
+  for (std::uint32_t n = 0; n < config_.supervisor.enable_timeout_cycles; ++n) {
+    inject([](auto& in) { in.drives[1][4].status = hal::DriveStatus::enabling; });
+    ASSERT_EQ(controller_->mode(), Mode::enabling) << n;
+  }
+  inject([](auto& in) { in.drives[1][4].status = hal::DriveStatus::enabling; });
+  expect(Mode::quick_stop, Fault::enable_timeout);
+}
+
+TEST_F(Supervisor, SensorErrorHolds) {
+  run_until(Mode::follow, 50);
+  inject([](auto& in) { in.ft[1].error = true; });
+  expect(Mode::fault_hold, Fault::ft_error, 1, 0);
+}
+
+TEST_F(Supervisor, SensorSaturationHolds) {
+  run_until(Mode::press, 3);
+  inject([](auto& in) { in.ft[0].saturated = 1u << 4; });
+  expect(Mode::fault_hold, Fault::ft_saturated, 0, 4);
+}
+
+TEST_F(Supervisor, StaleSensorHolds) {
+  run_until(Mode::follow, 20);
+  const std::uint32_t frozen = replay_->inputs(*controller_).ft[1].counter - 1;  // the last one seen
+  for (std::uint32_t n = 0; n < config_.supervisor.ft_stale_cycles; ++n) {
+    inject([&](auto& in) { in.ft[1].counter = frozen; });
+    if (n + 1 < config_.supervisor.ft_stale_cycles) {
+      ASSERT_EQ(controller_->mode(), Mode::follow) << n;
+    }
+  }
+  expect(Mode::fault_hold, Fault::ft_stale, 1, 0);
+}
+
+TEST_F(Supervisor, GarbageSensorBitPatternsAreOutOfRange) {
+  run_until(Mode::follow, 20);
+  inject([](auto& in) { in.ft[0].force.y = FixedForce::from_raw(INT32_MIN); });
+  expect(Mode::fault_hold, Fault::ft_out_of_range, 0, 1);
+  // Held: q_c stands still and the torque limit is halved, whatever the sensor says next.
+  const auto q_c = controller_->robot(0).admittance.q_c;
+  const auto out = inject([](auto& in) {
+    in.ft[0].force.x = FixedForce::from_raw(INT32_MAX);
+    in.ft[0].moment.z = FixedMoment::from_raw(INT32_MIN);
+  });
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_EQ(controller_->robot(0).admittance.q_c[j], q_c[j]);
+    const auto half = num::shift_down(config_.robots[0].motor_torque_limit[j], 1);
+    EXPECT_LE(out.drives[0][j].torque, half);
+    EXPECT_GE(out.drives[0][j].torque, -half);
+  }
+}
+
+TEST_F(Supervisor, FullScaleMomentIsOutOfRange) {
+  run_until(Mode::press, 2);
+  inject([&](auto& in) {
+    in.ft[1].moment.y = num::to_fixed_as<FixedMoment>(num::to_double(config_.supervisor.ft_moment_range));
+  });
+  expect(Mode::fault_hold, Fault::ft_out_of_range, 1, 4);
+}
+
+TEST_F(Supervisor, HugeFollowingErrorHolds) {
+  run_until(Mode::follow, 30);
+  inject([](auto& in) { in.drives[0][2].position = hal::FixedFormats::MotorAngle::from_raw(INT32_MAX); });
+  expect(Mode::fault_hold, Fault::following_error, 0, 2);
+}
+
+TEST_F(Supervisor, FollowingErrorJustBeyondTheLimit) {
+  run_until(Mode::follow, 30);
+  const double G = 1 / replay_->double_config.robots[1].inverse_gear[3];
+  const double limit = replay_->double_config.supervisor.following_error_limit;
+  inject([&](auto& in) {
+    const double q = num::to_double(controller_->robot(1).admittance.q_c[3]);
+    in.drives[1][3].position = num::to_fixed_as<hal::FixedFormats::MotorAngle>((q - 1.02 * limit) * G);
+  });
+  expect(Mode::fault_hold, Fault::following_error, 1, 3);
+}
+
+TEST_F(Supervisor, GraspForceBelowTheSafetyBand) {
+  run_until(Mode::follow, 100);
+  inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(1.5 + 5.0); });  // 5 N after the bias
+  expect(Mode::fault_hold, Fault::grasp_force_low, 0, 0);
+}
+
+TEST_F(Supervisor, GraspForceAboveTheSafetyBand) {
+  run_until(Mode::hold_end);
+  inject([](auto& in) { in.ft[1].force.x = num::to_fixed_as<FixedForce>(300.0); });
+  expect(Mode::fault_hold, Fault::grasp_force_high, 1, 0);
+}
+
+TEST_F(Supervisor, CycleOverrunHolds) {
+  run_until(Mode::follow, 5);
+  inject([](auto& in) { in.timing.overrun = true; });
+  expect(Mode::fault_hold, Fault::cycle_overrun);
+}
+
+TEST_F(Supervisor, PressThatNeverReachesTheGraspForce) {
+  run_until(Mode::press);
+  for (std::uint32_t n = 1; n < config_.supervisor.press_timeout_cycles; ++n) {
+    inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
+    ASSERT_EQ(controller_->mode(), Mode::press) << n;
+  }
+  inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
+  expect(Mode::fault_hold, Fault::press_timeout);
+}
+
+TEST_F(Supervisor, SingularJacobianHolds) {
+  config_.supervisor.singular_pivot_min = num::to_fixed_as<control::FixedControl::Model::Real>(1.9);
+  run_until(Mode::tare);
+  run_until(Mode::press);
+  inject([](auto&) {});
+  expect(Mode::fault_hold, Fault::singular);
+}
+
+TEST_F(Supervisor, TheFirstFaultStaysLatched) {
+  run_until(Mode::follow, 10);
+  inject([](auto& in) { in.timing.overrun = true; });
+  inject([](auto& in) { in.drives[0][0].status = hal::DriveStatus::fault; });
+  EXPECT_EQ(controller_->fault().fault, Fault::cycle_overrun);
+  EXPECT_EQ(controller_->mode(), Mode::fault_hold);
+}
+
+}  // namespace
+}  // namespace cograsp::test

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <functional>
 
+#include "firmware/app/control_cycle.hpp"
 #include "tests/support/control_replay.hpp"
 
 namespace cograsp::test {
@@ -252,6 +253,68 @@ TEST_F(Supervisor, TheFirstFaultStaysLatched) {
   inject([](auto& in) { in.drives[0][0].status = hal::DriveStatus::fault; });
   EXPECT_EQ(controller_->fault().fault, Fault::cycle_overrun);
   EXPECT_EQ(controller_->mode(), Mode::fault_hold);
+}
+
+}  // namespace
+}  // namespace cograsp::test
+
+namespace cograsp::test {
+namespace {
+
+using H = hal::FixedFormats;
+
+// A loopback HAL: drives that are where they were commanded to hold (the replay's ideal position
+// loop), an F/T sensor that reads what the test sets, a clock that counts.
+struct LoopbackDrive : hal::Drive<H> {
+  hal::DriveFeedback<H> next{};
+  hal::DriveCommand<H> last{};
+  int commands = 0;
+  virtual ~LoopbackDrive() = default;
+  hal::DriveFeedback<H> feedback() override { return next; }
+  void command(const hal::DriveCommand<H>& c) override { last = c, ++commands; }
+};
+struct LoopbackFt : hal::FtSensor<H> {
+  hal::FtSample<H> next{};
+  virtual ~LoopbackFt() = default;
+  hal::FtSample<H> sample() override { return next; }
+};
+struct CountingClock : hal::CycleClock {
+  std::uint32_t cycle = 0;
+  virtual ~CountingClock() = default;
+  hal::CycleTiming wait_for_next_cycle() override { return {cycle++, false}; }
+};
+
+TEST(ControlCycle, ReadsEveryDeviceStepsAndWritesEveryDrive) {
+  const char* d = std::getenv("COGRASP_PLAN_DIR");
+  if (!d) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  const ControlReplay replay(d);
+  control::FixedController c(replay.fixed_config, *replay.interpolator);
+  c.boot(replay.table_status);
+  LoopbackDrive drives[2][6];
+  LoopbackFt ft[2];
+  CountingClock clock;
+  app::Hardware<control::FixedControl> hw{&clock, {}, {&ft[0], &ft[1]}};
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) hw.drives[r][j] = &drives[r][j];
+  for (int n = 0; n < 200; ++n) {
+    const control::FixedCycleInputs in = replay.inputs(c);
+    for (int r = 0; r < 2; ++r) {
+      for (int j = 0; j < 6; ++j) drives[r][j].next = in.drives[r][j];
+      ft[r].next = in.ft[r];
+    }
+    app::run_cycle(hw, c);
+  }
+  EXPECT_EQ(clock.cycle, 200u);
+  EXPECT_EQ(c.mode(), Mode::press);  // enabled, tared, pressing
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_EQ(drives[r][j].commands, 200);
+      EXPECT_TRUE(drives[r][j].last.enable);
+      EXPECT_EQ(drives[r][j].last.torque, c.robot(r).loop.motor_torque[j]);
+      EXPECT_EQ(c.robot(r).measured.q[j],
+                num::narrow<model::FixedQuantities::Angle>(drives[r][j].next.position *
+                                                           replay.fixed_config.robots[r].inverse_gear[j]));
+    }
 }
 
 }  // namespace

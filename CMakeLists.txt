@@ -43,6 +43,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(planner_host)
 add_subdirectory(tables/compiler)
+add_subdirectory(sim)
 option(COGRASP_CROSS "Also build the Cortex-M firmware trees (symbol checks, qemu tests)" ON)
 if(COGRASP_CROSS)
   include(cmake/firmware_cross_builds.cmake)

@@ -33,6 +33,9 @@ cograsp_test(tables_test
 cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp
   LIBS cograsp_controller_setup LABELS unit)
+cograsp_test(sim_test
+  SOURCES unit/sim/plant_test.cpp
+  LIBS cograsp_sim_plant cograsp_planner LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)
@@ -53,8 +56,10 @@ if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
 endif()
 
 # The controller on a whole paper plan and its table (made by the CLI tests' fixtures).
-add_executable(control_replay_test unit/control/fixed_vs_double_test.cpp unit/control/supervisor_test.cpp)
-target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_test_support GTest::gtest_main cograsp_warnings)
+add_executable(control_replay_test unit/control/fixed_vs_double_test.cpp unit/control/supervisor_test.cpp
+                                   unit/sim/sil_test.cpp)
+target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_sil cograsp_test_support GTest::gtest_main
+                      cograsp_warnings)
 gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
              FIXTURES_REQUIRED "plan_moderate;table_moderate")

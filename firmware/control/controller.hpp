@@ -66,11 +66,7 @@ class Controller {
   void boot(tables::TableError table) {
     mode_ = Mode::enabling;
     mode_cycles_ = UINT32_MAX;  // the first step makes it 0
-    if (table == tables::TableError::ok) {
-      tables::RobotReferenceT<Q> first[kRobots];
-      references_->at(0, first);
-      for (int r = 0; r < kRobots; ++r) press_target_[r] = first[r].normal_force;
-    } else {
+    if (table != tables::TableError::ok) {
       latch(Fault::table_refused, 0, 0);
       fault_.table_error = static_cast<std::uint8_t>(table);
     }
@@ -180,10 +176,9 @@ class Controller {
         break;
       case Mode::press: {
         bool settled = true;
-        for (int r = 0; r < kRobots; ++r) {
-          const Force e = robots_[r].normal_force - press_target_[r];
-          settled = settled && e < sc.press_tolerance && e > -sc.press_tolerance;
-        }
+        for (int r = 0; r < kRobots; ++r)
+          settled =
+              settled && robots_[r].normal_force > sc.press_force_min && robots_[r].normal_force < sc.press_force_max;
         settled_cycles_ = settled ? settled_cycles_ + 1 : 0;
         if (settled_cycles_ >= sc.press_settle_cycles)
           enter(Mode::follow);
@@ -283,7 +278,6 @@ class Controller {
   std::uint32_t mode_cycles_ = 0;
   std::uint32_t settled_cycles_ = 0;
   std::uint32_t sample_ = 0;
-  Force press_target_[kRobots]{};  // the first sample's planned f_N: the press is done when it is reached
 };
 
 }  // namespace cograsp::control

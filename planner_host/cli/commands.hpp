@@ -18,5 +18,6 @@ void add_check_command(CLI::App& app, Commands& commands);
 void add_plan_command(CLI::App& app, Commands& commands);
 void add_verify_command(CLI::App& app, Commands& commands);
 void add_table_command(CLI::App& app, Commands& commands);
+void add_sil_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

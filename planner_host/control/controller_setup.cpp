@@ -54,7 +54,8 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   s.following_error_limit = st.following_error_limit_rad;
   s.grasp_force_min = grasp->contact.normal_force_min_N * st.grasp_force_min_fraction;
   s.grasp_force_max = grasp->contact.normal_force_max_N * st.grasp_force_max_factor;
-  s.press_tolerance = st.press_tolerance_N;
+  s.press_force_min = grasp->contact.normal_force_min_N;
+  s.press_force_max = grasp->contact.normal_force_max_N;
   s.ft_force_range = st.ft_force_range_N;
   s.ft_moment_range = st.ft_moment_range_N_m;
   s.ft_stale_cycles = st.ft_stale_cycles;
@@ -98,7 +99,8 @@ control::ControllerConfig<control::FixedControl> fixed_config(
   t.following_error_limit = from_double<Q::Angle>(s.following_error_limit);
   t.grasp_force_min = from_double<Q::Force>(s.grasp_force_min);
   t.grasp_force_max = from_double<Q::Force>(s.grasp_force_max);
-  t.press_tolerance = from_double<Q::Force>(s.press_tolerance);
+  t.press_force_min = from_double<Q::Force>(s.press_force_min);
+  t.press_force_max = from_double<Q::Force>(s.press_force_max);
   t.ft_force_range = from_double<Q::Force>(s.ft_force_range);
   t.ft_moment_range = from_double<Q::Torque>(s.ft_moment_range);
   t.ft_stale_cycles = s.ft_stale_cycles;

@@ -15,8 +15,7 @@ struct ControllerSettings {
   double following_error_limit_rad = 0.05;
   double grasp_force_min_fraction = 0.25;  // safety band: f_min · this …
   double grasp_force_max_factor = 2.0;     // … to f_max · this
-  double press_tolerance_N = 5;
-  double ft_force_range_N = 400;  // assumed sensor ranges (JR3 class)
+  double ft_force_range_N = 400;           // assumed sensor ranges (JR3 class)
   double ft_moment_range_N_m = 40;
   unsigned ft_stale_cycles = 3;
   unsigned drive_timeout_cycles = 3;

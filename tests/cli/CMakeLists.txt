@@ -103,3 +103,13 @@ cograsp_cli_test(table_compile_too_tight EXIT 1
                  OUTPUT "no knot spacing of 1..64 samples reproduces the plan within the tolerances"
                  ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --acceleration-tol 1e-9)
 set_tests_properties(cli.table_compile_too_tight PROPERTIES FIXTURES_REQUIRED plan_joint)
+
+# The SIL bench on the moderate plan: exit 0 only if the grasp held.
+cograsp_cli_test(sil_paper_moderate EXIT 0 OUTPUT "\"grasp_held\": true"
+                 ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_moderate)
+set_tests_properties(cli.sil_paper_moderate PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
+cograsp_cli_test(sil_without_table EXIT 2 OUTPUT "table.bin: cannot open"
+                 ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_none)
+set_tests_properties(cli.sil_without_table PROPERTIES FIXTURES_REQUIRED plan_nojerk)

@@ -1,0 +1,7 @@
+# The SIL bench: the SUNDIALS plant and the lockstep loop around the firmware's controller.
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial)
+add_library(cograsp_sim_plant STATIC plant/plant.cpp plant/integrator.cpp)
+target_link_libraries(cograsp_sim_plant PUBLIC cograsp_firmware_headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                      PRIVATE cograsp_warnings)
+add_library(cograsp_sil STATIC bench/sil_bench.cpp)
+target_link_libraries(cograsp_sil PUBLIC cograsp_sim_plant cograsp_controller_setup PRIVATE cograsp_warnings)

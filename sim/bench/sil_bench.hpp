@@ -1,0 +1,50 @@
+// The software-in-the-loop run: the plant (sim/plant) integrated by CVODE between 400 µs ticks, and
+// at every tick the sensors sampled, the very firmware controller (fixed point, FixedController)
+// run through the simulation backend of hal/, and its torques held until the next tick.
+//
+// The robots start with their pads touching the object's faces at the path's start; the object
+// rests on a support until the controller starts following the table, then only the grasp holds it.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner_host/planner/plan_dir.hpp"
+
+namespace cograsp::sim {
+
+struct SilOptions {
+  double hold_s = 0.3;       // simulated after the table's end
+  double time_limit_s = 10;  // the whole run at most
+  double slip_threshold_m = 0.5e-3;
+  double ft_noise_N = 0.2;  // standard deviation of the F/T force noise (moment: 1/100 of it in N m)
+  double ft_bias_N = 1.5;   // constant sensor bias (the tare removes it)
+  double ft_resolution_N = 1.0 / 32;
+  int encoder_counts_per_rev = 1 << 17;
+  std::function<void(const std::string&)> progress;
+};
+
+struct SilSample {
+  double t;
+  int mode;
+  unsigned sample;
+  double fN[2], fN_measured[2], fT[2], penetration[2], slip[2];
+  double object[3];
+  double object_error;
+  double q[2][6], tau[2][6];
+};
+
+struct SilResult {
+  std::vector<SilSample> samples;
+  nlohmann::json summary;
+  bool held = false;  // no drop, slip below the threshold, no fault
+};
+
+SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
+
+// sil.csv, summary.json (and plots) into dir, atomically.
+void write_sil(const std::string& dir, const SilResult& result);
+
+}  // namespace cograsp::sim

@@ -1,0 +1,44 @@
+// CVODE (BDF, dense direct linear solver) over the plant, from one controller tick to the next. The
+// torques change at every tick, so the integrator restarts there (CVodeReInit) instead of stepping
+// across the jump; root functions stop it at contact onset and loss.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/plant/plant.hpp"
+
+namespace cograsp::sim {
+
+struct RootEvent {
+  double t;
+  int contact;  // 0 or 1
+  bool onset;   // true: contact made, false: lost
+};
+
+class Integrator {
+ public:
+  Integrator(const Plant& plant, const std::vector<double>& y0, double relative_tolerance = 1e-7);
+  ~Integrator();
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  // Integrates from time() to t_end; root events found on the way are appended.
+  void advance_to(double t_end, std::vector<RootEvent>& events);
+  double time() const { return t_; }
+  const double* state() const;
+  double* mutable_state();  // for an external change of the state; restart() afterwards
+  void restart();
+  long steps() const;
+
+ private:
+  const Plant* plant_;
+  void* context_ = nullptr;  // SUNContext
+  void* y_ = nullptr;        // N_Vector
+  void* matrix_ = nullptr;   // SUNMatrix
+  void* solver_ = nullptr;   // SUNLinearSolver
+  void* cvode_ = nullptr;
+  double t_ = 0;
+};
+
+}  // namespace cograsp::sim

@@ -1,0 +1,223 @@
+#include "sim/plant/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "firmware/model/jacobian.hpp"
+#include "firmware/model/mass_matrix.hpp"
+#include "firmware/model/rnea.hpp"
+#include "firmware/num/lu_solve.hpp"
+#include "firmware/num/scalar_double.hpp"
+
+namespace cograsp::sim {
+namespace {
+
+Vec3 load3(const double* y) {
+  return {y[0], y[1], y[2]};
+}
+
+Mat3 rotation_of_quaternion(const double* q) {
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double w = q[0] / n, x = q[1] / n, yy = q[2] / n, z = q[3] / n;
+  return {{{1 - 2 * (yy * yy + z * z), 2 * (x * yy - w * z), 2 * (x * z + w * yy)},
+           {2 * (x * yy + w * z), 1 - 2 * (x * x + z * z), 2 * (yy * z - w * x)},
+           {2 * (x * z - w * yy), 2 * (yy * z + w * x), 1 - 2 * (x * x + yy * yy)}}};
+}
+
+Pose compose(const Pose& a, const Pose& b) {
+  return {num::mul<double>(a.rotation, b.rotation), a.origin + a.rotation * b.origin};
+}
+
+struct RobotMotion {
+  model::ChainKinematics<Q, 6> kinematics;
+  Pose pad;                                 // world
+  Vec3 pad_velocity, pad_angular_velocity;  // world
+};
+
+RobotMotion robot_motion(const PlantRobot& r, const double* y) {
+  RobotMotion m{};
+  model::JointVector<double, 6> q{}, dq{};
+  for (int j = 0; j < 6; ++j) q[j] = y[j], dq[j] = y[6 + j];
+  model::forward_kinematics(r.chain, q, m.kinematics);
+  m.pad = compose(r.base_in_world, m.kinematics.tool);
+  model::Jacobian<Q, 6> J{};
+  model::jacobian(r.chain, m.kinematics, J);
+  Vec3 v{}, w{};
+  for (int j = 0; j < 6; ++j) v += num::scale(dq[j], J.linear[j]), w += num::scale(dq[j], J.angular[j]);
+  m.pad_velocity = r.base_in_world.rotation * v;
+  m.pad_angular_velocity = r.base_in_world.rotation * w;
+  return m;
+}
+
+}  // namespace
+
+Plant::Plant(const PlantSetup& setup) : setup_(setup) {
+  for (int r = 0; r < 2; ++r) {
+    frictionless_[r] = setup.robots[r].chain;
+    for (auto& d : frictionless_[r].drives) d.coulomb_positive = d.coulomb_negative = 0;
+  }
+}
+
+void Plant::set_joint_torques(const std::array<std::array<double, 6>, 2>& tau) {
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) {
+      const double lim = setup_.robots[r].joint_torque_limit[j];
+      tau_[r][j] = std::clamp(tau[r][j], -lim, lim);
+    }
+}
+
+Pose Plant::pad_pose(int robot, const double* y) const {
+  return robot_motion(setup_.robots[robot], y + robot * kRobotStates).pad;
+}
+
+Pose Plant::object_pose(const double* y) const {
+  return {rotation_of_quaternion(y + kObject + 3), load3(y + kObject)};
+}
+
+ContactState Plant::contact(int i, const double* y) const {
+  const ContactModel& cm = setup_.contact;
+  const RobotMotion rm = robot_motion(setup_.robots[i], y + i * kRobotStates);
+  const Pose obj = object_pose(y);
+  const Vec3 v_o = load3(y + kObject + 7), w_o = load3(y + kObject + 10);
+  const Pose face = compose(obj, setup_.object.faces[i]);
+  const Vec3 n = face.rotation.col(0), t1 = face.rotation.col(1), t2 = face.rotation.col(2);
+  ContactState c;
+  c.point = rm.pad.origin;
+  c.penetration_m = num::dot(face.origin - c.point, n);
+  const Vec3 v_rel = rm.pad_velocity - (v_o + num::cross(w_o, c.point - obj.origin));
+  const double rate = -num::dot(v_rel, n);
+  const Vec3 lateral = (c.point - face.origin) - num::scale(-c.penetration_m, n);
+  c.on_face = std::sqrt(num::dot(lateral, lateral)) < cm.face_half_width_m && c.penetration_m < cm.max_depth_m;
+  c.normal_force_N = c.on_face && c.penetration_m > 0
+                         ? std::max(0.0, cm.stiffness_N_m * c.penetration_m + cm.damping_N_s_m * rate)
+                         : 0.0;
+  c.tangential_velocity = v_rel - num::scale(num::dot(v_rel, n), n);
+
+  // LuGre in the face's tangent axes and about the normal (arc at 2/3 of the patch radius).
+  const double* z = y + kBristles + 3 * i;
+  const double r_eff = 2.0 / 3.0 * cm.patch_radius_m;
+  const double u[3] = {num::dot(v_rel, t1), num::dot(v_rel, t2), r_eff * num::dot(rm.pad_angular_velocity - w_o, n)};
+  const double speed = std::hypot(u[0], u[1]);
+  const bool touching = c.normal_force_N > 0;
+  for (int k = 0; k < 3; ++k) {
+    const double s = k < 2 ? speed : std::abs(u[2]);
+    // Without contact the bristles relax within a millisecond (a new contact starts unloaded).
+    c.bristle_rate[k] = touching ? u[k] - cm.sigma0_per_m * s * z[k] / cm.mu : -z[k] / 1e-3;
+  }
+  double f[3];
+  for (int k = 0; k < 3; ++k)
+    f[k] = -c.normal_force_N * (cm.sigma0_per_m * z[k] + cm.sigma1_s_per_m * c.bristle_rate[k]);
+  c.force_on_pad = num::scale(c.normal_force_N, n) + num::scale(f[0], t1) + num::scale(f[1], t2);
+  c.moment_on_pad = num::scale(r_eff * f[2], n);
+  c.tangential_force_N = std::hypot(f[0], f[1]);
+  return c;
+}
+
+void Plant::pad_wrench(int i, const double* y, Vec3& force, Vec3& moment) const {
+  const ContactState c = contact(i, y);
+  const Pose pad = pad_pose(i, y);
+  force = num::transpose_times(pad.rotation, c.force_on_pad);
+  moment = num::transpose_times(pad.rotation, c.moment_on_pad);
+}
+
+void Plant::derivatives(const double* y, double* ydot) const {
+  const ContactState c[2] = {contact(0, y), contact(1, y)};
+  for (int r = 0; r < 2; ++r) {
+    const PlantRobot& pr = setup_.robots[r];
+    const double* x = y + r * kRobotStates;
+    double* dx = ydot + r * kRobotStates;
+    const RobotMotion rm = robot_motion(pr, x);
+    // The wrench the tool exerts on the object, tool frame, about the contact point.
+    const Mat3 R_tool = num::mul<double>(pr.base_in_world.rotation, rm.kinematics.tool.rotation);
+    model::RneaInput<Q, 6> in{};
+    for (int j = 0; j < 6; ++j) in.q[j] = x[j], in.qd[j] = x[6 + j];
+    in.gravity = num::transpose_times(pr.base_in_world.rotation, setup_.gravity);
+    in.tool_wrench = {num::transpose_times(R_tool, -c[r].force_on_pad),
+                      num::transpose_times(R_tool, -c[r].moment_on_pad)};
+    model::JointVector<double, 6> bias{};
+    model::rnea(frictionless_[r], rm.kinematics.local, in, bias);
+    model::JointMatrix<double, 6> M{};
+    model::mass_matrix(pr.chain, rm.kinematics.local, M);
+    num::Matrix<double, 6, 6> A{};
+    num::Matrix<double, 6, 1> b{};
+    for (int i = 0; i < 6; ++i) {
+      const auto& d = pr.chain.drives[i];
+      const double qd = x[6 + i];
+      const double coulomb =
+          (qd >= 0 ? d.coulomb_positive : -d.coulomb_negative) * std::tanh(qd / pr.coulomb_velocity_scale);
+      b(i, 0) = tau_[r][i] - bias[i] - coulomb;
+      for (int k = 0; k < 6; ++k) A(i, k) = M[i][k];
+    }
+    num::lu_solve(A, b);
+    for (int j = 0; j < 6; ++j) dx[j] = x[6 + j], dx[6 + j] = b(j, 0);
+  }
+
+  // The object: Newton–Euler in the world frame; q' = ½ (0, ω) ⊗ q.
+  const double* o = y + kObject;
+  double* d = ydot + kObject;
+  for (int k = 0; k < 13; ++k) d[k] = 0;
+  if (!supported_) {
+    const Pose obj = object_pose(y);
+    const Vec3 v = load3(o + 7), w = load3(o + 10);
+    Vec3 F = num::scale(setup_.object.mass_kg, setup_.gravity), T{};
+    for (int i = 0; i < 2; ++i) {
+      const Vec3 f = -c[i].force_on_pad;
+      F += f;
+      T += num::cross(c[i].point - obj.origin, f) - c[i].moment_on_pad;
+    }
+    const Mat3 Th =
+        num::mul<double>(num::mul<double>(obj.rotation, setup_.object.inertia_kg_m2), num::transpose(obj.rotation));
+    num::Matrix<double, 3, 3> A{};
+    num::Matrix<double, 3, 1> b{};
+    const Vec3 rhs = T - num::cross(w, Th * w);
+    for (int i = 0; i < 3; ++i) {
+      b(i, 0) = rhs[i];
+      for (int k = 0; k < 3; ++k) A(i, k) = Th.m[i][k];
+    }
+    num::lu_solve(A, b);
+    for (int k = 0; k < 3; ++k) d[k] = v[k], d[7 + k] = F[k] / setup_.object.mass_kg, d[10 + k] = b(k, 0);
+    const double qw = o[3], qx = o[4], qy = o[5], qz = o[6];
+    d[3] = 0.5 * (-w.x * qx - w.y * qy - w.z * qz);
+    d[4] = 0.5 * (w.x * qw + w.y * qz - w.z * qy);
+    d[5] = 0.5 * (-w.x * qz + w.y * qw + w.z * qx);
+    d[6] = 0.5 * (w.x * qy - w.y * qx + w.z * qw);
+  }
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) ydot[kBristles + 3 * i + k] = c[i].bristle_rate[k];
+}
+
+void Plant::roots(const double* y, double* g) const {
+  // Over the face: the penetration; elsewhere a negative constant (no contact can start there).
+  for (int i = 0; i < 2; ++i) {
+    const ContactState c = contact(i, y);
+    g[i] = c.on_face ? c.penetration_m : -1.0;
+  }
+}
+
+double Plant::energy(const double* y) const {
+  double e = 0;
+  for (int r = 0; r < 2; ++r) {
+    const PlantRobot& pr = setup_.robots[r];
+    const double* x = y + r * kRobotStates;
+    const RobotMotion rm = robot_motion(pr, x);
+    model::JointMatrix<double, 6> M{};
+    model::mass_matrix(pr.chain, rm.kinematics.local, M);
+    for (int i = 0; i < 6; ++i)
+      for (int k = 0; k < 6; ++k) e += 0.5 * x[6 + i] * M[i][k] * x[6 + k];
+    for (int i = 0; i < 6; ++i) {
+      const Pose& f = rm.kinematics.frame[i];
+      const Vec3 com =
+          pr.base_in_world.origin + pr.base_in_world.rotation * (f.origin + f.rotation * pr.chain.bodies[i].com);
+      e -= pr.chain.bodies[i].mass * num::dot(setup_.gravity, com);
+    }
+  }
+  const Pose obj = object_pose(y);
+  const Vec3 v = load3(y + kObject + 7), w = load3(y + kObject + 10);
+  const Mat3 Th =
+      num::mul<double>(num::mul<double>(obj.rotation, setup_.object.inertia_kg_m2), num::transpose(obj.rotation));
+  e += 0.5 * setup_.object.mass_kg * num::dot(v, v) + 0.5 * num::dot(w, Th * w) -
+       setup_.object.mass_kg * num::dot(setup_.gravity, obj.origin);
+  return e;
+}
+
+}  // namespace cograsp::sim

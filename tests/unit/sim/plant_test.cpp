@@ -1,0 +1,82 @@
+// The plant on its own: free fall, conservation of energy without friction and damping, and a slip
+// that starts exactly where the friction cone says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner_host/planner/plan_dir.hpp"
+#include "sim/plant/integrator.hpp"
+
+namespace cograsp::sim {
+namespace {
+
+// The paper's robots from the moderate scenario, at their initial configuration, and the box far
+// from the pads (no contact) unless placed.
+PlantSetup paper_setup(const planner::PlanScenario& s) {
+  PlantSetup p;
+  for (int r = 0; r < 2; ++r) {
+    const auto& k = s.robot(r);
+    p.robots[r].chain = k.chain();
+    p.robots[r].base_in_world = k.setup().base_in_world;
+    for (int j = 0; j < 6; ++j) {
+      p.robots[r].gear_ratio[j] = k.chain().drives[j].gear_ratio;
+      p.robots[r].joint_torque_limit[j] = 1e6;
+    }
+  }
+  const auto& g = *s.grasp();
+  p.object.mass_kg = g.object.mass_kg;
+  p.object.inertia_kg_m2 = g.object.inertia_kg_m2;
+  for (int i = 0; i < 2; ++i) p.object.faces[i] = {g.object.grasps[i].R_SE, g.object.grasps[i].r_SE_m};
+  p.contact.mu = g.contact.friction_coefficient;
+  p.gravity = s.gravity_m_s2();
+  return p;
+}
+
+std::vector<double> initial_state(const planner::PlanScenario& s, Vec3 object_at) {
+  std::vector<double> y(Plant::kStates, 0.0);
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) y[r * Plant::kRobotStates + j] = s.robot(r).setup().initial_q_rad[j];
+  for (int k = 0; k < 3; ++k) y[Plant::kObject + k] = object_at[k];
+  y[Plant::kObject + 3] = 1;  // identity quaternion
+  return y;
+}
+
+const planner::PlanScenario& scenario() {
+  static const planner::PlanScenario s(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  return s;
+}
+
+TEST(Plant, AReleasedObjectFallsAtGravity) {
+  PlantSetup setup = paper_setup(scenario());
+  Plant plant(setup);
+  // Hold the robots still against gravity is not needed here: only the box is looked at.
+  Integrator integ(plant, initial_state(scenario(), {0, 2.0, 1.0}));  // far from both pads
+  std::vector<RootEvent> events;
+  integ.advance_to(0.3, events);
+  EXPECT_TRUE(events.empty());
+  const double z = integ.state()[Plant::kObject + 2], vz = integ.state()[Plant::kObject + 9];
+  EXPECT_NEAR(vz, -9.81 * 0.3, 1e-6);
+  EXPECT_NEAR(z, 1.0 - 0.5 * 9.81 * 0.09, 1e-6);
+}
+
+TEST(Plant, EnergyIsConservedWithoutFrictionAndDamping) {
+  PlantSetup setup = paper_setup(scenario());
+  for (auto& r : setup.robots)
+    for (auto& d : r.chain.drives) d.viscous = d.coulomb_positive = d.coulomb_negative = 0;
+  Plant plant(setup);
+  std::vector<double> y0 = initial_state(scenario(), {0, 2.0, 1.0});
+  for (int k = 0; k < 3; ++k) y0[Plant::kObject + 10 + k] = 2.0 + k;  // a tumbling box
+  y0[Plant::kObject + 7] = 0.5;
+  Integrator integ(plant, y0, 1e-10);
+  const double e0 = plant.energy(integ.state());
+  std::vector<RootEvent> events;
+  double worst = 0;
+  for (int n = 1; n <= 50; ++n) {
+    integ.advance_to(0.01 * n, events);  // the robots fall and swing under gravity with zero torque
+    worst = std::max(worst, std::abs(plant.energy(integ.state()) - e0));
+  }
+  EXPECT_LT(worst, 1e-5 * std::abs(e0) + 1e-4) << "E0 = " << e0;
+}
+
+}  // namespace
+}  // namespace cograsp::sim

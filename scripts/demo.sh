@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: the paper's cooperative-grasping task checked and planned (DP3, both jerk limits),
-# with plots, and compiled into the controller's interpolation tables. The SIL run joins here.
+# with plots, compiled into the controller's interpolation tables, and the moderate plan run on the
+# firmware controller against the simulated robots and box (SIL).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/setup.sh
@@ -19,6 +20,8 @@ for case in moderate fast; do
   "$cli" table compile "$out/paper_${case}" 2>/dev/null | head -n 1
   "$cli" table verify "$out/paper_${case}/table.bin" --plan "$out/paper_${case}" | tail -n 1
 done
+echo "== paper_moderate: SIL run of the firmware controller (fixed point) on the simulated robots and box"
+"$cli" sil examples/paper_moderate.yaml --plan "$out/paper_moderate" --out "$out/sil_moderate" | head -n -1
 echo
 echo "Plans, trajectories (400 us samples) and plots:"
-ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.*
+ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.* "$out"/sil_moderate/*

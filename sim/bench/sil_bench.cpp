@@ -230,7 +230,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
                  {"simulated_s", integ.time()},
                  {"wall_s", wall},
                  {"realtime_factor", integ.time() / wall},
+                 {"rhs_evaluations", Integrator::rhs_evaluations()},
                  {"cvode_steps", integ.steps()},
+                 {"cvode_factorizations", integ.setups()},
                  {"contact_events", static_cast<int>(events.size())}};
   res.held = released && !dropped && slip_max < opt.slip_threshold_m && f.fault == control::Fault::none &&
              controller.mode() == control::Mode::hold_end;

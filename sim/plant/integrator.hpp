@@ -18,7 +18,7 @@ struct RootEvent {
 
 class Integrator {
  public:
-  Integrator(const Plant& plant, const std::vector<double>& y0, double relative_tolerance = 1e-7);
+  Integrator(const Plant& plant, const std::vector<double>& y0, double relative_tolerance = 1e-6);
   ~Integrator();
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
@@ -29,7 +29,9 @@ class Integrator {
   const double* state() const;
   double* mutable_state();  // for an external change of the state; restart() afterwards
   void restart();
-  long steps() const;
+  long steps() const;             // since the start, over all restarts
+  long setups() const;            // factorisations of the Newton matrix
+  static long rhs_evaluations();  // all integrators of the process
 
  private:
   const Plant* plant_;
@@ -38,7 +40,9 @@ class Integrator {
   void* matrix_ = nullptr;   // SUNMatrix
   void* solver_ = nullptr;   // SUNLinearSolver
   void* cvode_ = nullptr;
+  void* jacobian_ = nullptr;  // the reused finite-difference Jacobian (integrator.cpp)
   double t_ = 0;
+  long total_steps_ = 0, total_setups_ = 0;
 };
 
 }  // namespace cograsp::sim

@@ -10,6 +10,14 @@
 #include "firmware/num/scalar_double.hpp"
 
 namespace cograsp::sim {
+
+// A robot's kinematics at one state, computed once per evaluation of the plant.
+struct RobotMotion {
+  model::ChainKinematics<Q, 6> kinematics;
+  Pose pad;                                 // world
+  Vec3 pad_velocity, pad_angular_velocity;  // world
+};
+
 namespace {
 
 Vec3 load3(const double* y) {
@@ -27,12 +35,6 @@ Mat3 rotation_of_quaternion(const double* q) {
 Pose compose(const Pose& a, const Pose& b) {
   return {num::mul<double>(a.rotation, b.rotation), a.origin + a.rotation * b.origin};
 }
-
-struct RobotMotion {
-  model::ChainKinematics<Q, 6> kinematics;
-  Pose pad;                                 // world
-  Vec3 pad_velocity, pad_angular_velocity;  // world
-};
 
 RobotMotion robot_motion(const PlantRobot& r, const double* y) {
   RobotMotion m{};
@@ -75,8 +77,12 @@ Pose Plant::object_pose(const double* y) const {
 }
 
 ContactState Plant::contact(int i, const double* y) const {
-  const ContactModel& cm = setup_.contact;
   const RobotMotion rm = robot_motion(setup_.robots[i], y + i * kRobotStates);
+  return contact_with(i, rm, y);
+}
+
+ContactState Plant::contact_with(int i, const RobotMotion& rm, const double* y) const {
+  const ContactModel& cm = setup_.contact;
   const Pose obj = object_pose(y);
   const Vec3 v_o = load3(y + kObject + 7), w_o = load3(y + kObject + 10);
   const Pose face = compose(obj, setup_.object.faces[i]);
@@ -121,12 +127,13 @@ void Plant::pad_wrench(int i, const double* y, Vec3& force, Vec3& moment) const 
 }
 
 void Plant::derivatives(const double* y, double* ydot) const {
-  const ContactState c[2] = {contact(0, y), contact(1, y)};
+  const RobotMotion motion[2] = {robot_motion(setup_.robots[0], y), robot_motion(setup_.robots[1], y + kRobotStates)};
+  const ContactState c[2] = {contact_with(0, motion[0], y), contact_with(1, motion[1], y)};
   for (int r = 0; r < 2; ++r) {
     const PlantRobot& pr = setup_.robots[r];
     const double* x = y + r * kRobotStates;
     double* dx = ydot + r * kRobotStates;
-    const RobotMotion rm = robot_motion(pr, x);
+    const RobotMotion& rm = motion[r];
     // The wrench the tool exerts on the object, tool frame, about the contact point.
     const Mat3 R_tool = num::mul<double>(pr.base_in_world.rotation, rm.kinematics.tool.rotation);
     model::RneaInput<Q, 6> in{};

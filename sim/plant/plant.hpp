@@ -69,6 +69,8 @@ struct ContactState {
   double tangential_force_N = 0;
 };
 
+struct RobotMotion;  // plant.cpp
+
 class Plant {
  public:
   static constexpr int kRobotStates = 12;
@@ -98,6 +100,8 @@ class Plant {
   double energy(const double* y) const;
 
  private:
+  ContactState contact_with(int i, const RobotMotion& motion, const double* y) const;
+
   PlantSetup setup_;
   std::array<model::Chain<Q, 6>, 2> frictionless_;  // the chains without Coulomb friction
   std::array<std::array<double, 6>, 2> tau_{};

@@ -5,3 +5,4 @@ target_link_libraries(cograsp_sim_plant PUBLIC cograsp_firmware_headers SUNDIALS
                       PRIVATE cograsp_warnings)
 add_library(cograsp_sil STATIC bench/sil_bench.cpp)
 target_link_libraries(cograsp_sil PUBLIC cograsp_sim_plant cograsp_controller_setup PRIVATE cograsp_warnings)
+target_compile_definitions(cograsp_sil PRIVATE COGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -40,7 +40,7 @@ struct SupervisorConfig {
   using Q = typename P::Model;
   typename Q::Angle following_error_limit;             // |q_c - q| beyond it: fault
   typename Q::Force grasp_force_min, grasp_force_max;  // safety band of the measured f_N while carrying
-  typename Q::Force press_force_min, press_force_max;  // press is done when f_N stays in this band (the plan's)
+  typename Q::Force press_force_min, press_force_max;  // press is done when f_N stays in this band
   typename Q::Force ft_force_range;                    // |f| at or beyond it counts as out of range
   typename Q::Torque ft_moment_range;
   std::uint32_t ft_stale_cycles;        // F/T counter unchanged this many cycles: stale

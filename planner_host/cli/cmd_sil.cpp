@@ -11,6 +11,8 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   struct Options {
     std::string scenario, plan, out;
     double hold = 0.3;
+    double geometric_error = -1;
+    bool plots = true;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -19,15 +21,22 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--plan", o->plan, "Plan directory with table.bin (cograsp plan, cograsp table compile)")->required();
   cmd->add_option("--out", o->out, "Output directory: sil.csv, summary.json")->required();
   cmd->add_option("--hold", o->hold, "Seconds simulated after the table's end")->capture_default_str();
+  cmd->add_option("--geometric-error", o->geometric_error,
+                  "Metres the simulated robots are off their model (bases; joints by a tenth); "
+                  "default: the scenario's sil.geometric_error_m")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("!--no-plots", o->plots, "Skip sil.png");
   cmd->callback([&commands, o] {
     commands.action = [o] {
       const planner::PlanDirectory plan = planner::read_plan_directory(o->plan);
       sim::SilOptions opt;
       opt.hold_s = o->hold;
+      opt.geometric_error_m = o->geometric_error;
       opt.progress = [](const std::string& m) { std::cerr << "sil: " << m << '\n'; };
       try {
         const sim::SilResult r = sim::run_sil(plan, opt);
         sim::write_sil(o->out, r);
+        if (o->plots && !sim::write_sil_plots(o->out)) std::cerr << "sil: warning: no plots (python3-matplotlib?)\n";
         std::cout << r.summary.dump(2) << "\n-> " << o->out << "/sil.csv, " << o->out << "/summary.json\n";
         return r.held ? 0 : 1;
       } catch (const io::InputError&) {

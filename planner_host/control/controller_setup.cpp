@@ -55,7 +55,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   s.grasp_force_min = grasp->contact.normal_force_min_N * st.grasp_force_min_fraction;
   s.grasp_force_max = grasp->contact.normal_force_max_N * st.grasp_force_max_factor;
   s.press_force_min = grasp->contact.normal_force_min_N;
-  s.press_force_max = grasp->contact.normal_force_max_N;
+  s.press_force_max = s.grasp_force_max;  // enough to hold, not more than the safety band allows
   s.ft_force_range = st.ft_force_range_N;
   s.ft_moment_range = st.ft_moment_range_N_m;
   s.ft_stale_cycles = st.ft_stale_cycles;

@@ -112,7 +112,7 @@ PathSpec read_path(const YamlNode& n) {
 Scenario load_scenario(const std::string& file) {
   const YamlNode root = YamlNode::load_file(file);
   root.expect_keys({"scenario", "mode", "description", "gravity_m_s2", "robots", "object", "contact", "path", "power_W",
-                    "planner", "admittance"});
+                    "planner", "admittance", "sil"});
   Scenario s;
   s.file = file;
   s.name = root["scenario"].as_string();
@@ -151,6 +151,21 @@ Scenario load_scenario(const std::string& file) {
   if (!(s.power_min_W < 0 && s.power_max_W > 0)) throw power.error("expected min < 0 < max (rest must be feasible)");
 
   read_planner(root, s.planner);
+
+  if (root.has("sil")) {
+    const YamlNode n = root["sil"];
+    n.expect_keys(
+        {"slip_threshold_m", "contact_stiffness_N_m", "contact_damping_N_s_m", "geometric_error_m", "ft_noise_N"});
+    if (n.has("slip_threshold_m")) s.sil.slip_threshold_m = positive(n["slip_threshold_m"]);
+    if (n.has("contact_stiffness_N_m")) s.sil.contact_stiffness_N_m = positive(n["contact_stiffness_N_m"]);
+    if (n.has("contact_damping_N_s_m")) s.sil.contact_damping_N_s_m = positive(n["contact_damping_N_s_m"]);
+    for (auto [key, target] :
+         {std::pair{"geometric_error_m", &s.sil.geometric_error_m}, std::pair{"ft_noise_N", &s.sil.ft_noise_N}}) {
+      if (!n.has(key)) continue;
+      *target = n[key].as_double();
+      if (!(*target >= 0)) throw n[key].error("must be >= 0");
+    }
+  }
   return s;
 }
 

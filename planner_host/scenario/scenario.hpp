@@ -81,6 +81,15 @@ struct AdmittanceSettings {
   Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
 };
 
+// The SIL bench's plant and its verdict (docs/sil.md).
+struct SilSettings {
+  double slip_threshold_m = 0.5e-3;    // the grasp held only if slip stays below it
+  double contact_stiffness_N_m = 2e5;  // pad and sensor compliance
+  double contact_damping_N_s_m = 400;
+  double geometric_error_m = 0;  // the simulated robots off their model
+  double ft_noise_N = 0.2;       // F/T force noise, standard deviation
+};
+
 struct Scenario {
   std::string file;
   std::string name;
@@ -93,6 +102,7 @@ struct Scenario {
   double power_max_W = 0;
   PlannerSettings planner;
   AdmittanceSettings admittance;
+  SilSettings sil;
 };
 
 // Reads and validates a scenario; file names inside are relative to the scenario's folder.

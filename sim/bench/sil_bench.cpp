@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -11,9 +12,12 @@
 
 #include "firmware/app/control_cycle.hpp"
 #include "firmware/control/fixed_controller.hpp"
+#include "firmware/model/jacobian.hpp"
 #include "firmware/num/fixed_host.hpp"
+#include "firmware/num/lu_solve.hpp"
 #include "hal/sim/sim_devices.hpp"
 #include "planner_host/control/controller_setup.hpp"
+#include "planner_host/math/so3.hpp"
 #include "planner_host/planner/plan.hpp"
 #include "sim/plant/integrator.hpp"
 #include "tables/compiler/table_compiler.hpp"
@@ -38,9 +42,56 @@ PlantSetup plant_setup(const planner::PlanScenario& s) {
   p.object.mass_kg = g.object.mass_kg;
   p.object.inertia_kg_m2 = g.object.inertia_kg_m2;
   for (int i = 0; i < 2; ++i) p.object.faces[i] = {g.object.grasps[i].R_SE, g.object.grasps[i].r_SE_m};
-  p.contact.mu = g.contact.friction_coefficient;
+  p.contact.friction.mu = g.contact.friction_coefficient;
+  p.contact.stiffness_N_m = g.sil.contact_stiffness_N_m;
+  p.contact.damping_N_s_m = g.sil.contact_damping_N_s_m;
   p.gravity = s.gravity_m_s2();
   return p;
+}
+
+// The plant's robots off the model: base offsets of `e` and joint origins off by up to e/10, drawn
+// from a fixed seed so that runs repeat.
+void perturb(PlantSetup& p, double e) {
+  if (e <= 0) return;
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto direction = [&] {
+    Vec3 d{u(rng), u(rng), u(rng)};
+    const double n = std::sqrt(num::dot(d, d));
+    return num::scale(1.0 / n, d);
+  };
+  for (PlantRobot& r : p.robots) {
+    r.base_in_world.origin += num::scale(e, direction());
+    for (auto& j : r.chain.joints) j.origin += num::scale(0.1 * e * std::abs(u(rng)), direction());
+  }
+}
+
+// Newton's method on the plant's own (true) kinematics: the configuration that puts robot r's pad at
+// `target` (world).
+bool touch(const PlantRobot& r, const Pose& target, std::array<double, 6>& q) {
+  for (int it = 0; it < 100; ++it) {
+    model::JointVector<double, 6> qv{};
+    for (int j = 0; j < 6; ++j) qv[j] = q[j];
+    model::ChainKinematics<Q, 6> k{};
+    model::forward_kinematics(r.chain, qv, k);
+    const Mat3 R = num::mul<double>(r.base_in_world.rotation, k.tool.rotation);
+    const Vec3 p = r.base_in_world.origin + r.base_in_world.rotation * k.tool.origin;
+    const Vec3 dp = target.origin - p;
+    const Vec3 dr = math::log_so3(num::mul<double>(target.rotation, num::transpose(R)));
+    if (std::max(std::sqrt(num::dot(dp, dp)), std::sqrt(num::dot(dr, dr))) < 1e-11) return true;
+    model::Jacobian<Q, 6> J{};
+    model::jacobian(r.chain, k, J);
+    num::Matrix<double, 6, 6> A{};
+    num::Matrix<double, 6, 1> b{};
+    for (int j = 0; j < 6; ++j) {
+      const Vec3 lin = r.base_in_world.rotation * J.linear[j], ang = r.base_in_world.rotation * J.angular[j];
+      for (int i = 0; i < 3; ++i) A(i, j) = lin[i], A(i + 3, j) = ang[i];
+    }
+    for (int i = 0; i < 3; ++i) b(i, 0) = dp[i], b(i + 3, 0) = dr[i];
+    num::lu_solve(A, b);
+    for (int j = 0; j < 6; ++j) q[j] += b(j, 0);
+  }
+  return false;
 }
 
 // The pad point in the object frame: its drift from where the grasp began is the slip.
@@ -75,7 +126,11 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   controller.boot(table_status);
 
   // The plant, and the start: the object at the path's start, the pads touching its faces.
-  Plant plant(plant_setup(scenario));
+  PlantSetup setup = plant_setup(scenario);
+  const double geometric_error = opt.geometric_error_m >= 0 ? opt.geometric_error_m : grasp.sil.geometric_error_m;
+  const double ft_noise = grasp.sil.ft_noise_N, slip_threshold = grasp.sil.slip_threshold_m;
+  perturb(setup, geometric_error);
+  Plant plant(setup);
   std::vector<double> y0(Plant::kStates, 0.0);
   const auto start = scenario.task_model()->object_path().kinematics(0);
   tables::RobotReference first[2];
@@ -83,12 +138,11 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   for (int r = 0; r < 2; ++r) {
     const scenario::Pose face{num::mul<double>(start.R, grasp.object.grasps[r].R_SE),
                               start.r + start.R * grasp.object.grasps[r].r_SE_m};
-    task::Vec6d q_d0{};
-    for (int j = 0; j < 6; ++j) q_d0[j] = num::to_double(first[r].q[j]);
-    const task::IkResult ik = scenario.robot(r).solve(face, q_d0);
-    if (!ik.converged)
+    std::array<double, 6> q{};
+    for (int j = 0; j < 6; ++j) q[j] = num::to_double(first[r].q[j]);
+    if (!touch(setup.robots[r], face, q))
       throw std::runtime_error("sil: no touching start configuration for robot " + std::to_string(r + 1));
-    for (int j = 0; j < 6; ++j) y0[r * Plant::kRobotStates + j] = ik.q[j];
+    for (int j = 0; j < 6; ++j) y0[r * Plant::kRobotStates + j] = q[j];
   }
   for (int k = 0; k < 3; ++k) y0[Plant::kObject + k] = start.r[k];
   {
@@ -141,9 +195,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
       auto& s = ft[r].reading;
       for (int k = 0; k < 3; ++k) {
         s.force[k] = num::to_fixed_as<H::Force>(
-            quantize(f[k] + opt.ft_bias_N * (k == 0 ? 1 : -0.5) + opt.ft_noise_N * noise(rng), opt.ft_resolution_N));
-        s.moment[k] = num::to_fixed_as<H::Torque>(
-            quantize(m[k] + 0.01 * opt.ft_noise_N * noise(rng), 0.01 * opt.ft_resolution_N));
+            quantize(f[k] + opt.ft_bias_N * (k == 0 ? 1 : -0.5) + ft_noise * noise(rng), opt.ft_resolution_N));
+        s.moment[k] =
+            num::to_fixed_as<H::Torque>(quantize(m[k] + 0.01 * ft_noise * noise(rng), 0.01 * opt.ft_resolution_N));
       }
       s.counter = n;
     }
@@ -217,12 +271,13 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   const bool dropped = lost_contact || pose_error_max > 0.05;
   const control::FaultRecord& f = controller.fault();
   res.summary = {{"scenario", grasp.name},
+                 {"geometric_error_m", geometric_error},
                  {"plan", plan.dir},
                  {"contacts", contacts},
                  {"fN_band_N", {lo, hi}},
                  {"fN_out_of_bounds_s", out_s},
                  {"slip_max_m", slip_max},
-                 {"slip_threshold_m", opt.slip_threshold_m},
+                 {"slip_threshold_m", slip_threshold},
                  {"dropped", dropped},
                  {"object_pose_error_max_m", pose_error_max},
                  {"final_mode", control::describe(controller.mode())},
@@ -234,7 +289,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
                  {"cvode_steps", integ.steps()},
                  {"cvode_factorizations", integ.setups()},
                  {"contact_events", static_cast<int>(events.size())}};
-  res.held = released && !dropped && slip_max < opt.slip_threshold_m && f.fault == control::Fault::none &&
+  res.held = released && !dropped && slip_max < slip_threshold && f.fault == control::Fault::none &&
              controller.mode() == control::Mode::hold_end;
   res.summary["grasp_held"] = res.held;
   return res;
@@ -265,6 +320,12 @@ void write_sil(const std::string& dir, const SilResult& r) {
   }
   planner::write_file_atomically(dir + "/sil.csv", csv.str());
   planner::write_file_atomically(dir + "/summary.json", r.summary.dump(2) + "\n");
+}
+
+bool write_sil_plots(const std::string& dir) {
+  const std::string cmd =
+      "/usr/bin/python3 '" + std::string(COGRASP_SOURCE_DIR) + "/scripts/plot_sil.py' '" + dir + "'";
+  return std::system(cmd.c_str()) == 0;
 }
 
 }  // namespace cograsp::sim

@@ -19,6 +19,10 @@ struct SilOptions {
   double hold_s = 0.3;       // simulated after the table's end
   double time_limit_s = 10;  // the whole run at most
   double slip_threshold_m = 0.5e-3;
+  // Geometric errors of the plant's robots against the controller's model: each base offset by this
+  // much (a fixed pseudo-random direction per robot) and each joint origin by up to a tenth of it.
+  // The paper's uncalibrated robots were off by up to 10 mm.
+  double geometric_error_m = 0;
   double ft_noise_N = 0.2;  // standard deviation of the F/T force noise (moment: 1/100 of it in N m)
   double ft_bias_N = 1.5;   // constant sensor bias (the tare removes it)
   double ft_resolution_N = 1.0 / 32;
@@ -44,7 +48,9 @@ struct SilResult {
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 
-// sil.csv, summary.json (and plots) into dir, atomically.
+// sil.csv and summary.json into dir, atomically.
 void write_sil(const std::string& dir, const SilResult& result);
+// sil.png by scripts/plot_sil.py; false (with the script's message) when matplotlib is missing.
+bool write_sil_plots(const std::string& dir);
 
 }  // namespace cograsp::sim

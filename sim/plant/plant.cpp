@@ -108,11 +108,10 @@ ContactState Plant::contact_with(int i, const RobotMotion& rm, const double* y) 
   for (int k = 0; k < 3; ++k) {
     const double s = k < 2 ? speed : std::abs(u[2]);
     // Without contact the bristles relax within a millisecond (a new contact starts unloaded).
-    c.bristle_rate[k] = touching ? u[k] - cm.sigma0_per_m * s * z[k] / cm.mu : -z[k] / 1e-3;
+    c.bristle_rate[k] = touching ? cm.friction.bristle_rate(z[k], u[k], s) : -z[k] / 1e-3;
   }
   double f[3];
-  for (int k = 0; k < 3; ++k)
-    f[k] = -c.normal_force_N * (cm.sigma0_per_m * z[k] + cm.sigma1_s_per_m * c.bristle_rate[k]);
+  for (int k = 0; k < 3; ++k) f[k] = cm.friction.force(c.normal_force_N, z[k], c.bristle_rate[k]);
   c.force_on_pad = num::scale(c.normal_force_N, n) + num::scale(f[0], t1) + num::scale(f[1], t2);
   c.moment_on_pad = num::scale(r_eff * f[2], n);
   c.tangential_force_N = std::hypot(f[0], f[1]);

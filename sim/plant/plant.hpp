@@ -13,6 +13,7 @@
 
 #include "firmware/model/chain.hpp"
 #include "firmware/model/quantities.hpp"
+#include "sim/plant/lugre.hpp"
 
 namespace cograsp::sim {
 
@@ -29,14 +30,11 @@ struct PlantRobot {
   double coulomb_velocity_scale = 0.01;        // rad/s: the drives' Coulomb friction as tanh(q'/this)
 };
 
-// Load-proportional LuGre (Canudas de Wit et al.): F = f_N (σ0 z + σ1 z'), z' = v - σ0 |v| z / μ,
-// so the sticking deflection stays below μ / σ0 and the friction limit is μ f_N exactly.
+// The penalty normal force and the friction (lugre.hpp) of a pad on a face.
 struct ContactModel {
   double stiffness_N_m = 2e5;  // pad and sensor compliance
   double damping_N_s_m = 400;
-  double mu = 0.479;
-  double sigma0_per_m = 2e4;      // bristle stiffness per newton of normal force
-  double sigma1_s_per_m = 20;     // bristle damping per newton of normal force
+  LuGre friction;
   double patch_radius_m = 0.015;  // torsional friction acts at 2/3 of it (uniform pressure disc)
   // The face is finite: the pad touches it only within this distance of the face's origin and less
   // deep than max_depth_m (beyond, the pad is past the face, not in it).

@@ -107,9 +107,16 @@ set_tests_properties(cli.table_compile_too_tight PROPERTIES FIXTURES_REQUIRED pl
 # The SIL bench on the moderate plan: exit 0 only if the grasp held.
 cograsp_cli_test(sil_paper_moderate EXIT 0 OUTPUT "\"grasp_held\": true"
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
-                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_moderate)
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_moderate --no-plots)
 set_tests_properties(cli.sil_paper_moderate PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 cograsp_cli_test(sil_without_table EXIT 2 OUTPUT "table.bin: cannot open"
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_none)
 set_tests_properties(cli.sil_without_table PROPERTIES FIXTURES_REQUIRED plan_nojerk)
+# The fast plan on robots 10 mm off their model (the paper's uncalibrated robots): the grasp holds
+# but the normal force leaves the 80…120 N band (issue 8; the summary says by how much and how long).
+cograsp_cli_test(sil_paper_fast_geometric_error EXIT 0
+                 OUTPUT "\"fN_out_of_bounds_s\": (0\\.0*[1-9]|[1-9]).*\"geometric_error_m\": 0\\.01.*\"grasp_held\": true"
+                 ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_fast_error --geometric-error 0.01 --no-plots)
+set_tests_properties(cli.sil_paper_fast_geometric_error PROPERTIES FIXTURES_REQUIRED "plan_fast;table_fast")

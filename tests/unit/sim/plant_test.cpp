@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "planner_host/planner/plan_dir.hpp"
 #include "sim/plant/integrator.hpp"
@@ -27,7 +28,7 @@ PlantSetup paper_setup(const planner::PlanScenario& s) {
   p.object.mass_kg = g.object.mass_kg;
   p.object.inertia_kg_m2 = g.object.inertia_kg_m2;
   for (int i = 0; i < 2; ++i) p.object.faces[i] = {g.object.grasps[i].R_SE, g.object.grasps[i].r_SE_m};
-  p.contact.mu = g.contact.friction_coefficient;
+  p.contact.friction.mu = g.contact.friction_coefficient;
   p.gravity = s.gravity_m_s2();
   return p;
 }
@@ -76,6 +77,48 @@ TEST(Plant, EnergyIsConservedWithoutFrictionAndDamping) {
     worst = std::max(worst, std::abs(plant.energy(integ.state()) - e0));
   }
   EXPECT_LT(worst, 1e-5 * std::abs(e0) + 1e-4) << "E0 = " << e0;
+}
+
+// A block pressed on a plane with f_N, pulled by a tangential load that grows slowly: it sticks
+// (moving only by the bristles' elastic deflection, below μ/σ0) until the load passes μ f_N, and
+// slides from there. The integration is explicit with a step far below the bristle time constants.
+TEST(LuGre, SlipStartsExactlyWhereTheLoadPassesMuTimesTheNormalForce) {
+  const LuGre friction;
+  const double fN = 100, m = 1.6, ramp = 20;  // N, kg, N/s
+  const double dt = 1e-6;
+  double x = 0, v = 0, z = 0, load_at_slip = -1;
+  for (double t = 0; t < 4 && load_at_slip < 0; t += dt) {
+    const double load = ramp * t;
+    const double rate = friction.bristle_rate(z, v, std::abs(v));
+    const double f = friction.force(fN, z, rate);
+    v += dt * (load + f) / m;
+    x += dt * v;
+    z += dt * rate;
+    if (v > 1e-3) load_at_slip = load;  // sliding at 1 mm/s
+  }
+  const double limit = friction.mu * fN;
+  std::printf("slides at a load of %.3f N, mu f_N = %.3f N\n", load_at_slip, limit);
+  EXPECT_NEAR(load_at_slip, limit, 0.01 * limit) << "slides at " << load_at_slip << " N, μ f_N = " << limit;
+  EXPECT_LT(x, 5e-3) << "no creep before the limit";
+}
+
+TEST(LuGre, StuckContactHoldsWithoutCreepBelowTheLimit) {
+  const LuGre friction;
+  const double fN = 100, m = 1.6, load = 0.95 * friction.mu * fN, dt = 1e-6;
+  double x = 0, v = 0, z = 0, x_at_1s = 0;
+  for (int n = 0; n < 2000000; ++n) {  // 2 s; the load comes as a step at t = 0
+    const double rate = friction.bristle_rate(z, v, std::abs(v));
+    v += dt * (load + friction.force(fN, z, rate)) / m;
+    x += dt * v;
+    z += dt * rate;
+    if (n == 999999) x_at_1s = x;
+  }
+  // The step makes the block jump a little while the bristles load up; then it stands: the bristles
+  // carry the load at σ0 f_N z = load, and nothing creeps in the second second.
+  EXPECT_NEAR(friction.sigma0_per_m * fN * z, load, 1e-6 * load);
+  EXPECT_LT(std::abs(x - x_at_1s), 1e-9);
+  EXPECT_LT(std::abs(v), 1e-9);
+  EXPECT_LT(x, 1e-3);
 }
 
 }  // namespace

@@ -167,9 +167,11 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> noise(0.0, 1.0);
   const double count_rad = 2 * M_PI / opt.encoder_counts_per_rev;
+  const double dt = fconfig.period_us * 1e-6;
+  const double alpha = 1 - std::exp(-2 * M_PI * opt.ft_filter_hz * dt);  // low-pass per tick
+  Vec3 filtered_f[2]{}, filtered_m[2]{};
   auto quantize = [](double x, double step) { return step * std::nearbyint(x / step); };
 
-  const double dt = fconfig.period_us * 1e-6;
   const std::vector<double> plan_s = plan.trajectory.column("s");
   SilResult res;
   std::vector<RootEvent> events;
@@ -192,6 +194,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
       }
       Vec3 f, m;
       plant.pad_wrench(r, y, f, m);
+      filtered_f[r] += num::scale(alpha, f - filtered_f[r]);
+      filtered_m[r] += num::scale(alpha, m - filtered_m[r]);
+      f = filtered_f[r], m = filtered_m[r];
       auto& s = ft[r].reading;
       for (int k = 0; k < 3; ++k) {
         s.force[k] = num::to_fixed_as<H::Force>(

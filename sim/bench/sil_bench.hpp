@@ -26,6 +26,7 @@ struct SilOptions {
   double ft_noise_N = 0.2;  // standard deviation of the F/T force noise (moment: 1/100 of it in N m)
   double ft_bias_N = 1.5;   // constant sensor bias (the tare removes it)
   double ft_resolution_N = 1.0 / 32;
+  double ft_filter_hz = 500;  // the sensor's own first-order low-pass, sampled at the controller rate
   int encoder_counts_per_rev = 1 << 17;
   std::function<void(const std::string&)> progress;
 };

@@ -47,7 +47,7 @@ struct SupervisorConfig {
   std::uint32_t drive_timeout_cycles;   // drive feedback not fresh this many cycles: timeout
   std::uint32_t enable_timeout_cycles;  // drives not all enabled after this many cycles
   std::uint32_t tare_cycles_log2;       // F/T bias: the mean of 2^n samples before pressing
-  std::uint32_t press_settle_cycles;    // f_N within tolerance this many cycles ends the press
+  std::uint32_t press_settle_cycles;    // f_N inside the press band this many cycles ends the press
   std::uint32_t press_timeout_cycles;
   std::int32_t hold_torque_shift;       // in hold the torque limit is the drive limit / 2^shift
   typename Q::Real singular_pivot_min;  // J^-1's smallest pivot below it: singular

@@ -73,32 +73,44 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
   const std::uint32_t s = std::min(sample, hd.sample_count - 1);
   const std::uint32_t knot = std::min(s / hd.knot_spacing, hd.knot_count - 2);
   const std::uint32_t phase = s - knot * hd.knot_spacing;  // 0..spacing
-  const HermiteWeights w = hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
+  // With a knot at every sample the stored values are the reference (what the Hermite gives at
+  // τ = 0, bit for bit); the choice is the table's, not the sample's: every cycle does the same.
+  const bool every_sample = hd.knot_spacing == 1;
+  const HermiteWeights w = every_sample ? HermiteWeights{} : hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
+  auto evaluate = [&](int r, int signal, std::int32_t(&x)[kMaxOrders][kMaxComponents]) {
+    if (every_sample) {
+      const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(signal)];
+      for (int k = 0; k < sp.outputs; ++k)
+        for (int c = 0; c < sp.components; ++c) x[k][c] = view_->raw(s, r, signal, k, c);
+    } else {
+      interpolate_signal(*view_, h_, w, knot, r, signal, x);
+    }
+  };
   for (int r = 0; r < hd.robots; ++r) {
     RobotReference& ref = out[r];
     std::int32_t x[kMaxOrders][kMaxComponents];
-    interpolate_signal(*view_, h_, w, knot, r, 0, x);
+    evaluate(r, 0, x);
     for (int j = 0; j < 6; ++j) {
       ref.q[j] = as<FQ::Angle>(x[0][j]);
       ref.dq[j] = as<FQ::AngularVelocity>(x[1][j]);
       ref.ddq[j] = as<FQ::AngularAcceleration>(x[2][j]);
     }
-    interpolate_signal(*view_, h_, w, knot, r, 1, x);
+    evaluate(r, 1, x);
     ref.position = {as<FQ::Length>(x[0][0]), as<FQ::Length>(x[0][1]), as<FQ::Length>(x[0][2])};
     ref.velocity = {as<FQ::LinearVelocity>(x[1][0]), as<FQ::LinearVelocity>(x[1][1]), as<FQ::LinearVelocity>(x[1][2])};
     ref.acceleration = {as<FQ::LinearAcceleration>(x[2][0]), as<FQ::LinearAcceleration>(x[2][1]),
                         as<FQ::LinearAcceleration>(x[2][2])};
-    interpolate_signal(*view_, h_, w, knot, r, 2, x);
+    evaluate(r, 2, x);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) ref.rotation.m[i][j] = as<FQ::Real>(x[0][3 * i + j]);
-    interpolate_signal(*view_, h_, w, knot, r, 3, x);
+    evaluate(r, 3, x);
     ref.angular_velocity = {as<FQ::AngularVelocity>(x[0][0]), as<FQ::AngularVelocity>(x[0][1]),
                             as<FQ::AngularVelocity>(x[0][2])};
     ref.angular_acceleration = {as<FQ::AngularAcceleration>(x[1][0]), as<FQ::AngularAcceleration>(x[1][1]),
                                 as<FQ::AngularAcceleration>(x[1][2])};
     ref.normal_force = FQ::Force::from_raw(0);
     if (hd.contact) {
-      interpolate_signal(*view_, h_, w, knot, r, 4, x);
+      evaluate(r, 4, x);
       ref.normal_force = as<FQ::Force>(x[0][0]);
     }
   }

@@ -189,6 +189,36 @@ TEST(TableInterpolation, ReproducesPolynomialsAndKeepsTheHermiteBound) {
   }
 }
 
+// A knot at every sample (the paper plans' tables) reads the stored values; at a knot the Hermite
+// path gives exactly the same, so both paths agree bit for bit where they meet.
+TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
+  const SmallTable every = small_table(2, true, {1, 0}), every_other = small_table(2, true, {2, 0});
+  TableView a, b;
+  ASSERT_EQ(a.open(every.bytes.data(), every.bytes.size(), every.expected), TableError::ok);
+  ASSERT_EQ(b.open(every_other.bytes.data(), every_other.bytes.size(), every_other.expected), TableError::ok);
+  const TableInterpolator ia(a), ib(b);
+  RobotReference ra[2], rb[2];
+  for (std::uint32_t i = 0; i < a.header().sample_count; i += 2) {
+    ia.at(i, ra);
+    ib.at(i, rb);
+    for (int r = 0; r < 2; ++r) {
+      for (int j = 0; j < 6; ++j) {
+        ASSERT_EQ(ra[r].q[j], rb[r].q[j]) << i;
+        ASSERT_EQ(ra[r].dq[j], rb[r].dq[j]) << i;
+        ASSERT_EQ(ra[r].ddq[j], rb[r].ddq[j]) << i;
+        ASSERT_EQ(ra[r].q[j], model::FixedQuantities::Angle::from_raw(a.raw(i, r, 0, 0, j)));
+      }
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(ra[r].position[c], rb[r].position[c]);
+        ASSERT_EQ(ra[r].acceleration[c], rb[r].acceleration[c]);
+        ASSERT_EQ(ra[r].angular_acceleration[c], rb[r].angular_acceleration[c]);
+        for (int d = 0; d < 3; ++d) ASSERT_EQ(ra[r].rotation.m[c][d], rb[r].rotation.m[c][d]);
+      }
+      ASSERT_EQ(ra[r].normal_force, rb[r].normal_force);
+    }
+  }
+}
+
 TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
   const SmallTable t = small_table(1, false, {16, 1});
   TableView v;

@@ -156,6 +156,10 @@ void Integrator::advance_to(double t_end, std::vector<RootEvent>& events) {
   CVodeGetNumLinSolvSetups(cvode_, &ls);
   total_steps_ += n, total_setups_ += ls;
   restart();
+  // The first step after a restart: a twentieth of the tick instead of CVODE's own, much smaller
+  // estimate (10 % fewer instructions per simulated second, counted with callgrind; a quarter of the
+  // tick is too long and is rejected).
+  check(CVodeSetInitStep(cvode_, 0.05 * (t_end - t_)), "CVodeSetInitStep");
   check(CVodeSetStopTime(cvode_, t_end), "CVodeSetStopTime");
   N_Vector y = static_cast<N_Vector>(y_);
   while (t_ < t_end) {

@@ -35,7 +35,7 @@ cograsp_test(control_test
   LIBS cograsp_controller_setup LABELS unit)
 cograsp_test(sim_test
   SOURCES unit/sim/plant_test.cpp
-  LIBS cograsp_sim_plant cograsp_planner LABELS unit)
+  LIBS cograsp_sil LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
   LIBS cograsp_robot LABELS unit)

@@ -27,6 +27,8 @@ namespace {
 
 using H = hal::FixedFormats;
 
+}  // namespace
+
 PlantSetup plant_setup(const planner::PlanScenario& s) {
   PlantSetup p;
   for (int r = 0; r < 2; ++r) {
@@ -48,6 +50,8 @@ PlantSetup plant_setup(const planner::PlanScenario& s) {
   p.gravity = s.gravity_m_s2();
   return p;
 }
+
+namespace {
 
 // The plant's robots off the model: base offsets of `e` and joint origins off by up to e/10, drawn
 // from a fixed seed so that runs repeat.
@@ -290,7 +294,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
                  {"simulated_s", integ.time()},
                  {"wall_s", wall},
                  {"realtime_factor", integ.time() / wall},
-                 {"rhs_evaluations", Integrator::rhs_evaluations()},
+                 {"rhs_evaluations", integ.rhs_evaluations()},
                  {"cvode_steps", integ.steps()},
                  {"cvode_factorizations", integ.setups()},
                  {"contact_events", static_cast<int>(events.size())}};

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planner_host/planner/plan_dir.hpp"
+#include "sim/plant/plant.hpp"
 
 namespace cograsp::sim {
 
@@ -46,6 +47,10 @@ struct SilResult {
   nlohmann::json summary;
   bool held = false;  // no drop, slip below the threshold, no fault
 };
+
+// The plant of a cooperative-grasping scenario: its robots as the model has them (drive torque
+// limits from the scenario), the box and its faces, the contact of the scenario's `sil` section.
+PlantSetup plant_setup(const planner::PlanScenario& scenario);
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 

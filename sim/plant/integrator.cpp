@@ -21,17 +21,16 @@ namespace {
 struct JacobianCache {
   const Plant* plant = nullptr;
   std::vector<double> J;  // column-major, kStates²
-  double t_built = -1;
   double t_last_call = -1;
   long uses = 0;
+  long evaluations = 0;  // of the plant, by CVODE and by the differences here
 };
 constexpr long kJacobianReuse = 25;
 
-long g_rhs_evals = 0;
-
 int rhs(realtype, N_Vector y, N_Vector ydot, void* user) {
-  ++g_rhs_evals;
-  static_cast<const JacobianCache*>(user)->plant->derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  auto* c = static_cast<JacobianCache*>(user);
+  ++c->evaluations;
+  c->plant->derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return 0;
 }
 
@@ -51,10 +50,10 @@ int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix Jm, void* user, N_Ve
       const double keep = yv[j];
       yv[j] = keep + d;
       c->plant->derivatives(yv, f1);
+      ++c->evaluations;
       yv[j] = keep;
       for (int i = 0; i < n; ++i) c->J[j * n + i] = (f1[i] - f0[i]) / d;
     }
-    c->t_built = t;
     c->uses = 0;
   }
   for (int j = 0; j < n; ++j) {
@@ -96,7 +95,7 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
   for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
   check(CVodeSVtolerances(mem, rtol, atol), "CVodeSVtolerances");
   N_VDestroy(atol);
-  jacobian_ = new JacobianCache{plant_, {}, -1, -1, 0};
+  jacobian_ = new JacobianCache{plant_, {}, -1, 0, 0};
   check(CVodeSetUserData(mem, jacobian_), "CVodeSetUserData");
   SUNMatrix A = SUNDenseMatrix(Plant::kStates, Plant::kStates, ctx);
   matrix_ = A;
@@ -126,16 +125,12 @@ const double* Integrator::state() const {
   return N_VGetArrayPointer(static_cast<N_Vector>(y_));
 }
 
-double* Integrator::mutable_state() {
-  return N_VGetArrayPointer(static_cast<N_Vector>(y_));
-}
-
 void Integrator::restart() {
   check(CVodeReInit(cvode_, t_, static_cast<N_Vector>(y_)), "CVodeReInit");
 }
 
-long Integrator::rhs_evaluations() {
-  return g_rhs_evals;
+long Integrator::rhs_evaluations() const {
+  return static_cast<const JacobianCache*>(jacobian_)->evaluations;
 }
 
 long Integrator::steps() const {

@@ -27,11 +27,10 @@ class Integrator {
   void advance_to(double t_end, std::vector<RootEvent>& events);
   double time() const { return t_; }
   const double* state() const;
-  double* mutable_state();  // for an external change of the state; restart() afterwards
   void restart();
-  long steps() const;             // since the start, over all restarts
-  long setups() const;            // factorisations of the Newton matrix
-  static long rhs_evaluations();  // all integrators of the process
+  long steps() const;            // since the start, over all restarts
+  long setups() const;           // factorisations of the Newton matrix
+  long rhs_evaluations() const;  // of the plant, the Jacobian's differences included
 
  private:
   const Plant* plant_;

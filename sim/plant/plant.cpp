@@ -97,7 +97,6 @@ ContactState Plant::contact_with(int i, const RobotMotion& rm, const double* y) 
   c.normal_force_N = c.on_face && c.penetration_m > 0
                          ? std::max(0.0, cm.stiffness_N_m * c.penetration_m + cm.damping_N_s_m * rate)
                          : 0.0;
-  c.tangential_velocity = v_rel - num::scale(num::dot(v_rel, n), n);
 
   // LuGre in the face's tangent axes and about the normal (arc at 2/3 of the patch radius).
   const double* z = y + kBristles + 3 * i;

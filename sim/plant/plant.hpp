@@ -56,13 +56,12 @@ struct PlantSetup {
 };
 
 struct ContactState {
-  double penetration_m = 0;    // > 0: the pad is inside the face
-  bool on_face = false;        // the pad point is over the face (within its extent)
-  double normal_force_N = 0;   // >= 0
-  Vec3 force_on_pad{};         // world
-  Vec3 moment_on_pad{};        // world, about the contact point
-  Vec3 point{};                // the pad's contact point, world
-  Vec3 tangential_velocity{};  // pad relative to the object, world
+  double penetration_m = 0;   // > 0: the pad is inside the face
+  bool on_face = false;       // the pad point is over the face (within its extent)
+  double normal_force_N = 0;  // >= 0
+  Vec3 force_on_pad{};        // world
+  Vec3 moment_on_pad{};       // world, about the contact point
+  Vec3 point{};               // the pad's contact point, world
   std::array<double, 3> bristle_rate{};
   double tangential_force_N = 0;
 };

@@ -24,7 +24,6 @@ class TableInterpolator {
   explicit TableInterpolator(const TableView& view);
 
   const TableView& view() const { return *view_; }
-  const TimeStep& knot_interval() const { return h_; }
 
   std::uint32_t sample_count() const { return view_->header().sample_count; }
 

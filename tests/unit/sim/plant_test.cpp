@@ -6,30 +6,17 @@
 #include <cstdio>
 
 #include "planner_host/planner/plan_dir.hpp"
+#include "sim/bench/sil_bench.hpp"
 #include "sim/plant/integrator.hpp"
 
 namespace cograsp::sim {
 namespace {
 
-// The paper's robots from the moderate scenario, at their initial configuration, and the box far
-// from the pads (no contact) unless placed.
+// The paper's robots from the moderate scenario as the SIL bench builds them, at their initial
+// configuration, and the box far from the pads (no contact) unless placed.
 PlantSetup paper_setup(const planner::PlanScenario& s) {
-  PlantSetup p;
-  for (int r = 0; r < 2; ++r) {
-    const auto& k = s.robot(r);
-    p.robots[r].chain = k.chain();
-    p.robots[r].base_in_world = k.setup().base_in_world;
-    for (int j = 0; j < 6; ++j) {
-      p.robots[r].gear_ratio[j] = k.chain().drives[j].gear_ratio;
-      p.robots[r].joint_torque_limit[j] = 1e6;
-    }
-  }
-  const auto& g = *s.grasp();
-  p.object.mass_kg = g.object.mass_kg;
-  p.object.inertia_kg_m2 = g.object.inertia_kg_m2;
-  for (int i = 0; i < 2; ++i) p.object.faces[i] = {g.object.grasps[i].R_SE, g.object.grasps[i].r_SE_m};
-  p.contact.friction.mu = g.contact.friction_coefficient;
-  p.gravity = s.gravity_m_s2();
+  PlantSetup p = plant_setup(s);
+  for (auto& r : p.robots) r.joint_torque_limit.fill(1e6);  // zero torque is commanded anyway
   return p;
 }
 

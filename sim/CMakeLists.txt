@@ -1,6 +1,6 @@
 # The SIL bench: the SUNDIALS plant and the lockstep loop around the firmware's controller.
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial)
-add_library(cograsp_sim_plant STATIC plant/plant.cpp plant/integrator.cpp)
+add_library(cograsp_sim_plant STATIC plant/plant.cpp plant/integrator.cpp plant/dense_lu_solver.cpp)
 target_link_libraries(cograsp_sim_plant PUBLIC cograsp_firmware_headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       PRIVATE cograsp_warnings)
 add_library(cograsp_sil STATIC bench/sil_bench.cpp)

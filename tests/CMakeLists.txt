@@ -34,7 +34,7 @@ cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp
   LIBS cograsp_controller_setup LABELS unit)
 cograsp_test(sim_test
-  SOURCES unit/sim/plant_test.cpp
+  SOURCES unit/sim/plant_test.cpp unit/sim/dense_lu_test.cpp
   LIBS cograsp_sil LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp

@@ -2,7 +2,6 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
@@ -11,13 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "sim/plant/dense_lu_solver.hpp"
+
 namespace cograsp::sim {
 namespace {
 
 // The Jacobian by forward differences, reused across ticks: CVODE restarts at every tick (the
 // torques jump) and would otherwise rebuild it each time, 43 plant evaluations for one tick's 20.
 // A stale Jacobian only slows Newton's convergence; when CVODE asks again within the same tick (a
-// convergence failure) or after kJacobianTicks, it is rebuilt.
+// convergence failure) or after kJacobianReuse setups, it is rebuilt.
 struct JacobianCache {
   const Plant* plant = nullptr;
   std::vector<double> J;  // column-major, kStates²
@@ -34,32 +35,39 @@ int rhs(realtype, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix Jm, void* user, N_Vector tmp1, N_Vector, N_Vector) {
-  auto* c = static_cast<JacobianCache*>(user);
+void update_jacobian(JacobianCache& c, double* y, const double* f0, double* f1) {
   constexpr int n = Plant::kStates;
-  const bool again = t == c->t_last_call;
-  c->t_last_call = t;
-  if (c->J.empty() || again || ++c->uses > kJacobianReuse) {
-    c->J.assign(n * n, 0.0);
-    double* yv = N_VGetArrayPointer(y);
-    const double* f0 = N_VGetArrayPointer(fy);
-    double* f1 = N_VGetArrayPointer(tmp1);
-    for (int j = 0; j < n; ++j) {
-      const double scale = j >= Plant::kBristles ? 1e-4 : 1.0;
-      const double d = 1.5e-8 * std::max(std::abs(yv[j]), scale);
-      const double keep = yv[j];
-      yv[j] = keep + d;
-      c->plant->derivatives(yv, f1);
-      ++c->evaluations;
-      yv[j] = keep;
-      for (int i = 0; i < n; ++i) c->J[j * n + i] = (f1[i] - f0[i]) / d;
-    }
-    c->uses = 0;
-  }
+  c.J.assign(n * n, 0.0);
   for (int j = 0; j < n; ++j) {
-    double* col = SUNDenseMatrix_Column(Jm, j);
-    for (int i = 0; i < n; ++i) col[i] = c->J[j * n + i];
+    const double scale = j >= Plant::kBristles ? 1e-4 : 1.0;
+    const double d = 1.5e-8 * std::max(std::abs(y[j]), scale);
+    const double keep = y[j];
+    y[j] = keep + d;
+    c.plant->derivatives(y, f1);
+    ++c.evaluations;
+    y[j] = keep;
+    for (int i = 0; i < n; ++i) c.J[j * n + i] = (f1[i] - f0[i]) / d;
   }
+  c.uses = 0;
+}
+
+// The Newton matrix A = I − γJ, written directly: CVODE's default keeps its own copy of J and scales
+// it into A in two more passes (11 % of a SIL run's instructions). jok false: CVODE holds J to be
+// stale, and it is rebuilt unless it has served fewer than kJacobianReuse setups.
+int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok, booleantype* jcur, realtype gamma,
+                  void* user, N_Vector tmp1, N_Vector, N_Vector) {
+  auto* c = static_cast<JacobianCache*>(user);
+  if (!jok) {
+    const bool again = t == c->t_last_call;
+    c->t_last_call = t;
+    if (c->J.empty() || again || ++c->uses > kJacobianReuse)
+      update_jacobian(*c, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), N_VGetArrayPointer(tmp1));
+  }
+  *jcur = !jok;
+  constexpr int n = Plant::kStates;
+  double* a = SUNDenseMatrix_Data(A);  // column-major, like J
+  for (int k = 0; k < n * n; ++k) a[k] = -gamma * c->J[k];
+  for (int i = 0; i < n; ++i) a[i * n + i] += 1.0;
   return 0;
 }
 
@@ -99,10 +107,10 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
   check(CVodeSetUserData(mem, jacobian_), "CVodeSetUserData");
   SUNMatrix A = SUNDenseMatrix(Plant::kStates, Plant::kStates, ctx);
   matrix_ = A;
-  SUNLinearSolver LS = SUNLinSol_Dense(y, A, ctx);
+  SUNLinearSolver LS = make_dense_lu_solver<Plant::kStates>(ctx);
   solver_ = LS;
   check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
-  check(CVodeSetJacFn(mem, jacobian), "CVodeSetJacFn");
+  check(CVodeSetLinSysFn(mem, linear_system), "CVodeSetLinSysFn");
   // The step size ramps up after every restart; refactorising the Newton matrix at every 30 %
   // change of γ (the default) would cost more than the plant itself.
   check(CVodeSetDeltaGammaMaxLSetup(mem, 2.0), "CVodeSetDeltaGammaMaxLSetup");

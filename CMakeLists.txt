@@ -13,6 +13,12 @@ include(cmake/warnings.cmake)
 add_library(cograsp_firmware_headers INTERFACE)
 target_include_directories(cograsp_firmware_headers INTERFACE ${PROJECT_SOURCE_DIR})
 
+if(CMAKE_CROSSCOMPILING)
+  # Each object's stack use and call graph (<object>.ci) for the worst-case stack depth
+  # (scripts/stack_depth.py); it does not change the code.
+  add_compile_options(-fcallgraph-info=su)
+endif()
+
 add_subdirectory(tables)
 add_subdirectory(firmware)
 

@@ -7,6 +7,10 @@ target_link_libraries(cograsp_firmware_model PUBLIC cograsp_firmware_headers PRI
 add_library(cograsp_firmware_control STATIC control/fixed_controller.cpp)
 target_link_libraries(cograsp_firmware_control PUBLIC cograsp_firmware_model cograsp_tables_reader PRIVATE cograsp_warnings)
 
+# A recorded run replayed through the controller: the same code in the image and on the host.
+add_library(cograsp_firmware_replay STATIC app/replay.cpp)
+target_link_libraries(cograsp_firmware_replay PUBLIC cograsp_firmware_control PRIVATE cograsp_warnings)
+
 if(CMAKE_CROSSCOMPILING)
   add_subdirectory(targets)
 endif()

@@ -31,8 +31,8 @@ cograsp_test(tables_test
   SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp
   LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(control_test
-  SOURCES unit/control/admittance_test.cpp
-  LIBS cograsp_controller_setup LABELS unit)
+  SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp
+  LIBS cograsp_controller_setup cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
   SOURCES unit/sim/plant_test.cpp unit/sim/dense_lu_test.cpp
   LIBS cograsp_sil LABELS unit)

@@ -15,8 +15,15 @@ struct Hardware {
   hal::FtSensor<H>* ft[control::kRobots];
 };
 
-template <class P, class R>
-void run_cycle(Hardware<P>& hw, control::Controller<P, R>& controller) {
+// Recording is off unless a recorder is given: it sees each cycle's inputs and outputs (the SIL
+// bench's recording for the replay in the image, firmware/app/replay.hpp).
+struct NoRecorder {
+  template <class In, class Out>
+  void operator()(const In&, const Out&) const {}
+};
+
+template <class P, class R, class Recorder = NoRecorder>
+void run_cycle(Hardware<P>& hw, control::Controller<P, R>& controller, const Recorder& record = Recorder{}) {
   control::CycleInputs<P> in{};
   in.timing = hw.clock->wait_for_next_cycle();
   for (int r = 0; r < control::kRobots; ++r) {
@@ -25,6 +32,7 @@ void run_cycle(Hardware<P>& hw, control::Controller<P, R>& controller) {
   }
   control::CycleOutputs<P> out{};
   controller.step(in, out);
+  record(in, out);
   for (int r = 0; r < control::kRobots; ++r)
     for (int j = 0; j < control::kJoints; ++j) hw.drives[r][j]->command(out.drives[r][j]);
 }

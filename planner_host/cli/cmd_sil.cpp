@@ -13,6 +13,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     double hold = 0.3;
     double geometric_error = -1;
     bool plots = true;
+    bool record = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -26,12 +27,16 @@ void add_sil_command(CLI::App& app, Commands& commands) {
                   "default: the scenario's sil.geometric_error_m")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--no-plots", o->plots, "Skip sil.png");
+  cmd->add_flag("--record", o->record,
+                "Also write replay.bin: the controller's configuration, inputs and outputs of every cycle "
+                "(cograsp replay, the Cortex-M replay image)");
   cmd->callback([&commands, o] {
     commands.action = [o] {
       const planner::PlanDirectory plan = planner::read_plan_directory(o->plan);
       sim::SilOptions opt;
       opt.hold_s = o->hold;
       opt.geometric_error_m = o->geometric_error;
+      opt.record_replay = o->record;
       opt.progress = [](const std::string& m) { std::cerr << "sil: " << m << '\n'; };
       try {
         const sim::SilResult r = sim::run_sil(plan, opt);

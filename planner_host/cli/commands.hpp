@@ -19,5 +19,6 @@ void add_plan_command(CLI::App& app, Commands& commands);
 void add_verify_command(CLI::App& app, Commands& commands);
 void add_table_command(CLI::App& app, Commands& commands);
 void add_sil_command(CLI::App& app, Commands& commands);
+void add_replay_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "firmware/app/control_cycle.hpp"
+#include "firmware/app/replay.hpp"
 #include "firmware/control/fixed_controller.hpp"
 #include "firmware/model/jacobian.hpp"
 #include "firmware/num/fixed_host.hpp"
@@ -108,6 +110,20 @@ double norm(const Vec3& v) {
   return std::sqrt(num::dot(v, v));
 }
 
+std::vector<std::uint8_t> replay_recording(const control::FixedControllerConfig& config,
+                                           const std::vector<control::FixedCycleInputs>& inputs,
+                                           const std::vector<control::FixedCycleOutputs>& outputs) {
+  const auto cycles = static_cast<std::uint32_t>(inputs.size());
+  std::vector<std::uint8_t> bytes(app::replay_size(cycles), 0);
+  app::write_replay_header(cycles, bytes.data());
+  std::memcpy(bytes.data() + app::replay_config_offset(), &config, sizeof(config));
+  for (std::uint32_t n = 0; n < cycles; ++n) {
+    std::memcpy(bytes.data() + app::replay_inputs_offset(n), &inputs[n], sizeof(inputs[n]));
+    std::memcpy(bytes.data() + app::replay_outputs_offset(cycles, n), &outputs[n], sizeof(outputs[n]));
+  }
+  return bytes;
+}
+
 }  // namespace
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
@@ -182,6 +198,8 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   Vec3 slip_origin[2]{};
   bool released = false;
   double hold_left = opt.hold_s, t_release = 0;
+  std::vector<control::FixedCycleInputs> recorded_inputs;
+  std::vector<control::FixedCycleOutputs> recorded_outputs;
   const auto wall0 = std::chrono::steady_clock::now();
   int last_mode = -1;
   for (std::uint32_t n = 0; integ.time() < opt.time_limit_s; ++n) {
@@ -210,7 +228,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
       }
       s.counter = n;
     }
-    app::run_cycle(hw, controller);
+    app::run_cycle(hw, controller, [&](const control::FixedCycleInputs& in, const control::FixedCycleOutputs& out) {
+      if (opt.record_replay) recorded_inputs.push_back(in), recorded_outputs.push_back(out);
+    });
     std::array<std::array<double, 6>, 2> tau{};
     for (int r = 0; r < 2; ++r)
       for (int j = 0; j < 6; ++j)
@@ -257,6 +277,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
     integ.advance_to((n + 1) * dt, events);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (opt.record_replay) res.replay = replay_recording(fconfig, recorded_inputs, recorded_outputs);
 
   // The summary: forces while carrying (released), slip, drop, path error, speed.
   nlohmann::json contacts = nlohmann::json::array();
@@ -328,6 +349,8 @@ void write_sil(const std::string& dir, const SilResult& r) {
     csv << "\n";
   }
   planner::write_file_atomically(dir + "/sil.csv", csv.str());
+  if (!r.replay.empty())
+    planner::write_file_atomically(dir + "/replay.bin", std::string(r.replay.begin(), r.replay.end()));
   planner::write_file_atomically(dir + "/summary.json", r.summary.dump(2) + "\n");
 }
 

@@ -6,6 +6,7 @@
 // rests on a support until the controller starts following the table, then only the grasp holds it.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,6 +30,7 @@ struct SilOptions {
   double ft_resolution_N = 1.0 / 32;
   double ft_filter_hz = 500;  // the sensor's own first-order low-pass, sampled at the controller rate
   int encoder_counts_per_rev = 1 << 17;
+  bool record_replay = false;  // keep the controller's inputs and outputs (SilResult::replay)
   std::function<void(const std::string&)> progress;
 };
 
@@ -45,7 +47,8 @@ struct SilSample {
 struct SilResult {
   std::vector<SilSample> samples;
   nlohmann::json summary;
-  bool held = false;  // no drop, slip below the threshold, no fault
+  bool held = false;                 // no drop, slip below the threshold, no fault
+  std::vector<std::uint8_t> replay;  // firmware/app/replay.hpp, when recorded
 };
 
 // The plant of a cooperative-grasping scenario: its robots as the model has them (drive torque
@@ -54,7 +57,7 @@ PlantSetup plant_setup(const planner::PlanScenario& scenario);
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 
-// sil.csv and summary.json into dir, atomically.
+// sil.csv and summary.json into dir, atomically; replay.bin too when recorded.
 void write_sil(const std::string& dir, const SilResult& result);
 // sil.png by scripts/plot_sil.py; false (with the script's message) when matplotlib is missing.
 bool write_sil_plots(const std::string& dir);

@@ -17,7 +17,7 @@ foreach(core IN LISTS COGRASP_CORES)
   endif()
   add_test(NAME firmware.symbols_${core}
            COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=${soft}
-                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/libcograsp_firmware_control.a|${dir}/firmware/targets/arith_vectors.elf"
+                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/libcograsp_firmware_control.a|${dir}/firmware/libcograsp_firmware_replay.a|${dir}/firmware/targets/arith_vectors.elf|${dir}/firmware/targets/controller_replay.elf"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
   set_tests_properties(firmware.symbols_${core} PROPERTIES LABELS unit)
 endforeach()
@@ -36,4 +36,19 @@ foreach(pair "m7;mps2-an500" "m4;mps2-an386" "m4-soft;mps2-an386")
                    -DIMAGE=${COGRASP_FIRMWARE_DIR_${core}}/firmware/targets/arith_vectors.elf
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_vectors.cmake)
   set_tests_properties(qemu.arith_vectors_${core} PROPERTIES LABELS qemu TIMEOUT 180)
+endforeach()
+
+# The controller image replays the SIL recording the host build made (cmake/firmware_cross_builds.cmake)
+# and must command the drives exactly as the host build does; its timing feeds the budget report.
+foreach(pair "m7;mps2-an500" "m4;mps2-an386" "m4-soft;mps2-an386")
+  list(GET pair 0 core)
+  list(GET pair 1 machine)
+  add_test(NAME qemu.controller_replay_${core}
+           COMMAND ${CMAKE_COMMAND} -DCOGRASP=$<TARGET_FILE:cograsp> -DQEMU=${COGRASP_QEMU_ARM} -DMACHINE=${machine}
+                   -DRECORDING=${COGRASP_REPLAY_DIR}/sil/replay.bin -DTABLE=${COGRASP_REPLAY_DIR}/plan/table.bin
+                   -DIMAGE=${COGRASP_FIRMWARE_DIR_${core}}/firmware/targets/controller_replay.elf
+                   -DTIMING=${CMAKE_BINARY_DIR}/budget/image_${core}.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_replay.cmake)
+  set_tests_properties(qemu.controller_replay_${core} PROPERTIES LABELS qemu TIMEOUT 180
+                       FIXTURES_SETUP image_timing_${core})
 endforeach()

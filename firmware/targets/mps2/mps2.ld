@@ -11,7 +11,10 @@ __stack_size = 64K;
 SECTIONS
 {
   .isr_vector : { KEEP(*(.isr_vector)) } > FLASH
-  .text : { *(.text*) *(.rodata*) . = ALIGN(4); } > FLASH
+  .text : { *(.text*) . = ALIGN(4); } > FLASH
+  .rodata : { *(.rodata*) . = ALIGN(8); } > FLASH
+  /* Test data of the replay image (a SIL recording), apart from the controller's own. */
+  .replay_recording : { KEEP(*(.replay_recording)) } > FLASH
   .ARM.exidx : { *(.ARM.exidx*) } > FLASH
   .init_array : {
     __init_array_start = .;

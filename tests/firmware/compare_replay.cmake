@@ -1,0 +1,35 @@
+# The controller replay: the host build (cograsp replay) and the Cortex-M image under qemu (IMAGE on
+# MACHINE, -icount: one virtual nanosecond per instruction) run the same SIL recording; every
+# cycle's line must be the same. The image's timing lines ('#') go to TIMING for the budget report.
+get_filename_component(dir ${TIMING} DIRECTORY)
+file(MAKE_DIRECTORY ${dir})
+execute_process(COMMAND ${COGRASP} replay ${RECORDING} --table ${TABLE} --out ${TIMING}.host
+                RESULT_VARIABLE host_rc ERROR_VARIABLE host_err)
+if(NOT host_rc EQUAL 0)
+  message(FATAL_ERROR "cograsp replay: exit ${host_rc}\n${host_err}")
+endif()
+execute_process(COMMAND ${QEMU} -M ${MACHINE} -nographic -monitor none -semihosting-config enable=on,target=native
+                        -icount shift=0 -kernel ${IMAGE}
+                OUTPUT_VARIABLE image_out ERROR_VARIABLE image_err RESULT_VARIABLE image_rc TIMEOUT 120)
+if(NOT image_rc EQUAL 0)
+  message(FATAL_ERROR "image exit ${image_rc}\n${image_out}${image_err}")
+endif()
+string(REPLACE "\n" ";" lines "${image_out}${image_err}")
+set(commands "")
+set(timing "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^#")
+    string(APPEND timing "${line}\n")
+  elseif(NOT line STREQUAL "")
+    string(APPEND commands "${line}\n")
+  endif()
+endforeach()
+file(READ ${TIMING}.host host_out)
+if(NOT commands STREQUAL host_out)
+  file(WRITE ${TIMING}.image "${commands}")
+  message(FATAL_ERROR "the image's drive commands differ from the host's: diff ${TIMING}.host ${TIMING}.image")
+endif()
+string(REGEX MATCHALL "\n" n "${host_out}")
+list(LENGTH n cycles)
+file(WRITE ${TIMING} "${timing}")
+message(STATUS "${cycles} cycles' drive commands bit-identical on the host and on ${MACHINE}\n${timing}")

@@ -45,10 +45,31 @@ struct Wide {
 
 namespace detail {
 
+// x in 32 bits when it fits; otherwise the limit on its side. Written as "the high word is the low
+// word's sign extension" because that compiles to four Thumb-2 instructions (two 64-bit compares
+// took eleven).
 constexpr std::int32_t saturate32(std::int64_t x) {
-  x = x > INT32_MAX ? INT32_MAX : x;
-  x = x < INT32_MIN ? INT32_MIN : x;
-  return static_cast<std::int32_t>(x);
+  const auto low = static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(x)));
+  const auto high = static_cast<std::int32_t>(x >> 32);
+  return high == (low >> 31) ? low : (high >> 31) ^ INT32_MAX;
+}
+
+// a + b and a - b saturated to 32 bits: the DSP extension's QADD / QSUB on the Cortex-M4 and M7 (one
+// instruction), the same result by overflow test elsewhere and in constant expressions.
+constexpr std::int32_t add_saturating32(std::int32_t a, std::int32_t b) {
+#if defined(__ARM_FEATURE_DSP)
+  if (!__builtin_is_constant_evaluated()) return __builtin_arm_qadd(a, b);
+#endif
+  std::int32_t s = 0;
+  return __builtin_add_overflow(a, b, &s) ? (a >> 31) ^ INT32_MAX : s;
+}
+
+constexpr std::int32_t sub_saturating32(std::int32_t a, std::int32_t b) {
+#if defined(__ARM_FEATURE_DSP)
+  if (!__builtin_is_constant_evaluated()) return __builtin_arm_qsub(a, b);
+#endif
+  std::int32_t s = 0;
+  return __builtin_sub_overflow(a, b, &s) ? (a >> 31) ^ INT32_MAX : s;
 }
 
 constexpr std::int64_t add_saturating64(std::int64_t a, std::int64_t b) {
@@ -80,17 +101,17 @@ constexpr std::int32_t rescale(std::int64_t x, int shift) {
 
 template <int F>
 constexpr Fixed<F> operator+(Fixed<F> a, Fixed<F> b) {
-  return Fixed<F>{detail::saturate32(std::int64_t{a.raw} + b.raw)};
+  return Fixed<F>{detail::add_saturating32(a.raw, b.raw)};
 }
 
 template <int F>
 constexpr Fixed<F> operator-(Fixed<F> a, Fixed<F> b) {
-  return Fixed<F>{detail::saturate32(std::int64_t{a.raw} - b.raw)};
+  return Fixed<F>{detail::sub_saturating32(a.raw, b.raw)};
 }
 
 template <int F>
 constexpr Fixed<F> operator-(Fixed<F> a) {
-  return Fixed<F>{detail::saturate32(-std::int64_t{a.raw})};
+  return Fixed<F>{detail::sub_saturating32(0, a.raw)};
 }
 
 template <int F>

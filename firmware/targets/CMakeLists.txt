@@ -27,3 +27,9 @@ if(COGRASP_REPLAY_TABLE AND COGRASP_REPLAY_RECORDING)
   cograsp_mps2_image(controller_replay controller_replay.cpp ${CMAKE_CURRENT_BINARY_DIR}/replay_data.S)
   target_link_libraries(controller_replay PRIVATE cograsp_firmware_replay)
 endif()
+
+# The cycle's parts timed one by one on the same data (a profile for the budget report).
+if(COGRASP_REPLAY_TABLE AND COGRASP_REPLAY_RECORDING)
+  cograsp_mps2_image(cycle_profile cycle_profile.cpp ${CMAKE_CURRENT_BINARY_DIR}/replay_data.S)
+  target_link_libraries(cycle_profile PRIVATE cograsp_firmware_replay)
+endif()

@@ -120,3 +120,21 @@ cograsp_cli_test(sil_paper_fast_geometric_error EXIT 0
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_fast_error --geometric-error 0.01 --no-plots)
 set_tests_properties(cli.sil_paper_fast_geometric_error PROPERTIES FIXTURES_REQUIRED "plan_fast;table_fast")
+
+# The CAN bus budget: the examples (one that does not fit, one that does) and bad configurations.
+set(bus ${PROJECT_SOURCE_DIR}/examples/bus)
+cograsp_cli_test(bus_budget_one_classic_bus EXIT 1
+                 OUTPUT "can0 +55 +5165\\.0 .*DOES NOT FIT; shortest cycle that fits: 6456\\.2 us"
+                 ARGS bus-budget ${bus}/one_classic_bus.yaml)
+cograsp_cli_test(bus_budget_fd_bus_per_device EXIT 0 OUTPUT "cycle 400 us with 20 % margin: fits"
+                 ARGS bus-budget ${bus}/fd_bus_per_device.yaml --explore)
+cograsp_cli_test(bus_budget_bad_kind EXIT 2 OUTPUT "bad_kind.yaml:3: buses\\[0\\]\\.kind: must be classic or fd, not 'ethercat'"
+                 ARGS bus-budget ${data}/bus/bad_kind.yaml)
+cograsp_cli_test(bus_budget_too_fast EXIT 2 OUTPUT "too_fast.yaml:3: buses\\[0\\]\\.bit_rate: must be a bit rate in"
+                 ARGS bus-budget ${data}/bus/too_fast.yaml)
+cograsp_cli_test(bus_budget_data_rate_on_classic EXIT 2 OUTPUT "only a CAN FD bus has a data bit rate"
+                 ARGS bus-budget ${data}/bus/data_rate_on_classic.yaml)
+cograsp_cli_test(bus_budget_missing EXIT 2 OUTPUT "nothere.yaml: cannot open" ARGS bus-budget nothere.yaml)
+# cograsp replay refuses what is not a recording, naming the file.
+cograsp_cli_test(replay_not_a_recording EXIT 2 OUTPUT "not_a_recording.bin: not a replay recording"
+                 ARGS replay ${data}/not_a_recording.bin --table ${data}/not_a_recording.bin)

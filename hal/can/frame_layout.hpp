@@ -7,7 +7,7 @@
 //   TPDO1  statusword 0x6041 (u16), position actual 0x6064 (i32), velocity actual 0x606C (i32)
 //          on CAN FD (10 bytes, sent as 12); on classic CAN split into TPDO1 statusword + position
 //          (6 bytes) and TPDO2 velocity (4 bytes).
-// The F/T sensor (docs/can-protocol.md): raw counts of fx fy fz mx my mz (i16 each), a sample
+// The F/T sensor (docs/can-bus.md): raw counts of fx fy fz mx my mz (i16 each), a sample
 // counter (u8), the per-axis saturation bits (u8); classic CAN: forces + counter + bits, then
 // moments + counter + status (8 bytes each); CAN FD: one 16-byte frame.
 // Every bus carries one SYNC (COB-ID 0x80, no data) per cycle; every node a heartbeat (1 byte).

@@ -52,3 +52,17 @@ foreach(pair "m7;mps2-an500" "m4;mps2-an386" "m4-soft;mps2-an386")
   set_tests_properties(qemu.controller_replay_${core} PROPERTIES LABELS qemu TIMEOUT 180
                        FIXTURES_SETUP image_timing_${core})
 endforeach()
+
+# The budget report on the M7 image (scripts/budget.py, named in the README): CPU, stack, memory and
+# the CAN bus time against firmware/targets/mps2/budget_m7.json; and on limits it cannot meet, where
+# it must fail and name them.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME budget.report_m7 COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/budget.py ${CMAKE_BINARY_DIR}
+                                       --json ${CMAKE_BINARY_DIR}/budget/budget_m7.json)
+set_tests_properties(budget.report_m7 PROPERTIES LABELS qemu TIMEOUT 300)
+add_test(NAME budget.report_fails_over_limit
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
+                 "-DARGS=${PROJECT_SOURCE_DIR}/scripts/budget.py|${CMAKE_BINARY_DIR}|--limits|${PROJECT_SOURCE_DIR}/tests/data/budget_too_tight.json|--host-cycles|1000"
+                 -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=budget: OVER: stack, worst path \\(B\\), CAN bus time"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+set_tests_properties(budget.report_fails_over_limit PROPERTIES LABELS qemu TIMEOUT 300)

@@ -1,6 +1,13 @@
 // The task-space admittance of one robot, eqs. (6)–(10) with M_E from (38): from the table's desired
 // motion and the measured wrench, the compliant joint acceleration q''_c, integrated to q'_c and q_c.
 //
+// M_E = k_M diag Λ_E is a gain schedule along the plan: the table carries σ = 1/√diag Λ_E(q_d) (the
+// compiler computes it from the model where doubles are cheap), so the cycle needs neither M(q) nor
+// Λ, and no root or division: with m_i = k_M / σ_i² and d_i = 2 ξ_i √(k_i m_i),
+//   u_i = (d_i Δv_i + k_i Δz_i - h_i) / m_i = (2 ξ_i √k_i / √k_M) σ_i Δv_i + (σ_i² / k_M)(k_i Δz_i - h_i).
+// Λ_E at q_d instead of q_c: the two differ by the compliant deviation (millimetres), Λ_E by far less
+// than its own change along the path.
+//
 // The gains are diagonal in the contact frame (k_1 along the contact normal: Δx = f_N / k_1), so
 // the errors and the wrench are taken into contact-frame coordinates, the admittance is applied
 // there, and its acceleration is turned back into the base frame. That is (6) in base coordinates
@@ -9,7 +16,6 @@
 
 #include "firmware/control/controller_config.hpp"
 #include "firmware/model/jacobian.hpp"
-#include "firmware/model/mass_matrix.hpp"
 #include "firmware/model/task_space.hpp"
 #include "tables/reader/reference.hpp"
 
@@ -29,10 +35,13 @@ struct AdmittanceResult {
   using Q = typename P::Model;
   model::ChainKinematics<Q, kJoints> kinematics;  // at q_c
   model::JointVector<typename Q::AngularAcceleration, kJoints> ddq_c;
-  num::Vec3<typename Q::Length> position_error;       // Δr in the contact frame
-  num::Vec3<typename Q::Real> rotation_error;         // log(R_d Rᵀ) in the contact frame
-  num::Vec3<typename P::TaskMassLinear> mass_linear;  // M_E diagonal (38)
-  num::Vec3<typename P::TaskMassAngular> mass_angular;
+  num::Vec3<typename Q::Length> position_error;  // Δr in the contact frame
+  num::Vec3<typename Q::Real> rotation_error;    // log(R_d Rᵀ) in the contact frame
+  // 1/m_i and d_i/m_i of (6) in this cycle (eq. 38 via the table's σ): rows 1-3 and 4-6.
+  num::Vec3<typename P::InverseMassLinear> inverse_mass_linear;
+  num::Vec3<typename P::InverseMassAngular> inverse_mass_angular;
+  num::Vec3<typename P::DampingRate> damping_rate_linear;
+  num::Vec3<typename P::DampingRate> damping_rate_angular;
   typename P::JacobianEntry pivot_min;  // of J(q_c): near zero at a singularity
 };
 
@@ -94,45 +103,23 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
   const num::Vec3<LinVel> dv = num::narrow_v<LinVel>(num::transpose_times(R, ref.velocity - v));
   const num::Vec3<AngVel> dw = num::narrow_v<AngVel>(num::transpose_times(R, ref.angular_velocity - w));
 
-  // M_E = k_M diag Λ_E (38), Λ_E with the contact-frame Jacobian J_E = diag(Rᵀ, Rᵀ) J, whose inverse
-  // is J^-1 diag(R, R).
-  model::JointMatrix<typename Q::Inertia, kJoints> M{};
-  model::mass_matrix(c.chain, k.local, M);
-  num::Matrix<JE, 6, 6> JEinv{};
-  for (int i = 0; i < 6; ++i)
-    for (int b = 0; b < 2; ++b)
-      for (int col = 0; col < 3; ++col) {
-        auto acc = Jinv(i, 3 * b) * R.m[0][col];
-        acc = acc + Jinv(i, 3 * b + 1) * R.m[1][col];
-        acc = acc + Jinv(i, 3 * b + 2) * R.m[2][col];
-        JEinv(i, 3 * b + col) = num::narrow<JE>(acc);
-      }
-  const auto lambda =
-      model::task_space_mass_diagonal<typename P::TaskMomentLinear, typename P::TaskMomentAngular,
-                                      typename P::TaskMassLinear, typename P::TaskMassAngular>(JEinv, M);
-
-  // u = M_E^-1 (D_E ΔV + K_E Δz - h), contact frame; d_i = 2 ξ_i sqrt(k_i) sqrt(m_i).
+  // u = M_E^-1 (D_E ΔV + K_E Δz - h) in the contact frame, from σ (see the top of this file).
   num::Vec3<LinAcc> u_lin{};
   num::Vec3<AngAcc> u_ang{};
   for (int i = 0; i < 3; ++i) {
-    const auto m_lin = num::narrow<typename P::TaskMassLinear>(c.k_M * lambda.linear[i]);
-    const auto m_ang = num::narrow<typename P::TaskMassAngular>(c.k_M * lambda.angular[i]);
-    out.mass_linear[i] = m_lin;
-    out.mass_angular[i] = m_ang;
-    const auto root_k_lin = num::square_root<typename P::RootLinearStiffness>(c.stiffness_linear[i]);
-    const auto root_m_lin = num::square_root<typename P::RootLinearMass>(m_lin);
-    const auto d_lin = num::narrow<typename P::LinearDamping>(
-        c.two_xi[i] * num::narrow<typename P::LinearDamping>(root_k_lin * root_m_lin));
-    const auto root_k_ang = num::square_root<typename P::RootAngularStiffness>(c.stiffness_angular[i]);
-    const auto root_m_ang = num::square_root<typename P::RootAngularMass>(m_ang);
-    const auto d_ang = num::narrow<typename P::AngularDamping>(
-        c.two_xi[i + 3] * num::narrow<typename P::AngularDamping>(root_k_ang * root_m_ang));
-    const Force f = num::narrow<Force>(d_lin * dv[i]) +
-                    num::narrow<Force>(c.stiffness_linear[i] * out.position_error[i]) - h.force[i];
-    const Torque m = num::narrow<Torque>(d_ang * dw[i]) +
-                     num::narrow<Torque>(c.stiffness_angular[i] * out.rotation_error[i]) - h.moment[i];
-    u_lin[i] = num::divide<LinAcc>(f, m_lin);
-    u_ang[i] = num::divide<AngAcc>(m, m_ang);
+    const auto s_lin = ref.inverse_root_mass[i], s_ang = ref.inverse_root_inertia[i];
+    out.damping_rate_linear[i] = num::narrow<typename P::DampingRate>(c.damping_gain_linear[i] * s_lin);
+    out.damping_rate_angular[i] = num::narrow<typename P::DampingRate>(c.damping_gain_angular[i] * s_ang);
+    out.inverse_mass_linear[i] = num::narrow<typename P::InverseMassLinear>(
+        c.inverse_k_M * num::narrow<typename P::InverseMassLinear>(s_lin * s_lin));
+    out.inverse_mass_angular[i] = num::narrow<typename P::InverseMassAngular>(
+        c.inverse_k_M * num::narrow<typename P::InverseMassAngular>(s_ang * s_ang));
+    const Force f = num::narrow<Force>(c.stiffness_linear[i] * out.position_error[i]) - h.force[i];
+    const Torque m = num::narrow<Torque>(c.stiffness_angular[i] * out.rotation_error[i]) - h.moment[i];
+    u_lin[i] =
+        num::narrow<LinAcc>(out.damping_rate_linear[i] * dv[i]) + num::narrow<LinAcc>(out.inverse_mass_linear[i] * f);
+    u_ang[i] =
+        num::narrow<AngAcc>(out.damping_rate_angular[i] * dw[i]) + num::narrow<AngAcc>(out.inverse_mass_angular[i] * m);
   }
 
   // Back to the base frame, plus the desired acceleration, minus J'q'_c: the task-space acceleration

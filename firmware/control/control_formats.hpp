@@ -18,19 +18,19 @@ struct FixedControl {
   using TaskMassAngular = model::TaskMassAngular;    // diag Λ, kg m², Q7.24
   using TaskMomentLinear = model::TaskMomentLinear;  // M x_k intermediates
   using TaskMomentAngular = model::TaskMomentAngular;
-  using LinearStiffness = num::Fixed<14>;       // k_1..k_3, N/m, ±131072
-  using AngularStiffness = num::Fixed<16>;      // k_4..k_6, N m/rad, ±32768
-  using LinearDamping = num::Fixed<16>;         // d_1..d_3, N s/m, ±32768
-  using AngularDamping = num::Fixed<20>;        // d_4..d_6, N m s/rad, ±2048
-  using RootLinearStiffness = num::Fixed<22>;   // √k, ±512
-  using RootAngularStiffness = num::Fixed<24>;  // √k, ±128
-  using RootLinearMass = num::Fixed<23>;        // √m, ±256
-  using RootAngularMass = num::Fixed<27>;       // √m, ±16
-  using PositionGain = num::Fixed<12>;          // K_P, N m/rad, ±524288
-  using VelocityGain = num::Fixed<16>;          // K_D, N m s/rad, ±32768
-  using InverseGear = num::Fixed<30>;           // 1/G, |G| >= 1
-  using Seconds = num::Fixed<31>;               // the period, < 1 s
-  using Count = num::Fixed<0>;                  // cycle counts as numbers
+  using LinearStiffness = num::Fixed<14>;   // k_1..k_3, N/m, ±131072
+  using AngularStiffness = num::Fixed<16>;  // k_4..k_6, N m/rad, ±32768
+  // The admittance's coefficients (admittance.hpp): 2 ξ √k / √k_M (σ times it is d/m), 1/m, d/m.
+  using DampingGainLinear = num::Fixed<17>;   // kg^1/2 / s, ±16384 (ξ ≤ 10, k ≤ 6e5 N/m)
+  using DampingGainAngular = num::Fixed<20>;  // (kg m²)^1/2 / s, ±2048
+  using InverseMassLinear = num::Fixed<28>;   // 1/m_i, 1/kg, ±8 (m_i ≥ 1/8 kg)
+  using InverseMassAngular = num::Fixed<20>;  // 1/m_i, 1/(kg m²), ±2048 (m_i ≥ 1/2048 kg m²)
+  using DampingRate = num::Fixed<18>;         // d_i/m_i, 1/s, ±8192
+  using PositionGain = num::Fixed<12>;        // K_P, N m/rad, ±524288
+  using VelocityGain = num::Fixed<16>;        // K_D, N m s/rad, ±32768
+  using InverseGear = num::Fixed<30>;         // 1/G, |G| >= 1
+  using Seconds = num::Fixed<31>;             // the period, < 1 s
+  using Count = num::Fixed<0>;                // cycle counts as numbers
 };
 
 struct DoubleControl {
@@ -43,12 +43,11 @@ struct DoubleControl {
   using TaskMomentAngular = double;
   using LinearStiffness = double;
   using AngularStiffness = double;
-  using LinearDamping = double;
-  using AngularDamping = double;
-  using RootLinearStiffness = double;
-  using RootAngularStiffness = double;
-  using RootLinearMass = double;
-  using RootAngularMass = double;
+  using DampingGainLinear = double;
+  using DampingGainAngular = double;
+  using InverseMassLinear = double;
+  using InverseMassAngular = double;
+  using DampingRate = double;
   using PositionGain = double;
   using VelocityGain = double;
   using InverseGear = double;

@@ -25,11 +25,13 @@ struct RobotConfig {
   num::Mat3<typename Q::Real> sensor_rotation;
   num::Vec3<typename Q::Length> sensor_origin;
   // Admittance, eq. (6) in the contact frame: K_E = diag(k), D_E = diag(2 ξ_i sqrt(k_i m_i)),
-  // M_E = k_M diag(Λ) (38). two_xi holds 2 ξ_i.
+  // M_E = k_M diag(Λ) (38) with Λ from the table (admittance.hpp): the damping gains hold
+  // 2 ξ_i √k_i / √k_M, inverse_k_M 1 / k_M.
   num::Vec3<typename P::LinearStiffness> stiffness_linear;
   num::Vec3<typename P::AngularStiffness> stiffness_angular;
-  model::Array<typename Q::Ratio, 6> two_xi;
-  typename Q::Ratio k_M;
+  num::Vec3<typename P::DampingGainLinear> damping_gain_linear;
+  num::Vec3<typename P::DampingGainAngular> damping_gain_angular;
+  typename Q::Ratio inverse_k_M;
   // Position loop: joint-side PD gains.
   model::Array<typename P::PositionGain, kJoints> kp;
   model::Array<typename P::VelocityGain, kJoints> kd;

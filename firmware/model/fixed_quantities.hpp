@@ -24,6 +24,10 @@ struct FixedQuantities {
   using Torque = num::Fixed<16>;               // ±32768 N m   1.5e-5 N m
   using Damping = num::Fixed<24>;              // ±128 N m s/rad
   using Ratio = num::Fixed<20>;                // ±2048
+  // 1/√diag Λ_E of the admittance's task inertia (38), read from the table: linear rows 1/√kg
+  // (Λ ≥ 1/64 kg), angular rows 1/√(kg m²) (Λ ≥ 1/1024 kg m²).
+  using InverseRootMass = num::Fixed<28>;     // ±8 kg^-1/2
+  using InverseRootInertia = num::Fixed<26>;  // ±32 (kg m²)^-1/2
 };
 
 }  // namespace cograsp::model

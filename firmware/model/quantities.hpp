@@ -24,6 +24,8 @@ struct DoubleQuantities {
   using Torque = double;               // N m
   using Damping = double;              // N m s/rad (joint-side viscous friction)
   using Ratio = double;                // gear ratio, motor turns per joint turn
+  using InverseRootMass = double;      // kg^-1/2
+  using InverseRootInertia = double;   // (kg m^2)^-1/2
 };
 
 }  // namespace cograsp::model

@@ -47,8 +47,11 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
     const auto& a = grasp->admittance;
     rc.stiffness_linear = {a.K_E[0], a.K_E[1], a.K_E[2]};
     rc.stiffness_angular = {a.K_E[3], a.K_E[4], a.K_E[5]};
-    for (int i = 0; i < 6; ++i) rc.two_xi[i] = 2 * a.xi[i];
-    rc.k_M = a.k_M;
+    for (int i = 0; i < 3; ++i) {
+      rc.damping_gain_linear[i] = 2 * a.xi[i] * std::sqrt(a.K_E[i] / a.k_M);
+      rc.damping_gain_angular[i] = 2 * a.xi[i + 3] * std::sqrt(a.K_E[i + 3] / a.k_M);
+    }
+    rc.inverse_k_M = 1 / a.k_M;
   }
   auto& s = c.supervisor;
   s.following_error_limit = st.following_error_limit_rad;
@@ -91,8 +94,9 @@ control::ControllerConfig<control::FixedControl> fixed_config(
     b.sensor_origin = from_double_v<Q::Length>(a.sensor_origin);
     b.stiffness_linear = from_double_v<P::LinearStiffness>(a.stiffness_linear);
     b.stiffness_angular = from_double_v<P::AngularStiffness>(a.stiffness_angular);
-    for (int i = 0; i < 6; ++i) b.two_xi[i] = from_double<Q::Ratio>(a.two_xi[i]);
-    b.k_M = from_double<Q::Ratio>(a.k_M);
+    b.damping_gain_linear = from_double_v<P::DampingGainLinear>(a.damping_gain_linear);
+    b.damping_gain_angular = from_double_v<P::DampingGainAngular>(a.damping_gain_angular);
+    b.inverse_k_M = from_double<Q::Ratio>(a.inverse_k_M);
   }
   const auto& s = d.supervisor;
   auto& t = c.supervisor;

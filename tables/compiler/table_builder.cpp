@@ -35,6 +35,10 @@ const char* signal_name(SignalKind k) {
       return "tool_angular_velocity";
     case SignalKind::normal_force:
       return "normal_force";
+    case SignalKind::inverse_root_mass:
+      return "inverse_root_mass";
+    case SignalKind::inverse_root_inertia:
+      return "inverse_root_inertia";
   }
   return "?";
 }

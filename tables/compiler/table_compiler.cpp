@@ -21,9 +21,12 @@ const char* const kOrderNames[kSignalsPerRobot][3] = {
     {"entries", "", ""},
     {"velocity", "acceleration", ""},
     {"force", "", ""},
+    {"value", "", ""},
+    {"value", "", ""},
 };
-const char* const kUnits[kSignalsPerRobot][3] = {
-    {"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"}, {"", "", ""}, {"rad/s", "rad/s2", ""}, {"N", "", ""}};
+const char* const kUnits[kSignalsPerRobot][3] = {{"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"}, {"", "", ""},
+                                                 {"rad/s", "rad/s2", ""},    {"N", "", ""},        {"kg^-.5", "", ""},
+                                                 {"(kgm2)^-.5", "", ""}};
 
 // The interpolated reference as [signal][order][component] doubles, like RobotSample.
 RobotSample to_sample(const RobotReference& r) {
@@ -39,6 +42,10 @@ RobotSample to_sample(const RobotReference& r) {
     for (int d = 0; d < 3; ++d) x[2][0][3 * c + d] = num::to_double(r.rotation.m[c][d]);
   }
   x[4][0][0] = num::to_double(r.normal_force);
+  for (int c = 0; c < 3; ++c) {
+    x[5][0][c] = num::to_double(r.inverse_root_mass[c]);
+    x[6][0][c] = num::to_double(r.inverse_root_inertia[c]);
+  }
   return x;
 }
 

@@ -15,7 +15,8 @@
 namespace cograsp::tables {
 
 // Largest allowed |table - plan| per signal and output order (joint and tool: position, velocity,
-// acceleration; rotation entries; angular velocity and acceleration; normal force).
+// acceleration; rotation entries; angular velocity and acceleration; normal force; the admittance's
+// task inertia).
 struct Tolerances {
   std::array<std::array<double, 3>, kSignalsPerRobot> limit{{
       {1e-6, 1e-4, 1e-2},  // rad, rad/s, rad/s²
@@ -23,6 +24,8 @@ struct Tolerances {
       {1e-6, 0, 0},        // rotation matrix entries
       {1e-4, 1e-2, 0},     // rad/s, rad/s²
       {0.5, 0, 0},         // N
+      {1e-5, 0, 0},        // 1/√kg of 1/√diag Λ_E, linear rows (about 1e-5 relative)
+      {1e-4, 0, 0},        // 1/√(kg m²), angular rows
   }};
 };
 

@@ -14,7 +14,7 @@
 namespace cograsp::tables {
 
 inline constexpr std::array<std::uint8_t, 4> kMagic{'C', 'G', 'T', 'B'};
-inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint16_t kVersion = 2;
 inline constexpr std::uint32_t kHeaderSize = 64;
 inline constexpr std::uint32_t kDirectoryEntrySize = 12;
 inline constexpr std::uint32_t kCrcSize = 4;
@@ -55,6 +55,10 @@ enum class SignalKind : std::uint8_t {
   tool_rotation = 3,          // R_E,d, base frame, row-major; reads R
   tool_angular_velocity = 4,  // ω_E,d, base frame, rad/s; reads ω, ω'
   normal_force = 5,           // planned f_N at the robot's contact, N; reads f_N
+  // The admittance's task inertia along the plan, 1/√diag Λ_E(q_d) in the contact frame (eq. 38
+  // without k_M): linear rows in kg^-1/2, angular rows in (kg m²)^-1/2; reads the value.
+  inverse_root_mass = 6,
+  inverse_root_inertia = 7,
 };
 
 // What the reader expects of a signal: components, orders it reads, whether one more order may be
@@ -69,24 +73,28 @@ struct SignalSpec {
 
 // The formats are those of model::FixedQuantities (Angle Q6.25, AngularVelocity Q7.24,
 // AngularAcceleration Q13.18, Length Q3.28, LinearVelocity Q7.24, LinearAcceleration Q14.17,
-// Real Q1.30, Force Q16.15) plus two for jerks, stored only for the interpolation: Q17.14 rad/s³
+// Real Q1.30, Force Q16.15, InverseRootMass Q4.28, InverseRootInertia Q6.26) plus two for jerks,
+// stored only for the interpolation: Q17.14 rad/s³
 // (±131072) and Q18.13 m/s³ (±262144).
-inline constexpr int kSignalsPerRobot = 5;
+inline constexpr int kSignalsPerRobot = 7;
+inline constexpr int kMotionSignals = 4;  // the first four; the rest only in tables with contacts
 inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::joint_position, 6, 3, 1, {25, 24, 18, 14}},
     {SignalKind::tool_position, 3, 3, 1, {28, 24, 17, 13}},
     {SignalKind::tool_rotation, 9, 1, 1, {30, 24, 0, 0}},
     {SignalKind::tool_angular_velocity, 3, 2, 1, {24, 18, 14, 0}},
     {SignalKind::normal_force, 1, 1, 0, {15, 0, 0, 0}},
+    {SignalKind::inverse_root_mass, 3, 1, 0, {28, 0, 0, 0}},
+    {SignalKind::inverse_root_inertia, 3, 1, 0, {26, 0, 0, 0}},
 }};
 
 constexpr const SignalSpec& spec_of(SignalKind k) {
   return kSignalSpecs[static_cast<std::size_t>(k) - 1];
 }
 
-// Signals per robot present in a table: all, or all but the normal force without contacts.
+// Signals per robot present in a table: all, or only the motion without contacts.
 constexpr int signals_per_robot(bool contact) {
-  return contact ? kSignalsPerRobot : kSignalsPerRobot - 1;
+  return contact ? kSignalsPerRobot : kMotionSignals;
 }
 
 // Stored orders of a signal in a table with `extra` extra orders.

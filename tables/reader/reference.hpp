@@ -1,6 +1,6 @@
 // What the table gives the controller for one robot at one controller sample: the admittance loop's
-// desired motion (eq. 10) in joint space and in task space (base frame, contact frame), and the
-// planned normal force.
+// desired motion (eq. 10) in joint space and in task space (base frame, contact frame), the planned
+// normal force and the admittance's task inertia.
 #pragma once
 
 #include "firmware/model/chain.hpp"
@@ -22,6 +22,10 @@ struct RobotReferenceT {
   num::Vec3<typename Q::AngularVelocity> angular_velocity;          // ω_E,d
   num::Vec3<typename Q::AngularAcceleration> angular_acceleration;  // ω'_E,d
   typename Q::Force normal_force;                                   // planned f_N (zero without contact)
+  // The admittance's task inertia (38) along the plan: 1/√diag Λ_E(q_d), contact frame (zero without
+  // contact), so that the cycle needs neither M(q) nor Λ, nor a root or a division for them.
+  num::Vec3<typename Q::InverseRootMass> inverse_root_mass;        // rows 1-3
+  num::Vec3<typename Q::InverseRootInertia> inverse_root_inertia;  // rows 4-6
 };
 
 // What the table reader produces.

@@ -26,6 +26,8 @@ static_assert(FQ::Real::fraction_bits == kSignalSpecs[2].frac_bits[0]);
 static_assert(FQ::AngularVelocity::fraction_bits == kSignalSpecs[3].frac_bits[0]);
 static_assert(FQ::AngularAcceleration::fraction_bits == kSignalSpecs[3].frac_bits[1]);
 static_assert(FQ::Force::fraction_bits == kSignalSpecs[4].frac_bits[0]);
+static_assert(FQ::InverseRootMass::fraction_bits == kSignalSpecs[5].frac_bits[0]);
+static_assert(FQ::InverseRootInertia::fraction_bits == kSignalSpecs[6].frac_bits[0]);
 
 // One signal of one robot between knots `knot` and `knot + 1`: out[k][c] in order k's format.
 void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeights& w, std::uint32_t knot, int robot,
@@ -109,9 +111,17 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
     ref.angular_acceleration = {as<FQ::AngularAcceleration>(x[1][0]), as<FQ::AngularAcceleration>(x[1][1]),
                                 as<FQ::AngularAcceleration>(x[1][2])};
     ref.normal_force = FQ::Force::from_raw(0);
+    ref.inverse_root_mass = num::Vec3<FQ::InverseRootMass>::zero();
+    ref.inverse_root_inertia = num::Vec3<FQ::InverseRootInertia>::zero();
     if (hd.contact) {
       evaluate(r, 4, x);
       ref.normal_force = as<FQ::Force>(x[0][0]);
+      evaluate(r, 5, x);
+      ref.inverse_root_mass = {as<FQ::InverseRootMass>(x[0][0]), as<FQ::InverseRootMass>(x[0][1]),
+                               as<FQ::InverseRootMass>(x[0][2])};
+      evaluate(r, 6, x);
+      ref.inverse_root_inertia = {as<FQ::InverseRootInertia>(x[0][0]), as<FQ::InverseRootInertia>(x[0][1]),
+                                  as<FQ::InverseRootInertia>(x[0][2])};
     }
   }
 }

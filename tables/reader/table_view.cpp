@@ -19,6 +19,8 @@ constexpr bool is_rate(SignalKind k, int order) {
     case SignalKind::tool_angular_velocity:
       return order == 0 || order == 1;
     case SignalKind::normal_force:
+    case SignalKind::inverse_root_mass:
+    case SignalKind::inverse_root_inertia:
       return false;
   }
   return false;

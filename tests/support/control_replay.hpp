@@ -41,6 +41,10 @@ class DoubleReferences {
         for (int k = 0; k < 3; ++k) d.rotation.m[i][k] = num::to_double(f[r].rotation.m[i][k]);
       }
       d.normal_force = num::to_double(f[r].normal_force);
+      for (int i = 0; i < 3; ++i) {
+        d.inverse_root_mass[i] = num::to_double(f[r].inverse_root_mass[i]);
+        d.inverse_root_inertia[i] = num::to_double(f[r].inverse_root_inertia[i]);
+      }
     }
   }
 

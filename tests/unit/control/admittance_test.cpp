@@ -10,6 +10,7 @@
 #include "firmware/control/admittance.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/control/controller_setup.hpp"
+#include "tables/compiler/plan_signals.hpp"
 
 namespace cograsp::control {
 namespace {
@@ -34,6 +35,8 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
   tables::RobotReferenceT<Q> ref{};
   ref.position = k0.tool.origin;
   ref.rotation = k0.tool.rotation;
+  const std::array<double, 6> sigma = tables::inverse_root_task_inertia(scenario.robot(0).chain(), q0);
+  for (int i = 0; i < 3; ++i) ref.inverse_root_mass[i] = sigma[i], ref.inverse_root_inertia[i] = sigma[i + 3];
 
   const double dt = config.period;
   for (int axis = 0; axis < 6; ++axis) {
@@ -50,8 +53,8 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
     for (int n = 0; n <= steps; ++n) {
       admittance_step(c, ref, s, h, a);
       if (n == 0) {
-        m = axis < 3 ? a.mass_linear[axis] : a.mass_angular[axis - 3];
-        d = c.two_xi[axis] * std::sqrt(k * m);
+        m = 1 / (axis < 3 ? a.inverse_mass_linear[axis] : a.inverse_mass_angular[axis - 3]);
+        d = m * (axis < 3 ? a.damping_rate_linear[axis] : a.damping_rate_angular[axis - 3]);
         const double xi = d / (2 * std::sqrt(k * m)), slow = std::sqrt(k / m) * (xi - std::sqrt(xi * xi - 1));
         steps = static_cast<int>(12 / slow / dt);  // until the slow pole has decayed to e^-12
       }

@@ -108,7 +108,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
   const std::uint32_t stride = load_u32(t.bytes.data() + offset::knot_stride);
   const Case cases[] = {
       {"magic", offset::magic, 'X', TableError::bad_magic},
-      {"version", offset::version, 2, TableError::bad_version},
+      {"version", offset::version, kVersion + 1, TableError::bad_version},
       {"header size", offset::header_size, 65, TableError::bad_header_size},
       {"robots", offset::robots, 3, TableError::bad_robot_count},
       {"joints", offset::joints, 7, TableError::bad_joint_count},
@@ -122,7 +122,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
       {"knot stride", offset::knot_stride, 0, TableError::bad_payload_layout},
       {"flags", offset::flags + 1, 1, TableError::bad_flags},
       {"signal kind", kHeaderSize + 0, 2, TableError::signal_mismatch},
-      {"signal robot", kHeaderSize + kDirectoryEntrySize * 5 + 1, 0, TableError::signal_mismatch},
+      {"signal robot", kHeaderSize + kDirectoryEntrySize * kSignalsPerRobot + 1, 0, TableError::signal_mismatch},
       {"Q format", kHeaderSize + 8, 24, TableError::signal_mismatch},
       {"knot index", payload + stride, 7, TableError::knot_not_monotonic},
       // Joint velocity of robot 1, joint 1, at the first knot: order 1 follows 6 positions.

@@ -86,8 +86,6 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
   const num::Mat3<Real>& R = k.tool.rotation;
   model::Jacobian<Q, kJoints> J{};
   model::jacobian(c.chain, k, J);
-  num::Matrix<JE, 6, 6> Jinv{};
-  out.pivot_min = model::inverse_jacobian(model::jacobian_matrix<JE>(J), Jinv);
   num::Vec3<LinVel> v = num::Vec3<LinVel>::zero();
   num::Vec3<AngVel> w = num::Vec3<AngVel>::zero();
   for (int j = 0; j < kJoints; ++j) {
@@ -123,17 +121,13 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
   }
 
   // Back to the base frame, plus the desired acceleration, minus J'q'_c: the task-space acceleration
-  // of (10); q''_c = J^-1 of it.
+  // of (10); q''_c solves J q''_c = a (in J's format: ±1024 rad/s², 4.8e-7 rad/s²).
   const num::Vec3<LinAcc> a_lin = num::narrow_v<LinAcc>(R * u_lin) + ref.acceleration - jdqd.linear;
   const num::Vec3<AngAcc> a_ang = num::narrow_v<AngAcc>(R * u_ang) + ref.angular_acceleration - jdqd.angular;
-  for (int j = 0; j < kJoints; ++j) {
-    AngAcc acc = num::zero<AngAcc>();
-    for (int i = 0; i < 3; ++i) {
-      acc += num::narrow<AngAcc>(Jinv(j, i) * a_lin[i]);
-      acc += num::narrow<AngAcc>(Jinv(j, i + 3) * a_ang[i]);
-    }
-    out.ddq_c[j] = acc;
-  }
+  num::Matrix<JE, 6, 1> a{};
+  for (int i = 0; i < 3; ++i) a(i, 0) = num::narrow<JE>(a_lin[i]), a(i + 3, 0) = num::narrow<JE>(a_ang[i]);
+  out.pivot_min = model::solve_jacobian(model::jacobian_matrix<JE>(J), a);
+  for (int j = 0; j < kJoints; ++j) out.ddq_c[j] = num::narrow<AngAcc>(a(j, 0));
 }
 
 // Semi-implicit Euler: q'_c += q''_c dt, then q_c += q'_c dt.

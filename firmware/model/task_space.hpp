@@ -29,6 +29,14 @@ constexpr T inverse_jacobian(const num::Matrix<T, 6, 6>& J, num::Matrix<T, 6, 6>
   return num::lu_solve(J, Jinv).pivot_min;
 }
 
+// x = J^-1 b by one elimination with one right-hand side (b in, x out), in J's representation T:
+// what the admittance needs each cycle (q''_c from the task-space acceleration), at a sixth of the
+// right-hand-side work of the whole inverse. Returns the smallest pivot, as inverse_jacobian.
+template <class T>
+constexpr T solve_jacobian(const num::Matrix<T, 6, 6>& J, num::Matrix<T, 6, 1>& b) {
+  return num::lu_solve(J, b).pivot_min;
+}
+
 // Full Λ = X^T M X from X = J^-1 (host use: one representation for everything).
 template <class T>
 constexpr void task_space_mass_matrix(const num::Matrix<T, 6, 6>& Jinv, const JointMatrix<T, 6>& M,

@@ -3,27 +3,49 @@
 // hidden state. Error bounds are measured in tests/unit/num/fixed_math_test.cpp.
 #pragma once
 
+#include <bit>
+
 #include "firmware/num/fixed.hpp"
 
 namespace cograsp::num {
 
 namespace detail {
 
-// round(n / d) for n < 2^63, d < 2^31, as an unsigned value clamped to 2^32 - 1; 0 / 0 = 0 and
-// n / 0 = the clamp. Restoring division, one quotient bit per step.
+// round(n / d) for n < 2^63, d < 2^31, as an unsigned value (ties up; 2^32 - 1 when the quotient
+// is 2^32 or more, d == 0 included; 0 / 0 = 0).
+//
+// Long division in two 16-bit quotient digits on 32-bit hardware division (Hacker's Delight,
+// divlu): normalise d by its leading zeros, estimate each digit from the divisor's top half, then
+// correct it at most twice. Both corrections are always evaluated (selected, not branched), so the
+// instruction count is fixed; on the Cortex-M4/M7 this is two UDIV and about sixty other
+// instructions, where one quotient bit per step took eleven hundred.
 constexpr std::uint64_t divide_rounded(std::uint64_t n, std::uint64_t d) {
+  constexpr std::uint64_t b = 1u << 16;
   const bool too_large = (n >> 32) >= d;  // quotient >= 2^32 (includes d == 0)
-  std::uint64_t r = n;
-  std::uint64_t q = 0;
-  for (int bit = 31; bit >= 0; --bit) {
-    const std::uint64_t t = d << bit;
-    const std::uint64_t take = r >= t ? 1u : 0u;
-    r -= t & (0 - take);
-    q |= take << bit;
-  }
-  q += (2 * r >= d) ? 1u : 0u;
-  q = too_large ? 0xFFFFFFFFu : q;
-  return n == 0 ? 0 : q;
+  const auto divisor = static_cast<std::uint32_t>(too_large ? 1u : d);
+  const std::uint64_t dividend = too_large ? 0u : n;
+  const int s = std::countl_zero(divisor);
+  const std::uint32_t v = divisor << s, vn1 = v >> 16, vn0 = v & 0xFFFFu;
+  const std::uint64_t un = dividend << s;  // < v 2^32: the quotient fits 32 bits
+  const auto un32 = static_cast<std::uint32_t>(un >> 32), un10 = static_cast<std::uint32_t>(un);
+  const std::uint32_t un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
+  auto digit = [&](std::uint32_t top, std::uint32_t next) {
+    std::uint32_t q = top / vn1, rhat = top - q * vn1;
+    bool again = true;
+    for (int i = 0; i < 2; ++i) {
+      const bool fix = again && (q >= b || std::uint64_t{q} * vn0 > ((std::uint64_t{rhat} << 16) | next));
+      q -= fix ? 1u : 0u;
+      rhat += fix ? vn1 : 0u;
+      again = fix && rhat < b;
+    }
+    return q;
+  };
+  const std::uint32_t q1 = digit(un32, un1);
+  const std::uint32_t un21 = (un32 << 16) + un1 - q1 * v;  // modulo 2^32, exact by construction
+  const std::uint32_t q0 = digit(un21, un0);
+  const std::uint32_t r = ((un21 << 16) + un0 - q0 * v) >> s;
+  const std::uint64_t q = (std::uint64_t{q1} << 16) + q0 + (2 * std::uint64_t{r} >= d ? 1u : 0u);
+  return n == 0 ? 0 : (too_large ? 0xFFFFFFFFu : q);
 }
 
 // round(sqrt(n)) for any 64-bit n, bit pair by bit pair.

@@ -5,6 +5,7 @@
 
 #include "firmware/app/replay.hpp"
 #include "firmware/control/position_loop.hpp"
+#include "firmware/num/fixed_math.hpp"
 #include "firmware/targets/mps2/semihosting.hpp"
 #include "firmware/targets/mps2/systick.hpp"
 
@@ -30,6 +31,7 @@ tables::TableView table;
 model::ChainKinematics<Q, 6> kinematics;
 model::Jacobian<Q, 6> J;
 num::Matrix<P::JacobianEntry, 6, 6> Jinv;
+num::Matrix<P::JacobianEntry, 6, 1> b;
 model::JointMatrix<Q::Inertia, 6> M;
 model::JointVector<Q::Torque, 6> tau;
 control::AdmittanceResult<P> admittance;
@@ -108,7 +110,13 @@ extern "C" int app_main() {
     const auto a = model::jdot_qdot(c.chain, kinematics, s.admittance.dq_c);
     tau[0] = num::narrow<Q::Torque>(a.linear.x);
   });
-  part("inverse_jacobian", [&] { model::inverse_jacobian(model::jacobian_matrix<P::JacobianEntry>(J), Jinv); });
+  part("solve_jacobian", [&] {
+    b = num::Matrix<P::JacobianEntry, 6, 1>{};
+    b(0, 0) = P::JacobianEntry::from_raw(1 << 21);
+    model::solve_jacobian(model::jacobian_matrix<P::JacobianEntry>(J), b);
+  });
+  part("jacobian_matrix", [&] { Jinv = model::jacobian_matrix<P::JacobianEntry>(J); });
+  part("one_division", [&] { b(1, 0) = num::divide<P::JacobianEntry>(b(0, 0), Jinv(2, 2)); });
   part("mass_matrix", [&] { model::mass_matrix(c.chain, kinematics.local, M); });
   part("rnea", [&] {
     model::RneaInput<Q, 6> rin{s.admittance.q_c, s.admittance.dq_c, s.result.ddq_c, c.gravity, s.wrench};

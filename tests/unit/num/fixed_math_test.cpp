@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/fixed_math.hpp"
@@ -12,6 +13,7 @@ namespace cograsp::num {
 namespace {
 
 __extension__ typedef __int128 i128;  // exact reference arithmetic (GCC extension)
+__extension__ typedef unsigned __int128 u128;
 
 std::int32_t random_raw(std::mt19937_64& rng) {
   const int bits = 1 + static_cast<int>(rng() % 32);
@@ -43,6 +45,30 @@ void check_division(int samples) {
     } else {
       ASSERT_EQ(q.raw, n2 > 0 ? INT32_MAX : INT32_MIN) << a.raw << " / " << b.raw;
     }
+  }
+}
+
+// The long division against the exact quotient in 128 bits: round(n / d) with ties up, the clamp
+// at 2^32 and above, over random operands of every size and the edges of its normalisation.
+TEST(FixedMath, DividesExactlyLikeTheDefinition) {
+  auto expected = [](std::uint64_t n, std::uint64_t d) -> std::uint64_t {
+    if (n == 0) return 0;
+    if (d == 0 || (n >> 32) >= d) return 0xFFFFFFFFu;
+    return static_cast<std::uint64_t>((2 * u128{n} + d) / (2 * u128{d}));
+  };
+  std::mt19937_64 rng(64);
+  std::vector<std::uint64_t> divisors = {1,      2,      3,          0xFFFF,     0x10000,    0x10001,
+                                         0x7FFF, 0x8000, 0x7FFFFFFF, 0x40000000, 0x3FFFFFFF, 0x12345678};
+  for (int i = 0; i < 200; ++i) divisors.push_back((rng() >> (33 + rng() % 31)) | 1);
+  for (std::uint64_t d : divisors) {
+    const std::uint64_t edges[] = {
+        0, 1, d - 1, d, d + 1, (d << 32) - 1, (d << 32), (d << 32) - d, (d << 31) + d / 2, 0x7FFFFFFFFFFFFFFFull};
+    for (std::uint64_t n : edges) ASSERT_EQ(detail::divide_rounded(n, d), expected(n, d)) << n << " / " << d;
+  }
+  for (int i = 0; i < 5'000'000; ++i) {
+    const std::uint64_t d = rng() >> (33 + rng() % 31);  // 0 .. 2^31 - 1
+    const std::uint64_t n = rng() >> (1 + rng() % 63);   // < 2^63
+    ASSERT_EQ(detail::divide_rounded(n, d), expected(n, d)) << n << " / " << d;
   }
 }
 

@@ -1,6 +1,8 @@
 #include "tables/reader/table_interpolator.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 
 #include "tables/reader/hermite_weights.hpp"
 
@@ -8,6 +10,15 @@ namespace cograsp::tables {
 namespace {
 
 constexpr int kMaxComponents = 9;
+
+// A stored little-endian int32 at any alignment: one load on the Cortex-M7/M4 and on the host (both
+// little-endian), where the byte-wise load_i32 took seven instructions.
+static_assert(std::endian::native == std::endian::little, "the table is little-endian");
+std::int32_t load_value(const std::uint8_t* p, int index) {
+  std::int32_t v;
+  std::memcpy(&v, p + 4 * index, sizeof v);
+  return v;
+}
 
 template <class T>
 T as(std::int32_t raw) {
@@ -39,7 +50,8 @@ void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeig
     std::int32_t scaled[2][kMaxOrders][kMaxOrders] = {};
     for (int side = 0; side < 2; ++side)
       for (int j = 0; j < K; ++j) {
-        scaled[side][j][0] = v.raw(knot + static_cast<std::uint32_t>(side), robot, signal, j, c);
+        scaled[side][j][0] =
+            load_value(v.signal_data(knot + static_cast<std::uint32_t>(side), robot, signal), j * s.components + c);
         for (int l = 1; l <= j; ++l) {
           const int shift = h.shift + s.frac_bits[j - l + 1] - s.frac_bits[j - l];
           scaled[side][j][l] = num::detail::rescale(std::int64_t{scaled[side][j][l - 1]} * h.mantissa, shift);
@@ -82,8 +94,9 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
   auto evaluate = [&](int r, int signal, std::int32_t(&x)[kMaxOrders][kMaxComponents]) {
     if (every_sample) {
       const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(signal)];
+      const std::uint8_t* data = view_->signal_data(s, r, signal);
       for (int k = 0; k < sp.outputs; ++k)
-        for (int c = 0; c < sp.components; ++c) x[k][c] = view_->raw(s, r, signal, k, c);
+        for (int c = 0; c < sp.components; ++c) x[k][c] = load_value(data, k * sp.components + c);
     } else {
       interpolate_signal(*view_, h_, w, knot, r, signal, x);
     }

@@ -130,10 +130,7 @@ TableError TableView::open(const std::uint8_t* data, std::size_t size, const Tab
 
 std::int32_t TableView::raw(std::uint32_t knot, int robot, int signal, int order, int component) const {
   const SignalSpec& s = kSignalSpecs[static_cast<std::size_t>(signal)];
-  const std::uint32_t at = header_.payload_offset + knot * header_.knot_stride + kKnotIndexSize +
-                           static_cast<std::uint32_t>(robot) * robot_bytes_ + signal_offset_[signal] +
-                           4u * static_cast<std::uint32_t>(order * s.components + component);
-  return load_i32(data_ + at);
+  return load_i32(signal_data(knot, robot, signal) + 4u * static_cast<std::uint32_t>(order * s.components + component));
 }
 
 }  // namespace cograsp::tables

@@ -50,6 +50,11 @@ class TableView {
   // The stored raw value (in the order's Q format of table_format.hpp) of a signal component.
   // Requires is_open() and indices inside the header's ranges.
   std::int32_t raw(std::uint32_t knot, int robot, int signal, int order, int component) const;
+  // Where a signal's stored values start at a knot: order k, component c at 4 (k components + c).
+  const std::uint8_t* signal_data(std::uint32_t knot, int robot, int signal) const {
+    return data_ + header_.payload_offset + knot * header_.knot_stride + kKnotIndexSize +
+           static_cast<std::uint32_t>(robot) * robot_bytes_ + signal_offset_[signal];
+  }
 
  private:
   const std::uint8_t* data_ = nullptr;

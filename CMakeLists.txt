@@ -21,6 +21,7 @@ endif()
 
 add_subdirectory(tables)
 add_subdirectory(firmware)
+add_subdirectory(hal/can)
 
 if(CMAKE_CROSSCOMPILING)
   # A cross build (cmake/arm-none-eabi.cmake) makes only the controller's objects and images.
@@ -50,7 +51,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_subdirectory(planner_host)
 add_subdirectory(tables/compiler)
 add_subdirectory(sim)
-add_subdirectory(hal/can)
 option(COGRASP_CROSS "Also build the Cortex-M firmware trees (symbol checks, qemu tests)" ON)
 if(COGRASP_CROSS)
   include(cmake/firmware_cross_builds.cmake)

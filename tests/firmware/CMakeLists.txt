@@ -17,7 +17,7 @@ foreach(core IN LISTS COGRASP_CORES)
   endif()
   add_test(NAME firmware.symbols_${core}
            COMMAND ${CMAKE_COMMAND} -DNM=${COGRASP_ARM_NM} -DSOFT_FLOAT=${soft}
-                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/libcograsp_firmware_control.a|${dir}/firmware/libcograsp_firmware_replay.a|${dir}/firmware/targets/arith_vectors.elf|${dir}/firmware/targets/controller_replay.elf"
+                   "-DFILES=${dir}/firmware/libcograsp_firmware_model.a|${dir}/tables/libcograsp_tables_reader.a|${dir}/firmware/libcograsp_firmware_control.a|${dir}/firmware/libcograsp_firmware_replay.a|${dir}/hal/can/libcograsp_can_protocol.a|${dir}/firmware/targets/arith_vectors.elf|${dir}/firmware/targets/controller_replay.elf"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
   set_tests_properties(firmware.symbols_${core} PROPERTIES LABELS unit)
 endforeach()

@@ -34,3 +34,21 @@ set_tests_properties(fuzz.table_seeds PROPERTIES FIXTURES_SETUP table_corpus)
 add_test(NAME fuzz.table_reader COMMAND ${fuzzer} -max_total_time=45 -rss_limit_mb=2048 -print_final_stats=1 ${corpus})
 set_tests_properties(fuzz.table_reader PROPERTIES FIXTURES_REQUIRED table_corpus LABELS fuzz TIMEOUT 120)
 set_tests_properties(fuzz.table_seeds fuzz.table_seeds_write PROPERTIES LABELS fuzz)
+
+# The CANopen frame decoders, SDO client and server under libFuzzer: 15 s from an empty corpus.
+set(can_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/can_frames_fuzzer)
+add_custom_command(
+  OUTPUT ${can_fuzzer}
+  COMMAND ${COGRASP_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+          -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/can_frames_fuzz.cpp
+          ${PROJECT_SOURCE_DIR}/hal/can/sdo.cpp -o ${can_fuzzer}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/can_frames_fuzz.cpp ${PROJECT_SOURCE_DIR}/hal/can/sdo.cpp
+          ${PROJECT_SOURCE_DIR}/hal/can/sdo.hpp ${PROJECT_SOURCE_DIR}/hal/can/pdo.hpp ${PROJECT_SOURCE_DIR}/hal/can/cia402.hpp
+          ${PROJECT_SOURCE_DIR}/hal/can/frame.hpp
+  COMMENT "Building the CAN frames fuzzer with clang")
+add_custom_target(can_frames_fuzz ALL DEPENDS ${can_fuzzer})
+set(can_corpus ${CMAKE_CURRENT_BINARY_DIR}/can_corpus)
+add_test(NAME fuzz.can_corpus COMMAND ${CMAKE_COMMAND} -E make_directory ${can_corpus})
+set_tests_properties(fuzz.can_corpus PROPERTIES FIXTURES_SETUP can_corpus LABELS fuzz)
+add_test(NAME fuzz.can_frames COMMAND ${can_fuzzer} -max_total_time=15 -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 ${can_corpus})
+set_tests_properties(fuzz.can_frames PROPERTIES FIXTURES_REQUIRED can_corpus LABELS fuzz TIMEOUT 60)

@@ -1,0 +1,233 @@
+#include "hal/can/cia402_master.hpp"
+
+namespace cograsp::hal::can {
+namespace {
+
+// One configuration transfer: write `value` (size bytes) or, with size 0, read the object.
+struct ConfigStep {
+  std::uint16_t index;
+  std::uint8_t subindex;
+  std::uint8_t size;
+  std::uint32_t value;
+};
+
+constexpr std::uint8_t kMasterNode = 0x7F;  // the heartbeat the drives consume (0x1016)
+
+// The steps for one drive; some values depend on the configuration and are filled in at use.
+constexpr int kSteps = 12;
+ConfigStep step_of(int i, const MasterConfig& c) {
+  const ConfigStep steps[kSteps] = {
+      {0x6060, 0, 1, 10},                                                          // cyclic synchronous torque
+      {0x1006, 0, 4, c.cycle_us},                                                  // SYNC period
+      {0x1017, 0, 2, c.heartbeat_ms},                                              // heartbeat producer
+      {0x1016, 1, 4, (std::uint32_t{kMasterNode} << 16) | (3u * c.heartbeat_ms)},  // consumer of ours
+      {0x1600, 1, 4, 0x60400010},                                                  // RPDO1: controlword, target torque
+      {0x1600, 2, 4, 0x60710010},
+      {0x1A00, 1, 4, 0x60410010},  // TPDO1: statusword, position
+      {0x1A00, 2, 4, 0x60640020},
+      {static_cast<std::uint16_t>(c.fd ? 0x1A00 : 0x1A01), static_cast<std::uint8_t>(c.fd ? 3 : 1), 4,
+       0x606C0020},       // velocity: TPDO1 (FD) or TPDO2
+      {0x6076, 0, 0, 0},  // read: rated torque, mN m
+      {0x608F, 1, 0, 0},  // read: encoder increments per turn
+      {0x603F, 0, 0, 0},  // read: the drive's error code
+  };
+  return steps[i];
+}
+
+}  // namespace
+
+const char* describe(MasterFault f) {
+  switch (f) {
+    case MasterFault::none:
+      return "none";
+    case MasterFault::boot_timeout:
+      return "a drive sent no boot-up";
+    case MasterFault::sdo_failed:
+      return "a configuration transfer failed";
+    case MasterFault::bad_drive_value:
+      return "a drive reported a rated torque or resolution of 0";
+    case MasterFault::heartbeat_lost:
+      return "a drive's heartbeat stopped";
+    case MasterFault::emergency:
+      return "a drive sent an emergency";
+    case MasterFault::bad_frame:
+      return "a drive's frame had a wrong length or kind";
+    case MasterFault::unexpected_frame:
+      return "a frame with an identifier nobody on this bus sends";
+    case MasterFault::bus_error:
+      return "the CAN controller reported a bus error";
+  }
+  return "unknown";
+}
+
+Cia402Master::Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count)
+    : bus_(&bus), config_(config), count_(count < kMaxDrives ? count : kMaxDrives) {
+  for (int i = 0; i < count_; ++i) drives_[i].node = nodes[i];
+}
+
+void Cia402Master::latch(MasterFault f, std::uint8_t node, std::uint16_t index, std::uint32_t code) {
+  if (fault_.fault == MasterFault::none) fault_ = {f, node, index, code};
+  for (int i = 0; i < count_; ++i)
+    if (node == 0 || drives_[i].node == node) drives_[i].failed = true;
+  if (state_ != MasterState::operational) state_ = MasterState::failed;
+}
+
+int Cia402Master::slot_of(std::uint32_t id, std::uint32_t base) const {
+  for (int i = 0; i < count_; ++i)
+    if (id == base + drives_[i].node) return i;
+  return -1;
+}
+
+void Cia402Master::on_frame(const Frame& f) {
+  if (f.error) return latch(MasterFault::bus_error, 0);
+  // SDO responses belong to the client.
+  if (f.id >= sdo::kResponseBase && f.id < sdo::kResponseBase + 0x80) {
+    Frame next;
+    bool send = false;
+    if (sdo_.on_frame(f, next, send) && send) bus_->send(next);
+    if (slot_of(f.id, sdo::kResponseBase) < 0) latch(MasterFault::unexpected_frame, 0, 0, f.id);
+    return;
+  }
+  if (int i = slot_of(f.id, cob::heartbeat); i >= 0) {
+    NmtState s{};
+    if (!decode_heartbeat(f, drives_[i].node, s)) return latch(MasterFault::bad_frame, drives_[i].node, 0, f.id);
+    drives_[i].last_heartbeat_cycle = cycle_;
+    if (s == NmtState::boot_up) {
+      drives_[i].booted = true;
+      if (state_ == MasterState::operational) latch(MasterFault::heartbeat_lost, drives_[i].node);  // it rebooted
+    }
+    return;
+  }
+  if (int i = slot_of(f.id, cob::emcy); i >= 0) {
+    Emergency e{};
+    if (!decode_emcy(f, drives_[i].node, e)) return latch(MasterFault::bad_frame, drives_[i].node, 0, f.id);
+    drives_[i].error_code = e.error_code;
+    if (e.error_code != 0) latch(MasterFault::emergency, drives_[i].node, 0, e.error_code);
+    return;
+  }
+  if (int i = slot_of(f.id, cob::tpdo1); i >= 0) {
+    DriveSlot& d = drives_[i];
+    const bool ok = config_.fd ? decode_tpdo_fd(f, d.node, d.feedback) : decode_tpdo1(f, d.node, d.feedback);
+    if (!ok) return latch(MasterFault::bad_frame, d.node, 0, f.id);
+    d.got_tpdo1 = true;
+    d.got_tpdo2 = d.got_tpdo2 || config_.fd;
+    return;
+  }
+  if (int i = slot_of(f.id, cob::tpdo2); i >= 0 && !config_.fd) {
+    if (!decode_tpdo2(f, drives_[i].node, drives_[i].feedback))
+      return latch(MasterFault::bad_frame, drives_[i].node, 0, f.id);
+    drives_[i].got_tpdo2 = true;
+    return;
+  }
+  if (f.id == cob::sync || f.id == cob::nmt) return;  // our own, looped back by some interfaces
+  latch(MasterFault::unexpected_frame, 0, 0, f.id);
+}
+
+void Cia402Master::next_configuration_step() {
+  // The result of the transfer that just ended.
+  if (config_step_ >= 0) {
+    const ConfigStep s = step_of(config_step_, config_);
+    DriveSlot& d = drives_[config_drive_];
+    if (sdo_.status() != sdo::Status::done) return latch(MasterFault::sdo_failed, d.node, s.index, sdo_.abort_code());
+    if (s.size == 0) {
+      std::uint32_t v = 0;
+      for (std::size_t k = 0; k < sdo_.size() && k < 4; ++k) v |= std::uint32_t{sdo_.data()[k]} << (8 * k);
+      if (s.index == 0x6076) d.rated_mNm = v;
+      if (s.index == 0x608F) d.counts_per_rev = v;
+      if (s.index == 0x603F) d.error_code = static_cast<std::uint16_t>(v);
+    }
+  }
+  if (++config_step_ == kSteps) {
+    DriveSlot& d = drives_[config_drive_];
+    if (d.rated_mNm == 0 || d.counts_per_rev == 0) return latch(MasterFault::bad_drive_value, d.node);
+    d.scale = make_drive_scale(d.counts_per_rev, d.rated_mNm);
+    config_step_ = 0;
+    if (++config_drive_ == count_) {  // every drive configured: start them all
+      bus_->send(nmt_frame(NmtCommand::start, 0));
+      state_ = MasterState::operational, state_cycle_ = cycle_;
+      for (int i = 0; i < count_; ++i) drives_[i].last_heartbeat_cycle = cycle_;
+      config_step_ = -1;
+      return;
+    }
+  }
+  const ConfigStep s = step_of(config_step_, config_);
+  const std::uint8_t node = drives_[config_drive_].node;
+  Frame request;
+  std::uint8_t bytes[4] = {};
+  for (int k = 0; k < 4; ++k) bytes[k] = static_cast<std::uint8_t>(s.value >> (8 * k));
+  const bool started =
+      s.size == 0 ? sdo_.start_upload(node, s.index, s.subindex, config_.sdo_timeout_cycles, request)
+                  : sdo_.start_download(node, s.index, s.subindex, bytes, s.size, config_.sdo_timeout_cycles, request);
+  if (started) bus_->send(request);
+}
+
+void Cia402Master::begin_cycle() {
+  ++cycle_;
+  for (int i = 0; i < count_; ++i) drives_[i].got_tpdo1 = drives_[i].got_tpdo2 = false;
+  Frame f;
+  for (int n = 0; n < 256 && bus_->receive(f); ++n) on_frame(f);  // bounded: a flooding bus cannot hold us
+  for (int i = 0; i < count_; ++i) {
+    DriveSlot& d = drives_[i];
+    d.fresh = d.got_tpdo1 && d.got_tpdo2;
+    if (d.fresh) d.statusword = d.feedback.statusword, d.power = cia402::decode_statusword(d.statusword);
+  }
+  switch (state_) {
+    case MasterState::resetting:
+      bus_->send(nmt_frame(NmtCommand::reset_communication, 0));
+      state_ = MasterState::waiting_for_boot, state_cycle_ = cycle_;
+      break;
+    case MasterState::waiting_for_boot: {
+      bool all = true;
+      for (int i = 0; i < count_; ++i) all = all && drives_[i].booted;
+      if (all) {
+        state_ = MasterState::configuring, state_cycle_ = cycle_;
+        config_drive_ = 0, config_step_ = -1;
+        next_configuration_step();
+      } else if (cycle_ - state_cycle_ > config_.boot_timeout_cycles) {
+        for (int i = 0; i < count_; ++i)
+          if (!drives_[i].booted) return latch(MasterFault::boot_timeout, drives_[i].node);
+      }
+      break;
+    }
+    case MasterState::configuring:
+      sdo_.tick();
+      if (sdo_.status() != sdo::Status::busy) next_configuration_step();
+      break;
+    case MasterState::operational:
+      for (int i = 0; i < count_; ++i)
+        if (cycle_ - drives_[i].last_heartbeat_cycle > config_.heartbeat_timeout_cycles)
+          latch(MasterFault::heartbeat_lost, drives_[i].node);
+      break;
+    case MasterState::failed:
+      break;
+  }
+}
+
+void Cia402Master::end_cycle() {
+  if (state_ != MasterState::operational) return;
+  for (int i = 0; i < count_; ++i) {
+    DriveSlot& d = drives_[i];
+    const cia402::Goal goal = d.failed || d.command.quick_stop
+                                  ? cia402::Goal::quick_stop
+                                  : (d.command.enable ? cia402::Goal::enabled : cia402::Goal::disabled);
+    d.controlword = cia402::next_controlword(d.power, goal, d.controlword);
+    const bool torque = goal == cia402::Goal::enabled && d.power == cia402::PowerState::operation_enabled;
+    const std::int16_t permille = torque ? permille_of_torque(d.scale, d.command.torque) : std::int16_t{0};
+    bus_->send(rpdo_frame(d.node, {d.controlword, permille}));
+  }
+  bus_->send(sync_frame());
+}
+
+DriveFeedback<FixedFormats> Cia402Master::feedback(int drive) const {
+  const DriveSlot& d = drives_[drive];
+  DriveFeedback<FixedFormats> f{};
+  f.position = angle_of_counts(d.scale, d.feedback.position);
+  f.velocity = velocity_of_counts(d.scale, d.feedback.velocity);
+  f.status = d.failed || state_ != MasterState::operational ? (d.failed ? DriveStatus::fault : DriveStatus::disabled)
+                                                            : cia402::drive_status(d.power);
+  f.fresh = d.fresh;
+  f.error_code = d.error_code;
+  return f;
+}
+
+}  // namespace cograsp::hal::can

@@ -1,0 +1,102 @@
+// The CANopen master of one bus of CiA 402 drives: it resets the nodes and waits for their boot-up,
+// configures each by SDO (cyclic synchronous torque mode, SYNC period, heartbeats, PDO mapping;
+// reads the rated torque and the encoder resolution), starts them, and then every cycle reads their
+// TPDOs, runs the power state machine toward what the controller asks, and sends the RPDOs and the
+// SYNC. It watches heartbeats and EMCYs. Every way a drive or the bus can misbehave ends in a
+// latched, named fault that the drives' feedback reports to the supervisor; nothing waits.
+//
+// Fixed capacity, no heap: this runs on the controller.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/can/bus.hpp"
+#include "hal/can/cia402.hpp"
+#include "hal/can/drive_units.hpp"
+#include "hal/can/pdo.hpp"
+#include "hal/can/sdo.hpp"
+#include "hal/drive.hpp"
+
+namespace cograsp::hal::can {
+
+struct MasterConfig {
+  std::uint32_t cycle_us = 400;
+  bool fd = false;                               // TPDOs as one CAN FD frame
+  std::uint16_t heartbeat_ms = 50;               // every drive's producer time (0x1017)
+  std::uint32_t heartbeat_timeout_cycles = 500;  // a drive silent this long is lost (200 ms)
+  std::uint32_t boot_timeout_cycles = 2500;      // boot-up heartbeats within 1 s
+  std::uint32_t sdo_timeout_cycles = 250;        // each configuration transfer within 100 ms
+};
+
+enum class MasterState : std::uint8_t { resetting, waiting_for_boot, configuring, operational, failed };
+
+enum class MasterFault : std::uint8_t {
+  none,
+  boot_timeout,     // a drive sent no boot-up
+  sdo_failed,       // a configuration transfer aborted, timed out or went wrong
+  bad_drive_value,  // the drive reported a rated torque or resolution of 0
+  heartbeat_lost,
+  emergency,         // an EMCY with a non-zero error code
+  bad_frame,         // a drive's frame with a wrong length or kind
+  unexpected_frame,  // an identifier nothing on this bus should send
+  bus_error,         // an error frame from the CAN controller (bus off, error passive, ...)
+};
+
+const char* describe(MasterFault f);
+
+struct MasterFaultRecord {
+  MasterFault fault = MasterFault::none;
+  std::uint8_t node = 0;
+  std::uint16_t index = 0;  // the object of a failed SDO transfer
+  std::uint32_t code = 0;   // its abort code, or the EMCY error code
+};
+
+class Cia402Master {
+ public:
+  static constexpr int kMaxDrives = 8;
+
+  // nodes: the drives' node ids (1..127), count ≤ kMaxDrives.
+  Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count);
+
+  // At the start of a cycle: every received frame, the configuration's next step, the timeouts.
+  void begin_cycle();
+  // At its end: the RPDOs with the commands given, then the SYNC (when operational).
+  void end_cycle();
+
+  DriveFeedback<FixedFormats> feedback(int drive) const;
+  void command(int drive, const DriveCommand<FixedFormats>& c) { drives_[drive].command = c; }
+
+  MasterState state() const { return state_; }
+  const MasterFaultRecord& fault() const { return fault_; }
+  cia402::PowerState power_state(int drive) const { return drives_[drive].power; }
+  std::uint32_t cycle() const { return cycle_; }
+
+ private:
+  struct DriveSlot {
+    std::uint8_t node = 0;
+    DriveScale scale{};
+    std::uint32_t rated_mNm = 0, counts_per_rev = 0;
+    cia402::PowerState power = cia402::PowerState::unknown;
+    std::uint16_t controlword = 0, statusword = 0, error_code = 0;
+    DriveFeedbackPdo feedback{};
+    bool booted = false, got_tpdo1 = false, got_tpdo2 = false, fresh = false, failed = false;
+    std::uint32_t last_heartbeat_cycle = 0;
+    DriveCommand<FixedFormats> command{};
+  };
+  void latch(MasterFault f, std::uint8_t node, std::uint16_t index = 0, std::uint32_t code = 0);
+  void on_frame(const Frame& f);
+  void next_configuration_step();
+  int slot_of(std::uint32_t id, std::uint32_t base) const;
+
+  Bus* bus_;
+  MasterConfig config_;
+  DriveSlot drives_[kMaxDrives];
+  int count_ = 0;
+  MasterState state_ = MasterState::resetting;
+  MasterFaultRecord fault_{};
+  std::uint32_t cycle_ = 0, state_cycle_ = 0;
+  sdo::Client sdo_;
+  int config_drive_ = 0, config_step_ = -1;
+};
+
+}  // namespace cograsp::hal::can

@@ -1,0 +1,71 @@
+// A simulated CiA 402 drive node speaking the real frames: object dictionary with SDO server, NMT,
+// the power state machine, cyclic synchronous torque mode, TPDO on every SYNC, RPDO, heartbeat
+// producer, EMCY; behind it a motor with rotor inertia and viscous friction. Faults can be injected
+// the ways real drives misbehave: booting in fault, answering SDOs late, missing SYNCs, a fault
+// with its EMCY in the middle of operation. Host side (cograsp can-sim, the tests).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+
+#include "hal/can/bus.hpp"
+#include "hal/can/cia402.hpp"
+#include "hal/can/pdo.hpp"
+#include "hal/can/sdo.hpp"
+
+namespace cograsp::hal::can {
+
+struct SimDriveParams {
+  std::uint8_t node = 1;
+  bool fd = false;                         // TPDO as one CAN FD frame, else two classic frames
+  std::uint32_t counts_per_rev = 1 << 17;  // encoder increments per motor turn
+  std::uint32_t rated_torque_mNm = 2000;   // 0x6076
+  double rotor_inertia_kg_m2 = 1e-4;       // what the torque drives
+  double viscous_N_m_s = 1e-4;
+  // Misbehaviour.
+  bool boot_in_fault = false;
+  int sdo_delay_cycles = 0;     // answers this many cycles late
+  int miss_every_nth_sync = 0;  // 0: never
+};
+
+class SimDriveNode final : public sdo::ObjectDictionary {
+ public:
+  explicit SimDriveNode(const SimDriveParams& p);
+  virtual ~SimDriveNode() = default;
+
+  // One step of the node: frames from the bus in, frames out, the motor integrated over dt.
+  void step(Bus& bus, double dt_s);
+  // Goes to fault and sends an EMCY with this error code (CiA 402: e.g. 0x2310 over-current).
+  void inject_fault(std::uint16_t error_code);
+  void stop_heartbeat() { heartbeat_enabled_ = false; }
+
+  cia402::PowerState power_state() const { return state_; }
+  NmtState nmt_state() const { return nmt_; }
+  double motor_angle_rad() const { return angle_; }
+  double motor_velocity_rad_s() const { return velocity_; }
+  double applied_torque_N_m() const { return torque_; }
+  std::int8_t mode_of_operation() const { return mode_; }
+
+  std::uint32_t read(std::uint16_t index, std::uint8_t sub, std::uint8_t* data, std::size_t& size) override;
+  std::uint32_t write(std::uint16_t index, std::uint8_t sub, const std::uint8_t* data, std::size_t size) override;
+
+ private:
+  void on_frame(const Frame& f, Bus& bus);
+  SimDriveParams p_;
+  sdo::Server sdo_;
+  cia402::PowerState state_;
+  NmtState nmt_ = NmtState::boot_up;
+  bool booted_ = false;
+  std::int8_t mode_ = 0;  // 0x6060
+  std::uint16_t controlword_ = 0, error_code_ = 0;
+  std::int16_t target_permille_ = 0;
+  std::uint32_t sync_period_us_ = 0;
+  std::uint16_t heartbeat_ms_ = 0;
+  bool heartbeat_enabled_ = true, pending_emcy_ = false;
+  double heartbeat_due_s_ = 0, time_s_ = 0;
+  std::uint32_t syncs_ = 0;
+  double angle_ = 0, velocity_ = 0, torque_ = 0;
+  std::deque<std::pair<int, Frame>> delayed_;  // SDO answers waiting for their cycle
+};
+
+}  // namespace cograsp::hal::can

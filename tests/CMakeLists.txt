@@ -67,3 +67,13 @@ target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cogra
 gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
              FIXTURES_REQUIRED "plan_moderate;table_moderate")
+
+# The CAN HAL end to end on a real Linux CAN stack: a qemu-x86_64 guest with Debian's kernel (this
+# machine's own kernel has no CAN). In the release tree only: once is enough.
+if(NOT COGRASP_SANITIZE)
+  add_executable(can_e2e vm/can_e2e.cpp)
+  target_link_libraries(can_e2e PRIVATE cograsp_can_sim cograsp_warnings)
+  add_test(NAME vm.can_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_can_vm.sh $<TARGET_FILE:can_e2e>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/vm)
+  set_tests_properties(vm.can_end_to_end PROPERTIES LABELS vm TIMEOUT 200)
+endif()

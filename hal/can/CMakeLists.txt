@@ -7,7 +7,7 @@ target_link_libraries(cograsp_can_protocol PUBLIC cograsp_firmware_headers PRIVA
 if(NOT CMAKE_CROSSCOMPILING)
   add_library(cograsp_can_budget STATIC bus_time.cpp)
   target_link_libraries(cograsp_can_budget PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
-  # The simulated devices (cograsp can-sim, the tests).
-  add_library(cograsp_can_sim STATIC sim_drive_node.cpp)
+  # The simulated devices and the SocketCAN bus (Linux hosts: cograsp can-sim, the tests).
+  add_library(cograsp_can_sim STATIC sim_drive_node.cpp socketcan_bus.cpp)
   target_link_libraries(cograsp_can_sim PUBLIC cograsp_can_protocol PRIVATE cograsp_warnings)
 endif()

@@ -1,0 +1,147 @@
+// The CiA 402 master against simulated drive nodes through a real Linux CAN stack (vcan, can-raw):
+// run by tests/vm/run_can_vm.sh inside a qemu-x86_64 guest booted from Debian's kernel, on the
+// interfaces the guest's init created (vcan0 classic, vcan1 CAN FD). Every node and the master have
+// their own raw socket, so every frame goes through the kernel. Prints one PASS or FAIL line per
+// check and "E2E PASS" or "E2E FAIL" at the end.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware/num/fixed_host.hpp"
+#include "hal/can/cia402_master.hpp"
+#include "hal/can/sim_drive_node.hpp"
+#include "hal/can/socketcan_bus.hpp"
+
+namespace {
+
+using namespace cograsp::hal;
+using namespace cograsp::hal::can;
+
+int failures = 0;
+
+void check(bool ok, const std::string& what) {
+  std::printf("%s %s\n", ok ? "PASS" : "FAIL", what.c_str());
+  failures += ok ? 0 : 1;
+}
+
+struct KernelRig {
+  KernelRig(const std::string& interface, bool fd, std::vector<SimDriveParams> params) : master_bus(interface, fd) {
+    cfg.fd = fd;
+    for (auto& p : params) {
+      p.fd = fd;
+      nodes.push_back(std::make_unique<SimDriveNode>(p));
+      buses.push_back(std::make_unique<SocketCanBus>(interface, fd));
+      ids.push_back(p.node);
+    }
+    master = std::make_unique<Cia402Master>(master_bus, cfg, ids.data(), static_cast<int>(ids.size()));
+  }
+  void cycle() {
+    master->begin_cycle();
+    for (std::size_t i = 0; i < nodes.size(); ++i) master->command(static_cast<int>(i), commands[i]);
+    master->end_cycle();
+    for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i]->step(*buses[i], cfg.cycle_us * 1e-6);
+  }
+  bool run_until(const std::function<bool()>& done, int max_cycles) {
+    for (int n = 0; n < max_cycles; ++n) {
+      if (done()) return true;
+      cycle();
+    }
+    return done();
+  }
+  MasterConfig cfg;
+  SocketCanBus master_bus;
+  std::vector<std::unique_ptr<SimDriveNode>> nodes;
+  std::vector<std::unique_ptr<SocketCanBus>> buses;
+  std::vector<std::uint8_t> ids;
+  std::unique_ptr<Cia402Master> master;
+  DriveCommand<FixedFormats> commands[8]{};
+};
+
+SimDriveParams node(std::uint8_t id) {
+  SimDriveParams p;
+  p.node = id;
+  return p;
+}
+
+void scenario(const std::string& interface, bool fd) {
+  const std::string on = " (" + interface + (fd ? ", CAN FD)" : ", classic CAN)");
+  KernelRig r(interface, fd, {node(1), node(2), node(3)});
+  check(r.run_until([&] { return r.master->state() == MasterState::operational; }, 2000),
+        "boot-up and configuration" + on);
+  bool modes = true;
+  for (auto& n : r.nodes) modes = modes && n->mode_of_operation() == 10;
+  check(modes, "every drive in cyclic synchronous torque mode" + on);
+  for (int i = 0; i < 3; ++i)
+    r.commands[i] = {true, false, cograsp::num::to_fixed_as<FixedFormats::MotorTorque>(0.25 * (i + 1))};
+  check(r.run_until(
+            [&] {
+              bool all = true;
+              for (int i = 0; i < 3; ++i) all = all && r.master->feedback(i).status == DriveStatus::enabled;
+              return all;
+            },
+            20),
+        "enable" + on);
+  for (int n = 0; n < 200; ++n) r.cycle();
+  bool torque = true, feedback = true;
+  for (int i = 0; i < 3; ++i) {
+    torque = torque && std::abs(r.nodes[i]->applied_torque_N_m() - 0.25 * (i + 1)) < 1e-9;
+    const double travel = r.nodes[i]->motor_velocity_rad_s() * 400e-6;
+    const double lag = r.nodes[i]->motor_angle_rad() - cograsp::num::to_double(r.master->feedback(i).position);
+    feedback = feedback && r.master->feedback(i).fresh && std::abs(lag - 2 * travel) < 0.01 * travel + 1e-4;
+  }
+  check(torque, "torque commands reach the drives" + on);
+  check(feedback, "position and velocity feedback every cycle" + on);
+  r.commands[0].quick_stop = true;
+  check(r.run_until([&] { return r.master->feedback(0).status == DriveStatus::quick_stopped; }, 10), "quick stop" + on);
+  r.nodes[1]->inject_fault(0x2310);
+  check(r.run_until([&] { return r.master->fault().fault == MasterFault::emergency; }, 10) &&
+            r.master->fault().code == 0x2310 && r.master->feedback(1).status == DriveStatus::fault,
+        "EMCY reported as the drive's fault" + on);
+
+  KernelRig h(interface, fd, {node(4)});
+  h.run_until([&] { return h.master->state() == MasterState::operational; }, 2000);
+  h.nodes[0]->stop_heartbeat();
+  check(h.run_until([&] { return h.master->fault().fault == MasterFault::heartbeat_lost; }, 1000),
+        "heartbeat loss" + on);
+
+  KernelRig m(interface, fd, {node(5)});
+  m.run_until([&] { return m.master->state() == MasterState::operational; }, 2000);
+  SocketCanBus intruder(interface, fd);
+  Frame bad = fd ? tpdo_fd_frame(5, {}) : tpdo1_frame(5, {});
+  bad.length = fd ? 8 : 5;
+  intruder.send(bad);
+  m.cycle();
+  check(m.master->fault().fault == MasterFault::bad_frame, "a TPDO with the wrong DLC is a fault" + on);
+  KernelRig u(interface, fd, {node(6)});
+  u.run_until([&] { return u.master->state() == MasterState::operational; }, 2000);
+  Frame foreign;
+  foreign.id = 0x321, foreign.length = 8;
+  intruder.send(foreign);
+  u.cycle();
+  check(u.master->fault().fault == MasterFault::unexpected_frame, "an unknown COB-ID is a fault" + on);
+
+  SimDriveParams faulty = node(7);
+  faulty.boot_in_fault = true;
+  KernelRig b(interface, fd, {faulty});
+  b.run_until([&] { return b.master->state() == MasterState::operational; }, 2000);
+  b.commands[0] = {true, false, {}};
+  check(b.run_until([&] { return b.master->feedback(0).status == DriveStatus::enabled; }, 20),
+        "a drive booting in fault is reset and enabled" + on);
+}
+
+}  // namespace
+
+int main() {
+  try {
+    scenario("vcan0", false);
+    scenario("vcan1", true);
+  } catch (const std::exception& e) {
+    std::printf("FAIL %s\n", e.what());
+    ++failures;
+  }
+  std::printf("E2E %s (%d failed)\n", failures == 0 ? "PASS" : "FAIL", failures);
+  return failures == 0 ? 0 : 1;
+}

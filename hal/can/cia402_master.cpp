@@ -72,6 +72,12 @@ void Cia402Master::latch(MasterFault f, std::uint8_t node, std::uint16_t index, 
   if (state_ != MasterState::operational) state_ = MasterState::failed;
 }
 
+bool Cia402Master::attach_sensor(CanFtSensor& sensor) {
+  if (sensor_count_ == kMaxSensors || state_ != MasterState::resetting) return false;
+  sensors_[sensor_count_++].sensor = &sensor;
+  return true;
+}
+
 int Cia402Master::slot_of(std::uint32_t id, std::uint32_t base) const {
   for (int i = 0; i < count_; ++i)
     if (id == base + drives_[i].node) return i;
@@ -87,6 +93,24 @@ void Cia402Master::on_frame(const Frame& f) {
     if (sdo_.on_frame(f, next, send) && send) bus_->send(next);
     if (slot_of(f.id, sdo::kResponseBase) < 0) latch(MasterFault::unexpected_frame, 0, 0, f.id);
     return;
+  }
+  for (int k = 0; k < sensor_count_; ++k) {
+    SensorSlot& ss = sensors_[k];
+    const std::uint8_t node = ss.sensor->node();
+    if (f.id == cob::heartbeat + node) {
+      NmtState st{};
+      if (!decode_heartbeat(f, node, st)) return latch(MasterFault::bad_frame, node, 0, f.id);
+      ss.last_heartbeat_cycle = cycle_;
+      if (st == NmtState::boot_up) {
+        ss.booted = true;
+        if (state_ == MasterState::operational) latch(MasterFault::heartbeat_lost, node);
+      }
+      return;
+    }
+    if (f.id == cob::tpdo1 + node || f.id == cob::tpdo2 + node) {
+      if (!ss.sensor->on_frame(f)) latch(MasterFault::bad_frame, node, 0, f.id);
+      return;
+    }
   }
   if (int i = slot_of(f.id, cob::heartbeat); i >= 0) {
     NmtState s{};
@@ -146,6 +170,7 @@ void Cia402Master::next_configuration_step() {
       bus_->send(nmt_frame(NmtCommand::start, 0));
       state_ = MasterState::operational, state_cycle_ = cycle_;
       for (int i = 0; i < count_; ++i) drives_[i].last_heartbeat_cycle = cycle_;
+      for (int k = 0; k < sensor_count_; ++k) sensors_[k].last_heartbeat_cycle = cycle_;
       config_step_ = -1;
       return;
     }
@@ -166,6 +191,7 @@ void Cia402Master::begin_cycle() {
   for (int i = 0; i < count_; ++i) drives_[i].got_tpdo1 = drives_[i].got_tpdo2 = false;
   Frame f;
   for (int n = 0; n < 256 && bus_->receive(f); ++n) on_frame(f);  // bounded: a flooding bus cannot hold us
+  for (int k = 0; k < sensor_count_; ++k) sensors_[k].sensor->begin_cycle();
   for (int i = 0; i < count_; ++i) {
     DriveSlot& d = drives_[i];
     d.fresh = d.got_tpdo1 && d.got_tpdo2;
@@ -179,6 +205,7 @@ void Cia402Master::begin_cycle() {
     case MasterState::waiting_for_boot: {
       bool all = true;
       for (int i = 0; i < count_; ++i) all = all && drives_[i].booted;
+      for (int k = 0; k < sensor_count_; ++k) all = all && sensors_[k].booted;
       if (all) {
         state_ = MasterState::configuring, state_cycle_ = cycle_;
         config_drive_ = 0, config_step_ = -1;
@@ -186,6 +213,8 @@ void Cia402Master::begin_cycle() {
       } else if (cycle_ - state_cycle_ > config_.boot_timeout_cycles) {
         for (int i = 0; i < count_; ++i)
           if (!drives_[i].booted) return latch(MasterFault::boot_timeout, drives_[i].node);
+        for (int k = 0; k < sensor_count_; ++k)
+          if (!sensors_[k].booted) return latch(MasterFault::boot_timeout, sensors_[k].sensor->node());
       }
       break;
     }
@@ -197,6 +226,9 @@ void Cia402Master::begin_cycle() {
       for (int i = 0; i < count_; ++i)
         if (cycle_ - drives_[i].last_heartbeat_cycle > config_.heartbeat_timeout_cycles)
           latch(MasterFault::heartbeat_lost, drives_[i].node);
+      for (int k = 0; k < sensor_count_; ++k)
+        if (cycle_ - sensors_[k].last_heartbeat_cycle > config_.heartbeat_timeout_cycles)
+          latch(MasterFault::heartbeat_lost, sensors_[k].sensor->node());
       break;
     case MasterState::failed:
       break;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "hal/can/bus.hpp"
+#include "hal/can/can_ft_sensor.hpp"
 #include "hal/can/cia402.hpp"
 #include "hal/can/drive_units.hpp"
 #include "hal/can/pdo.hpp"
@@ -54,6 +55,7 @@ struct MasterFaultRecord {
 class Cia402Master {
  public:
   static constexpr int kMaxDrives = 8;
+  static constexpr int kMaxSensors = 2;
 
   // nodes: the drives' node ids (1..127), count ≤ kMaxDrives.
   Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count);
@@ -62,6 +64,10 @@ class Cia402Master {
   void begin_cycle();
   // At its end: the RPDOs with the commands given, then the SYNC (when operational).
   void end_cycle();
+
+  // An F/T sensor node on the same bus (before the first cycle; at most kMaxSensors): the master
+  // waits for its boot-up, starts it, watches its heartbeat and hands it its frames.
+  bool attach_sensor(CanFtSensor& sensor);
 
   DriveFeedback<FixedFormats> feedback(int drive) const;
   void command(int drive, const DriveCommand<FixedFormats>& c) { drives_[drive].command = c; }
@@ -88,6 +94,13 @@ class Cia402Master {
   void next_configuration_step();
   int slot_of(std::uint32_t id, std::uint32_t base) const;
 
+  struct SensorSlot {
+    CanFtSensor* sensor = nullptr;
+    bool booted = false;
+    std::uint32_t last_heartbeat_cycle = 0;
+  };
+  SensorSlot sensors_[kMaxSensors];
+  int sensor_count_ = 0;
   Bus* bus_;
   MasterConfig config_;
   DriveSlot drives_[kMaxDrives];

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "firmware/num/fixed_host.hpp"
+#include "hal/can/can_drive.hpp"
 #include "hal/can/cia402_master.hpp"
 #include "hal/can/sim_drive_node.hpp"
+#include "hal/can/sim_ft_node.hpp"
 #include "hal/can/socketcan_bus.hpp"
 
 namespace {
@@ -28,8 +30,12 @@ void check(bool ok, const std::string& what) {
 }
 
 struct KernelRig {
-  KernelRig(const std::string& interface, bool fd, std::vector<SimDriveParams> params) : master_bus(interface, fd) {
+  KernelRig(const std::string& interface, bool fd, std::vector<SimDriveParams> params)
+      : master_bus(interface, fd), ft_bus(interface, fd), sensor(20, fd, calibration()) {
     cfg.fd = fd;
+    SimFtParams fp;
+    fp.node = 20, fp.fd = fd;
+    ft = std::make_unique<SimFtNode>(fp);
     for (auto& p : params) {
       p.fd = fd;
       nodes.push_back(std::make_unique<SimDriveNode>(p));
@@ -37,12 +43,28 @@ struct KernelRig {
       ids.push_back(p.node);
     }
     master = std::make_unique<Cia402Master>(master_bus, cfg, ids.data(), static_cast<int>(ids.size()));
+    master->attach_sensor(sensor);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      drives.push_back(std::make_unique<CanDrive>(*master, static_cast<int>(i)));
   }
+  static FtCalibration calibration() {
+    FtCalibration c{};
+    for (int i = 0; i < 6; ++i)
+      c.matrix[i][i] = cograsp::num::to_fixed_as<FtCalibration::Gain>(i < 3 ? 1.0 / 32 : 1e-3);
+    return c;
+  }
+  // As the controller's cycle does it: read every drive and the sensor through the hal interfaces,
+  // command the drives, then the master sends.
   void cycle() {
     master->begin_cycle();
-    for (std::size_t i = 0; i < nodes.size(); ++i) master->command(static_cast<int>(i), commands[i]);
+    for (std::size_t i = 0; i < drives.size(); ++i) {
+      feedback[i] = drives[i]->feedback();
+      drives[i]->command(commands[i]);
+    }
+    ft_sample = sensor.sample();
     master->end_cycle();
     for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i]->step(*buses[i], cfg.cycle_us * 1e-6);
+    ft->step(ft_bus, cfg.cycle_us * 1e-6);
   }
   bool run_until(const std::function<bool()>& done, int max_cycles) {
     for (int n = 0; n < max_cycles; ++n) {
@@ -56,8 +78,14 @@ struct KernelRig {
   std::vector<std::unique_ptr<SimDriveNode>> nodes;
   std::vector<std::unique_ptr<SocketCanBus>> buses;
   std::vector<std::uint8_t> ids;
+  SocketCanBus ft_bus;
+  CanFtSensor sensor;
+  std::unique_ptr<SimFtNode> ft;
   std::unique_ptr<Cia402Master> master;
+  std::vector<std::unique_ptr<CanDrive>> drives;
   DriveCommand<FixedFormats> commands[8]{};
+  DriveFeedback<FixedFormats> feedback[8]{};
+  FtSample<FixedFormats> ft_sample{};
 };
 
 SimDriveParams node(std::uint8_t id) {
@@ -94,6 +122,12 @@ void scenario(const std::string& interface, bool fd) {
   }
   check(torque, "torque commands reach the drives" + on);
   check(feedback, "position and velocity feedback every cycle" + on);
+  r.ft->wrench[0] = 95.0, r.ft->wrench[5] = -0.75;
+  const std::uint32_t before = r.ft_sample.counter;
+  for (int n = 0; n < 5; ++n) r.cycle();
+  check(r.ft_sample.counter == before + 5 && std::abs(cograsp::num::to_double(r.ft_sample.force.x) - 95.0) < 1.0 / 64 &&
+            std::abs(cograsp::num::to_double(r.ft_sample.moment.z) + 0.75) < 1e-3,
+        "F/T sensor samples every cycle, calibrated" + on);
   r.commands[0].quick_stop = true;
   check(r.run_until([&] { return r.master->feedback(0).status == DriveStatus::quick_stopped; }, 10), "quick stop" + on);
   r.nodes[1]->inject_fault(0x2310);

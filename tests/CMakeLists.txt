@@ -74,6 +74,6 @@ if(NOT COGRASP_SANITIZE)
   add_executable(can_e2e vm/can_e2e.cpp)
   target_link_libraries(can_e2e PRIVATE cograsp_can_sim cograsp_warnings)
   add_test(NAME vm.can_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm/run_can_vm.sh $<TARGET_FILE:can_e2e>
-                                          ${CMAKE_CURRENT_BINARY_DIR}/vm)
+                                          ${CMAKE_CURRENT_BINARY_DIR}/vm $<TARGET_FILE:cograsp>)
   set_tests_properties(vm.can_end_to_end PROPERTIES LABELS vm TIMEOUT 200)
 endif()

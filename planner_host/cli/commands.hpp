@@ -21,5 +21,6 @@ void add_table_command(CLI::App& app, Commands& commands);
 void add_sil_command(CLI::App& app, Commands& commands);
 void add_replay_command(CLI::App& app, Commands& commands);
 void add_bus_budget_command(CLI::App& app, Commands& commands);
+void add_can_sim_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

@@ -138,3 +138,9 @@ cograsp_cli_test(bus_budget_missing EXIT 2 OUTPUT "nothere.yaml: cannot open" AR
 # cograsp replay refuses what is not a recording, naming the file.
 cograsp_cli_test(replay_not_a_recording EXIT 2 OUTPUT "not_a_recording.bin: not a replay recording"
                  ARGS replay ${data}/not_a_recording.bin --table ${data}/not_a_recording.bin)
+# can-sim on this machine, whose kernel has no CAN: a clear error naming the interface, exit 2
+# (tests/vm runs the simulated nodes on a real CAN stack).
+cograsp_cli_test(can_sim_no_such_interface EXIT 2 OUTPUT "--interface nocan0: SocketCAN nocan0: "
+                 ARGS can-sim --interface nocan0 --drives 1,2 --duration 0.01)
+cograsp_cli_test(can_sim_bad_node EXIT 2 OUTPUT "--drives: '200' is not a CANopen node id"
+                 ARGS can-sim --interface vcan0 --drives 1,200)

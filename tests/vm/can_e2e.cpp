@@ -3,6 +3,8 @@
 // interfaces the guest's init created (vcan0 classic, vcan1 CAN FD). Every node and the master have
 // their own raw socket, so every frame goes through the kernel. Prints one PASS or FAIL line per
 // check and "E2E PASS" or "E2E FAIL" at the end.
+#include <time.h>
+
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -166,12 +168,45 @@ void scenario(const std::string& interface, bool fd) {
         "a drive booting in fault is reset and enabled" + on);
 }
 
+// Against nodes of another process (`cograsp can-sim` on vcan2, started by the guest's init): the
+// master paced at 400 µs of real time, as it runs on a controller.
+void external(const std::string& interface) {
+  SocketCanBus bus(interface, false);
+  MasterConfig cfg;
+  const std::uint8_t ids[] = {11, 12};
+  Cia402Master master(bus, cfg, ids, 2);
+  CanFtSensor sensor(21, false, KernelRig::calibration());
+  master.attach_sensor(sensor);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  bool enabled = false, moving = false;
+  for (int n = 0; n < 5000 && !moving; ++n) {
+    master.begin_cycle();
+    for (int i = 0; i < 2; ++i)
+      master.command(i, {true, false, cograsp::num::to_fixed_as<FixedFormats::MotorTorque>(0.5)});
+    enabled = enabled ||
+              (master.feedback(0).status == DriveStatus::enabled && master.feedback(1).status == DriveStatus::enabled);
+    moving = enabled && cograsp::num::to_double(master.feedback(0).velocity) > 1.0 && sensor.sample().counter > 10;
+    master.end_cycle();
+    next.tv_nsec += 400000;
+    if (next.tv_nsec >= 1000000000L) next.tv_nsec -= 1000000000L, ++next.tv_sec;
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+  }
+  check(master.fault().fault == MasterFault::none && moving,
+        "against cograsp can-sim in another process, paced at 400 us (" + interface +
+            "): " + describe(master.fault().fault));
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   try {
-    scenario("vcan0", false);
-    scenario("vcan1", true);
+    if (argc > 1) {
+      external(argv[1]);
+    } else {
+      scenario("vcan0", false);
+      scenario("vcan1", true);
+    }
   } catch (const std::exception& e) {
     std::printf("FAIL %s\n", e.what());
     ++failures;

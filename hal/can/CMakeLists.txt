@@ -5,7 +5,7 @@ add_library(cograsp_can_protocol STATIC sdo.cpp cia402_master.cpp can_ft_sensor.
 target_link_libraries(cograsp_can_protocol PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
 
 if(NOT CMAKE_CROSSCOMPILING)
-  add_library(cograsp_can_budget STATIC bus_time.cpp)
+  add_library(cograsp_can_budget STATIC bus_budget.cpp)
   target_link_libraries(cograsp_can_budget PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
   # The simulated devices and the SocketCAN bus (Linux hosts: cograsp can-sim, the tests).
   add_library(cograsp_can_sim STATIC sim_drive_node.cpp sim_ft_node.cpp socketcan_bus.cpp)

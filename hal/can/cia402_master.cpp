@@ -40,6 +40,8 @@ const char* describe(MasterFault f) {
   switch (f) {
     case MasterFault::none:
       return "none";
+    case MasterFault::bus_budget_exceeded:
+      return "the drives and sensors do not fit the cycle on this bus";
     case MasterFault::boot_timeout:
       return "a drive sent no boot-up";
     case MasterFault::sdo_failed:
@@ -198,10 +200,16 @@ void Cia402Master::begin_cycle() {
     if (d.fresh) d.statusword = d.feedback.statusword, d.power = cia402::decode_statusword(d.statusword);
   }
   switch (state_) {
-    case MasterState::resetting:
+    case MasterState::resetting: {
+      const BusSpec spec{config_.fd ? BusKind::fd : BusKind::classic, config_.nominal_bit_rate, config_.data_bit_rate,
+                         count_, sensor_count_};
+      if (!fits_cycle(spec, config_.cycle_us, config_.margin_permille))
+        return latch(MasterFault::bus_budget_exceeded, 0, 0,
+                     static_cast<std::uint32_t>(cycle_traffic(spec).time_ns / 1000));
       bus_->send(nmt_frame(NmtCommand::reset_communication, 0));
       state_ = MasterState::waiting_for_boot, state_cycle_ = cycle_;
       break;
+    }
     case MasterState::waiting_for_boot: {
       bool all = true;
       for (int i = 0; i < count_; ++i) all = all && drives_[i].booted;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "hal/can/bus.hpp"
+#include "hal/can/bus_time.hpp"
 #include "hal/can/can_ft_sensor.hpp"
 #include "hal/can/cia402.hpp"
 #include "hal/can/drive_units.hpp"
@@ -22,7 +23,11 @@ namespace cograsp::hal::can {
 
 struct MasterConfig {
   std::uint32_t cycle_us = 400;
-  bool fd = false;                               // TPDOs as one CAN FD frame
+  bool fd = false;  // TPDOs as one CAN FD frame
+  // The bus, for the bus-time budget (bus_time.hpp): a configuration whose worst-case cycle does
+  // not fit the cycle with this margin kept free is refused before anything is sent.
+  std::uint32_t nominal_bit_rate = 1000000, data_bit_rate = 5000000;
+  std::uint32_t margin_permille = 200;
   std::uint16_t heartbeat_ms = 50;               // every drive's producer time (0x1017)
   std::uint32_t heartbeat_timeout_cycles = 500;  // a drive silent this long is lost (200 ms)
   std::uint32_t boot_timeout_cycles = 2500;      // boot-up heartbeats within 1 s
@@ -33,9 +38,10 @@ enum class MasterState : std::uint8_t { resetting, waiting_for_boot, configuring
 
 enum class MasterFault : std::uint8_t {
   none,
-  boot_timeout,     // a drive sent no boot-up
-  sdo_failed,       // a configuration transfer aborted, timed out or went wrong
-  bad_drive_value,  // the drive reported a rated torque or resolution of 0
+  bus_budget_exceeded,  // the drives and sensors do not fit the cycle on this bus (refused at start)
+  boot_timeout,         // a drive sent no boot-up
+  sdo_failed,           // a configuration transfer aborted, timed out or went wrong
+  bad_drive_value,      // the drive reported a rated torque or resolution of 0
   heartbeat_lost,
   emergency,         // an EMCY with a non-zero error code
   bad_frame,         // a drive's frame with a wrong length or kind
@@ -49,7 +55,7 @@ struct MasterFaultRecord {
   MasterFault fault = MasterFault::none;
   std::uint8_t node = 0;
   std::uint16_t index = 0;  // the object of a failed SDO transfer
-  std::uint32_t code = 0;   // its abort code, or the EMCY error code
+  std::uint32_t code = 0;   // its abort code, the EMCY error code, or the bus time in µs
 };
 
 class Cia402Master {

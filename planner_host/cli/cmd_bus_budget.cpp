@@ -1,5 +1,5 @@
 // `cograsp bus-budget CONFIG`: the worst-case CAN bus time of one controller cycle for an assignment
-// of drives and F/T sensors to buses (hal/can/bus_time.hpp), whether the cycle fits with the stated
+// of drives and F/T sensors to buses (hal/can/bus_time.hpp, bus_budget.hpp), whether the cycle fits with the stated
 // margin, and the shortest cycle that does. `--explore` shows, for the paper's two robots (12
 // drives, 2 F/T sensors), how many buses of each kind and rate they need at a given cycle.
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/can/bus_time.hpp"
+#include "hal/can/bus_budget.hpp"
 #include "planner_host/cli/commands.hpp"
 #include "planner_host/io/yaml_reader.hpp"
 #include "planner_host/planner/plan.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 struct BusConfig {
   double cycle_s = 400e-6, margin = 0.2;
-  std::vector<hal::can::Bus> buses;
+  std::vector<hal::can::BusAssignment> buses;
 };
 
 BusConfig read_bus_config(const std::string& file) {
@@ -37,25 +37,29 @@ BusConfig read_bus_config(const std::string& file) {
   for (std::size_t i = 0; i < buses.size(); ++i) {
     const io::YamlNode b = buses.at(i);
     b.expect_keys({"name", "kind", "bit_rate", "data_bit_rate", "drives", "ft_sensors"});
-    hal::can::Bus bus;
+    hal::can::BusAssignment bus;
     bus.name = b["name"].as_string();
     const std::string kind = b["kind"].as_string();
     if (kind != "classic" && kind != "fd") throw b["kind"].error("must be classic or fd, not '" + kind + "'");
-    bus.kind = kind == "fd" ? hal::can::BusKind::fd : hal::can::BusKind::classic;
-    bus.nominal_bit_rate = b["bit_rate"].as_double();
-    if (!(bus.nominal_bit_rate > 0 && bus.nominal_bit_rate <= 1e6))
-      throw b["bit_rate"].error("must be a bit rate in (0, 1000000] bit/s");
-    bus.data_bit_rate = bus.nominal_bit_rate;
+    bus.spec.kind = kind == "fd" ? hal::can::BusKind::fd : hal::can::BusKind::classic;
+    const double rate = b["bit_rate"].as_double();
+    if (!(rate > 0 && rate <= 1e6)) throw b["bit_rate"].error("must be a bit rate in (0, 1000000] bit/s");
+    double data_rate = rate;
     if (b.has("data_bit_rate")) {
-      if (bus.kind != hal::can::BusKind::fd) throw b["data_bit_rate"].error("only a CAN FD bus has a data bit rate");
-      bus.data_bit_rate = b["data_bit_rate"].as_double();
-      if (!(bus.data_bit_rate >= bus.nominal_bit_rate && bus.data_bit_rate <= 8e6))
+      if (bus.spec.kind != hal::can::BusKind::fd)
+        throw b["data_bit_rate"].error("only a CAN FD bus has a data bit rate");
+      data_rate = b["data_bit_rate"].as_double();
+      if (!(data_rate >= rate && data_rate <= 8e6))
         throw b["data_bit_rate"].error("must be between the bit rate and 8000000 bit/s");
     }
-    bus.drives = b.has("drives") ? b["drives"].as_int() : 0;
-    bus.ft_sensors = b.has("ft_sensors") ? b["ft_sensors"].as_int() : 0;
-    if (bus.drives < 0 || bus.ft_sensors < 0) throw b.error("device counts cannot be negative");
-    if (bus.drives + bus.ft_sensors > 127) throw b.error("a CANopen bus has at most 127 nodes");
+    bus.spec.nominal_bit_rate = static_cast<std::uint32_t>(rate);
+    bus.spec.data_bit_rate = static_cast<std::uint32_t>(data_rate);
+    if (bus.spec.nominal_bit_rate != rate || bus.spec.data_bit_rate != data_rate)
+      throw b.error("bit rates must be whole bits per second");
+    bus.spec.drives = b.has("drives") ? b["drives"].as_int() : 0;
+    bus.spec.ft_sensors = b.has("ft_sensors") ? b["ft_sensors"].as_int() : 0;
+    if (bus.spec.drives < 0 || bus.spec.ft_sensors < 0) throw b.error("device counts cannot be negative");
+    if (bus.spec.drives + bus.spec.ft_sensors > 127) throw b.error("a CANopen bus has at most 127 nodes");
     c.buses.push_back(bus);
   }
   return c;
@@ -91,22 +95,22 @@ void explore(double cycle_s, double margin) {
   struct Kind {
     const char* name;
     hal::can::BusKind kind;
-    double rate, data_rate;
+    std::uint32_t rate, data_rate;
   };
-  const Kind kinds[] = {{"classic 500 kbit/s", hal::can::BusKind::classic, 500e3, 500e3},
-                        {"classic 1 Mbit/s", hal::can::BusKind::classic, 1e6, 1e6},
-                        {"FD 1/2 Mbit/s", hal::can::BusKind::fd, 1e6, 2e6},
-                        {"FD 1/5 Mbit/s", hal::can::BusKind::fd, 1e6, 5e6},
-                        {"FD 1/8 Mbit/s", hal::can::BusKind::fd, 1e6, 8e6}};
+  const Kind kinds[] = {{"classic 500 kbit/s", hal::can::BusKind::classic, 500000, 500000},
+                        {"classic 1 Mbit/s", hal::can::BusKind::classic, 1000000, 1000000},
+                        {"FD 1/2 Mbit/s", hal::can::BusKind::fd, 1000000, 2000000},
+                        {"FD 1/5 Mbit/s", hal::can::BusKind::fd, 1000000, 5000000},
+                        {"FD 1/8 Mbit/s", hal::can::BusKind::fd, 1000000, 8000000}};
   std::printf("12 CiA 402 drives and 2 F/T sensors at a %.0f us cycle, %.0f %% margin:\n", cycle_s * 1e6, 100 * margin);
   for (const Kind& k : kinds) {
     int needed = 0;
     double worst = 0;
     for (int n = 1; n <= 14 && needed == 0; ++n) {
-      std::vector<hal::can::Bus> buses(static_cast<std::size_t>(n));
-      for (int d = 0; d < 12; ++d) ++buses[static_cast<std::size_t>(d % n)].drives;
-      for (int s = 0; s < 2; ++s) ++buses[static_cast<std::size_t>(n - 1 - s % n)].ft_sensors;
-      for (auto& b : buses) b.kind = k.kind, b.nominal_bit_rate = k.rate, b.data_bit_rate = k.data_rate;
+      std::vector<hal::can::BusAssignment> buses(static_cast<std::size_t>(n));
+      for (int d = 0; d < 12; ++d) ++buses[static_cast<std::size_t>(d % n)].spec.drives;
+      for (int s = 0; s < 2; ++s) ++buses[static_cast<std::size_t>(n - 1 - s % n)].spec.ft_sensors;
+      for (auto& b : buses) b.spec.kind = k.kind, b.spec.nominal_bit_rate = k.rate, b.spec.data_bit_rate = k.data_rate;
       const hal::can::BusBudget budget = hal::can::bus_budget(buses, cycle_s, margin);
       if (budget.fits) needed = n, worst = budget.shortest_cycle_s;
     }

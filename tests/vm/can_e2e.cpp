@@ -35,6 +35,7 @@ struct KernelRig {
   KernelRig(const std::string& interface, bool fd, std::vector<SimDriveParams> params)
       : master_bus(interface, fd), ft_bus(interface, fd), sensor(20, fd, calibration()) {
     cfg.fd = fd;
+    cfg.cycle_us = 2000;  // three drives and a sensor on one bus: a 2 ms cycle (docs/can-bus.md)
     SimFtParams fp;
     fp.node = 20, fp.fd = fd;
     ft = std::make_unique<SimFtNode>(fp);
@@ -118,7 +119,7 @@ void scenario(const std::string& interface, bool fd) {
   bool torque = true, feedback = true;
   for (int i = 0; i < 3; ++i) {
     torque = torque && std::abs(r.nodes[i]->applied_torque_N_m() - 0.25 * (i + 1)) < 1e-9;
-    const double travel = r.nodes[i]->motor_velocity_rad_s() * 400e-6;
+    const double travel = r.nodes[i]->motor_velocity_rad_s() * r.cfg.cycle_us * 1e-6;
     const double lag = r.nodes[i]->motor_angle_rad() - cograsp::num::to_double(r.master->feedback(i).position);
     feedback = feedback && r.master->feedback(i).fresh && std::abs(lag - 2 * travel) < 0.01 * travel + 1e-4;
   }
@@ -169,10 +170,11 @@ void scenario(const std::string& interface, bool fd) {
 }
 
 // Against nodes of another process (`cograsp can-sim` on vcan2, started by the guest's init): the
-// master paced at 400 µs of real time, as it runs on a controller.
+// master paced in real time (2 ms cycles: two drives and a sensor on classic CAN), as on a controller.
 void external(const std::string& interface) {
   SocketCanBus bus(interface, false);
   MasterConfig cfg;
+  cfg.cycle_us = 2000;
   const std::uint8_t ids[] = {11, 12};
   Cia402Master master(bus, cfg, ids, 2);
   CanFtSensor sensor(21, false, KernelRig::calibration());
@@ -188,12 +190,12 @@ void external(const std::string& interface) {
               (master.feedback(0).status == DriveStatus::enabled && master.feedback(1).status == DriveStatus::enabled);
     moving = enabled && cograsp::num::to_double(master.feedback(0).velocity) > 1.0 && sensor.sample().counter > 10;
     master.end_cycle();
-    next.tv_nsec += 400000;
+    next.tv_nsec += static_cast<long>(cfg.cycle_us) * 1000;
     if (next.tv_nsec >= 1000000000L) next.tv_nsec -= 1000000000L, ++next.tv_sec;
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
   check(master.fault().fault == MasterFault::none && moving,
-        "against cograsp can-sim in another process, paced at 400 us (" + interface +
+        "against cograsp can-sim in another process, paced at 2 ms (" + interface +
             "): " + describe(master.fault().fault));
 }
 

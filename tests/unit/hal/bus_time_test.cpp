@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "hal/can/bus_time.hpp"
+#include "hal/can/bus_budget.hpp"
 
 namespace cograsp::hal::can {
 namespace {
@@ -65,7 +65,7 @@ TEST(BusTime, FdFramesPadTheirDataAndSwitchRates) {
 }
 
 TEST(BusTime, BudgetAddsSyncDevicesAndHeartbeats) {
-  Bus classic{"can0", BusKind::classic, 1e6, 1e6, 2, 1};
+  const BusAssignment classic{"can0", {BusKind::classic, 1000000, 1000000, 2, 1}};
   const BusBudget b = bus_budget({classic}, 400e-6, 0.2);
   ASSERT_EQ(b.buses.size(), 1u);
   // SYNC 55; per drive RPDO 4 B (95), TPDO 6 B (115), TPDO 4 B (95); the sensor 2 x 8 B (135);
@@ -81,7 +81,7 @@ TEST(BusTime, BudgetAddsSyncDevicesAndHeartbeats) {
 }
 
 TEST(BusTime, TwelveDrivesDoNotFitOneClassicBusAt400us) {
-  const BusBudget one = bus_budget({{"can0", BusKind::classic, 1e6, 1e6, 12, 2}}, 400e-6, 0.0);
+  const BusBudget one = bus_budget({{"can0", {BusKind::classic, 1000000, 1000000, 12, 2}}}, 400e-6, 0.0);
   EXPECT_FALSE(one.fits);
   EXPECT_GT(one.buses[0].time_s, 10 * 400e-6);  // not even close: 5.2 ms
 }

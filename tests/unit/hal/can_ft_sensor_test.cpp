@@ -31,6 +31,7 @@ struct FtRig {
     f.node = 20, f.fd = fd;
     ft = std::make_unique<SimFtNode>(f);
     MasterConfig c;
+    c.cycle_us = 2000;  // one drive and the sensor on one bus: 2 ms for classic CAN
     c.fd = fd;
     const std::uint8_t ids[] = {1};
     master = std::make_unique<Cia402Master>(*master_port, c, ids, 1);
@@ -39,8 +40,8 @@ struct FtRig {
   void cycle() {
     master->begin_cycle();
     master->end_cycle();
-    drive->step(*drive_port, 400e-6);
-    ft->step(*ft_port, 400e-6);
+    drive->step(*drive_port, 2e-3);
+    ft->step(*ft_port, 2e-3);
   }
   MemoryBus bus;
   MemoryBus::Port* master_port = &bus.attach();

@@ -18,8 +18,17 @@ namespace {
 
 using cia402::PowerState;
 
+// A 2 ms cycle: what a classic 1 Mbit/s bus carries for up to three drives with a fifth of it free
+// (a 400 µs cycle needs a bus per drive, docs/can-bus.md; the master refuses less).
+MasterConfig test_config(bool fd = false) {
+  MasterConfig c;
+  c.cycle_us = 2000;
+  c.fd = fd;
+  return c;
+}
+
 struct Rig {
-  explicit Rig(std::vector<SimDriveParams> params, MasterConfig config = {}) : cfg(config) {
+  explicit Rig(std::vector<SimDriveParams> params, MasterConfig config = test_config()) : cfg(config) {
     master_port = &bus.attach();
     for (auto& p : params) {
       p.fd = config.fd;
@@ -65,9 +74,7 @@ bool operational(const Rig& r) {
 
 TEST(Cia402Master, BootsConfiguresEnablesAndCommandsTorque) {
   for (bool fd : {false, true}) {
-    MasterConfig c;
-    c.fd = fd;
-    Rig r({drive(1), drive(2)}, c);
+    Rig r({drive(1), drive(2)}, test_config(fd));
     const int boot = r.run_until([&] { return operational(r); }, 500);
     ASSERT_GE(boot, 0) << describe(r.master->fault().fault);
     for (auto& n : r.nodes) EXPECT_EQ(n->mode_of_operation(), 10);
@@ -89,7 +96,7 @@ TEST(Cia402Master, BootsConfiguresEnablesAndCommandsTorque) {
       // Feedback is sampled at the SYNC the master sent at the end of the previous cycle; the motor
       // has moved for two steps since: the difference is two steps' travel, to the encoder's
       // resolution.
-      const double step = 2 * M_PI / (1 << 17), travel = r.nodes[i]->motor_velocity_rad_s() * 400e-6;
+      const double step = 2 * M_PI / (1 << 17), travel = r.nodes[i]->motor_velocity_rad_s() * r.cfg.cycle_us * 1e-6;
       EXPECT_NEAR(r.nodes[i]->motor_angle_rad() - num::to_double(f.position), 2 * travel, 0.01 * travel + step);
       EXPECT_GT(num::to_double(f.velocity), 0);
     }
@@ -156,7 +163,7 @@ TEST(Cia402Master, HeartbeatLossAndEmergencyAreFaults) {
   ASSERT_GE(lost, 0);
   EXPECT_EQ(r.master->fault().fault, MasterFault::heartbeat_lost);
   EXPECT_EQ(r.master->fault().node, 2);
-  EXPECT_LE(lost, 500 + 130);  // the timeout plus at most one heartbeat period
+  EXPECT_LE(lost, 500 + 26);  // the timeout plus at most one heartbeat period (50 ms)
   EXPECT_EQ(r.master->feedback(1).status, DriveStatus::fault);
   r.cycle();
   EXPECT_EQ(r.nodes[1]->power_state(), PowerState::quick_stop_active);  // the lost drive is stopped
@@ -189,8 +196,30 @@ TEST(Cia402Master, MalformedAndForeignFramesAreFaults) {
   EXPECT_EQ(with_frame(foreign), MasterFault::unexpected_frame);
 }
 
+TEST(Cia402Master, AConfigurationTheBusCannotCarryIsRefused) {
+  // Twelve drives on one classic 1 Mbit/s bus at 400 µs: 5 ms of traffic per cycle.
+  MemoryBus bus;
+  MemoryBus::Port& port = bus.attach();
+  MemoryBus::Port& listener = bus.attach();
+  const std::uint8_t ids[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  MasterConfig c;                   // 400 µs, classic
+  Cia402Master m(port, c, ids, 8);  // the master holds at most eight: still far too many
+  m.begin_cycle();
+  m.end_cycle();
+  EXPECT_EQ(m.state(), MasterState::failed);
+  EXPECT_EQ(m.fault().fault, MasterFault::bus_budget_exceeded);
+  EXPECT_GT(m.fault().code, 2000u);  // the bus time it would need, µs
+  Frame f;
+  EXPECT_FALSE(listener.receive(f));  // nothing was sent: not even the NMT reset
+  for (int i = 0; i < 8; ++i) EXPECT_NE(m.feedback(i).status, DriveStatus::enabled);
+  // One drive per CAN FD bus at 1/5 Mbit/s fits the 400 µs cycle (233 µs).
+  c.fd = true;
+  Rig r({drive(1)}, c);
+  EXPECT_GE(r.run_until([&] { return operational(r); }, 1000), 0);
+}
+
 TEST(Cia402Master, AMissingDriveIsABootTimeout) {
-  MasterConfig c;
+  MasterConfig c = test_config();
   c.boot_timeout_cycles = 50;
   Rig r({drive(1)}, c);
   r.ids.push_back(9);  // a second drive the bus does not have

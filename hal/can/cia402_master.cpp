@@ -13,23 +13,35 @@ struct ConfigStep {
 
 constexpr std::uint8_t kMasterNode = 0x7F;  // the heartbeat the drives consume (0x1016)
 
-// The steps for one drive; some values depend on the configuration and are filled in at use.
-constexpr int kSteps = 12;
+// The steps for one drive. PDO mappings follow CiA 301: the mapping's entry count to 0, the
+// entries, then the count (classic CAN: velocity in TPDO2; CAN FD: all of it in TPDO1). The PDOs
+// keep the predefined COB-IDs (0x200 + node, 0x180 + node, 0x280 + node).
+constexpr int kSteps = 21;
 ConfigStep step_of(int i, const MasterConfig& c) {
+  const std::uint16_t velocity_pdo = c.fd ? 0x1A00 : 0x1A01;
+  const std::uint8_t velocity_entry = c.fd ? 3 : 1;
   const ConfigStep steps[kSteps] = {
       {0x6060, 0, 1, 10},                                                          // cyclic synchronous torque
       {0x1006, 0, 4, c.cycle_us},                                                  // SYNC period
       {0x1017, 0, 2, c.heartbeat_ms},                                              // heartbeat producer
       {0x1016, 1, 4, (std::uint32_t{kMasterNode} << 16) | (3u * c.heartbeat_ms)},  // consumer of ours
-      {0x1600, 1, 4, 0x60400010},                                                  // RPDO1: controlword, target torque
-      {0x1600, 2, 4, 0x60710010},
-      {0x1A00, 1, 4, 0x60410010},  // TPDO1: statusword, position
-      {0x1A00, 2, 4, 0x60640020},
-      {static_cast<std::uint16_t>(c.fd ? 0x1A00 : 0x1A01), static_cast<std::uint8_t>(c.fd ? 3 : 1), 4,
-       0x606C0020},       // velocity: TPDO1 (FD) or TPDO2
+      {0x1600, 0, 1, 0},                                                           // RPDO1 mapping
+      {0x1600, 1, 4, 0x60400010},                                                  // controlword
+      {0x1600, 2, 4, 0x60710010},                                                  // target torque
+      {0x1600, 0, 1, 2},
+      {0x1A00, 0, 1, 0},           // TPDO1 mapping
+      {0x1A00, 1, 4, 0x60410010},  // statusword
+      {0x1A00, 2, 4, 0x60640020},  // position actual
+      {0x1A00, 0, 1, static_cast<std::uint32_t>(c.fd ? 0 : 2)},
+      {velocity_pdo, 0, 1, 0},
+      {velocity_pdo, velocity_entry, 4, 0x606C0020},  // velocity actual
+      {velocity_pdo, 0, 1, velocity_entry},
+      {0x1A00, 0, 1, static_cast<std::uint32_t>(c.fd ? 3 : 2)},
       {0x6076, 0, 0, 0},  // read: rated torque, mN m
       {0x608F, 1, 0, 0},  // read: encoder increments per turn
       {0x603F, 0, 0, 0},  // read: the drive's error code
+      {0x1000, 0, 0, 0},  // read: device type (its profile number 402 is checked)
+      {0x6061, 0, 0, 0},  // read: the mode the drive is in now
   };
   return steps[i];
 }
@@ -47,7 +59,7 @@ const char* describe(MasterFault f) {
     case MasterFault::sdo_failed:
       return "a configuration transfer failed";
     case MasterFault::bad_drive_value:
-      return "a drive reported a rated torque or resolution of 0";
+      return "a drive is not a CiA 402 drive in torque mode, or reported a rated torque or resolution of 0";
     case MasterFault::heartbeat_lost:
       return "a drive's heartbeat stopped";
     case MasterFault::emergency:
@@ -161,6 +173,8 @@ void Cia402Master::next_configuration_step() {
       if (s.index == 0x6076) d.rated_mNm = v;
       if (s.index == 0x608F) d.counts_per_rev = v;
       if (s.index == 0x603F) d.error_code = static_cast<std::uint16_t>(v);
+      if ((s.index == 0x1000 && (v & 0xFFFFu) != 402) || (s.index == 0x6061 && (v & 0xFFu) != 10))
+        return latch(MasterFault::bad_drive_value, d.node, s.index, v);
     }
   }
   if (++config_step_ == kSteps) {

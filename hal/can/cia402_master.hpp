@@ -41,7 +41,7 @@ enum class MasterFault : std::uint8_t {
   bus_budget_exceeded,  // the drives and sensors do not fit the cycle on this bus (refused at start)
   boot_timeout,         // a drive sent no boot-up
   sdo_failed,           // a configuration transfer aborted, timed out or went wrong
-  bad_drive_value,      // the drive reported a rated torque or resolution of 0
+  bad_drive_value,      // not CiA 402 (0x1000), not in torque mode (0x6061), or 0 rated torque or resolution
   heartbeat_lost,
   emergency,         // an EMCY with a non-zero error code
   bad_frame,         // a drive's frame with a wrong length or kind

@@ -61,9 +61,9 @@ endif()
 
 # The controller on a whole paper plan and its table (made by the CLI tests' fixtures).
 add_executable(control_replay_test unit/control/fixed_vs_double_test.cpp unit/control/supervisor_test.cpp
-                                   unit/sim/sil_test.cpp)
-target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_sil cograsp_test_support GTest::gtest_main
-                      cograsp_warnings)
+                                   unit/control/control_over_can_test.cpp unit/sim/sil_test.cpp)
+target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_sil cograsp_can_sim cograsp_test_support
+                      GTest::gtest_main cograsp_warnings)
 gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
              FIXTURES_REQUIRED "plan_moderate;table_moderate")

@@ -98,6 +98,19 @@ int Cia402Master::slot_of(std::uint32_t id, std::uint32_t base) const {
   return -1;
 }
 
+void Cia402Master::on_heartbeat(std::uint8_t node, NmtState s, bool& booted, bool& seen_operational,
+                                std::uint32_t& last) {
+  last = cycle_;
+  if (state_ != MasterState::operational) {
+    booted = booted || s == NmtState::boot_up;
+    return;
+  }
+  if (s == NmtState::operational) seen_operational = true;
+  if (s != NmtState::boot_up) return;
+  if (seen_operational) return latch(MasterFault::heartbeat_lost, node);  // it rebooted: its configuration is gone
+  bus_->send(nmt_frame(NmtCommand::start, node));
+}
+
 void Cia402Master::on_frame(const Frame& f) {
   if (f.error) return latch(MasterFault::bus_error, 0);
   // SDO responses belong to the client.
@@ -114,12 +127,7 @@ void Cia402Master::on_frame(const Frame& f) {
     if (f.id == cob::heartbeat + node) {
       NmtState st{};
       if (!decode_heartbeat(f, node, st)) return latch(MasterFault::bad_frame, node, 0, f.id);
-      ss.last_heartbeat_cycle = cycle_;
-      if (st == NmtState::boot_up) {
-        ss.booted = true;
-        if (state_ == MasterState::operational) latch(MasterFault::heartbeat_lost, node);
-      }
-      return;
+      return on_heartbeat(node, st, ss.booted, ss.seen_operational, ss.last_heartbeat_cycle);
     }
     if (f.id == cob::tpdo1 + node || f.id == cob::tpdo2 + node) {
       if (!ss.sensor->on_frame(f)) latch(MasterFault::bad_frame, node, 0, f.id);
@@ -127,14 +135,10 @@ void Cia402Master::on_frame(const Frame& f) {
     }
   }
   if (int i = slot_of(f.id, cob::heartbeat); i >= 0) {
+    DriveSlot& d = drives_[i];
     NmtState s{};
-    if (!decode_heartbeat(f, drives_[i].node, s)) return latch(MasterFault::bad_frame, drives_[i].node, 0, f.id);
-    drives_[i].last_heartbeat_cycle = cycle_;
-    if (s == NmtState::boot_up) {
-      drives_[i].booted = true;
-      if (state_ == MasterState::operational) latch(MasterFault::heartbeat_lost, drives_[i].node);  // it rebooted
-    }
-    return;
+    if (!decode_heartbeat(f, d.node, s)) return latch(MasterFault::bad_frame, d.node, 0, f.id);
+    return on_heartbeat(d.node, s, d.booted, d.seen_operational, d.last_heartbeat_cycle);
   }
   if (int i = slot_of(f.id, cob::emcy); i >= 0) {
     Emergency e{};
@@ -177,12 +181,14 @@ void Cia402Master::next_configuration_step() {
         return latch(MasterFault::bad_drive_value, d.node, s.index, v);
     }
   }
-  if (++config_step_ == kSteps) {
-    DriveSlot& d = drives_[config_drive_];
-    if (d.rated_mNm == 0 || d.counts_per_rev == 0) return latch(MasterFault::bad_drive_value, d.node);
-    d.scale = make_drive_scale(d.counts_per_rev, d.rated_mNm);
+  if (count_ == 0 || ++config_step_ == kSteps) {
+    if (count_ > 0) {
+      DriveSlot& d = drives_[config_drive_];
+      if (d.rated_mNm == 0 || d.counts_per_rev == 0) return latch(MasterFault::bad_drive_value, d.node);
+      d.scale = make_drive_scale(d.counts_per_rev, d.rated_mNm);
+    }
     config_step_ = 0;
-    if (++config_drive_ == count_) {  // every drive configured: start them all
+    if (count_ == 0 || ++config_drive_ == count_) {  // every drive configured (or none): start them all
       bus_->send(nmt_frame(NmtCommand::start, 0));
       state_ = MasterState::operational, state_cycle_ = cycle_;
       for (int i = 0; i < count_; ++i) drives_[i].last_heartbeat_cycle = cycle_;

@@ -92,17 +92,21 @@ class Cia402Master {
     std::uint16_t controlword = 0, statusword = 0, error_code = 0;
     DriveFeedbackPdo feedback{};
     bool booted = false, got_tpdo1 = false, got_tpdo2 = false, fresh = false, failed = false;
+    bool seen_operational = false;  // a heartbeat in state operational since the start
     std::uint32_t last_heartbeat_cycle = 0;
     DriveCommand<FixedFormats> command{};
   };
   void latch(MasterFault f, std::uint8_t node, std::uint16_t index = 0, std::uint32_t code = 0);
   void on_frame(const Frame& f);
+  // A heartbeat of a node: boot-up before the start counts as booted; after it, a node that had been
+  // operational rebooted (a fault), one that had not is the late echo of our reset and is started.
+  void on_heartbeat(std::uint8_t node, NmtState s, bool& booted, bool& seen_operational, std::uint32_t& last);
   void next_configuration_step();
   int slot_of(std::uint32_t id, std::uint32_t base) const;
 
   struct SensorSlot {
     CanFtSensor* sensor = nullptr;
-    bool booted = false;
+    bool booted = false, seen_operational = false;
     std::uint32_t last_heartbeat_cycle = 0;
   };
   SensorSlot sensors_[kMaxSensors];

@@ -27,6 +27,7 @@ SimDriveNode::SimDriveNode(const SimDriveParams& p)
       sdo_(p.node, *this),
       state_(p.boot_in_fault ? cia402::PowerState::fault : cia402::PowerState::switch_on_disabled) {
   if (p.boot_in_fault) error_code_ = 0x5000;  // device hardware
+  angle_ = p.initial_angle_rad;
 }
 
 std::uint32_t SimDriveNode::read(std::uint16_t index, std::uint8_t sub, std::uint8_t* data, std::size_t& size) {

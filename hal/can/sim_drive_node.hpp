@@ -22,6 +22,7 @@ struct SimDriveParams {
   std::uint32_t rated_torque_mNm = 2000;   // 0x6076
   double rotor_inertia_kg_m2 = 1e-4;       // what the torque drives
   double viscous_N_m_s = 1e-4;
+  double initial_angle_rad = 0;  // motor side
   // Misbehaviour.
   bool boot_in_fault = false;
   int sdo_delay_cycles = 0;     // answers this many cycles late

@@ -196,6 +196,19 @@ TEST(Cia402Master, MalformedAndForeignFramesAreFaults) {
   EXPECT_EQ(with_frame(foreign), MasterFault::unexpected_frame);
 }
 
+TEST(Cia402Master, ARebootAfterTheStartIsAFaultALateBootUpIsNot) {
+  Rig r({drive(1)});
+  ASSERT_GE(r.run_until([&] { return operational(r); }, 500), 0);
+  r.node_ports[0]->send(heartbeat_frame(1, NmtState::boot_up));  // the echo of the reset, late
+  r.cycle();
+  EXPECT_EQ(r.master->fault().fault, MasterFault::none);
+  for (int n = 0; n < 60; ++n) r.cycle();  // heartbeats in state operational: it was started
+  EXPECT_EQ(r.nodes[0]->nmt_state(), NmtState::operational);
+  r.node_ports[0]->send(heartbeat_frame(1, NmtState::boot_up));  // now it rebooted
+  r.cycle();
+  EXPECT_EQ(r.master->fault().fault, MasterFault::heartbeat_lost);
+}
+
 TEST(Cia402Master, AConfigurationTheBusCannotCarryIsRefused) {
   // Twelve drives on one classic 1 Mbit/s bus at 400 µs: 5 ms of traffic per cycle.
   MemoryBus bus;

@@ -1,5 +1,7 @@
 #include "firmware/app/replay.hpp"
 
+#include "firmware/app/text.hpp"
+
 #include <cstring>
 
 namespace cograsp::app {
@@ -19,28 +21,6 @@ std::uint32_t load_u32(const std::uint8_t* p) {
 
 void store_u32(std::uint32_t v, std::uint8_t* p) {
   for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(v >> (8 * k));
-}
-
-char* put_text(char* at, const char* text) {
-  while (*text) *at++ = *text++;
-  return at;
-}
-
-char* put_decimal(char* at, std::uint32_t v) {
-  char digits[10];
-  int n = 0;
-  do {
-    digits[n++] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v != 0);
-  while (n > 0) *at++ = digits[--n];
-  return at;
-}
-
-char* put_hex(char* at, std::uint32_t v) {
-  constexpr char hex[] = "0123456789abcdef";
-  for (int shift = 28; shift >= 0; shift -= 4) *at++ = hex[(v >> shift) & 0xFu];
-  return at;
 }
 
 }  // namespace
@@ -105,20 +85,20 @@ void ReplayView::outputs(std::uint32_t cycle, control::FixedCycleOutputs& out) c
 std::size_t format_replay_line(const control::FixedController& c, const control::FixedCycleOutputs& out,
                                char (&line)[kReplayLineSize]) {
   char* at = line;
-  at = put_decimal(at, c.cycle() - 1);  // the cycle just run
-  at = put_text(at, " mode ");
-  at = put_decimal(at, static_cast<std::uint32_t>(c.mode()));
-  at = put_text(at, " fault ");
-  at = put_decimal(at, static_cast<std::uint32_t>(c.fault().fault));
-  at = put_text(at, " sample ");
-  at = put_decimal(at, c.sample());
+  at = text::put_decimal(at, c.cycle() - 1);  // the cycle just run
+  at = text::put(at, " mode ");
+  at = text::put_decimal(at, static_cast<std::uint32_t>(c.mode()));
+  at = text::put(at, " fault ");
+  at = text::put_decimal(at, static_cast<std::uint32_t>(c.fault().fault));
+  at = text::put(at, " sample ");
+  at = text::put_decimal(at, c.sample());
   for (int r = 0; r < control::kRobots; ++r)
     for (int j = 0; j < control::kJoints; ++j) {
       const auto& d = out.drives[r][j];
       *at++ = ' ';
       *at++ = d.enable ? 'E' : '-';
       *at++ = d.quick_stop ? 'Q' : '-';
-      at = put_hex(at, static_cast<std::uint32_t>(d.torque.raw));
+      at = text::put_hex(at, static_cast<std::uint32_t>(d.torque.raw));
     }
   *at++ = '\n';
   *at = '\0';

@@ -1,5 +1,5 @@
 # Images for the MPS2 boards qemu emulates: the controller replay image and the test vectors.
-add_library(cograsp_mps2_runtime STATIC mps2/startup.cpp mps2/semihosting.cpp)
+add_library(cograsp_mps2_runtime STATIC mps2/startup.cpp mps2/semihosting.cpp mps2/calibration.cpp)
 target_link_libraries(cograsp_mps2_runtime PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
 
 function(cograsp_mps2_image name)

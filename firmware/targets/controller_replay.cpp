@@ -6,6 +6,8 @@
 #include <cstdint>
 
 #include "firmware/app/replay.hpp"
+#include "firmware/app/text.hpp"
+#include "firmware/targets/mps2/calibration.hpp"
 #include "firmware/targets/mps2/semihosting.hpp"
 #include "firmware/targets/mps2/systick.hpp"
 
@@ -19,39 +21,12 @@ namespace {
 
 using cograsp::target::semihost_write;
 using cograsp::target::SysTick;
+namespace text = cograsp::app::text;
 
 // Everything the controller touches is static: its size is known at link time.
 cograsp::app::ReplayView recording;
 cograsp::control::FixedControllerConfig config;
 cograsp::tables::TableView table;
-
-char* put(char* at, const char* text) {
-  while (*text) *at++ = *text++;
-  return at;
-}
-
-char* put_u32(char* at, std::uint32_t v) {
-  char d[10];
-  int n = 0;
-  do d[n++] = static_cast<char>('0' + v % 10), v /= 10;
-  while (v);
-  while (n) *at++ = d[--n];
-  return at;
-}
-
-// 10,000 instructions (a call and a return around 9,998 no-ops), in a function of its own: no
-// literal pool of the caller's could be reached across the block.
-__attribute__((noinline)) void ten_thousand_instructions() {
-  asm volatile(".rept 9998\n nop\n .endr" ::: "memory");
-}
-
-// Ticks of the known block between two SysTick reads, for ticks → instructions. The reads
-// themselves are in both this and the cycle's measurement.
-std::uint32_t calibration_ticks() {
-  const std::uint32_t t0 = SysTick::now();
-  ten_thousand_instructions();
-  return SysTick::elapsed(t0, SysTick::now());
-}
 
 struct TickStats {
   std::uint32_t min = UINT32_MAX, max = 0, cycles = 0;
@@ -61,17 +36,17 @@ struct TickStats {
 
 void report(const char* name, const TickStats& s) {
   char line[160];
-  char* at = put(line, "# ticks ");
-  at = put(at, name);
-  at = put(at, " cycles ");
-  at = put_u32(at, s.cycles);
-  at = put(at, " min ");
-  at = put_u32(at, s.cycles ? s.min : 0);
-  at = put(at, " max ");
-  at = put_u32(at, s.max);
-  at = put(at, " mean ");
-  at = put_u32(at, s.cycles ? static_cast<std::uint32_t>(s.sum / s.cycles) : 0);
-  at = put(at, "\n");
+  char* at = text::put(line, "# ticks ");
+  at = text::put(at, name);
+  at = text::put(at, " cycles ");
+  at = text::put_decimal(at, s.cycles);
+  at = text::put(at, " min ");
+  at = text::put_decimal(at, s.cycles ? s.min : 0);
+  at = text::put(at, " max ");
+  at = text::put_decimal(at, s.max);
+  at = text::put(at, " mean ");
+  at = text::put_decimal(at, s.cycles ? static_cast<std::uint32_t>(s.sum / s.cycles) : 0);
+  at = text::put(at, "\n");
   *at = '\0';
   semihost_write(line);
 }
@@ -97,7 +72,9 @@ extern "C" int app_main() {
 
   SysTick::start();
   char calibration[64];
-  *put(put_u32(put(calibration, "# calibration ticks per 10000 instructions "), calibration_ticks()), "\n") = '\0';
+  *text::put(text::put_decimal(text::put(calibration, "# calibration ticks per 10000 instructions "),
+                               cograsp::target::ticks_per_10000_instructions()),
+             "\n") = '\0';
   semihost_write(calibration);
 
   TickStats all, follow;

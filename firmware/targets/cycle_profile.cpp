@@ -4,8 +4,10 @@
 #include <cstdint>
 
 #include "firmware/app/replay.hpp"
+#include "firmware/app/text.hpp"
 #include "firmware/control/position_loop.hpp"
 #include "firmware/num/fixed_math.hpp"
+#include "firmware/targets/mps2/calibration.hpp"
 #include "firmware/targets/mps2/semihosting.hpp"
 #include "firmware/targets/mps2/systick.hpp"
 
@@ -20,6 +22,7 @@ namespace {
 using namespace cograsp;
 using target::semihost_write;
 using target::SysTick;
+namespace text = app::text;
 using P = control::FixedControl;
 using Q = P::Model;
 
@@ -39,24 +42,6 @@ control::PositionLoopOutput<P> loop;
 tables::RobotReference refs[2];
 control::FixedCycleOutputs outputs;
 
-char* put(char* at, const char* text) {
-  while (*text) *at++ = *text++;
-  return at;
-}
-
-char* put_u32(char* at, std::uint32_t v) {
-  char d[10];
-  int n = 0;
-  do d[n++] = static_cast<char>('0' + v % 10), v /= 10;
-  while (v);
-  while (n) *at++ = d[--n];
-  return at;
-}
-
-__attribute__((noinline)) void ten_thousand_instructions() {
-  asm volatile(".rept 9998\n nop\n .endr" ::: "memory");
-}
-
 std::uint32_t ticks_per_10000 = 1;
 
 template <class F>
@@ -70,11 +55,11 @@ void part(const char* name, F&& f) {
     best = t < best ? t : best;
   }
   char line[120];
-  char* at = put(line, "# part ");
-  at = put(at, name);
-  at = put(at, " instructions ");
-  at = put_u32(at, static_cast<std::uint32_t>(static_cast<std::uint64_t>(best) * 10000u / ticks_per_10000));
-  *put(at, "\n") = '\0';
+  char* at = text::put(line, "# part ");
+  at = text::put(at, name);
+  at = text::put(at, " instructions ");
+  at = text::put_decimal(at, static_cast<std::uint32_t>(static_cast<std::uint64_t>(best) * 10000u / ticks_per_10000));
+  *text::put(at, "\n") = '\0';
   semihost_write(line);
 }
 
@@ -97,11 +82,7 @@ extern "C" int app_main() {
     controller.step(in, outputs);
   }
   SysTick::start();
-  {
-    const std::uint32_t t0 = SysTick::now();
-    ten_thousand_instructions();
-    ticks_per_10000 = SysTick::elapsed(t0, SysTick::now());
-  }
+  ticks_per_10000 = target::ticks_per_10000_instructions();
   const control::RobotConfig<P>& c = config.robots[0];
   const control::RobotState<P>& s = controller.robot(0);
   part("forward_kinematics", [&] { model::forward_kinematics(c.chain, s.admittance.q_c, kinematics); });

@@ -49,7 +49,9 @@ add_subdirectory(compile)
 if(COGRASP_CROSS)
   add_subdirectory(firmware)
 endif()
-add_subdirectory(bench)
+if(NOT COGRASP_SANITIZE)  # benchmarks are measured in the release tree; the sanitizer tree only tests
+  add_subdirectory(bench)
+endif()
 if(NOT COGRASP_SANITIZE)  # the fuzzer has its own sanitizers; once is enough
   add_subdirectory(fuzz)
 endif()

@@ -95,6 +95,9 @@ void add_can_sim_command(CLI::App& app, Commands& commands) {
         for (auto& s : sensors) s->step(*buses[b++], dt);
         next.tv_nsec += static_cast<long>(o->cycle_us) * 1000;
         if (next.tv_nsec >= 1000000000L) next.tv_nsec -= 1000000000L, ++next.tv_sec;
+        timespec now{};  // behind schedule: go on from now, do not burst the missed steps
+        clock_gettime(CLOCK_MONOTONIC, &now);
+        if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) next = now;
         clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
       }
       std::cerr << "can-sim: stopped\n";

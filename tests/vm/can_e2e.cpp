@@ -175,6 +175,9 @@ void external(const std::string& interface) {
   SocketCanBus bus(interface, false);
   MasterConfig cfg;
   cfg.cycle_us = 2000;
+  // Two processes on one emulated CPU: the other may not run for a while when the host is busy.
+  // Timeouts of seconds, not the defaults of a controller with a CPU of its own.
+  cfg.heartbeat_timeout_cycles = 2500, cfg.sdo_timeout_cycles = 1000, cfg.boot_timeout_cycles = 2500;
   const std::uint8_t ids[] = {11, 12};
   Cia402Master master(bus, cfg, ids, 2);
   CanFtSensor sensor(21, false, KernelRig::calibration());
@@ -182,7 +185,7 @@ void external(const std::string& interface) {
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   bool enabled = false, moving = false;
-  for (int n = 0; n < 5000 && !moving; ++n) {
+  for (int n = 0; n < 15000 && !moving; ++n) {
     master.begin_cycle();
     for (int i = 0; i < 2; ++i)
       master.command(i, {true, false, cograsp::num::to_fixed_as<FixedFormats::MotorTorque>(0.5)});
@@ -192,6 +195,11 @@ void external(const std::string& interface) {
     master.end_cycle();
     next.tv_nsec += static_cast<long>(cfg.cycle_us) * 1000;
     if (next.tv_nsec >= 1000000000L) next.tv_nsec -= 1000000000L, ++next.tv_sec;
+    // Behind schedule (the guest was not scheduled): start again from now instead of running the
+    // missed cycles back to back, which would count timeouts against a process that could not run.
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) next = now;
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
   check(master.fault().fault == MasterFault::none && moving,

@@ -45,7 +45,7 @@ echo "guest: CAN up"
 /bin/can_e2e
 if [ -x /bin/cograsp ]; then
   ip link add dev vcan2 type vcan && ip link set vcan2 up
-  /bin/cograsp can-sim --interface vcan2 --drives 11,12 --ft 21 --duration 20 &
+  /bin/cograsp can-sim --interface vcan2 --drives 11,12 --ft 21 --duration 60 &
   /bin/can_e2e vcan2
   kill %1 2>/dev/null
 fi

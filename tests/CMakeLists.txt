@@ -19,7 +19,7 @@ cograsp_test(model_test
           unit/model/fixed_model_test.cpp unit/model/scaling_plan_test.cpp
   LIBS cograsp_robot cograsp_firmware_model Eigen3::Eigen LABELS unit)
 cograsp_test(num_test
-  SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp
+  SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp unit/num/proven_intervals_test.cpp
   LIBS cograsp_firmware_headers LABELS unit)
 cograsp_test(task_test
   SOURCES unit/task/grasp_test.cpp unit/task/path_test.cpp unit/task/task_model_test.cpp unit/task/scenario_errors_test.cpp

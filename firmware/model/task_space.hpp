@@ -66,14 +66,8 @@ constexpr TaskSpaceMassDiagonal<TLv, TLw> task_space_mass_diagonal(const num::Ma
   auto row_of = [&](auto mx_type, int k) {
     using TMX = decltype(mx_type);
     Array<TMX, 6> Mx{};
-    for (int i = 0; i < 6; ++i) {
-      auto acc = M[i][0] * Jinv(0, k);
-      for (int j = 1; j < 6; ++j) acc = acc + M[i][j] * Jinv(j, k);
-      Mx[i] = num::narrow<TMX>(acc);
-    }
-    auto acc = Jinv(0, k) * Mx[0];
-    for (int i = 1; i < 6; ++i) acc = acc + Jinv(i, k) * Mx[i];
-    return acc;
+    for (int i = 0; i < 6; ++i) Mx[i] = num::narrow<TMX>(num::sum_of<6>([&](int j) { return M[i][j] * Jinv(j, k); }));
+    return num::sum_of<6>([&](int i) { return Jinv(i, k) * Mx[i]; });
   };
   TaskSpaceMassDiagonal<TLv, TLw> d{};
   for (int k = 0; k < 3; ++k) {

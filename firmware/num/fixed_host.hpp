@@ -8,13 +8,13 @@
 
 namespace cograsp::num {
 
-template <int F>
-double to_double(Fixed<F> x) {
+template <int F, std::int32_t L, std::int32_t H>
+double to_double(Fixed<F, L, H> x) {
   return std::ldexp(static_cast<double>(x.raw), -F);
 }
 
-template <int F>
-double to_double(Wide<F> x) {
+template <int F, std::int64_t L, std::int64_t H>
+double to_double(Wide<F, L, H> x) {
   return std::ldexp(static_cast<double>(x.raw), -F);
 }
 
@@ -31,7 +31,7 @@ Fixed<F> to_fixed(double v) {
 // The same for a fixed-point type given as a type (for generic test code).
 template <class T>
 T to_fixed_as(double v) {
-  return to_fixed<T::fraction_bits>(v);
+  return T::from_raw(to_fixed<T::fraction_bits>(v).raw);
 }
 
 }  // namespace cograsp::num

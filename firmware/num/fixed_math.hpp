@@ -72,8 +72,8 @@ constexpr std::int32_t apply_sign(std::uint64_t magnitude, bool negative) {
 
 // a / b in the format Out, rounded to nearest (ties away from zero), saturated; x / 0 saturates
 // toward the sign of x, 0 / 0 = 0.
-template <int Out, int A, int B>
-constexpr Fixed<Out> div(Fixed<A> a, Fixed<B> b) {
+template <int Out, int A, std::int32_t LA, std::int32_t HA, int B, std::int32_t LB, std::int32_t HB>
+constexpr Fixed<Out> div(Fixed<A, LA, HA> a, Fixed<B, LB, HB> b) {
   constexpr int shift = Out - A + B;
   static_assert(shift >= 0 && shift <= 32, "div: choose Out so that 0 <= Out - A + B <= 32");
   const bool negative = (a.raw < 0) != (b.raw < 0);
@@ -85,8 +85,8 @@ constexpr Fixed<Out> div(Fixed<A> a, Fixed<B> b) {
 }
 
 // sqrt(x) in the format Out, rounded to nearest; 0 for x <= 0.
-template <int Out, int F>
-constexpr Fixed<Out> sqrt(Fixed<F> x) {
+template <int Out, int F, std::int32_t L, std::int32_t H>
+constexpr Fixed<Out> sqrt(Fixed<F, L, H> x) {
   constexpr int shift = 2 * Out - F;
   static_assert(shift >= 0 && shift <= 32, "sqrt: choose Out so that 0 <= 2 Out - F <= 32");
   const std::uint64_t n = static_cast<std::uint64_t>(x.raw < 0 ? 0 : x.raw) << shift;
@@ -116,8 +116,8 @@ constexpr std::int64_t mul_q31(std::int64_t a, std::int64_t b) {
 // reduction, not an overflow), split into a quadrant and r in [-pi/4, pi/4) in Q1.31, where
 // near-minimax polynomials give sin r = r + r^3 P(r^2) and cos r = 1 + r^2 Q(r^2)
 // (scripts/tools/trig_coefficients.py; approximation error below 1.4e-11).
-template <int Out, int F>
-constexpr SinCos<Fixed<Out>> sin_cos(Fixed<F> angle) {
+template <int Out, int F, std::int32_t L, std::int32_t H>
+constexpr SinCos<Fixed<Out>> sin_cos(Fixed<F, L, H> angle) {
   static_assert(Out <= 30, "sin_cos: the output format must hold 1");
   const std::uint64_t phase =
       static_cast<std::uint64_t>(static_cast<std::int64_t>(angle.raw)) * detail::phase_per_raw<F>();
@@ -152,37 +152,40 @@ constexpr SinCos<Fixed<Out>> sin_cos(Fixed<F> angle) {
           Fixed<Out>{detail::rescale(negate_cos ? -cos_q31 : cos_q31, 31 - Out)}};
 }
 
-template <int F>
-struct ScalarOps<Fixed<F>> {
+template <int F, std::int32_t L, std::int32_t H>
+struct ScalarOps<Fixed<F, L, H>> {
+  using T = Fixed<F, L, H>;
+  // sin and cos lie in [-1, 1]; from_raw keeps a bounded Out's interval all the same.
   template <class Out>
-  static constexpr SinCos<Out> sin_cos(Fixed<F> a) {
-    return num::sin_cos<Out::fraction_bits>(a);
+  static constexpr SinCos<Out> sin_cos(T a) {
+    const SinCos<Fixed<Out::fraction_bits>> sc = num::sin_cos<Out::fraction_bits>(a);
+    return {Out::from_raw(sc.sin.raw), Out::from_raw(sc.cos.raw)};
   }
-  static constexpr Fixed<F> half(Fixed<F> x) { return Fixed<F>{detail::rescale(x.raw, 1)}; }
-  static constexpr Fixed<F> shift_down(Fixed<F> x, int n) { return Fixed<F>{detail::rescale(x.raw, n)}; }
-  static constexpr Fixed<F> select(bool c, Fixed<F> a, Fixed<F> b) { return c ? a : b; }
-  static constexpr int sign(Fixed<F> x) { return (x.raw > 0) - (x.raw < 0); }
-  static constexpr Fixed<F> zero() { return Fixed<F>{0}; }
-  static constexpr Fixed<F> one() {
-    static_assert(F <= 30, "one(): the format cannot hold 1");
-    return Fixed<F>{std::int32_t{1} << F};
+  static constexpr T half(T x) { return T{detail::rescale(x.raw, 1)}; }  // |x / 2| <= |x|: stays in [L, H]
+  static constexpr T shift_down(T x, int n) { return T{detail::rescale(x.raw, n)}; }
+  static constexpr T select(bool c, T a, T b) { return c ? a : b; }
+  static constexpr int sign(T x) { return (x.raw > 0) - (x.raw < 0); }
+  static constexpr T zero() { return T{0}; }
+  static constexpr T one() {
+    static_assert(F <= 30 && (std::int32_t{1} << F) <= H, "one(): the format cannot hold 1");
+    return T{std::int32_t{1} << F};
   }
-  static constexpr Fixed<F> div(Fixed<F> a, Fixed<F> b) { return num::div<F>(a, b); }
+  static constexpr T div(T a, T b) { return T::from_raw(num::div<F>(a, b).raw); }
 };
 
-template <int F>
-struct Constant<Fixed<F>> {
-  static consteval Fixed<F> make(double v) { return fixed_constant<F>(v); }
+template <int F, std::int32_t L, std::int32_t H>
+struct Constant<Fixed<F, L, H>> {
+  static consteval Fixed<F, L, H> make(double v) { return fixed_constant<F, L, H>(v); }
 };
 
-template <int Out, int A, int B>
-struct Divide<Fixed<Out>, Fixed<A>, Fixed<B>> {
-  static constexpr Fixed<Out> apply(Fixed<A> a, Fixed<B> b) { return num::div<Out>(a, b); }
+template <int Out, std::int32_t LO, std::int32_t HO, class A, class B>
+struct Divide<Fixed<Out, LO, HO>, A, B> {
+  static constexpr Fixed<Out, LO, HO> apply(A a, B b) { return Fixed<Out, LO, HO>::from_raw(num::div<Out>(a, b).raw); }
 };
 
-template <int Out, int F>
-struct SquareRoot<Fixed<Out>, Fixed<F>> {
-  static constexpr Fixed<Out> apply(Fixed<F> x) { return num::sqrt<Out>(x); }
+template <int Out, std::int32_t LO, std::int32_t HO, class In>
+struct SquareRoot<Fixed<Out, LO, HO>, In> {
+  static constexpr Fixed<Out, LO, HO> apply(In x) { return Fixed<Out, LO, HO>::from_raw(num::sqrt<Out>(x).raw); }
 };
 
 }  // namespace cograsp::num

@@ -33,17 +33,17 @@ constexpr Mat3<T> operator+(const Mat3<T>& a, const Mat3<T>& b) {
 // A v, wide element type.
 template <class A, class B>
 constexpr auto operator*(const Mat3<A>& a, const Vec3<B>& v) {
-  return Vec3<decltype(a.m[0][0] * v.x + a.m[0][1] * v.y)>{a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z,
-                                                           a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
-                                                           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
+  return Vec3<decltype(a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z)>{
+      a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z, a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
+      a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
 }
 
 // A^T v, without forming the transpose.
 template <class A, class B>
 constexpr auto transpose_times(const Mat3<A>& a, const Vec3<B>& v) {
-  return Vec3<decltype(a.m[0][0] * v.x + a.m[1][0] * v.y)>{a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z,
-                                                           a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
-                                                           a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
+  return Vec3<decltype(a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z)>{
+      a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z, a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
+      a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
 }
 
 // A B with the product narrowed into Out element by element.

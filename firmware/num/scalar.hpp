@@ -6,6 +6,8 @@
 // point. Specialisations for other scalar types live beside those types (see fixed.hpp).
 #pragma once
 
+#include <utility>
+
 namespace cograsp::num {
 
 // Narrow<Out, In>::apply converts a value (often a wide product) into the representation Out.
@@ -62,6 +64,17 @@ constexpr int sign(const T& x) {
 template <class T>
 constexpr T shift_down(const T& x, int n) {
   return ScalarOps<T>::shift_down(x, n);
+}
+
+// term(0) + term(1) + ... + term(N-1), written out rather than looped: each partial sum has its own
+// type, so that a fixed-point sum's proven interval grows term by term (fixed.hpp) and the additions
+// stay plain for as long as they cannot overflow.
+template <int N, class Term>
+constexpr auto sum_of(Term&& term) {
+  return [&]<int... I>(std::integer_sequence<int, I...>) {
+    return (... + term(I));
+  }
+  (std::make_integer_sequence<int, N>{});
 }
 
 template <class T>

@@ -22,12 +22,13 @@ struct FixedQuantities {
   using LinearAcceleration = num::Fixed<17>;         // ±16384 m/s²  7.6e-6 m/s²
   using Mass = num::Fixed<24>;                       // ±128 kg      6.0e-8 kg
   using MassMoment = num::Fixed<24>;                 // ±128 kg m    6.0e-8 kg m
-  using Inertia = num::Fixed<24>;                    // ±128 kg m²   6.0e-8 kg m²
-  using AngularMomentum = num::Fixed<20>;            // ±2048 kg m²/s
-  using Force = num::Fixed<15>;                      // ±65536 N     3.1e-5 N
-  using Torque = num::Fixed<16>;                     // ±32768 N m   1.5e-5 N m
-  using Damping = num::Fixed<24>;                    // ±128 N m s/rad
-  using Ratio = num::Fixed<20>;                      // ±2048
+  // Kept in ±64 kg m² (the bound is 25) so that Θ ω accumulates like a rotation row, see Real.
+  using Inertia = num::Fixed<24, -(1 << 30), 1 << 30>;  // ±64 kg m²   6.0e-8 kg m²
+  using AngularMomentum = num::Fixed<20>;               // ±2048 kg m²/s
+  using Force = num::Fixed<15>;                         // ±65536 N     3.1e-5 N
+  using Torque = num::Fixed<16>;                        // ±32768 N m   1.5e-5 N m
+  using Damping = num::Fixed<24>;                       // ±128 N m s/rad
+  using Ratio = num::Fixed<20>;                         // ±2048
   // 1/√diag Λ_E of the admittance's task inertia (38), read from the table: linear rows 1/√kg
   // (Λ ≥ 1/64 kg), angular rows 1/√(kg m²) (Λ ≥ 1/1024 kg m²).
   using InverseRootMass = num::Fixed<28>;     // ±8 kg^-1/2

@@ -39,15 +39,51 @@ constexpr Pose<Q> compose(const Pose<Q>& a, const Pose<Q>& b) {
   return {num::mul<Real>(a.rotation, b.rotation), a.origin + num::narrow_v<Length>(a.rotation * b.origin)};
 }
 
-// Frame i relative to frame i-1 at the joint angles q.
+// A joint axis that is a principal axis ±e_k of its frame: k and the sign; k = -1 for any other
+// axis. The axis is a unit vector, so two zero components make it ±e_k.
+struct PrincipalAxis {
+  int k;
+  int sign;
+};
+
+template <class Real>
+constexpr PrincipalAxis principal_axis(const num::Vec3<Real>& a) {
+  PrincipalAxis p{-1, 1};
+  for (int c = 0; c < 3; ++c)
+    if (num::sign(a[(c + 1) % 3]) == 0 && num::sign(a[(c + 2) % 3]) == 0 && num::sign(a[c]) != 0)
+      p = {c, num::sign(a[c])};
+  return p;
+}
+
+// R_j R(±e_k, q): the turn about a principal axis leaves column k of R_j and mixes the other two
+// (columns a, b = k+1, k+2 cyclically): 12 products where Rodrigues' formula and a full product
+// take 42.
+template <class Real>
+constexpr num::Mat3<Real> turn_about_principal_axis(const num::Mat3<Real>& Rj, PrincipalAxis p,
+                                                    const num::SinCos<Real>& sc) {
+  const int a = (p.k + 1) % 3, b = (p.k + 2) % 3;
+  const Real s = p.sign > 0 ? sc.sin : -sc.sin, c = sc.cos;
+  num::Mat3<Real> R = Rj;
+  for (int r = 0; r < 3; ++r) {
+    R.m[r][a] = num::narrow<Real>(c * Rj.m[r][a] + s * Rj.m[r][b]);
+    R.m[r][b] = num::narrow<Real>(c * Rj.m[r][b] - s * Rj.m[r][a]);
+  }
+  return R;
+}
+
+// Frame i relative to frame i-1 at the joint angles q. Which formula a joint takes depends on its
+// axis only, so every cycle runs the same instructions.
 template <class Q, int N>
 constexpr void joint_transforms(const Chain<Q, N>& chain, const JointVector<typename Q::Angle, N>& q,
                                 Array<Pose<Q>, N>& local) {
   using Real = typename Q::Real;
   for (int i = 0; i < N; ++i) {
     const JointGeometry<Q>& j = chain.joints[i];
-    const num::Mat3<Real> turn = axis_rotation(j.axis, num::sin_cos<Real>(q[i]));
-    local[i] = {num::mul<Real>(j.rotation, turn), j.origin};
+    const num::SinCos<Real> sc = num::sin_cos<Real>(q[i]);
+    const PrincipalAxis p = principal_axis(j.axis);
+    local[i] = {
+        p.k >= 0 ? turn_about_principal_axis(j.rotation, p, sc) : num::mul<Real>(j.rotation, axis_rotation(j.axis, sc)),
+        j.origin};
   }
 }
 

@@ -17,7 +17,8 @@ struct RangeRecord {
   int fraction_bits = 0;
   bool wide = false;
   double max_abs = 0;
-  double range() const { return std::ldexp(1.0, (wide ? 63 : 31) - fraction_bits); }
+  double limit = 0;  // the format's largest magnitude (a bounded format's interval, not 2^(31-F))
+  double range() const { return limit; }
   double use() const { return max_abs / range(); }  // fraction of the format's range
 };
 
@@ -29,11 +30,12 @@ inline std::map<std::string, RangeRecord*>& range_records() {
 
 // One record per quantity (Key = its tag) or per wide format (Key = ProbeWide<F>).
 template <class Key>
-RangeRecord& record_of(const std::string& name, int bits, bool wide) {
+RangeRecord& record_of(const std::string& name, int bits, bool wide, double limit) {
   static RangeRecord* r = [&] {
     static RangeRecord rec;
     rec.fraction_bits = bits;
     rec.wide = wide;
+    rec.limit = limit;
     range_records()[name] = &rec;
     return &rec;
   }();
@@ -48,7 +50,7 @@ template <int F>
 struct ProbeWide {
   double v;
   static void note(double x) {
-    RangeRecord& r = record_of<ProbeWide>("wide Q" + std::to_string(F), F, true);
+    RangeRecord& r = record_of<ProbeWide>("wide Q" + std::to_string(F), F, true, std::ldexp(1.0, 63 - F));
     r.max_abs = std::max(r.max_abs, std::abs(x));
   }
 };
@@ -58,7 +60,7 @@ struct Probe {
   static constexpr int fraction_bits = F;
   double v;
   static Probe make(double x) {
-    RangeRecord& r = record_of<Tag>(Tag::name, F, false);
+    RangeRecord& r = record_of<Tag>(Tag::name, F, false, std::ldexp(static_cast<double>(Tag::raw_max), -F));
     r.max_abs = std::max(r.max_abs, std::abs(x));
     return Probe{x};
   }
@@ -98,10 +100,11 @@ ProbeWide<F> operator-(ProbeWide<F> a, ProbeWide<F> b) {
   return {a.v - b.v};
 }
 
-#define COGRASP_PROBE(name_, type_)             \
-  struct name_##Tag {                           \
-    static constexpr const char* name = #name_; \
-  };                                            \
+#define COGRASP_PROBE(name_, type_)                                                 \
+  struct name_##Tag {                                                               \
+    static constexpr const char* name = #name_;                                     \
+    static constexpr std::int32_t raw_max = model::FixedQuantities::type_::raw_max; \
+  };                                                                                \
   using name_ = Probe<name_##Tag, model::FixedQuantities::type_::fraction_bits>;
 
 namespace probe {

@@ -103,6 +103,46 @@ TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
   for (int j = 0; j < 6; ++j) EXPECT_LE(w.torque_fraction[j], 0.0005) << "joint " << j + 1;
 }
 
+// A joint about a principal axis ±e_k takes the short turn (kinematics.hpp); it must give what the
+// general formula gives: Rodrigues' rotation and the full product. Both shipped robots, every joint,
+// both signs of the axis, in double (to rounding) and in fixed point (to a few LSB of Q30).
+TEST(FixedModel, PrincipalAxisTurnMatchesTheGeneralFormula) {
+  std::mt19937 rng(5);
+  int principal = 0;
+  for (const robot::RobotDescription& r : {racer3(), puma560()}) {
+    const Chain6 cd = robot::make_chain<6>(r, robot::DriveModel::rigid_bodies);
+    const model::Chain<FQ, 6> cf = to_fixed_chain(cd);
+    for (int i = 0; i < 6; ++i)
+      for (int sign : {1, -1})
+        for (int trial = 0; trial < 2000; ++trial) {
+          const double angle = std::uniform_real_distribution<double>(-7.0, 7.0)(rng);
+          auto jd = cd.joints[i];
+          jd.axis = num::Vec3<double>{sign * jd.axis.x, sign * jd.axis.y, sign * jd.axis.z};
+          const model::PrincipalAxis pd = model::principal_axis(jd.axis);
+          if (pd.k < 0) continue;
+          principal += trial == 0;
+          const num::SinCos<double> sc{std::sin(angle), std::cos(angle)};
+          const auto short_d = model::turn_about_principal_axis(jd.rotation, pd, sc);
+          const auto general_d = num::mul<double>(jd.rotation, model::axis_rotation(jd.axis, sc));
+
+          auto jf = cf.joints[i];
+          jf.axis = sign > 0 ? jf.axis : -jf.axis;
+          const model::PrincipalAxis pf = model::principal_axis(jf.axis);
+          ASSERT_EQ(pf.k, pd.k);
+          ASSERT_EQ(pf.sign, pd.sign);
+          const auto scf = num::sin_cos<FQ::Real>(num::to_fixed_as<FQ::Angle>(angle));
+          const auto short_f = model::turn_about_principal_axis(jf.rotation, pf, scf);
+          const auto general_f = num::mul<FQ::Real>(jf.rotation, model::axis_rotation(jf.axis, scf));
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+              ASSERT_NEAR(short_d.m[a][b], general_d.m[a][b], 1e-15);
+              ASSERT_LE(std::abs(short_f.m[a][b].raw - general_f.m[a][b].raw), 4) << "joint " << i + 1;
+            }
+        }
+  }
+  EXPECT_GE(principal, 12) << "every joint of both robots turns about a principal axis, in both signs";
+}
+
 // J^-1 by the fixed-size elimination and diag Λ (eq. 38) in fixed point against double, on random
 // Racer 3 configurations where the condition number of J (m and rad) is at most 100, the domain the
 // planner keeps the robots in (there |J^-1| <= 44, diag Λ <= 1480 kg and 38 kg m²).

@@ -64,7 +64,11 @@ TEST(ScalingPlan, EveryQuantityKeepsAFactorOfTwoOfHeadroom) {
     std::printf("%-22s %4d %14.6g %14.6g %7.3f%%\n", name.c_str(), rec->fraction_bits, rec->max_abs, rec->range(),
                 100 * rec->use());
     // Angles are inputs only (the model computes none): they are bounded by the joint limits below.
-    if (name != "Angle") {
+    // Real holds rotation entries, sin, cos and unit axes, at most 1 by construction: its format
+    // (±1.25, fixed_quantities.hpp) is sized for that bound plus rounding, not for a factor of two.
+    if (name == "Real") {
+      EXPECT_LE(rec->max_abs, 1.0 + 1e-9) << "a dimensionless value above 1";
+    } else if (name != "Angle") {
       EXPECT_LE(rec->use(), 0.5) << name << " uses " << 100 * rec->use() << " % of its range";
     }
   }

@@ -8,6 +8,7 @@
 
 #include <array>
 
+#include "firmware/model/joint_axis.hpp"
 #include "firmware/num/mat3.hpp"
 
 namespace cograsp::model {
@@ -28,6 +29,9 @@ struct JointGeometry {
   num::Mat3<typename Q::Real> rotation;  // frame i relative to frame i-1 at q_i = 0
   num::Vec3<typename Q::Length> origin;  // origin of frame i in frame i-1
   num::Vec3<typename Q::Real> axis;      // unit rotation axis in frame i
+  // axis = ±e_k: principal_axis(axis), set by the chain's builder; the default (k = -1) takes the
+  // general formulas, right for any axis.
+  PrincipalAxis principal{-1, 1};
 };
 
 template <class Q>

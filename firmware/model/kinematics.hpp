@@ -39,22 +39,6 @@ constexpr Pose<Q> compose(const Pose<Q>& a, const Pose<Q>& b) {
   return {num::mul<Real>(a.rotation, b.rotation), a.origin + num::narrow_v<Length>(a.rotation * b.origin)};
 }
 
-// A joint axis that is a principal axis ±e_k of its frame: k and the sign; k = -1 for any other
-// axis. The axis is a unit vector, so two zero components make it ±e_k.
-struct PrincipalAxis {
-  int k;
-  int sign;
-};
-
-template <class Real>
-constexpr PrincipalAxis principal_axis(const num::Vec3<Real>& a) {
-  PrincipalAxis p{-1, 1};
-  for (int c = 0; c < 3; ++c)
-    if (num::sign(a[(c + 1) % 3]) == 0 && num::sign(a[(c + 2) % 3]) == 0 && num::sign(a[c]) != 0)
-      p = {c, num::sign(a[c])};
-  return p;
-}
-
 // R_j R(±e_k, q): the turn about a principal axis leaves column k of R_j and mixes the other two
 // (columns a, b = k+1, k+2 cyclically): 12 products where Rodrigues' formula and a full product
 // take 42.
@@ -80,7 +64,7 @@ constexpr void joint_transforms(const Chain<Q, N>& chain, const JointVector<type
   for (int i = 0; i < N; ++i) {
     const JointGeometry<Q>& j = chain.joints[i];
     const num::SinCos<Real> sc = num::sin_cos<Real>(q[i]);
-    const PrincipalAxis p = principal_axis(j.axis);
+    const PrincipalAxis p = j.principal;
     local[i] = {
         p.k >= 0 ? turn_about_principal_axis(j.rotation, p, sc) : num::mul<Real>(j.rotation, axis_rotation(j.axis, sc)),
         j.origin};

@@ -148,7 +148,9 @@ constexpr WideRange difference_range(std::int64_t lo1, std::int64_t hi1, std::in
 template <int Shift, std::int64_t Lo, std::int64_t Hi, std::int32_t OL, std::int32_t OH>
 constexpr std::int32_t rescale_in(std::int64_t x) {
   auto clamp = [](std::int32_t v) { return v < OL ? OL : (v > OH ? OH : v); };
-  if constexpr (Shift > 0) {
+  if constexpr (Shift == 0 && Lo >= OL && Hi <= OH) {
+    return static_cast<std::int32_t>(x);  // the same format, or a wider interval: nothing to do
+  } else if constexpr (Shift > 0) {
     constexpr std::int64_t half = std::int64_t{1} << (Shift - 1);
     if constexpr (Hi <= INT64_MAX - half) {
       const std::int64_t y = (x + half) >> Shift;

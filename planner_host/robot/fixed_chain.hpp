@@ -54,6 +54,7 @@ model::Chain<Q, N> convert_chain(const model::Chain<model::DoubleQuantities, N>&
     f.joints[i] = {from_double_m<typename Q::Real>(c.joints[i].rotation),
                    from_double_v<typename Q::Length>(c.joints[i].origin),
                    from_double_v<typename Q::Real>(c.joints[i].axis)};
+    f.joints[i].principal = model::principal_axis(f.joints[i].axis);  // of the converted axis: exactly ±1?
     f.bodies[i] = {from_double<typename Q::Mass>(c.bodies[i].mass), from_double_v<typename Q::Length>(c.bodies[i].com),
                    from_double_m<typename Q::Inertia>(c.bodies[i].inertia_com)};
     const auto& d = c.drives[i];

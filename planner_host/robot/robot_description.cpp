@@ -28,6 +28,7 @@ model::Chain<Q, N> make_chain(const RobotDescription& robot, DriveModel drives) 
   for (int i = 0; i < N; ++i) {
     const JointDescription& j = robot.joints[i];
     chain.joints[i] = j.geometry;
+    chain.joints[i].principal = model::principal_axis(chain.joints[i].axis);
     chain.bodies[i] = j.body;
     model::DriveParams<Q>& d = chain.drives[i];
     d = {1.0, 0.0, 0.0, 0.0, 0.0};

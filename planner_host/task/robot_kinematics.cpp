@@ -47,7 +47,8 @@ num::Mat3<J3> constant(const num::Mat3<double>& m) {
 model::Chain<JetQuantities, 6> jet_chain(const Chain6& c) {
   model::Chain<JetQuantities, 6> j{};
   for (int i = 0; i < 6; ++i)
-    j.joints[i] = {constant(c.joints[i].rotation), constant(c.joints[i].origin), constant(c.joints[i].axis)};
+    j.joints[i] = {constant(c.joints[i].rotation), constant(c.joints[i].origin), constant(c.joints[i].axis),
+                   c.joints[i].principal};
   j.tool = {constant(c.tool.rotation), constant(c.tool.origin)};
   return j;
 }

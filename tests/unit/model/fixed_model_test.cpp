@@ -30,7 +30,7 @@ TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
   Chain6 cq{};
   for (int i = 0; i < 6; ++i) {
     cq.joints[i] = {to_double_m(cf.joints[i].rotation), to_double_v(cf.joints[i].origin),
-                    to_double_v(cf.joints[i].axis)};
+                    to_double_v(cf.joints[i].axis), cf.joints[i].principal};
     cq.bodies[i] = {num::to_double(cf.bodies[i].mass), to_double_v(cf.bodies[i].com),
                     to_double_m(cf.bodies[i].inertia_com)};
     const auto& d = cf.drives[i];
@@ -125,6 +125,8 @@ TEST(FixedModel, PrincipalAxisTurnMatchesTheGeneralFormula) {
           const auto short_d = model::turn_about_principal_axis(jd.rotation, pd, sc);
           const auto general_d = num::mul<double>(jd.rotation, model::axis_rotation(jd.axis, sc));
 
+          ASSERT_EQ(cd.joints[i].principal.k, model::principal_axis(cd.joints[i].axis).k) << "make_chain sets it";
+          ASSERT_EQ(cf.joints[i].principal.k, model::principal_axis(cf.joints[i].axis).k) << "to_fixed_chain sets it";
           auto jf = cf.joints[i];
           jf.axis = sign > 0 ? jf.axis : -jf.axis;
           const model::PrincipalAxis pf = model::principal_axis(jf.axis);

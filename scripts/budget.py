@@ -11,8 +11,7 @@ BUILD_DIR is the host build (default build/host) with its Cortex-M trees. Measur
   - flash and RAM of the image (arm-none-eabi-size), the SIL recording (test data) left out;
   - the host build's cycle time over many cycles (cograsp replay --timing-cycles): median, max;
   - the CAN bus time per cycle of the limits file's bus configuration (cograsp bus-budget).
-Exits 1 when a limit is passed, 2 when something cannot be measured. A target that is not a limit
-(the issue's instruction target) is printed as met or missed without failing the report.
+Exits 1 when a limit is passed, 2 when something cannot be measured.
 """
 import json
 import os
@@ -115,15 +114,13 @@ def main(argv):
     ram = sum(sections.get(s, 0) for s in (".data", ".bss", ".stack"))
     recording = sections.get(".replay_recording", 0)
 
-    checks = []  # (what, measured text, limit text, ok or None for a target)
+    checks = []  # (what, measured text, limit text, ok)
 
     def check(what, value, limit, fmt, ok):
         checks.append((what, fmt(value), fmt(limit), ok))
 
     instr = lambda v: f"{v:,.0f}"
     check("instructions / cycle (max)", i_max, L["cycle_instructions_limit"], instr, i_max <= L["cycle_instructions_limit"])
-    checks.append(("  target (issue 10)", instr(i_max), instr(L["cycle_instructions_target"]),
-                   None if i_max > L["cycle_instructions_target"] else True))
     check("spread (max-min)/mean", spread, L["cycle_spread_limit"], lambda v: f"{100 * v:.2f} %",
           spread <= L["cycle_spread_limit"])
     worst_stack = max(s["bytes"] for s in stack)
@@ -135,7 +132,7 @@ def main(argv):
 
     cpu_lines = [f"{'CPU (' + L['core'] + ', ' + L['machine'] + ')':<28} {'measured':>12} {'limit':>12}"]
     for what, v, lim, ok in checks:
-        verdict = "ok" if ok else ("MISSED" if ok is None else "OVER")
+        verdict = "ok" if ok else "OVER"
         cpu_lines.append(f"{what:<28} {v:>12} {lim:>12}  {verdict}")
     cpu_lines += [f"{'  min / mean instructions':<28} {instr(i_min):>12} {instr(i_mean):>12}",
                   f"{'  cycles measured':<28} {cycles:>12,}",

@@ -92,7 +92,7 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
     v += num::narrow_v<LinVel>(num::scale(s.dq_c[j], J.linear[j]));
     w += num::narrow_v<AngVel>(num::scale(s.dq_c[j], J.angular[j]));
   }
-  const model::ToolAcceleration<Q> jdqd = model::jdot_qdot(c.chain, k, s.dq_c);
+  const model::ToolAcceleration<Q> jdqd = model::jdot_qdot(k, J.angular, s.dq_c);
 
   // Δz_E, ΔV_E in contact-frame coordinates.
   out.position_error = num::narrow_v<Length>(num::transpose_times(R, ref.position - k.tool.origin));

@@ -36,9 +36,10 @@ constexpr void jacobian(const Chain<Q, N>& chain, const ChainKinematics<Q, N>& k
   }
 }
 
-// J̇(q, q̇) q̇: the tool's acceleration when q̈ = 0, by forward recursion in the base frame.
+// J̇(q, q̇) q̇: the tool's acceleration when q̈ = 0, by forward recursion in the base frame, given the
+// joint axes in the base frame (J's angular columns, when J is at hand).
 template <class Q, int N>
-constexpr ToolAcceleration<Q> jdot_qdot(const Chain<Q, N>& chain, const ChainKinematics<Q, N>& k,
+constexpr ToolAcceleration<Q> jdot_qdot(const ChainKinematics<Q, N>& k, const Array<num::Vec3<typename Q::Real>, N>& z,
                                         const JointVector<typename Q::AngularVelocity, N>& qd) {
   using AngVel = typename Q::AngularVelocity;
   using AngAcc = typename Q::AngularAcceleration;
@@ -58,11 +59,19 @@ constexpr ToolAcceleration<Q> jdot_qdot(const Chain<Q, N>& chain, const ChainKin
   num::Vec3<LinAcc> a = num::Vec3<LinAcc>::zero();
   for (int i = 0; i < N; ++i) {
     if (i > 0) a = point_acceleration(a, w, dw, k.frame[i].origin - k.frame[i - 1].origin);
-    const num::Vec3<AngVel> zqd = num::narrow_v<AngVel>(num::scale(qd[i], joint_axis(chain, k, i)));
+    const num::Vec3<AngVel> zqd = num::narrow_v<AngVel>(num::scale(qd[i], z[i]));
     dw += num::narrow_v<AngAcc>(num::cross(w, zqd));
     w += zqd;
   }
   return {point_acceleration(a, w, dw, k.tool.origin - k.frame[N - 1].origin), dw};
+}
+
+template <class Q, int N>
+constexpr ToolAcceleration<Q> jdot_qdot(const Chain<Q, N>& chain, const ChainKinematics<Q, N>& k,
+                                        const JointVector<typename Q::AngularVelocity, N>& qd) {
+  Array<num::Vec3<typename Q::Real>, N> z{};
+  for (int i = 0; i < N; ++i) z[i] = joint_axis(chain, k, i);
+  return jdot_qdot(k, z, qd);
 }
 
 }  // namespace cograsp::model

@@ -36,7 +36,8 @@ constexpr SolveReport<T> lu_solve(Matrix<T, N, N> A, Matrix<T, N, K>& B) {
     inverse_pivot[k] = ScalarOps<T>::div(one<T>(), pivot);  // N divisions in all; the rest multiplies
     for (int r = k + 1; r < N; ++r) {
       const T l = narrow<T>(A(r, k) * inverse_pivot[k]);
-      for (int c = k; c < N; ++c) A(r, c) = A(r, c) - narrow<T>(l * A(k, c));
+      // Column k below the pivot would become zero; nothing reads it again, so it is left as is.
+      for (int c = k + 1; c < N; ++c) A(r, c) = A(r, c) - narrow<T>(l * A(k, c));
       for (int c = 0; c < K; ++c) B(r, c) = B(r, c) - narrow<T>(l * B(k, c));
     }
   }

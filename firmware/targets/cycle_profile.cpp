@@ -88,7 +88,7 @@ extern "C" int app_main() {
   part("forward_kinematics", [&] { model::forward_kinematics(c.chain, s.admittance.q_c, kinematics); });
   part("jacobian", [&] { model::jacobian(c.chain, kinematics, J); });
   part("jdot_qdot", [&] {
-    const auto a = model::jdot_qdot(c.chain, kinematics, s.admittance.dq_c);
+    const auto a = model::jdot_qdot(kinematics, J.angular, s.admittance.dq_c);
     tau[0] = num::narrow<Q::Torque>(a.linear.x);
   });
   part("solve_jacobian", [&] {

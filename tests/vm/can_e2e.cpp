@@ -3,6 +3,7 @@
 // interfaces the guest's init created (vcan0 classic, vcan1 CAN FD). Every node and the master have
 // their own raw socket, so every frame goes through the kernel. Prints one PASS or FAIL line per
 // check and "E2E PASS" or "E2E FAIL" at the end.
+#include <sched.h>
 #include <time.h>
 
 #include <cmath>
@@ -66,9 +67,18 @@ struct KernelRig {
     }
     ft_sample = sensor.sample();
     master->end_cycle();
+    settle();
     for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i]->step(*buses[i], cfg.cycle_us * 1e-6);
     ft->step(ft_bus, cfg.cycle_us * 1e-6);
+    settle();
   }
+  // vcan hands a sent frame to its receivers in the network softirq. That normally runs before
+  // the send returns, but the kernel defers a long softirq burst to the ksoftirqd thread, and in a
+  // guest whose host is busy the burst is long in guest time: the frame would then arrive after
+  // the receiver's non-blocking read, a cycle late. On a controller the frames are on a bus with
+  // its own timing; here the sender gives the kernel thread its turn, so that every frame sent in
+  // a cycle is read in it.
+  static void settle() { sched_yield(); }
   bool run_until(const std::function<bool()>& done, int max_cycles) {
     for (int n = 0; n < max_cycles; ++n) {
       if (done()) return true;

@@ -66,7 +66,8 @@ expected=1
 [ -z "$cli" ] || expected=2
 passes=$(tr -d '\r' < "$work/console.log" | grep -c "^E2E PASS" || true)
 if grep -q "E2E FAIL" "$work/console.log" || [ "$passes" -ne "$expected" ]; then
-  echo "run_can_vm: the guest did not pass ($passes of $expected runs; console: $work/console.log)" >&2
+  echo "run_can_vm: the guest did not pass ($passes of $expected runs); its console:" >&2
+  tr -d '\r' < "$work/console.log" >&2
   exit 1
 fi
 [ "$boot" -ge 1 ]

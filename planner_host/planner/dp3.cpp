@@ -20,8 +20,9 @@ struct Node {
   double time = kInf;
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
   int pred_stage = -1;
-  ZState state;       // of the incoming segment at its end
-  bool safe = false;  // the state can still brake below the controllable envelope (see `safe`)
+  ZState state;           // of the incoming segment at its end
+  bool safe = false;      // the state can still brake below the controllable envelope (see `safe`)
+  double start_jerk = 0;  // from rest: the jerk its start segment was made with (Segment::start)
 
   // Safe arrivals win over unsafe ones, then the earlier one.
   bool better_than(const Node& o) const { return safe != o.safe ? safe : time < o.time; }
@@ -108,6 +109,15 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
     const ZState zs = seg.at(c * h / p.N_ch);
     if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
     if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
+  }
+  // A start's jerk phase may end short of the first checkpoint, where its jerk (with the terms in
+  // ṡ and s̈ of a curved path) is largest: check its end too, with the nearest checkpoint's
+  // coefficients.
+  if (seg.shape() == Segment::Shape::start && seg.jerk_phase_end() < seg.length()) {
+    const double s1 = seg.jerk_phase_end();
+    const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
+    const ZState zs = seg.at(s1);
+    if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
   }
   // At a rest point z'' is infinite but the joint jerk is q' times the path jerk: check it there.
   if (jerk && seg.shape() != Segment::Shape::polynomial) {
@@ -196,17 +206,29 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   const int Nslots = Nz * kBins;
   std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nslots));
 
-  // Leaving rest: one constant-jerk segment into any of the first stages (its natural length is
-  // not a grid interval; the DP picks the best).
+  // Leaving rest: one start segment into any of the first stages (its natural length is not a
+  // grid interval; the DP picks the best). Tried with the largest path jerk the joints allow at
+  // rest (q' s⃛ within each joint's jerk limit), which then holds a constant acceleration, the
+  // opening of the time-optimal double-S motion; where that fails the constraints (a curved path
+  // adds jerk terms in ṡ), under the constant jerk that just reaches the end value.
   const int reach = std::max(1, std::min(kEndStages, (Ns - 2) / 2));
+  double rest_jerk = o.check_jerk ? kInf : 1e12;
+  for (int jt = 0; jt < p.n_joints && o.check_jerk; ++jt) {
+    const double d = std::abs(p.samples[0].joints[jt].dq);
+    if (d > 1e-9) rest_jerk = std::min(rest_jerk, p.limits[jt].jerk / d);
+  }
+  rest_jerk = std::isfinite(rest_jerk) ? rest_jerk * (1 - 1e-9) : 0.0;
   for (int k = 1; k <= reach; ++k)
-    for (int j = 1; j < Nz; ++j) {
-      const Segment seg = Segment::start(z_of(k, j), k * h);
-      if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
-      const Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
-      Node& to = nodes[k][slot(k, j, arrival.state.dz)];
-      if (arrival.better_than(to)) to = arrival;
-    }
+    for (int j = 1; j < Nz; ++j)
+      for (const double jerk : {rest_jerk, 0.0}) {
+        const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
+        if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
+        Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
+        arrival.start_jerk = jerk;
+        Node& to = nodes[k][slot(k, j, arrival.state.dz)];
+        if (arrival.better_than(to)) to = arrival;
+        break;  // the first shape that holds is the faster one
+      }
   bool started = false;
   for (int k = 1; k <= reach; ++k)
     for (const Node& n : nodes[k]) started = started || std::isfinite(n.time);
@@ -314,7 +336,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   }
   std::reverse(chain.begin(), chain.end());
   const auto [k1, i1] = chain.front();
-  prof.segments.push_back(Segment::start(nodes[k1][i1].state.z, k1 * h));
+  prof.segments.push_back(Segment::start(nodes[k1][i1].state.z, k1 * h, nodes[k1][i1].start_jerk));
   prof.segment_start.push_back(0.0);
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
     const auto [k, i] = chain[c];

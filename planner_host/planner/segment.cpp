@@ -56,12 +56,29 @@ Segment Segment::cubic(const ZState& f, double z_end, double h) {
   return s;
 }
 
-Segment Segment::start(double z_end, double h) {
+Segment Segment::start(double z_end, double h, double jerk) {
   Segment s;
   s.shape_ = Shape::start;
   s.h_ = h;
   s.T_ = 3 * h / std::sqrt(z_end);
-  s.jerk_ = 6 * h / (s.T_ * s.T_ * s.T_);
+  s.jerk_ = 6 * h / (s.T_ * s.T_ * s.T_);  // constant jerk over all of h
+  s.t1_ = s.T_, s.sigma1_ = h, s.v1_ = std::sqrt(z_end);
+  if (!(jerk > s.jerk_)) return s;
+  // Jerk j for t1, then acceleration a1 = j t1: z(h) = v1² + 2 a1 (h - σ1) with v1 = j t1²/2 and
+  // σ1 = j t1³/6, increasing in t1 up to σ1 = h (the constant-jerk case); bisect for z_end.
+  const double J = jerk;
+  auto z_at_h = [&](double t1) {
+    const double v1 = 0.5 * J * t1 * t1, sigma1 = J * t1 * t1 * t1 / 6;
+    return v1 * v1 + 2 * J * t1 * (h - sigma1);
+  };
+  double lo = 0, hi = std::cbrt(6 * h / J);
+  for (int it = 0; it < 100 && hi - lo > 1e-16 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (z_at_h(mid) < z_end ? lo : hi) = mid;
+  }
+  const double t1 = 0.5 * (lo + hi), a1 = J * t1;
+  s.jerk_ = J, s.t1_ = t1, s.v1_ = 0.5 * J * t1 * t1, s.sigma1_ = J * t1 * t1 * t1 / 6;
+  s.T_ = t1 + (std::sqrt(std::max(z_end, s.v1_ * s.v1_)) - s.v1_) / a1;
   return s;
 }
 
@@ -129,6 +146,10 @@ ZState Segment::at(double sigma) const {
     }
     case Shape::start: {
       if (sigma <= 0) return {0, 0, INFINITY};
+      if (sigma > sigma1_) {  // constant acceleration a1: z' = 2 a1, z'' = 0
+        const double a1 = jerk_ * t1_;
+        return {v1_ * v1_ + 2 * a1 * (sigma - sigma1_), 2 * a1, 0};
+      }
       const double t = std::cbrt(6 * sigma / jerk_);  // time from rest
       const double v = 0.5 * jerk_ * t * t;           // ṡ
       return {v * v, 2 * jerk_ * t, 4 / (t * t)};
@@ -145,14 +166,17 @@ ZState Segment::at(double sigma) const {
 }
 
 double Segment::path_jerk(double sigma) const {
-  if (shape_ == Shape::start) return jerk_;
+  if (shape_ == Shape::start) return sigma <= sigma1_ ? jerk_ : 0.0;
   if (shape_ == Shape::stop) return poly_dddp(p_, tau_at(std::max(h_ - sigma, 0.0)));
   const ZState z = at(sigma);
   return 0.5 * z.ddz * std::sqrt(std::max(z.z, 0.0));
 }
 
 double Segment::time_to(double sigma) const {
-  if (shape_ == Shape::start) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
+  if (shape_ == Shape::start) {
+    if (sigma <= sigma1_) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
+    return t1_ + (std::sqrt(at(sigma).z) - v1_) / (jerk_ * t1_);
+  }
   if (shape_ == Shape::stop) return T_ - tau_at(std::max(h_ - sigma, 0.0));
   double t = 0;
   for (int i = 0; i < 8; ++i) t += kGaussW[i] / std::sqrt(at(kGaussX[i] * sigma).z);
@@ -164,7 +188,11 @@ double Segment::duration() const {
 }
 
 double Segment::sigma_at_time(double t) const {
-  if (shape_ == Shape::start) return jerk_ * t * t * t / 6;
+  if (shape_ == Shape::start) {
+    if (t <= t1_) return jerk_ * t * t * t / 6;
+    const double dt = t - t1_;
+    return std::min(h_, sigma1_ + v1_ * dt + 0.5 * jerk_ * t1_ * dt * dt);
+  }
   if (shape_ == Shape::stop) return h_ - poly_p(p_, std::clamp(T_ - t, 0.0, T_));
   // Newton on time_to(σ) = t, dσ/dt = √z; safeguarded to [0, h].
   double lo = 0, hi = h_, sigma = h_ * std::clamp(t / duration(), 0.0, 1.0);

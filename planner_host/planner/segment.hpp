@@ -1,7 +1,9 @@
 // One DP3 segment: z = ṡ² over [s_k, s_k + h] as a function of σ = s - s_k.
 //   polynomial: z(σ) a cubic that continues z, z', z'' of the incoming segment and ends at a grid value;
 //   start:      leaving rest under constant path jerk j: s = j t³/6, so z = (j t²/2)² grows like
-//               σ^(4/3), which no polynomial in σ follows; its duration is exact, T = 3h/√z(h);
+//               σ^(4/3), which no polynomial in σ follows; then, when the jerk j is given and
+//               reaches z(h) early, constant path acceleration j t₁ (z linear in σ) — the opening of
+//               a double-S motion. Its duration is exact (3h/√z(h) for the jerk alone);
 //   stop:       arriving at rest at s_k + h with zero acceleration: with τ the time to go, the
 //               distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵, coefficients and duration T chosen so that
 //               z, z', z'' continue the incoming segment; its duration is exact too.
@@ -22,8 +24,10 @@ class Segment {
 
   // A cubic from `from` (z, z', z'') to z = z_end at σ = h.
   static Segment cubic(const ZState& from, double z_end, double h);
-  // From rest at σ = 0 to z = z_end at σ = h (z_end > 0).
-  static Segment start(double z_end, double h);
+  // From rest at σ = 0 to z = z_end at σ = h (z_end > 0): with path jerk `jerk` for as long as
+  // z_end allows and constant acceleration after it; under constant jerk alone when `jerk` cannot
+  // reach z_end within h by then (or is 0).
+  static Segment start(double z_end, double h, double jerk = 0);
   // From `entry` (z > 0) at σ = 0 to rest at σ = h; false when no duration matches the entry.
   static bool stop(const ZState& entry, double h, Segment& out);
 
@@ -35,16 +39,18 @@ class Segment {
   double time_to(double sigma) const;    // ∫_0^σ dσ / √z
   double sigma_at_time(double t) const;  // inverse of time_to, t within [0, duration]
   Shape shape() const { return shape_; }
+  double jerk_phase_end() const { return shape_ == Shape::start ? sigma1_ : 0.0; }  // start: σ1
   double length() const { return h_; }
 
  private:
   double tau_at(double distance_to_go) const;  // stop: the time to go at that distance
   Shape shape_ = Shape::polynomial;
   double h_ = 0;
-  std::array<double, 4> c_{};  // polynomial: z = c0 + c1 σ + c2 σ² + c3 σ³
-  double jerk_ = 0;            // start: path jerk s⃛
-  double T_ = 0;               // start, stop: duration
-  std::array<double, 3> p_{};  // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
+  std::array<double, 4> c_{};            // polynomial: z = c0 + c1 σ + c2 σ² + c3 σ³
+  double jerk_ = 0;                      // start: path jerk s⃛ until t1_, then constant acceleration jerk_ t1_
+  double t1_ = 0, sigma1_ = 0, v1_ = 0;  // start: the end of its jerk phase (time, σ, ṡ)
+  double T_ = 0;                         // start, stop: duration
+  std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };
 
 }  // namespace cograsp::planner

@@ -114,5 +114,32 @@ TEST(Segment, CubicContinuesAndStartStopAreExact) {
   EXPECT_NEAR(st.sigma_at_time(st.time_to(0.011)), 0.011, 1e-12);
 }
 
+// A start with a jerk given: the opening of a double-S motion from rest, in closed form. Jerk J for
+// t1, acceleration a1 = J t1 after it: ṡ = J t1²/2 + a1 (t - t1), s = J t1³/6 + ... Chosen here:
+// J = 800, t1 = 0.01 s, run 0.05 s; then z_end and h follow, and the segment must find t1 again.
+TEST(Segment, StartWithAJerkIsTheOpeningOfADoubleS) {
+  const double J = 800, t1 = 0.01, T = 0.05, a1 = J * t1;
+  const double v1 = 0.5 * J * t1 * t1, s1 = J * t1 * t1 * t1 / 6;
+  const double v = v1 + a1 * (T - t1), h = s1 + v1 * (T - t1) + 0.5 * a1 * (T - t1) * (T - t1);
+  const Segment st = Segment::start(v * v, h, J);
+  EXPECT_NEAR(st.duration(), T, 1e-12);
+  EXPECT_NEAR(st.jerk_phase_end(), s1, 1e-12);
+  EXPECT_NEAR(st.end().z, v * v, 1e-9);
+  EXPECT_NEAR(st.end().dz, 2 * a1, 1e-9);  // z' = 2 s̈
+  EXPECT_EQ(st.end().ddz, 0.0);            // constant acceleration: z'' = 2 s⃛ / ṡ = 0
+  EXPECT_NEAR(st.at(s1).z, v1 * v1, 1e-12);
+  EXPECT_NEAR(st.at(s1 * (1 + 1e-9)).z, v1 * v1, 1e-9);  // z continuous at the switch, and z'
+  EXPECT_NEAR(st.at(s1).dz, st.at(s1 * (1 + 1e-9)).dz, 1e-6);
+  EXPECT_EQ(st.path_jerk(0.5 * s1), J);
+  EXPECT_EQ(st.path_jerk(0.5 * (s1 + h)), 0.0);
+  for (double t : {0.004, t1, 0.03, T}) EXPECT_NEAR(st.time_to(st.sigma_at_time(t)), t, 1e-12) << t;
+  // Faster than constant jerk over the same h and end speed (3h/v), slower than constant
+  // acceleration from rest (2h/v).
+  EXPECT_LT(st.duration(), Segment::start(v * v, h).duration());
+  EXPECT_GT(st.duration(), 2 * h / v);
+  // A jerk too small to reach z_end within h: constant jerk, the one that just reaches it.
+  EXPECT_EQ(Segment::start(v * v, h, 1.0).duration(), Segment::start(v * v, h).duration());
+}
+
 }  // namespace
 }  // namespace cograsp::planner

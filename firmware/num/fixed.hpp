@@ -169,10 +169,6 @@ constexpr std::int32_t rescale_in(std::int64_t x) {
   }
 }
 
-}  // namespace detail
-
-namespace detail {
-
 constexpr bool fits32(std::int64_t x) {
   return x >= INT32_MIN && x <= INT32_MAX;
 }

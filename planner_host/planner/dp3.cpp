@@ -28,6 +28,18 @@ struct Node {
   bool better_than(const Node& o) const { return safe != o.safe ? safe : time < o.time; }
 };
 
+// The path parameter's own limit at sample x from a joint limit (jerk or acceleration): the
+// smallest limit / |q'| of the joints that move (exact for straight joint-space lines, where the
+// joint's value is q' times the path's; infinite when none moves).
+double path_limit(const Problem& p, const Sample& x, double JointLimit::*limit) {
+  double L = kInf;
+  for (int j = 0; j < p.n_joints; ++j) {
+    const double d = std::abs(x.joints[j].dq);
+    if (d > 1e-9) L = std::min(L, p.limits[j].*limit / d);
+  }
+  return L;
+}
+
 // Keeping one arrival per node, the fastest one tends to carry the most acceleration (or, braking,
 // the most deceleration), and so may be unable to remove it in time: every node would then hold a
 // doomed state. A state counts as safe when (1) removing its acceleration at the path's jerk limit
@@ -43,13 +55,8 @@ class Safety {
     jerk_.resize(n);
     decel_.resize(n);
     for (int i = 0; i < n; ++i) {
-      double J = kInf, A = kInf;
-      for (int j = 0; j < p.n_joints; ++j) {
-        const double d = std::abs(p.samples[i].joints[j].dq);
-        if (d > 1e-9) J = std::min(J, p.limits[j].jerk / d), A = std::min(A, p.limits[j].acceleration / d);
-      }
-      jerk_[i] = J;
-      decel_[i] = A;
+      jerk_[i] = path_limit(p, p.samples[i], &JointLimit::jerk);
+      decel_[i] = path_limit(p, p.samples[i], &JointLimit::acceleration);
     }
   }
 
@@ -212,17 +219,16 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // opening of the time-optimal double-S motion; where that fails the constraints (a curved path
   // adds jerk terms in ṡ), under the constant jerk that just reaches the end value.
   const int reach = std::max(1, std::min(kEndStages, (Ns - 2) / 2));
-  double rest_jerk = o.check_jerk ? kInf : 1e12;
-  for (int jt = 0; jt < p.n_joints && o.check_jerk; ++jt) {
-    const double d = std::abs(p.samples[0].joints[jt].dq);
-    if (d > 1e-9) rest_jerk = std::min(rest_jerk, p.limits[jt].jerk / d);
-  }
-  rest_jerk = std::isfinite(rest_jerk) ? rest_jerk * (1 - 1e-9) : 0.0;
+  const double jerk_at_rest = o.check_jerk ? path_limit(p, p.samples[0], &JointLimit::jerk) : 1e12;
+  const double rest_jerk = std::isfinite(jerk_at_rest) ? jerk_at_rest * (1 - 1e-9) : 0.0;
   for (int k = 1; k <= reach; ++k)
     for (int j = 1; j < Nz; ++j)
       for (const double jerk : {rest_jerk, 0.0}) {
         const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
-        if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
+        if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
+          if (seg.jerk_phase_end() < seg.length()) continue;
+          break;  // it was the constant-jerk shape already: the fallback is the same segment
+        }
         Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
         arrival.start_jerk = jerk;
         Node& to = nodes[k][slot(k, j, arrival.state.dz)];

@@ -14,7 +14,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEnvelopeMargin = 1.02;
 constexpr double kOptimumMargin = 1.05;
 constexpr int kEndStages = 20;
-constexpr int kBins = 8;  // bands of z' per node  // the start may reach, and the stop may leave from, this many stages
+constexpr int kEdgeSteps = 4;  // bisections for an edge of the feasible end values (to 1/16 of a step)
+// The safety ranking assumes an acceleration is shed with this share of the path jerk limit: the
+// cubics follow the jerk limit (z'' ∝ 1/√z, curved in s) only approximately and end on discrete
+// values, so a state that needs the whole limit to shed in time turns unsafe a few stages later.
+// Measured on the test line that just reaches its velocity limit (the other three do not notice):
+// 0.6 → +2.9 %, 0.7 → +1.6 %, 0.8 → +0.7 %, 0.9 → +22 % above the double-S; too bold a share loses
+// the lineages that ride the limit, too timid a one brakes early.
+constexpr double kSheddingJerk = 0.8;
+
+enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
 struct Node {
   double time = kInf;
@@ -64,7 +73,7 @@ class Safety {
     if (zc_.empty()) return true;
     const double a = 0.5 * x.dz, v = std::sqrt(std::max(x.z, 0.0));
     const int i = index(s);
-    const double J = jerk_[i], A = decel_[i];
+    const double J = kSheddingJerk * jerk_[i], A = decel_[i];
     if (a <= 0) return x.z <= envelope(s) * (1 + 1e-9) && stopping_distance(v, -a, A, J) <= (1 - s) * (1 + 1e-6);
     const double tau = a / J;
     const double v_peak = v + a * a / (2 * J);
@@ -117,14 +126,16 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
     if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
     if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
   }
-  // A start's jerk phase may end short of the first checkpoint, where its jerk (with the terms in
-  // ṡ and s̈ of a curved path) is largest: check its end too, with the nearest checkpoint's
-  // coefficients.
-  if (seg.shape() == Segment::Shape::start && seg.jerk_phase_end() < seg.length()) {
-    const double s1 = seg.jerk_phase_end();
+  // Where a start's jerk phase ends or a braking stop's final one begins, the jerk (with the terms
+  // in ṡ and s̈ of a curved path) is largest, and it may lie between checkpoints: check both sides
+  // of it too, with the nearest checkpoint's coefficients.
+  const double s1 = seg.junction();
+  if (s1 > 0 && s1 < seg.length()) {
     const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
-    const ZState zs = seg.at(s1);
-    if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
+    for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
+      const ZState zs = seg.at(side);
+      if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
+    }
   }
   // At a rest point z'' is infinite but the joint jerk is q' times the path jerk: check it there.
   if (jerk && seg.shape() != Segment::Shape::polynomial) {
@@ -226,7 +237,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
       for (const double jerk : {rest_jerk, 0.0}) {
         const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
         if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
-          if (seg.jerk_phase_end() < seg.length()) continue;
+          if (seg.junction() < seg.length()) continue;
           break;  // it was the constant-jerk shape already: the fallback is the same segment
         }
         Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
@@ -267,25 +278,53 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
         // Outward from the prediction in both directions; the feasible end values form an interval
         // around it in practice, so each direction stops at its first failure after a success.
+        // One end value: checked, and when feasible offered to the node it falls in.
+        auto offer = [&](double z_end) {
+          if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
+          const Segment seg = Segment::cubic(start, z_end, h);
+          ++counts[t];
+          if (!segment_feasible(p, k, 1, seg, o.check_jerk)) return Outcome::infeasible;
+          const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
+          const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
+          Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
+          if (arrival.better_than(to)) to = arrival;
+          return Outcome::feasible;
+        };
+        // A time-optimal profile rides its constraints, and the step between end values is too
+        // coarse to land on one (a tenth of the jerk range moves z'' by a tenth of its limit): where
+        // feasibility changes between two end values, bisect for the edge and offer it too.
+        auto edge = [&](double ok, double bad) {
+          for (int it = 0; it < kEdgeSteps; ++it) {
+            const double mid = 0.5 * (ok + bad);
+            (offer(mid) == Outcome::feasible ? ok : bad) = mid;
+          }
+        };
+        // Outward from the prediction in both directions; the feasible end values form an interval
+        // around it in practice, so each direction stops at its first failure after a success.
+        // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
+        // interval: ringing), and with a large jerk limit the grid of end values lands on no
+        // settled state. So three end values are always tried as well: the one that ends with
+        // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
+        // to z' = z'' = 0 (whose second step is the z'' = 0 end value of the next stage).
+        offer(pred - start.ddz * h * h / 6);
+        offer(pred - (start.dz + start.ddz * h) * h / 3);
+        offer(pred - (start.dz + 1.5 * start.ddz * h) * h / 6);
+        const Outcome at_pred = offer(pred);
         for (int dir : {+1, -1}) {
-          bool found = false;
-          for (int q = (dir > 0 ? 0 : -1); q <= m && q >= -m; q += dir) {
+          bool found = at_pred == Outcome::feasible;
+          Outcome prev = at_pred;
+          double z_prev = pred;
+          for (int q = dir; q <= m && q >= -m; q += dir) {
             const double z_end = pred + q * step;
-            if (!(z_end > 0) || z_end > zmax[k + 1]) {
-              if (found) break;
-              continue;
+            const Outcome r = offer(z_end);
+            if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
+            if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
+            if (r == Outcome::feasible) {
+              found = true;
+            } else if (found) {
+              break;
             }
-            const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-            const Segment seg = Segment::cubic(start, z_end, h);
-            ++counts[t];
-            if (!segment_feasible(p, k, 1, seg, o.check_jerk)) {
-              if (found) break;
-              continue;
-            }
-            found = true;
-            const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
-            Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
-            if (arrival.better_than(to)) to = arrival;
+            prev = r, z_prev = z_end;
           }
         }
       }
@@ -310,18 +349,24 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     if (o.progress) o.progress(k + 1, Ns - 1);
   }
 
-  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state there.
+  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state
+  // there. Tried braking (the end of a double-S: the largest path jerk the joints allow at rest for
+  // the final phase) and smooth; the faster one that holds.
+  const double jerk_at_end = o.check_jerk ? path_limit(p, p.samples.back(), &JointLimit::jerk) : 1e12;
+  const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * (1 - 1e-9) : 0.0;
   int best = -1, best_stage = -1;
-  double best_time = kInf;
+  double best_time = kInf, best_jerk = 0;
   for (int k = std::max(1, Ns - 1 - reach); k <= Ns - 2; ++k)
     for (int i = kBins; i < Nslots; ++i) {
       const Node& from = nodes[k][i];
       if (!std::isfinite(from.time)) continue;
-      Segment seg;
-      if (!Segment::stop(from.state, (Ns - 1 - k) * h, seg)) continue;
-      if (from.time + seg.duration() >= best_time) continue;
-      if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
-      best_time = from.time + seg.duration(), best = i, best_stage = k;
+      for (const double jerk : {end_jerk, 0.0}) {
+        Segment seg;
+        if (!Segment::stop(from.state, (Ns - 1 - k) * h, seg, jerk)) continue;
+        if (from.time + seg.duration() >= best_time) continue;
+        if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
+        best_time = from.time + seg.duration(), best = i, best_stage = k, best_jerk = jerk;
+      }
     }
   result.transitions_checked = checked;
   if (best < 0) {
@@ -351,7 +396,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     prof.segment_start.push_back(k * h);
   }
   Segment last;
-  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last);
+  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last, best_jerk);
   prof.segments.push_back(last);
   prof.segment_start.push_back(best_stage * h);
   prof.z.assign(Ns, 0.0);

@@ -123,7 +123,7 @@ TEST(Segment, StartWithAJerkIsTheOpeningOfADoubleS) {
   const double v = v1 + a1 * (T - t1), h = s1 + v1 * (T - t1) + 0.5 * a1 * (T - t1) * (T - t1);
   const Segment st = Segment::start(v * v, h, J);
   EXPECT_NEAR(st.duration(), T, 1e-12);
-  EXPECT_NEAR(st.jerk_phase_end(), s1, 1e-12);
+  EXPECT_NEAR(st.junction(), s1, 1e-12);
   EXPECT_NEAR(st.end().z, v * v, 1e-9);
   EXPECT_NEAR(st.end().dz, 2 * a1, 1e-9);  // z' = 2 s̈
   EXPECT_EQ(st.end().ddz, 0.0);            // constant acceleration: z'' = 2 s⃛ / ṡ = 0
@@ -139,6 +139,33 @@ TEST(Segment, StartWithAJerkIsTheOpeningOfADoubleS) {
   EXPECT_GT(st.duration(), 2 * h / v);
   // A jerk too small to reach z_end within h: constant jerk, the one that just reaches it.
   EXPECT_EQ(Segment::start(v * v, h, 1.0).duration(), Segment::start(v * v, h).duration());
+}
+
+// A braking stop: the end of a double-S motion, in closed form. From speed v0 under constant
+// deceleration a, hold it until ṡ = a²/(2J), then jerk J for tb = a/J to rest. The segment is given
+// that entry state and the distance, and must find the same junction, cubic (here z linear: c3 = 0)
+// and duration; its time mapping must invert, and it is faster than the smooth form.
+TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
+  const double J = 600, a = 12, v0 = 2.5;
+  const double tb = a / J, v1 = 0.5 * J * tb * tb, sigma_b = J * tb * tb * tb / 6;
+  const double sigma_a = (v0 * v0 - v1 * v1) / (2 * a), h = sigma_a + sigma_b;
+  const double T = (v0 - v1) / a + tb;
+  Segment st;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, st, J));
+  EXPECT_NEAR(st.duration(), T, 1e-9);
+  EXPECT_NEAR(st.junction(), sigma_a, 1e-9);
+  EXPECT_NEAR(st.at(0.5 * sigma_a).z, v0 * v0 - a * sigma_a, 1e-9);  // z linear: z = v0² - 2 a σ
+  EXPECT_NEAR(st.at(0.5 * sigma_a).ddz, 0.0, 1e-6);
+  EXPECT_NEAR(st.at(sigma_a).z, v1 * v1, 1e-9);  // z and z' continuous at the junction
+  EXPECT_NEAR(st.at(sigma_a * (1 + 1e-12)).z, v1 * v1, 1e-9);
+  EXPECT_NEAR(st.at(sigma_a * (1 + 1e-12)).dz, -2 * a, 1e-6);
+  EXPECT_EQ(st.path_jerk(0.5 * (sigma_a + h)), J);
+  EXPECT_NEAR(st.path_jerk(0.5 * sigma_a), 0.0, 1e-6);
+  EXPECT_EQ(st.at(h).z, 0.0);
+  for (double t : {0.01, (v0 - v1) / a, T - 0.2 * tb, T}) EXPECT_NEAR(st.time_to(st.sigma_at_time(t)), t, 1e-9) << t;
+  Segment smooth;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, smooth));
+  EXPECT_LT(st.duration(), smooth.duration());
 }
 
 }  // namespace

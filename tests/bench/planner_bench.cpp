@@ -41,6 +41,19 @@ void grid(benchmark::internal::Benchmark* b) {
   for (int Nz : {510, 2040}) b->Args({102, Nz});
 }
 
+// One check of every constraint of both robots at one checkpoint (DP3 spends most of its time
+// here: about ten per transition).
+void BM_FeasibleAtACheckpoint(benchmark::State& state) {
+  const Problem& p = problem("paper_fast", 102);
+  const Sample& x = p.samples[p.samples.size() / 2];
+  double z = 0.5 * p.z_velocity_limit(x);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.feasible(x, z, 0.1, 0.2, true));
+    z *= 1 + 1e-12;
+  }
+}
+BENCHMARK(BM_FeasibleAtACheckpoint);
+
 BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
 BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);
 

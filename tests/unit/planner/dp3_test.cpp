@@ -38,14 +38,21 @@ std::string joint_scenario(const std::string& name, const Line& l, int N_s, int 
 }
 
 // The path parameter's own limits: s moves by 1 while joint i moves by Δq_i.
-double closed_form(const Line& l) {
+struct PathLimits {
   double v = INFINITY, a = INFINITY, j = INFINITY;
+};
+PathLimits path_limits(const Line& l) {
+  PathLimits p;
   for (int i = 0; i < 6; ++i) {
     const double d = std::abs(l.q1[i] - l.q0[i]);
     if (d < 1e-12) continue;
-    v = std::min(v, l.v[i] / d), a = std::min(a, l.a[i] / d), j = std::min(j, l.j[i] / d);
+    p.v = std::min(p.v, l.v[i] / d), p.a = std::min(p.a, l.a[i] / d), p.j = std::min(p.j, l.j[i] / d);
   }
-  return test::double_s_duration(1.0, v, a, j);
+  return p;
+}
+double closed_form(const Line& l) {
+  const PathLimits p = path_limits(l);
+  return test::double_s_duration(1.0, p.v, p.a, p.j);
 }
 
 Line random_line(std::mt19937& rng) {
@@ -56,9 +63,9 @@ Line random_line(std::mt19937& rng) {
 }
 
 // The closed-form double-S duration is the optimum for a straight line: DP3 may not beat it (other
-// than by checking the limits at checkpoints only), nor the second-order bound. How far above it
-// DP3 lands is printed: the acceptance target of 2 % is not reached yet (see the closing note).
-TEST(Dp3, StraightLinesNeverBeatTheDoubleSOptimum) {
+// than by checking the limits at checkpoints only), nor the second-order bound, and it comes within
+// 2 % of it (issue 5, N_s = 100, N_z = 1000).
+TEST(Dp3, StraightLinesComeWithinTwoPercentOfTheDoubleSOptimum) {
   std::mt19937 rng(42);
   for (int trial = 0; trial < 4; ++trial) {
     const Line l = random_line(rng);
@@ -68,8 +75,29 @@ TEST(Dp3, StraightLinesNeverBeatTheDoubleSOptimum) {
     std::printf("line %d: DP3 %.5f s, double-S %.5f s (%+.2f %%), second order %.5f s\n", trial, r.profile.duration_s,
                 T, 100 * (r.profile.duration_s / T - 1), r.bound.duration_s);
     EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.02 * T);
     EXPECT_GE(r.profile.duration_s, 0.995 * r.bound.duration_s);
     EXPECT_LE(r.bound.duration_s, T * 1.005);  // the bound without jerk limits is below the jerk-limited optimum
+  }
+}
+
+// With the jerk limits made 1000 times larger the same lines are second-order problems, whose optimum
+// is the trapezoidal profile in closed form: DP3 comes within 1 % of it, and the reachability bound
+// agrees with it (issue 5).
+TEST(Dp3, WithVeryLargeJerkLimitsTheSecondOrderOptimumIsMet) {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 4; ++trial) {
+    Line l = random_line(rng);
+    for (double& j : l.j) j *= 1000;
+    auto task = load_plan_task(joint_scenario("line_j" + std::to_string(trial), l, 100, 1000));
+    const PlanResult r = make_plan(*task, PlanOptions{});
+    const PathLimits p = path_limits(l);
+    const double T = test::trapezoid_duration(1.0, p.v, p.a);
+    std::printf("line %d, jerk x1000: DP3 %.5f s, second order %.5f s (closed form %.5f s, DP3 %+.2f %%)\n", trial,
+                r.profile.duration_s, r.bound.duration_s, T, 100 * (r.profile.duration_s / T - 1));
+    EXPECT_NEAR(r.bound.duration_s, T, 0.005 * T);
+    EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.01 * T);
   }
 }
 

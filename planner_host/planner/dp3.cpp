@@ -316,7 +316,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
           return Outcome::feasible;
         };
         // A time-optimal profile rides its constraints, and the step between end values is too
-        // coarse to land on one (a tenth of the jerk range moves z'' by a tenth of its limit): where
+        // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
         // feasibility changes between two end values, bisect for the edge and offer it too.
         auto edge = [&](double ok, double bad) {
           for (int it = 0; it < kEdgeSteps; ++it) {

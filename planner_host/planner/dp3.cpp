@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <tuple>
 
 namespace cograsp::planner {
 namespace {
@@ -14,7 +15,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEnvelopeMargin = 1.02;
 constexpr double kOptimumMargin = 1.05;
 constexpr int kEndStages = 20;
-constexpr int kBins = 8;  // bands of z' per node  // the start may reach, and the stop may leave from, this many stages
+constexpr int kEdgeSteps = 4;  // bisections for an edge of the feasible end values (to 1/16 of a step)
+// At most this many end values each way from the prediction: with a large jerk limit the window
+// spans hundreds of buckets, and the steps then grow (the edges are still bisected).
+constexpr int kMaxSteps = 12;
+// The safety ranking assumes an acceleration is shed with this share of the path jerk limit: the
+// cubics follow the jerk limit (z'' ∝ 1/√z, curved in s) only approximately and end on discrete
+// values, so a state that needs the whole limit to shed in time turns unsafe a few stages later.
+// Measured on the test line that just reaches its velocity limit (the other three hardly notice):
+// 0.7 → +1.8 %, 0.8 → +1.0 %, 0.9 → +12 %, 1.0 → +21 % above the double-S; too bold a share loses
+// the lineages that ride the limit, too timid a one brakes early.
+constexpr double kSheddingJerk = 0.8;
+
+enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
 struct Node {
   double time = kInf;
@@ -43,14 +56,15 @@ double path_limit(const Problem& p, const Sample& x, double JointLimit::*limit) 
 // Keeping one arrival per node, the fastest one tends to carry the most acceleration (or, braking,
 // the most deceleration), and so may be unable to remove it in time: every node would then hold a
 // doomed state. A state counts as safe when (1) removing its acceleration at the path's jerk limit
-// keeps z below the controllable envelope of the second-order problem (the largest z from which rest
-// at s = 1 is reachable), and (2) from there it can still come to rest by s = 1 under the path's
-// jerk and deceleration limits (the shortest jerk-limited stopping distance fits). The path limits
+// (a share of it, kSheddingJerk, reached only at the end of the next interval) keeps z below the
+// controllable envelope of the second-order problem (the largest z from which rest at s = 1 is
+// reachable), and (2) from there it can still come to rest by s = 1 under the path's jerk and
+// deceleration limits (the shortest jerk-limited stopping distance fits). The path limits
 // are those of the joint limits along q' (exact for straight joint-space lines, an estimate
 // elsewhere); safety only ranks arrivals, every segment is still checked against all constraints.
 class Safety {
  public:
-  Safety(const Problem& p, const std::vector<double>& z_controllable) : zc_(z_controllable) {
+  Safety(const Problem& p, const std::vector<double>& z_controllable) : zc_(z_controllable), h_(p.h()) {
     const int n = static_cast<int>(p.samples.size());
     jerk_.resize(n);
     decel_.resize(n);
@@ -62,10 +76,25 @@ class Safety {
 
   bool safe(double s, const ZState& x) const {
     if (zc_.empty()) return true;
-    const double a = 0.5 * x.dz, v = std::sqrt(std::max(x.z, 0.0));
+    double a = 0.5 * x.dz, v = std::sqrt(std::max(x.z, 0.0));
     const int i = index(s);
-    const double J = jerk_[i], A = decel_[i];
-    if (a <= 0) return x.z <= envelope(s) * (1 + 1e-9) && stopping_distance(v, -a, A, J) <= (1 - s) * (1 + 1e-6);
+    const double J = kSheddingJerk * jerk_[i], A = decel_[i];
+    // The segments keep z'' continuous, so the path jerk cannot jump to -J: over the next interval
+    // (τ = h / ṡ) it goes linearly from its present value j0 to -J, and the speed may peak on the way.
+    if (v > 0 && std::isfinite(x.ddz)) {
+      const double j0 = 0.5 * x.ddz * v, tau = h_ / v;
+      double v_max = v;
+      for (int n = 1; n <= 8; ++n) {
+        const double t = tau * n / 8;
+        v_max = std::max(v_max, v + a * t + j0 * t * t / 2 - (J + j0) * t * t * t / (6 * tau));
+      }
+      const double s1 = s + v * tau + a * tau * tau / 2 + (3 * j0 - J) * tau * tau * tau / 24;
+      const double v1 = v + a * tau + (2 * j0 - J) * tau * tau / 6;
+      a = a + (j0 - J) * tau / 2;
+      if (!(s1 < 1) || !(v1 > 0) || v_max * v_max > envelope(s1) * (1 + 1e-9)) return false;
+      s = s1, v = v1;
+    }
+    if (a <= 0) return v * v <= envelope(s) * (1 + 1e-9) && stopping_distance(v, -a, A, J) <= (1 - s) * (1 + 1e-6);
     const double tau = a / J;
     const double v_peak = v + a * a / (2 * J);
     const double s_peak = s + v * tau + 0.5 * a * tau * tau - J * tau * tau * tau / 6;
@@ -104,6 +133,7 @@ class Safety {
     return (1 - f) * zc_[i] + f * zc_[i + 1];
   }
   const std::vector<double>& zc_;
+  double h_;
   std::vector<double> jerk_, decel_;
 };
 
@@ -117,14 +147,16 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
     if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
     if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
   }
-  // A start's jerk phase may end short of the first checkpoint, where its jerk (with the terms in
-  // ṡ and s̈ of a curved path) is largest: check its end too, with the nearest checkpoint's
-  // coefficients.
-  if (seg.shape() == Segment::Shape::start && seg.jerk_phase_end() < seg.length()) {
-    const double s1 = seg.jerk_phase_end();
+  // Where a start's jerk phase ends or a braking stop's final one begins, the jerk (with the terms
+  // in ṡ and s̈ of a curved path) is largest, and it may lie between checkpoints: check both sides
+  // of it too, with the nearest checkpoint's coefficients.
+  const double s1 = seg.junction();
+  if (s1 > 0 && s1 < seg.length()) {
     const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
-    const ZState zs = seg.at(s1);
-    if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
+    for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
+      const ZState zs = seg.at(side);
+      if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
+    }
   }
   // At a rest point z'' is infinite but the joint jerk is q' times the path jerk: check it there.
   if (jerk && seg.shape() != Segment::Shape::polynomial) {
@@ -225,8 +257,12 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     for (int j = 1; j < Nz; ++j)
       for (const double jerk : {rest_jerk, 0.0}) {
         const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
+        // A jerk phase that ends before the last interval is a shorter start continued by linear z
+        // (which a cubic with z'' = 0 does exactly), up to where its end value falls in a bucket:
+        // only starts whose jerk phase ends in their last interval are tried (20 times fewer).
+        if (jerk > 0 && seg.junction() <= (k - 1) * h) break;
         if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
-          if (seg.jerk_phase_end() < seg.length()) continue;
+          if (seg.junction() < seg.length()) continue;
           break;  // it was the constant-jerk shape already: the fallback is the same segment
         }
         Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
@@ -248,7 +284,9 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // coarse as the buckets would move z'' in steps of 6 Δz / h² (several times what the jerk limit
   // allows at the paper's grid), so the end values tried from a node are spaced finer: by 1/K of the
   // z'' range that the jerk limit allows, across the jerk window around the continuation's prediction.
-  constexpr int K = 10;
+  // With the edges of the feasible ones bisected, a third of the range does as well as a tenth did
+  // (measured on the straight lines and the paper scenarios) at half the transitions.
+  constexpr int K = 3;
   long checked = 0;
   for (int k = 1; k + 1 <= Ns - 2; ++k) {
     const int threads = std::max(1, o.threads);
@@ -263,29 +301,55 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
         double Z2 = 0;
         const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
-        const double step = std::max(std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1]);
+        const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
         const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
+        // One end value: checked, and when feasible offered to the node it falls in.
+        auto offer = [&](double z_end) {
+          if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
+          const Segment seg = Segment::cubic(start, z_end, h);
+          ++counts[t];
+          if (!segment_feasible(p, k, 1, seg, o.check_jerk)) return Outcome::infeasible;
+          const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
+          const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
+          Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
+          if (arrival.better_than(to)) to = arrival;
+          return Outcome::feasible;
+        };
+        // A time-optimal profile rides its constraints, and the step between end values is too
+        // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
+        // feasibility changes between two end values, bisect for the edge and offer it too.
+        auto edge = [&](double ok, double bad) {
+          for (int it = 0; it < kEdgeSteps; ++it) {
+            const double mid = 0.5 * (ok + bad);
+            (offer(mid) == Outcome::feasible ? ok : bad) = mid;
+          }
+        };
         // Outward from the prediction in both directions; the feasible end values form an interval
         // around it in practice, so each direction stops at its first failure after a success.
+        // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
+        // interval: ringing), and with a large jerk limit the grid of end values lands on no
+        // settled state. So three end values are always tried as well: the one that ends with
+        // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
+        // to z' = z'' = 0 (whose second step is the z'' = 0 end value of the next stage).
+        offer(pred - start.ddz * h * h / 6);
+        offer(pred - (start.dz + start.ddz * h) * h / 3);
+        offer(pred - (start.dz + 1.5 * start.ddz * h) * h / 6);
+        const Outcome at_pred = offer(pred);
         for (int dir : {+1, -1}) {
-          bool found = false;
-          for (int q = (dir > 0 ? 0 : -1); q <= m && q >= -m; q += dir) {
+          bool found = at_pred == Outcome::feasible;
+          Outcome prev = at_pred;
+          double z_prev = pred;
+          for (int q = dir; q <= m && q >= -m; q += dir) {
             const double z_end = pred + q * step;
-            if (!(z_end > 0) || z_end > zmax[k + 1]) {
-              if (found) break;
-              continue;
+            const Outcome r = offer(z_end);
+            if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
+            if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
+            if (r == Outcome::feasible) {
+              found = true;
+            } else if (found) {
+              break;
             }
-            const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-            const Segment seg = Segment::cubic(start, z_end, h);
-            ++counts[t];
-            if (!segment_feasible(p, k, 1, seg, o.check_jerk)) {
-              if (found) break;
-              continue;
-            }
-            found = true;
-            const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
-            Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
-            if (arrival.better_than(to)) to = arrival;
+            prev = r, z_prev = z_end;
           }
         }
       }
@@ -310,19 +374,59 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     if (o.progress) o.progress(k + 1, Ns - 1);
   }
 
-  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state there.
-  int best = -1, best_stage = -1;
-  double best_time = kInf;
-  for (int k = std::max(1, Ns - 1 - reach); k <= Ns - 2; ++k)
-    for (int i = kBins; i < Nslots; ++i) {
-      const Node& from = nodes[k][i];
-      if (!std::isfinite(from.time)) continue;
-      Segment seg;
-      if (!Segment::stop(from.state, (Ns - 1 - k) * h, seg)) continue;
-      if (from.time + seg.duration() >= best_time) continue;
-      if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
-      best_time = from.time + seg.duration(), best = i, best_stage = k;
-    }
+  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state
+  // there. Tried braking (the end of a double-S: the largest path jerk the joints allow at rest for
+  // the final phase) and smooth; the faster one that holds.
+  const double jerk_at_end = o.check_jerk ? path_limit(p, p.samples.back(), &JointLimit::jerk) : 1e12;
+  const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * (1 - 1e-9) : 0.0;
+  // A stop over L cannot take less than L over the largest speed the velocity limit allows on its
+  // way (5 % over it, as the limit is checked at checkpoints only): nodes that cannot beat the best
+  // stop so far even so are not tried.
+  const int first = std::max(1, Ns - 1 - reach);
+  std::vector<double> v_cap(Ns, 0.0);
+  for (int c = static_cast<int>(p.samples.size()) - 1, k = Ns - 1; k >= first; --k) {
+    double z = k + 1 < Ns ? v_cap[k + 1] * v_cap[k + 1] : 0.0;
+    for (; c >= k * p.N_ch; --c) z = std::max(z, p.z_velocity_limit(p.samples[c]));
+    v_cap[k] = std::sqrt(z);
+  }
+  struct Stop {
+    double time = kInf, jerk = 0;
+    int stage = -1, node = -1;
+  };
+  const int threads = std::max(1, o.threads);
+  std::vector<Stop> stops(threads);
+  auto find_stop = [&](int t) {
+    Stop& best = stops[t];
+    int n = 0;
+    for (int k = first; k <= Ns - 2; ++k)
+      for (int i = Nslots - 1; i >= kBins; --i) {
+        const Node& from = nodes[k][i];
+        if (!std::isfinite(from.time) || n++ % threads != t) continue;
+        const double L = (Ns - 1 - k) * h;
+        if (from.time + L / (1.05 * v_cap[k]) >= best.time) continue;
+        for (const double jerk : {end_jerk, 0.0}) {
+          Segment seg;
+          if (!Segment::stop(from.state, L, seg, jerk)) continue;
+          if (from.time + seg.duration() >= best.time) continue;
+          if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
+          best = {from.time + seg.duration(), jerk, k, i};
+        }
+      }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(find_stop, t);
+    find_stop(0);
+    for (auto& th : pool) th.join();
+  }
+  // The earliest; equal times by stage and node, so that the result does not depend on the threads.
+  Stop chosen;
+  for (const Stop& c : stops)
+    if (c.time < chosen.time ||
+        (c.time == chosen.time && std::tie(c.stage, c.node) < std::tie(chosen.stage, chosen.node)))
+      chosen = c;
+  const int best = chosen.node, best_stage = chosen.stage;
+  const double best_time = chosen.time, best_jerk = chosen.jerk;
   result.transitions_checked = checked;
   if (best < 0) {
     const Sample& x = p.sample(Ns - 2, 0);
@@ -351,7 +455,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     prof.segment_start.push_back(k * h);
   }
   Segment last;
-  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last);
+  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last, best_jerk);
   prof.segments.push_back(last);
   prof.segment_start.push_back(best_stage * h);
   prof.z.assign(Ns, 0.0);

@@ -173,8 +173,8 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                       {"velocity_rad_s", l.velocity},
                       {"acceleration_rad_s2", l.acceleration},
                       {"jerk_rad_s3", l.jerk},
-                      {"torque_speed_rad_s", l.torque.speed},
-                      {"torque_N_m", l.torque.torque}});
+                      {"torque_speed_rad_s", l.torque.speed()},
+                      {"torque_N_m", l.torque.torque()}});
   }
   nlohmann::json plan;
   plan["scenario"] = task.name();

@@ -2,16 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cograsp::planner {
 
+TorqueCurve::TorqueCurve(std::vector<double> speed, std::vector<double> torque)
+    : speed_(std::move(speed)), torque_(std::move(torque)) {
+  for (std::size_t k = 1; k < speed_.size(); ++k)
+    slope_.push_back((torque_[k] - torque_[k - 1]) / (speed_[k] - speed_[k - 1]));
+}
+
 double TorqueCurve::at(double qd) const {
-  if (speed.empty()) return INFINITY;
+  if (speed_.empty()) return INFINITY;
   const double v = std::abs(qd);
-  if (v >= speed.back()) return torque.back();
+  if (v >= speed_.back()) return torque_.back();
   std::size_t k = 1;
-  while (speed[k] < v) ++k;
-  return torque[k - 1] + (torque[k] - torque[k - 1]) * (v - speed[k - 1]) / (speed[k] - speed[k - 1]);
+  while (speed_[k] < v) ++k;
+  return torque_[k - 1] + slope_[k - 1] * (v - speed_[k - 1]);
 }
 
 const char* kind_name(Kind k) {
@@ -57,8 +64,7 @@ bool each_constraint(const Problem& p, const Sample& x, double z, double dz, dou
     if (!f(Kind::acceleration, j, std::abs(c.ddq * z + 0.5 * c.dq * dz), l.acceleration)) return false;
     if (jerk && !f(Kind::jerk, j, std::abs((c.dddq * z + 1.5 * c.ddq * dz + 0.5 * c.dq * ddz) * rz), l.jerk))
       return false;
-    if (!l.torque.speed.empty() && !f(Kind::torque, j, std::abs(c.torque(z, dz, rz)), l.torque.at(c.dq * rz)))
-      return false;
+    if (!l.torque.empty() && !f(Kind::torque, j, std::abs(c.torque(z, dz, rz)), l.torque.at(c.dq * rz))) return false;
   }
   if (p.has_power) {
     const double P = x.power(z, dz, rz);

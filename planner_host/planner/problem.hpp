@@ -41,10 +41,19 @@ struct Sample {
   std::array<ContactCoefficients, kMaxContacts> contacts{};
 };
 
-// A motor characteristic: the torque limit as a piecewise-linear function of |q̇|.
-struct TorqueCurve {
-  std::vector<double> speed, torque;  // empty: no torque limit
+// A motor characteristic: the torque limit as a piecewise-linear function of |q̇|. The slopes are
+// kept: DP3 evaluates the limit some 10^8 times per plan, and a division each time was a fifth of it.
+class TorqueCurve {
+ public:
+  TorqueCurve() = default;                                             // no torque limit
+  TorqueCurve(std::vector<double> speed, std::vector<double> torque);  // speeds ascending from 0
   double at(double qd) const;
+  bool empty() const { return speed_.empty(); }
+  const std::vector<double>& speed() const { return speed_; }
+  const std::vector<double>& torque() const { return torque_; }
+
+ private:
+  std::vector<double> speed_, torque_, slope_;
 };
 
 struct JointLimit {

@@ -28,7 +28,7 @@ Interval admissible_dz(const Problem& p, const Sample& x, double z) {
     const JointLimit& l = p.limits[j];
     if (std::abs(c.dq) * rz > l.velocity * (1 + 1e-12)) return {1, -1};
     clip_linear(I, 0.5 * c.dq, c.ddq * z, -l.acceleration, l.acceleration);
-    if (!l.torque.speed.empty()) {
+    if (!l.torque.empty()) {
       const double T = l.torque.at(c.dq * rz);
       clip_linear(I, c.ta, c.tb * z + c.tc + c.td * rz, -T, T);
     }

@@ -1,5 +1,7 @@
 #include "planner_host/planner/robot_limits.hpp"
 
+#include <utility>
+
 namespace cograsp::planner {
 
 std::vector<JointLimit> robot_limits(const scenario::RobotSetup& rs) {
@@ -14,13 +16,14 @@ std::vector<JointLimit> robot_limits(const scenario::RobotSetup& rs) {
     if (rs.limits.has_torque) {
       const auto& curve = rs.robot.joints[j].drive.torque_speed;
       if (rs.limits.torque_from_drives) {
+        std::vector<double> speed, torque;
         for (const auto& pt : curve) {
-          l.torque.speed.push_back(pt.speed_rad_s);
-          l.torque.torque.push_back(rs.limits.torque_N_m[j] * pt.torque_N_m / curve.front().torque_N_m);
+          speed.push_back(pt.speed_rad_s);
+          torque.push_back(rs.limits.torque_N_m[j] * pt.torque_N_m / curve.front().torque_N_m);
         }
+        l.torque = TorqueCurve(std::move(speed), std::move(torque));
       } else {
-        l.torque.speed = {0.0};
-        l.torque.torque = {rs.limits.torque_N_m[j]};
+        l.torque = TorqueCurve({0.0}, {rs.limits.torque_N_m[j]});
       }
     }
     out.push_back(l);

@@ -82,22 +82,103 @@ Segment Segment::start(double z_end, double h, double jerk) {
   return s;
 }
 
-bool Segment::stop(const ZState& e, double h, Segment& out) {
+namespace {
+
+// ∫_0^σ dσ / √z of the cubic z = c0 + c1 σ + c2 σ² + c3 σ³ (8-point Gauss–Legendre).
+double cubic_time(const std::array<double, 4>& c, double sigma) {
+  double t = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double x = kGaussX[i] * sigma;
+    t += kGaussW[i] / std::sqrt(c[0] + x * (c[1] + x * (c[2] + x * c[3])));
+  }
+  return t * sigma;
+}
+
+// The same where z may come close to zero at σ (a braking stop's cubic ends at the small speed of
+// its final jerk phase, and 1/√z is nearly singular there): panels halving towards σ.
+double cubic_time_to_slow_end(const std::array<double, 4>& c, double sigma) {
+  auto z_at = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
+  double t = 0, a = 0;
+  for (int k = 1; k <= 24; ++k) {
+    const double b = k < 24 ? sigma * (1 - std::ldexp(1.0, -k)) : sigma;
+    for (int i = 0; i < 8; ++i) t += kGaussW[i] * (b - a) / std::sqrt(z_at(a + kGaussX[i] * (b - a)));
+    a = b;
+  }
+  return t;
+}
+
+// Braking: the cubic continuing `e` over [0, σa] meets the final jerk phase of duration tb (path
+// jerk j, z = (j tb²/2)², z' = -2 j tb at σa = h - j tb³/6) in z'; its coefficient c3 follows from
+// that, and the mismatch in z is returned.
+double braking_residual(const ZState& e, double h, double j, double tb, std::array<double, 4>& c) {
+  const double sa = h - j * tb * tb * tb / 6, vb = 0.5 * j * tb * tb;
+  c = {e.z, e.dz, 0.5 * e.ddz, (-2 * j * tb - e.dz - e.ddz * sa) / (3 * sa * sa)};
+  return c[0] + sa * (c[1] + sa * (c[2] + sa * c[3])) - vb * vb;
+}
+
+}  // namespace
+
+bool Segment::stop(const ZState& e, double h, Segment& out, double jerk) {
   if (!(e.z > 0)) return false;
-  const double v = std::sqrt(e.z), a = 0.5 * e.dz, jerk = 0.5 * e.ddz * v;
+  if (jerk > 0) {
+    // Roots of the mismatch over the final phase's duration (up to the whole of h), the fastest
+    // whose cubic stays above z = 0.
+    const double tb_max = std::cbrt(6 * h / jerk);
+    constexpr int n = 64;
+    std::array<double, 4> c{};
+    bool found = false;
+    double prev_tb = 0, prev_r = braking_residual(e, h, jerk, 0.0, c);
+    for (int i = 1; i < n; ++i) {
+      const double tb = tb_max * i / n;
+      const double r = braking_residual(e, h, jerk, tb, c);
+      if ((r > 0) != (prev_r > 0)) {
+        double lo = prev_tb, hi = tb, rlo = prev_r;
+        for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          const double rm = braking_residual(e, h, jerk, mid, c);
+          if ((rm > 0) == (rlo > 0)) {
+            lo = mid, rlo = rm;
+          } else {
+            hi = mid;
+          }
+        }
+        const double t_b = 0.5 * (lo + hi);
+        braking_residual(e, h, jerk, t_b, c);
+        const double sa = h - jerk * t_b * t_b * t_b / 6;
+        bool moving = true;
+        for (int k = 1; k <= 32 && moving; ++k) {
+          const double x = sa * k / 32;
+          moving = c[0] + x * (c[1] + x * (c[2] + x * c[3])) > 0;
+        }
+        if (moving) {
+          Segment s;
+          s.shape_ = Shape::stop;
+          s.h_ = h;
+          s.c_ = c;
+          s.jerk_ = jerk, s.t1_ = t_b, s.sigma1_ = sa, s.v1_ = 0.5 * jerk * t_b * t_b;
+          s.T_ = cubic_time_to_slow_end(c, sa) + t_b;
+          if (!found || s.T_ < out.T_) out = s;
+          found = true;
+        }
+      }
+      prev_tb = tb, prev_r = r;
+    }
+    return found;
+  }
+  const double v = std::sqrt(e.z), a = 0.5 * e.dz, entry_jerk = 0.5 * e.ddz * v;
   // Scan durations around h/v for the first sign change of the jerk mismatch, then bisect.
   const double T0 = 0.2 * h / v, T1 = 20 * h / v;
   const int n = 200;
   std::array<double, 3> p{};
-  double prev_T = T0, prev_r = stop_residual(T0, h, v, a, jerk, p);
+  double prev_T = T0, prev_r = stop_residual(T0, h, v, a, entry_jerk, p);
   for (int i = 1; i <= n; ++i) {
     const double T = T0 * std::pow(T1 / T0, static_cast<double>(i) / n);
-    const double r = stop_residual(T, h, v, a, jerk, p);
+    const double r = stop_residual(T, h, v, a, entry_jerk, p);
     if ((r > 0) != (prev_r > 0)) {
       double lo = prev_T, hi = T, rlo = prev_r;
       for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
         const double mid = 0.5 * (lo + hi);
-        const double rm = stop_residual(mid, h, v, a, jerk, p);
+        const double rm = stop_residual(mid, h, v, a, entry_jerk, p);
         if ((rm > 0) == (rlo > 0)) {
           lo = mid, rlo = rm;
         } else {
@@ -108,7 +189,7 @@ bool Segment::stop(const ZState& e, double h, Segment& out) {
       s.shape_ = Shape::stop;
       s.h_ = h;
       s.T_ = 0.5 * (lo + hi);
-      stop_residual(s.T_, h, v, a, jerk, s.p_);
+      stop_residual(s.T_, h, v, a, entry_jerk, s.p_);
       // The speed must stay positive until rest: p'(τ) > 0 on (0, T].
       bool moving = true;
       for (int k = 1; k <= 64 && moving; ++k) moving = poly_dp(s.p_, s.T_ * k / 64) > 0;
@@ -157,6 +238,16 @@ ZState Segment::at(double sigma) const {
     case Shape::stop: {
       const double d = h_ - sigma;
       if (d <= 0) return {0, 0, INFINITY};
+      if (jerk_ > 0) {  // braking: the cubic, then the final jerk phase
+        if (sigma <= sigma1_) {
+          const auto& c = c_;
+          const double x = sigma;
+          return {c[0] + x * (c[1] + x * (c[2] + x * c[3])), c[1] + x * (2 * c[2] + x * 3 * c[3]),
+                  2 * c[2] + x * 6 * c[3]};
+        }
+        const double tau = std::cbrt(6 * d / jerk_), v = 0.5 * jerk_ * tau * tau;
+        return {v * v, -2 * jerk_ * tau, 4 / (tau * tau)};
+      }
       const double tau = tau_at(d);
       const double v = poly_dp(p_, tau);  // ṡ, and s̈ = -p'', s⃛ = p''' (τ runs backwards)
       return {v * v, -2 * poly_ddp(p_, tau), 2 * poly_dddp(p_, tau) / v};
@@ -167,7 +258,8 @@ ZState Segment::at(double sigma) const {
 
 double Segment::path_jerk(double sigma) const {
   if (shape_ == Shape::start) return sigma <= sigma1_ ? jerk_ : 0.0;
-  if (shape_ == Shape::stop) return poly_dddp(p_, tau_at(std::max(h_ - sigma, 0.0)));
+  if (shape_ == Shape::stop && jerk_ > 0 && sigma > sigma1_) return jerk_;
+  if (shape_ == Shape::stop && jerk_ == 0) return poly_dddp(p_, tau_at(std::max(h_ - sigma, 0.0)));
   const ZState z = at(sigma);
   return 0.5 * z.ddz * std::sqrt(std::max(z.z, 0.0));
 }
@@ -177,10 +269,12 @@ double Segment::time_to(double sigma) const {
     if (sigma <= sigma1_) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
     return t1_ + (std::sqrt(at(sigma).z) - v1_) / (jerk_ * t1_);
   }
+  if (shape_ == Shape::stop && jerk_ > 0) {
+    if (sigma <= sigma1_) return cubic_time_to_slow_end(c_, sigma);
+    return T_ - std::cbrt(6 * std::max(h_ - sigma, 0.0) / jerk_);
+  }
   if (shape_ == Shape::stop) return T_ - tau_at(std::max(h_ - sigma, 0.0));
-  double t = 0;
-  for (int i = 0; i < 8; ++i) t += kGaussW[i] / std::sqrt(at(kGaussX[i] * sigma).z);
-  return t * sigma;
+  return cubic_time(c_, sigma);
 }
 
 double Segment::duration() const {
@@ -193,7 +287,11 @@ double Segment::sigma_at_time(double t) const {
     const double dt = t - t1_;
     return std::min(h_, sigma1_ + v1_ * dt + 0.5 * jerk_ * t1_ * dt * dt);
   }
-  if (shape_ == Shape::stop) return h_ - poly_p(p_, std::clamp(T_ - t, 0.0, T_));
+  if (shape_ == Shape::stop && jerk_ > 0 && t >= T_ - t1_) {
+    const double tau = std::clamp(T_ - t, 0.0, t1_);
+    return h_ - jerk_ * tau * tau * tau / 6;
+  }
+  if (shape_ == Shape::stop && jerk_ == 0) return h_ - poly_p(p_, std::clamp(T_ - t, 0.0, T_));
   // Newton on time_to(σ) = t, dσ/dt = √z; safeguarded to [0, h].
   double lo = 0, hi = h_, sigma = h_ * std::clamp(t / duration(), 0.0, 1.0);
   for (int it = 0; it < 60; ++it) {

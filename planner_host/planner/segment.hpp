@@ -4,9 +4,12 @@
 //               σ^(4/3), which no polynomial in σ follows; then, when the jerk j is given and
 //               reaches z(h) early, constant path acceleration j t₁ (z linear in σ) — the opening of
 //               a double-S motion. Its duration is exact (3h/√z(h) for the jerk alone);
-//   stop:       arriving at rest at s_k + h with zero acceleration: with τ the time to go, the
-//               distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵, coefficients and duration T chosen so that
-//               z, z', z'' continue the incoming segment; its duration is exact too.
+//   stop:       arriving at rest at s_k + h with zero acceleration, in one of two forms. Braking
+//               (the end of a double-S): a cubic that continues z, z', z'' of the incoming segment,
+//               then the path jerk j until rest (z = (j τ²/2)² with τ the time to go), meeting it
+//               with continuous z and z'. Smooth: the distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵,
+//               coefficients and duration T chosen so that z, z', z'' continue the incoming segment.
+//               Both durations are exact.
 #pragma once
 
 #include <array>
@@ -28,8 +31,9 @@ class Segment {
   // z_end allows and constant acceleration after it; under constant jerk alone when `jerk` cannot
   // reach z_end within h by then (or is 0).
   static Segment start(double z_end, double h, double jerk = 0);
-  // From `entry` (z > 0) at σ = 0 to rest at σ = h; false when no duration matches the entry.
-  static bool stop(const ZState& entry, double h, Segment& out);
+  // From `entry` (z > 0) at σ = 0 to rest at σ = h: braking with the final path jerk `jerk` when it
+  // is given (> 0), else smooth; false when no such segment matches the entry.
+  static bool stop(const ZState& entry, double h, Segment& out, double jerk = 0);
 
   ZState at(double sigma) const;
   // The path jerk at sigma (= z'' sqrt(z) / 2, finite also at a rest point, where z'' is not).
@@ -39,7 +43,9 @@ class Segment {
   double time_to(double sigma) const;    // ∫_0^σ dσ / √z
   double sigma_at_time(double t) const;  // inverse of time_to, t within [0, duration]
   Shape shape() const { return shape_; }
-  double jerk_phase_end() const { return shape_ == Shape::start ? sigma1_ : 0.0; }  // start: σ1
+  // Where the path jerk jumps inside a start (the end of its jerk phase) or a braking stop (the
+  // start of its final jerk phase); length() or 0 when it does not.
+  double junction() const { return sigma1_; }
   double length() const { return h_; }
 
  private:
@@ -47,8 +53,10 @@ class Segment {
   Shape shape_ = Shape::polynomial;
   double h_ = 0;
   std::array<double, 4> c_{};            // polynomial: z = c0 + c1 σ + c2 σ² + c3 σ³
-  double jerk_ = 0;                      // start: path jerk s⃛ until t1_, then constant acceleration jerk_ t1_
-  double t1_ = 0, sigma1_ = 0, v1_ = 0;  // start: the end of its jerk phase (time, σ, ṡ)
+  double jerk_ = 0;                      // start: path jerk s⃛ until t1_, then constant acceleration jerk_ t1_;
+                                         // braking stop: the final path jerk (0: the smooth form)
+  double t1_ = 0, sigma1_ = 0, v1_ = 0;  // start: the end of its jerk phase (time, σ, ṡ); braking stop:
+                                         // the final jerk phase's duration, its start σ, ṡ there
   double T_ = 0;                         // start, stop: duration
   std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };

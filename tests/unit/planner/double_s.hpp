@@ -28,4 +28,9 @@ inline double double_s_duration(double L, double v, double a, double j) {
   return 4 * Tj;
 }
 
+// The same without a jerk limit: the trapezoidal (or triangular) velocity profile.
+inline double trapezoid_duration(double L, double v, double a) {
+  return v * v / a <= L ? L / v + v / a : 2 * std::sqrt(L / a);
+}
+
 }  // namespace cograsp::test

@@ -38,14 +38,21 @@ std::string joint_scenario(const std::string& name, const Line& l, int N_s, int 
 }
 
 // The path parameter's own limits: s moves by 1 while joint i moves by Δq_i.
-double closed_form(const Line& l) {
+struct PathLimits {
   double v = INFINITY, a = INFINITY, j = INFINITY;
+};
+PathLimits path_limits(const Line& l) {
+  PathLimits p;
   for (int i = 0; i < 6; ++i) {
     const double d = std::abs(l.q1[i] - l.q0[i]);
     if (d < 1e-12) continue;
-    v = std::min(v, l.v[i] / d), a = std::min(a, l.a[i] / d), j = std::min(j, l.j[i] / d);
+    p.v = std::min(p.v, l.v[i] / d), p.a = std::min(p.a, l.a[i] / d), p.j = std::min(p.j, l.j[i] / d);
   }
-  return test::double_s_duration(1.0, v, a, j);
+  return p;
+}
+double closed_form(const Line& l) {
+  const PathLimits p = path_limits(l);
+  return test::double_s_duration(1.0, p.v, p.a, p.j);
 }
 
 Line random_line(std::mt19937& rng) {
@@ -56,9 +63,9 @@ Line random_line(std::mt19937& rng) {
 }
 
 // The closed-form double-S duration is the optimum for a straight line: DP3 may not beat it (other
-// than by checking the limits at checkpoints only), nor the second-order bound. How far above it
-// DP3 lands is printed: the acceptance target of 2 % is not reached yet (see the closing note).
-TEST(Dp3, StraightLinesNeverBeatTheDoubleSOptimum) {
+// than by checking the limits at checkpoints only), nor the second-order bound, and it comes within
+// 2 % of it (issue 5, N_s = 100, N_z = 1000).
+TEST(Dp3, StraightLinesComeWithinTwoPercentOfTheDoubleSOptimum) {
   std::mt19937 rng(42);
   for (int trial = 0; trial < 4; ++trial) {
     const Line l = random_line(rng);
@@ -68,8 +75,29 @@ TEST(Dp3, StraightLinesNeverBeatTheDoubleSOptimum) {
     std::printf("line %d: DP3 %.5f s, double-S %.5f s (%+.2f %%), second order %.5f s\n", trial, r.profile.duration_s,
                 T, 100 * (r.profile.duration_s / T - 1), r.bound.duration_s);
     EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.02 * T);
     EXPECT_GE(r.profile.duration_s, 0.995 * r.bound.duration_s);
     EXPECT_LE(r.bound.duration_s, T * 1.005);  // the bound without jerk limits is below the jerk-limited optimum
+  }
+}
+
+// With the jerk limits made 1000 times larger the same lines are second-order problems, whose optimum
+// is the trapezoidal profile in closed form: DP3 comes within 1 % of it, and the reachability bound
+// agrees with it (issue 5).
+TEST(Dp3, WithVeryLargeJerkLimitsTheSecondOrderOptimumIsMet) {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 4; ++trial) {
+    Line l = random_line(rng);
+    for (double& j : l.j) j *= 1000;
+    auto task = load_plan_task(joint_scenario("line_j" + std::to_string(trial), l, 100, 1000));
+    const PlanResult r = make_plan(*task, PlanOptions{});
+    const PathLimits p = path_limits(l);
+    const double T = test::trapezoid_duration(1.0, p.v, p.a);
+    std::printf("line %d, jerk x1000: DP3 %.5f s, second order %.5f s (closed form %.5f s, DP3 %+.2f %%)\n", trial,
+                r.profile.duration_s, r.bound.duration_s, T, 100 * (r.profile.duration_s / T - 1));
+    EXPECT_NEAR(r.bound.duration_s, T, 0.005 * T);
+    EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.01 * T);
   }
 }
 
@@ -123,7 +151,7 @@ TEST(Segment, StartWithAJerkIsTheOpeningOfADoubleS) {
   const double v = v1 + a1 * (T - t1), h = s1 + v1 * (T - t1) + 0.5 * a1 * (T - t1) * (T - t1);
   const Segment st = Segment::start(v * v, h, J);
   EXPECT_NEAR(st.duration(), T, 1e-12);
-  EXPECT_NEAR(st.jerk_phase_end(), s1, 1e-12);
+  EXPECT_NEAR(st.junction(), s1, 1e-12);
   EXPECT_NEAR(st.end().z, v * v, 1e-9);
   EXPECT_NEAR(st.end().dz, 2 * a1, 1e-9);  // z' = 2 s̈
   EXPECT_EQ(st.end().ddz, 0.0);            // constant acceleration: z'' = 2 s⃛ / ṡ = 0
@@ -139,6 +167,33 @@ TEST(Segment, StartWithAJerkIsTheOpeningOfADoubleS) {
   EXPECT_GT(st.duration(), 2 * h / v);
   // A jerk too small to reach z_end within h: constant jerk, the one that just reaches it.
   EXPECT_EQ(Segment::start(v * v, h, 1.0).duration(), Segment::start(v * v, h).duration());
+}
+
+// A braking stop: the end of a double-S motion, in closed form. From speed v0 under constant
+// deceleration a, hold it until ṡ = a²/(2J), then jerk J for tb = a/J to rest. The segment is given
+// that entry state and the distance, and must find the same junction, cubic (here z linear: c3 = 0)
+// and duration; its time mapping must invert, and it is faster than the smooth form.
+TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
+  const double J = 600, a = 12, v0 = 2.5;
+  const double tb = a / J, v1 = 0.5 * J * tb * tb, sigma_b = J * tb * tb * tb / 6;
+  const double sigma_a = (v0 * v0 - v1 * v1) / (2 * a), h = sigma_a + sigma_b;
+  const double T = (v0 - v1) / a + tb;
+  Segment st;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, st, J));
+  EXPECT_NEAR(st.duration(), T, 1e-9);
+  EXPECT_NEAR(st.junction(), sigma_a, 1e-9);
+  EXPECT_NEAR(st.at(0.5 * sigma_a).z, v0 * v0 - a * sigma_a, 1e-9);  // z linear: z = v0² - 2 a σ
+  EXPECT_NEAR(st.at(0.5 * sigma_a).ddz, 0.0, 1e-6);
+  EXPECT_NEAR(st.at(sigma_a).z, v1 * v1, 1e-9);  // z and z' continuous at the junction
+  EXPECT_NEAR(st.at(sigma_a * (1 + 1e-12)).z, v1 * v1, 1e-9);
+  EXPECT_NEAR(st.at(sigma_a * (1 + 1e-12)).dz, -2 * a, 1e-6);
+  EXPECT_EQ(st.path_jerk(0.5 * (sigma_a + h)), J);
+  EXPECT_NEAR(st.path_jerk(0.5 * sigma_a), 0.0, 1e-6);
+  EXPECT_EQ(st.at(h).z, 0.0);
+  for (double t : {0.01, (v0 - v1) / a, T - 0.2 * tb, T}) EXPECT_NEAR(st.time_to(st.sigma_at_time(t)), t, 1e-9) << t;
+  Segment smooth;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, smooth));
+  EXPECT_LT(st.duration(), smooth.duration());
 }
 
 }  // namespace

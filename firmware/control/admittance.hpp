@@ -98,7 +98,12 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
   out.position_error = num::narrow_v<Length>(num::transpose_times(R, ref.position - k.tool.origin));
   const num::Vec3<Real> rot_base = detail::rotation_log<Q>(num::mul<Real>(ref.rotation, num::transpose(R)));
   out.rotation_error = num::narrow_v<Real>(num::transpose_times(R, rot_base));
-  const num::Vec3<LinVel> dv = num::narrow_v<LinVel>(num::transpose_times(R, ref.velocity - v));
+  // ΔV is the rate of the contact-frame error, d/dt Rᵀ Δr = Rᵀ (Δṙ - ω × Δr). The desired point sits
+  // the virtual penetration Δx inside the face and turns with the contact frame, so while the object
+  // turns the base-frame difference Δṙ alone is ω Δx with no error in the frame: a drag D ω Δx
+  // (about 40 N at the moderate plan's turn) that turned the box against both pads and squeezed them.
+  const num::Vec3<LinVel> turn = num::narrow_v<LinVel>(num::cross(w, ref.position - k.tool.origin));
+  const num::Vec3<LinVel> dv = num::narrow_v<LinVel>(num::transpose_times(R, ref.velocity - v - turn));
   const num::Vec3<AngVel> dw = num::narrow_v<AngVel>(num::transpose_times(R, ref.angular_velocity - w));
 
   // u = M_E^-1 (D_E ΔV + K_E Δz - h) in the contact frame, from σ (see the top of this file).

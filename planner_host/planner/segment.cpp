@@ -47,6 +47,14 @@ double poly_dddp(const std::array<double, 3>& p, double t) {
   return (60 * p[2] * t + 24 * p[1]) * t + 6 * p[0];
 }
 
+// A cubic z = c0 + c1 σ + c2 σ² + c3 σ³ at σ = x: the value, and with its derivatives.
+double cubic_value(const std::array<double, 4>& c, double x) {
+  return c[0] + x * (c[1] + x * (c[2] + x * c[3]));
+}
+ZState cubic_state(const std::array<double, 4>& c, double x) {
+  return {cubic_value(c, x), c[1] + x * (2 * c[2] + x * 3 * c[3]), 2 * c[2] + x * 6 * c[3]};
+}
+
 }  // namespace
 
 Segment Segment::cubic(const ZState& f, double z_end, double h) {
@@ -89,7 +97,7 @@ double cubic_time(const std::array<double, 4>& c, double sigma) {
   double t = 0;
   for (int i = 0; i < 8; ++i) {
     const double x = kGaussX[i] * sigma;
-    t += kGaussW[i] / std::sqrt(c[0] + x * (c[1] + x * (c[2] + x * c[3])));
+    t += kGaussW[i] / std::sqrt(cubic_value(c, x));
   }
   return t * sigma;
 }
@@ -97,11 +105,10 @@ double cubic_time(const std::array<double, 4>& c, double sigma) {
 // The same where z may come close to zero at σ (a braking stop's cubic ends at the small speed of
 // its final jerk phase, and 1/√z is nearly singular there): panels halving towards σ.
 double cubic_time_to_slow_end(const std::array<double, 4>& c, double sigma) {
-  auto z_at = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
   double t = 0, a = 0;
   for (int k = 1; k <= 24; ++k) {
     const double b = k < 24 ? sigma * (1 - std::ldexp(1.0, -k)) : sigma;
-    for (int i = 0; i < 8; ++i) t += kGaussW[i] * (b - a) / std::sqrt(z_at(a + kGaussX[i] * (b - a)));
+    for (int i = 0; i < 8; ++i) t += kGaussW[i] * (b - a) / std::sqrt(cubic_value(c, a + kGaussX[i] * (b - a)));
     a = b;
   }
   return t;
@@ -113,7 +120,7 @@ double cubic_time_to_slow_end(const std::array<double, 4>& c, double sigma) {
 double braking_residual(const ZState& e, double h, double j, double tb, std::array<double, 4>& c) {
   const double sa = h - j * tb * tb * tb / 6, vb = 0.5 * j * tb * tb;
   c = {e.z, e.dz, 0.5 * e.ddz, (-2 * j * tb - e.dz - e.ddz * sa) / (3 * sa * sa)};
-  return c[0] + sa * (c[1] + sa * (c[2] + sa * c[3])) - vb * vb;
+  return cubic_value(c, sa) - vb * vb;
 }
 
 }  // namespace
@@ -148,7 +155,7 @@ bool Segment::stop(const ZState& e, double h, Segment& out, double jerk) {
         bool moving = true;
         for (int k = 1; k <= 32 && moving; ++k) {
           const double x = sa * k / 32;
-          moving = c[0] + x * (c[1] + x * (c[2] + x * c[3])) > 0;
+          moving = cubic_value(c, x) > 0;
         }
         if (moving) {
           Segment s;
@@ -220,11 +227,8 @@ double Segment::tau_at(double d) const {
 
 ZState Segment::at(double sigma) const {
   switch (shape_) {
-    case Shape::polynomial: {
-      const auto& c = c_;
-      const double x = sigma;
-      return {c[0] + x * (c[1] + x * (c[2] + x * c[3])), c[1] + x * (2 * c[2] + x * 3 * c[3]), 2 * c[2] + x * 6 * c[3]};
-    }
+    case Shape::polynomial:
+      return cubic_state(c_, sigma);
     case Shape::start: {
       if (sigma <= 0) return {0, 0, INFINITY};
       if (sigma > sigma1_) {  // constant acceleration a1: z' = 2 a1, z'' = 0
@@ -239,12 +243,7 @@ ZState Segment::at(double sigma) const {
       const double d = h_ - sigma;
       if (d <= 0) return {0, 0, INFINITY};
       if (jerk_ > 0) {  // braking: the cubic, then the final jerk phase
-        if (sigma <= sigma1_) {
-          const auto& c = c_;
-          const double x = sigma;
-          return {c[0] + x * (c[1] + x * (c[2] + x * c[3])), c[1] + x * (2 * c[2] + x * 3 * c[3]),
-                  2 * c[2] + x * 6 * c[3]};
-        }
+        if (sigma <= sigma1_) return cubic_state(c_, sigma);
         const double tau = std::cbrt(6 * d / jerk_), v = 0.5 * jerk_ * tau * tau;
         return {v * v, -2 * jerk_ * tau, 4 / (tau * tau)};
       }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "firmware/model/rnea.hpp"
 #include "tests/support/control_replay.hpp"
 
 namespace cograsp::test {
@@ -47,10 +48,9 @@ TEST(FixedVsDouble, TorqueCommandsOverAWholePaperTrajectory) {
       for (int j = 0; j < 6; ++j) {
         const auto& rc = replay.double_config.robots[r];
         const double limit = rc.motor_torque_limit[j];
-        const auto coulomb = [&](double qd) {
-          const auto& d = rc.chain.drives[j];
-          return qd > 0 ? d.coulomb_positive : (qd < 0 ? d.coulomb_negative : 0.0);
-        };
+        auto dry = rc.chain.drives[j];  // the drive's Coulomb friction alone
+        dry.viscous = 0;
+        const auto coulomb = [&](double qd) { return model::drive_friction(dry, qd); };
         const double jump = (coulomb(num::to_double(fixed.robot(r).admittance.dq_c[j])) -
                              coulomb(reference.robot(r).admittance.dq_c[j])) *
                             rc.inverse_gear[j];

@@ -11,7 +11,7 @@ add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object
                                 task/grasp.cpp task/robot_kinematics.cpp task/coefficients.cpp task/task_model.cpp task/check_report.cpp)
 target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE cograsp_warnings)
 
-add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/dp3.cpp planner/task_problem.cpp
+add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/cubic_fan.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/plan_task.cpp
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)

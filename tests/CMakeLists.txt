@@ -25,7 +25,7 @@ cograsp_test(task_test
   SOURCES unit/task/grasp_test.cpp unit/task/path_test.cpp unit/task/task_model_test.cpp unit/task/scenario_errors_test.cpp
   LIBS cograsp_task LABELS unit)
 cograsp_test(planner_test
-  SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp
+  SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp unit/planner/cubic_fan_test.cpp
   LIBS cograsp_planner LABELS unit)
 cograsp_test(tables_test
   SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp

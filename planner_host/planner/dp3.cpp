@@ -1,5 +1,6 @@
 #include "planner_host/planner/dp3.hpp"
 
+#include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/reachability.hpp"
 
 #include <algorithm>
@@ -288,6 +289,8 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // (measured on the straight lines and the paper scenarios) at half the transitions.
   constexpr int K = 3;
   long checked = 0;
+  std::vector<CubicFan> fans;
+  for (int t = 0; t < std::max(1, o.threads); ++t) fans.emplace_back(p, o.check_jerk);
   for (int k = 1; k + 1 <= Ns - 2; ++k) {
     const int threads = std::max(1, o.threads);
     std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nslots));
@@ -298,6 +301,8 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         const Node& from = nodes[k][i];
         if (!std::isfinite(from.time)) continue;
         const ZState& start = from.state;
+        CubicFan& fan = fans[t];
+        fan.aim(k, start);
         const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
         double Z2 = 0;
         const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
@@ -306,9 +311,9 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         // One end value: checked, and when feasible offered to the node it falls in.
         auto offer = [&](double z_end) {
           if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
-          const Segment seg = Segment::cubic(start, z_end, h);
           ++counts[t];
-          if (!segment_feasible(p, k, 1, seg, o.check_jerk)) return Outcome::infeasible;
+          if (!fan.feasible(z_end)) return Outcome::infeasible;
+          const Segment seg = Segment::cubic(start, z_end, h);
           const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
           const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
           Node& to = local[t][slot(k + 1, j, arrival.state.dz)];

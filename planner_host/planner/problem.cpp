@@ -21,6 +21,13 @@ double TorqueCurve::at(double qd) const {
   return torque_[k - 1] + slope_[k - 1] * (v - speed_[k - 1]);
 }
 
+double torque_floor(const TorqueCurve& curve, double speed) {
+  if (curve.empty()) return INFINITY;
+  double T = curve.at(speed);
+  for (std::size_t k = 0; k < curve.speed().size() && curve.speed()[k] < speed; ++k) T = std::min(T, curve.torque()[k]);
+  return T;
+}
+
 const char* kind_name(Kind k) {
   switch (k) {
     case Kind::velocity:
@@ -61,9 +68,8 @@ bool each_constraint(const Problem& p, const Sample& x, double z, double dz, dou
     const JointCoefficients& c = x.joints[j];
     const JointLimit& l = p.limits[j];
     if (!f(Kind::velocity, j, std::abs(c.dq) * rz, l.velocity)) return false;
-    if (!f(Kind::acceleration, j, std::abs(c.ddq * z + 0.5 * c.dq * dz), l.acceleration)) return false;
-    if (jerk && !f(Kind::jerk, j, std::abs((c.dddq * z + 1.5 * c.ddq * dz + 0.5 * c.dq * ddz) * rz), l.jerk))
-      return false;
+    if (!f(Kind::acceleration, j, std::abs(c.acceleration(z, dz)), l.acceleration)) return false;
+    if (jerk && !f(Kind::jerk, j, std::abs(c.jerk_over_rz(z, dz, ddz) * rz), l.jerk)) return false;
     if (!l.torque.empty() && !f(Kind::torque, j, std::abs(c.torque(z, dz, rz)), l.torque.at(c.dq * rz))) return false;
   }
   if (p.has_power) {

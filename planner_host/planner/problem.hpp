@@ -15,20 +15,30 @@ namespace cograsp::planner {
 constexpr int kMaxJoints = 12;
 constexpr int kMaxContacts = 2;
 
+// Each constraint splits into parts linear in (z, z', z'') (the `_linear` functions, no constant
+// term), constants and factors of √z: DP3's cubic fan (cubic_fan.hpp) evaluates the linear parts
+// once per state and end-value direction, everything else evaluates them directly.
 struct JointCoefficients {
   double dq = 0, ddq = 0, dddq = 0;       // q', q'', q''' (31)–(33)
   double ta = 0, tb = 0, tc = 0, td = 0;  // Q = ta z' + tb z + tc + td √z (34)
+  // The joint acceleration q'' z + q' z' / 2 (32), and the joint jerk (33) over √z.
+  double acceleration(double z, double dz) const { return ddq * z + 0.5 * dq * dz; }
+  double jerk_over_rz(double z, double dz, double ddz) const { return dddq * z + 1.5 * ddq * dz + 0.5 * dq * ddz; }
+  double torque_linear(double z, double dz) const { return ta * dz + tb * z; }
   // With rz = √z passed in: the DP evaluates many constraints at one z.
-  double torque(double z, double dz, double rz) const { return ta * dz + tb * z + tc + td * rz; }
+  double torque(double z, double dz, double rz) const { return torque_linear(z, dz) + tc + td * rz; }
 };
 
 struct ContactCoefficients {
   double na = 0, nb = 0, nc = 0;                                // f_N = na z' + nb z + nc (36)
   double ta1 = 0, tb1 = 0, tc1 = 0, ta2 = 0, tb2 = 0, tc2 = 0;  // tangential components
   double mu = 0;                                                // the cone (37) from these and μ
-  double normal(double z, double dz) const { return na * dz + nb * z + nc; }
+  double normal_linear(double z, double dz) const { return na * dz + nb * z; }
+  double tangential1_linear(double z, double dz) const { return ta1 * dz + tb1 * z; }
+  double tangential2_linear(double z, double dz) const { return ta2 * dz + tb2 * z; }
+  double normal(double z, double dz) const { return normal_linear(z, dz) + nc; }
   double tangential(double z, double dz) const {
-    const double t1 = ta1 * dz + tb1 * z + tc1, t2 = ta2 * dz + tb2 * z + tc2;
+    const double t1 = tangential1_linear(z, dz) + tc1, t2 = tangential2_linear(z, dz) + tc2;
     return std::sqrt(t1 * t1 + t2 * t2);
   }
 };
@@ -37,7 +47,8 @@ struct Sample {
   double s = 0;
   std::array<JointCoefficients, kMaxJoints> joints{};
   double pa = 0, pb = 0, pc = 0, pd = 0;  // P = (pa z' + pb z + pc) √z + pd z (35)
-  double power(double z, double dz, double rz) const { return (pa * dz + pb * z + pc) * rz + pd * z; }
+  double power_linear(double z, double dz) const { return pa * dz + pb * z; }
+  double power(double z, double dz, double rz) const { return (power_linear(z, dz) + pc) * rz + pd * z; }
   std::array<ContactCoefficients, kMaxContacts> contacts{};
 };
 
@@ -55,6 +66,10 @@ class TorqueCurve {
  private:
   std::vector<double> speed_, torque_, slope_;
 };
+
+// The smallest torque limit the curve gives at speeds up to `speed` (curves fall with speed, but
+// need not): a torque within it holds wherever the joint is within its velocity limit.
+double torque_floor(const TorqueCurve& curve, double speed);
 
 struct JointLimit {
   std::string robot, joint;

@@ -6,16 +6,9 @@
 namespace cograsp::planner {
 namespace {
 
-// Intersects [lo, hi] with {u : lo_b <= k u + m <= hi_b}.
-void clip_linear(Interval& I, double k, double m, double lo_b, double hi_b) {
-  if (std::abs(k) < 1e-12) {
-    if (m < lo_b - 1e-9 || m > hi_b + 1e-9) I = {1, -1};
-    return;
-  }
-  double a = (lo_b - m) / k, b = (hi_b - m) / k;
-  if (a > b) std::swap(a, b);
-  I.lo = std::max(I.lo, a);
-  I.hi = std::min(I.hi, b);
+// The admissible z' without jerk limits: a slope below 1e-12 counts as zero, with 1e-9 of slack.
+void clip(Interval& I, double k, double m, double lo_b, double hi_b) {
+  clip_linear(I, k, m, lo_b, hi_b, 1e-12, 1e-9);
 }
 
 }  // namespace
@@ -27,16 +20,16 @@ Interval admissible_dz(const Problem& p, const Sample& x, double z) {
     const JointCoefficients& c = x.joints[j];
     const JointLimit& l = p.limits[j];
     if (std::abs(c.dq) * rz > l.velocity * (1 + 1e-12)) return {1, -1};
-    clip_linear(I, 0.5 * c.dq, c.ddq * z, -l.acceleration, l.acceleration);
+    clip(I, 0.5 * c.dq, c.ddq * z, -l.acceleration, l.acceleration);
     if (!l.torque.empty()) {
       const double T = l.torque.at(c.dq * rz);
-      clip_linear(I, c.ta, c.tb * z + c.tc + c.td * rz, -T, T);
+      clip(I, c.ta, c.tb * z + c.tc + c.td * rz, -T, T);
     }
   }
-  if (p.has_power && rz > 0) clip_linear(I, x.pa * rz, x.pb * z * rz + x.pc * rz + x.pd * z, p.power_min, p.power_max);
+  if (p.has_power && rz > 0) clip(I, x.pa * rz, x.pb * z * rz + x.pc * rz + x.pd * z, p.power_min, p.power_max);
   for (int i = 0; i < p.n_contacts; ++i) {
     const ContactCoefficients& c = x.contacts[i];
-    clip_linear(I, c.na, c.nb * z + c.nc, p.normal_min, p.normal_max);
+    clip(I, c.na, c.nb * z + c.nc, p.normal_min, p.normal_max);
     // Cone: A u² + B u + C <= 0.
     const double mu2 = c.mu * c.mu;
     const double tA1 = c.ta1, tA2 = c.ta2, tN = c.na;
@@ -51,7 +44,7 @@ Interval admissible_dz(const Problem& p, const Sample& x, double z) {
       I.lo = std::max(I.lo, (-B - r) / (2 * A));
       I.hi = std::min(I.hi, (-B + r) / (2 * A));
     } else if (A > -1e-12) {
-      clip_linear(I, B, C, -INFINITY, 0.0);
+      clip(I, B, C, -INFINITY, 0.0);
     }  // A < 0: the feasible set is the outside of two roots; its hull is everything (a relaxation)
   }
   return I;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "planner_host/planner/interval.hpp"
 #include "planner_host/planner/problem.hpp"
 
 namespace cograsp::planner {
@@ -23,9 +24,6 @@ struct SecondOrderResult {
 SecondOrderResult solve_second_order(const Problem& problem);
 
 // The interval of z' admissible at (sample, z) under (31), (32), (34)–(37); empty when lo > hi.
-struct Interval {
-  double lo, hi;
-};
 Interval admissible_dz(const Problem& problem, const Sample& x, double z);
 
 }  // namespace cograsp::planner

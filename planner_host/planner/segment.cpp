@@ -13,25 +13,16 @@ constexpr std::array<double, 8> kGaussW{0.05061426814518813, 0.11119051722668724
                                         0.18134189168918100, 0.18134189168918100, 0.15685332293894363,
                                         0.11119051722668724, 0.05061426814518813};
 
-double det3(const double M[3][3]) {
-  return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-}
-
 // For a stop of duration T: the coefficients p that meet distance h, speed v and acceleration a
-// at τ = T (s̈ = -p''(τ) since τ = T - t), and the mismatch of the path jerk p'''(T) there.
+// at τ = T (s̈ = -p''(τ) since τ = T - t), and the mismatch of the path jerk p'''(T) there. With
+// q_k = p_k T^(k+3) the three conditions are the constant system [1 1 1; 3 4 5; 6 12 20] q =
+// (h, v T, -a T²), whose inverse is half of [20 -8 1; -30 14 -2; 12 -6 1]; and p'''(T) =
+// (6 q0 + 24 q1 + 60 q2) / T³ = (60 h - 36 v T - 9 a T²) / T³.
 double stop_residual(double T, double h, double v, double a, double jerk, std::array<double, 3>& p) {
-  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
-  const double A[3][3] = {{T3, T4, T5}, {3 * T2, 4 * T3, 5 * T4}, {6 * T, 12 * T2, 20 * T3}};
-  const double b[3] = {h, v, -a};
-  const double D = det3(A);
-  for (int k = 0; k < 3; ++k) {
-    double M[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) M[i][j] = (j == k) ? b[i] : A[i][j];
-    p[k] = det3(M) / D;
-  }
-  return 6 * p[0] + 24 * p[1] * T + 60 * p[2] * T2 - jerk;
+  const double vT = v * T, aT2 = a * T * T, T3 = T * T * T;
+  p = {(10 * h - 4 * vT - 0.5 * aT2) / T3, (-15 * h + 7 * vT + aT2) / (T3 * T),
+       (6 * h - 3 * vT - 0.5 * aT2) / (T3 * T * T)};
+  return (60 * h - 36 * vT - 9 * aT2) / T3 - jerk;
 }
 
 double poly_p(const std::array<double, 3>& p, double t) {
@@ -178,8 +169,9 @@ bool Segment::stop(const ZState& e, double h, Segment& out, double jerk) {
   const int n = 200;
   std::array<double, 3> p{};
   double prev_T = T0, prev_r = stop_residual(T0, h, v, a, entry_jerk, p);
+  const double ratio = std::pow(T1 / T0, 1.0 / n);
   for (int i = 1; i <= n; ++i) {
-    const double T = T0 * std::pow(T1 / T0, static_cast<double>(i) / n);
+    const double T = prev_T * ratio;
     const double r = stop_residual(T, h, v, a, entry_jerk, p);
     if ((r > 0) != (prev_r > 0)) {
       double lo = prev_T, hi = T, rlo = prev_r;

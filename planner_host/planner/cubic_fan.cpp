@@ -6,8 +6,6 @@ namespace cograsp::planner {
 
 CubicFan::CubicFan(const Problem& p, bool check_jerk)
     : p_(p), z_velocity_limit_(p.samples.size()), checkpoints_(p.N_ch) {
-  jerk_limit_.fill(INFINITY);
-  torque_floor_.fill(INFINITY);
   for (int j = 0; j < p.n_joints; ++j) {
     const JointLimit& l = p.limits[j];
     if (check_jerk) jerk_limit_[j] = l.jerk;
@@ -58,15 +56,12 @@ bool CubicFan::feasible(double z_end) const {
     const double z = x.z.at(z_end);
     if (!(z > 0)) return false;
     const double rz = std::sqrt(z);
-    // All kMaxJoints, a fixed count the compiler vectorises: the joints beyond n_joints hold zeros
-    // against infinite limits.
-    bool jerk_ok = true, torque_on_floor = true;
-    for (int j = 0; j < kMaxJoints; ++j) {
-      jerk_ok &= std::abs((x.jerk_a[j] + x.jerk_b[j] * z_end) * rz) <= jerk_limit_[j];
-      torque_on_floor &= std::abs(x.torque_a[j] + x.torque_b[j] * z_end + x.torque_d[j] * rz) <= torque_floor_[j];
-    }
-    if (!jerk_ok) return false;
-    if (!torque_on_floor && !torque_holds_on_its_curve(c, z_end, rz)) return false;
+    // Value minus limit: <= 0 exactly where value <= limit (the difference of two doubles rounds
+    // to zero only when they are equal).
+    const double jerk_excess = (((x.jerk_a + x.jerk_b * z_end) * rz).abs() - jerk_limit_).maxCoeff();
+    if (!(jerk_excess <= 0)) return false;
+    const double torque_excess = ((x.torque_a + x.torque_b * z_end + x.torque_d * rz).abs() - torque_floor_).maxCoeff();
+    if (!(torque_excess <= 0) && !torque_holds_on_its_curve(c, z_end, rz)) return false;
     if (p_.has_power) {
       const double P = x.power.at(z_end) * rz + x.power_z * z;
       if (!(P >= p_.power_min && P <= p_.power_max)) return false;

@@ -9,6 +9,7 @@
 // the checkpoints of Segment::cubic (to rounding); DP3 spends most of its time here.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
@@ -35,24 +36,27 @@ class CubicFan {
     double a = 0, b = 0;
     double at(double z_end) const { return a + b * z_end; }
   };
-  // One checkpoint, by constraint and joint (arrays for the loops over joints to vectorise).
+  // Per joint, all kMaxJoints of them: a fixed size that Eigen evaluates in SIMD registers; the
+  // joints beyond n_joints hold zeros against infinite limits.
+  using Joints = Eigen::Array<double, kMaxJoints, 1>;
+  // One checkpoint, by constraint and joint.
   struct Checkpoint {
     Affine z;
-    std::array<double, kMaxJoints> jerk_a{}, jerk_b{};      // the joint jerk over √z
-    std::array<double, kMaxJoints> torque_a{}, torque_b{};  // the torque without its √z term,
-    std::array<double, kMaxJoints> torque_d{};              // which is torque_d √z
-    Affine power;                                           // power = power √z + power_z z
+    Joints jerk_a = Joints::Zero(), jerk_b = Joints::Zero();      // the joint jerk over √z
+    Joints torque_a = Joints::Zero(), torque_b = Joints::Zero();  // the torque without its √z term,
+    Joints torque_d = Joints::Zero();                             // which is torque_d √z
+    Affine power;                                                 // power = power √z + power_z z
     double power_z = 0;
     std::array<Affine, kMaxContacts> normal{}, tangential1{}, tangential2{};
   };
   bool torque_holds_on_its_curve(int c, double z_end, double rz) const;  // the slow path
 
   const Problem& p_;
-  std::array<double, kMaxJoints> jerk_limit_{};    // infinite when jerk is not checked
-  std::array<double, kMaxJoints> torque_floor_{};  // within it a torque needs no look-up of its curve
-  std::vector<double> z_velocity_limit_;           // at every sample
-  std::vector<Checkpoint> checkpoints_;            // c = 1 .. N_ch at index c - 1
-  int first_sample_ = 0;                           // of grid point k
+  Joints jerk_limit_ = Joints::Constant(INFINITY);    // infinite when jerk is not checked
+  Joints torque_floor_ = Joints::Constant(INFINITY);  // within it a torque needs no look-up of its curve
+  std::vector<double> z_velocity_limit_;              // at every sample
+  std::vector<Checkpoint> checkpoints_;               // c = 1 .. N_ch at index c - 1
+  int first_sample_ = 0;                              // of grid point k
   Interval bounds_{1, -1};
 };
 

@@ -5,14 +5,23 @@
 namespace cograsp::planner {
 
 CubicFan::CubicFan(const Problem& p, bool check_jerk)
-    : p_(p), z_velocity_limit_(p.samples.size()), checkpoints_(p.N_ch) {
+    : p_(p),
+      torque_slope_(p.samples.size(), Joints::Zero()),
+      z_velocity_limit_(p.samples.size()),
+      checkpoints_(p.N_ch) {
+  Joints slope = Joints::Zero();
   for (int j = 0; j < p.n_joints; ++j) {
     const JointLimit& l = p.limits[j];
     if (check_jerk) jerk_limit_[j] = l.jerk;
-    // A hair above the velocity limit: the bounds keep z under the velocity-limit curve only to rounding.
-    torque_floor_[j] = torque_floor(l.torque, l.velocity * (1 + 1e-9));
+    // A hair above the velocity limit, as the bounds keep z under the velocity-limit curve only to
+    // rounding; and a hair below the line, which is evaluated with rounding too.
+    const TorqueMinorant m = torque_minorant(l.torque, l.velocity * (1 + 1e-9));
+    torque_at_rest_[j] = m.at_rest * (1 - 1e-12), slope[j] = m.slope;
   }
-  for (std::size_t i = 0; i < p.samples.size(); ++i) z_velocity_limit_[i] = p.z_velocity_limit(p.samples[i]);
+  for (std::size_t i = 0; i < p.samples.size(); ++i) {
+    z_velocity_limit_[i] = p.z_velocity_limit(p.samples[i]);
+    for (int j = 0; j < p.n_joints; ++j) torque_slope_[i][j] = slope[j] * std::abs(p.samples[i].joints[j].dq);
+  }
 }
 
 void CubicFan::aim(int k, const ZState& from) {
@@ -60,7 +69,9 @@ bool CubicFan::feasible(double z_end) const {
     // to zero only when they are equal).
     const double jerk_excess = (((x.jerk_a + x.jerk_b * z_end) * rz).abs() - jerk_limit_).maxCoeff();
     if (!(jerk_excess <= 0)) return false;
-    const double torque_excess = ((x.torque_a + x.torque_b * z_end + x.torque_d * rz).abs() - torque_floor_).maxCoeff();
+    const double torque_excess = ((x.torque_a + x.torque_b * z_end + x.torque_d * rz).abs() -
+                                  (torque_at_rest_ - torque_slope_[first_sample_ + c] * rz))
+                                     .maxCoeff();
     if (!(torque_excess <= 0) && !torque_holds_on_its_curve(c, z_end, rz)) return false;
     if (p_.has_power) {
       const double P = x.power.at(z_end) * rz + x.power_z * z;

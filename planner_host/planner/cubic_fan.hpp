@@ -52,11 +52,14 @@ class CubicFan {
   bool torque_holds_on_its_curve(int c, double z_end, double rz) const;  // the slow path
 
   const Problem& p_;
-  Joints jerk_limit_ = Joints::Constant(INFINITY);    // infinite when jerk is not checked
-  Joints torque_floor_ = Joints::Constant(INFINITY);  // within it a torque needs no look-up of its curve
-  std::vector<double> z_velocity_limit_;              // at every sample
-  std::vector<Checkpoint> checkpoints_;               // c = 1 .. N_ch at index c - 1
-  int first_sample_ = 0;                              // of grid point k
+  Joints jerk_limit_ = Joints::Constant(INFINITY);  // infinite when jerk is not checked
+  // Within the torque curve's minorant (torque_at_rest_ - torque_slope_ √z at a sample) a torque
+  // needs no look-up of its curve.
+  Joints torque_at_rest_ = Joints::Constant(INFINITY);
+  std::vector<Joints> torque_slope_;      // per sample: the minorant's slope times |q'|
+  std::vector<double> z_velocity_limit_;  // at every sample
+  std::vector<Checkpoint> checkpoints_;   // c = 1 .. N_ch at index c - 1
+  int first_sample_ = 0;                  // of grid point k
   Interval bounds_{1, -1};
 };
 

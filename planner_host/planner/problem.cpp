@@ -21,11 +21,16 @@ double TorqueCurve::at(double qd) const {
   return torque_[k - 1] + slope_[k - 1] * (v - speed_[k - 1]);
 }
 
-double torque_floor(const TorqueCurve& curve, double speed) {
-  if (curve.empty()) return INFINITY;
-  double T = curve.at(speed);
-  for (std::size_t k = 0; k < curve.speed().size() && curve.speed()[k] < speed; ++k) T = std::min(T, curve.torque()[k]);
-  return T;
+TorqueMinorant torque_minorant(const TorqueCurve& curve, double speed) {
+  if (curve.empty()) return {};
+  // Through (speed, T(speed)), as steep as the lowest breakpoint before it allows: below the curve
+  // at every breakpoint and so (both piecewise linear) everywhere up to `speed`.
+  const double T = curve.at(speed);
+  double slope = INFINITY;
+  for (std::size_t k = 0; k < curve.speed().size() && curve.speed()[k] < speed; ++k)
+    slope = std::min(slope, (curve.torque()[k] - T) / (speed - curve.speed()[k]));
+  if (!std::isfinite(slope)) slope = 0;
+  return {T + slope * speed, slope};
 }
 
 const char* kind_name(Kind k) {

@@ -67,9 +67,13 @@ class TorqueCurve {
   std::vector<double> speed_, torque_, slope_;
 };
 
-// The smallest torque limit the curve gives at speeds up to `speed` (curves fall with speed, but
-// need not): a torque within it holds wherever the joint is within its velocity limit.
-double torque_floor(const TorqueCurve& curve, double speed);
+// A line below a torque curve at speeds up to `speed`: T(v) >= at_rest - slope v there, equal at
+// `speed` (the tightest such line through that point). A torque within it needs no look-up of the
+// curve; for the usual curve, flat and then falling, it is the chord from rest to `speed`.
+struct TorqueMinorant {
+  double at_rest = INFINITY, slope = 0;  // infinite: no torque limit
+};
+TorqueMinorant torque_minorant(const TorqueCurve& curve, double speed);
 
 struct JointLimit {
   std::string robot, joint;

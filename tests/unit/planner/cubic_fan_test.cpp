@@ -134,5 +134,34 @@ TEST(CubicFan, AgreesWithTheDirectCheckWithoutJerkLimits) {
   expect_decided_by(t, {Kind::velocity, Kind::power, Kind::friction_cone});
 }
 
+// The fast path's torque line lies below the curve up to its speed and meets it there: on the
+// shipped drive curves (flat, then falling) and on random piecewise-linear ones.
+TEST(TorqueMinorant, LiesBelowTheCurveUpToItsSpeedAndMeetsItThere) {
+  std::vector<TorqueCurve> curves;
+  for (const JointLimit& l : paper_fast().limits) curves.push_back(l.torque);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 50; ++n) {
+    std::vector<double> v{0}, T{50 + 300 * u(rng)};
+    for (int k = 0; k < 4; ++k) v.push_back(v.back() + 0.1 + 3 * u(rng)), T.push_back(10 + 300 * u(rng));
+    curves.emplace_back(v, T);
+  }
+  for (const TorqueCurve& c : curves)
+    for (const double speed : {0.5 * c.speed().back(), 0.9 * c.speed().back(), 1.3 * c.speed().back()}) {
+      const TorqueMinorant m = torque_minorant(c, speed);
+      EXPECT_NEAR(m.at_rest - m.slope * speed, c.at(speed), 1e-9 * c.at(speed));
+      for (int i = 0; i <= 1000; ++i) {
+        const double v = speed * i / 1000;
+        EXPECT_GE(c.at(v) - (m.at_rest - m.slope * v), -1e-9 * c.at(v)) << "at " << v;
+      }
+      // The tightest line through that point touches the curve at a breakpoint before it too.
+      double closest = INFINITY;
+      for (std::size_t k = 0; k < c.speed().size() && c.speed()[k] < speed; ++k)
+        closest = std::min(closest, c.torque()[k] - (m.at_rest - m.slope * c.speed()[k]));
+      EXPECT_LT(closest, 1e-9 * c.at(0)) << "speed " << speed;
+    }
+  EXPECT_EQ(torque_minorant(TorqueCurve(), 1.0).at_rest, INFINITY);
+}
+
 }  // namespace
 }  // namespace cograsp::planner

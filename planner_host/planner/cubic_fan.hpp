@@ -32,34 +32,44 @@ class CubicFan {
   bool feasible(double z_end) const;
 
  private:
-  struct Affine {  // a + b z_e
-    double a = 0, b = 0;
-    double at(double z_end) const { return a + b * z_end; }
-  };
   // Per joint, all kMaxJoints of them: a fixed size that Eigen evaluates in SIMD registers; the
   // joints beyond n_joints hold zeros against infinite limits.
   using Joints = Eigen::Array<double, kMaxJoints, 1>;
-  // One checkpoint, by constraint and joint.
-  struct Checkpoint {
-    Affine z;
-    Joints jerk_a = Joints::Zero(), jerk_b = Joints::Zero();      // the joint jerk over √z
-    Joints torque_a = Joints::Zero(), torque_b = Joints::Zero();  // the torque without its √z term,
-    Joints torque_d = Joints::Zero();                             // which is torque_d √z
-    Affine power;                                                 // power = power √z + power_z z
-    double power_z = 0;
-    std::array<Affine, kMaxContacts> normal{}, tangential1{}, tangential2{};
+  // A quantity linear in the cubic's start state and its end value: r · (z, z', z'') + b z_e + c,
+  // for one value or per joint. The base cubic (z_e = 0) is itself linear in the start state, so
+  // r, b and c depend only on the interval and the checkpoint, not on the state (`enter`).
+  template <class T>
+  struct Linear {
+    std::array<T, 3> r;  // responses to the start state's z, z', z''
+    T b, c;
+    T base(const ZState& s) const { return r[0] * s.z + r[1] * s.dz + r[2] * s.ddz + c; }
   };
+  using LinearJoints = Linear<Joints>;
+  // One checkpoint: what holds for every state of the interval, then (a, at the last aim) the
+  // values at z_e = 0 for the present state; a quantity is then a + b z_e.
+  struct Checkpoint {
+    Linear<double> z;
+    LinearJoints acceleration, jerk, torque;  // jerk over √z; torque without its √z term,
+    Joints torque_d, torque_slope;            // which is torque_d √z; its line's slope times |q'|
+    Linear<double> power;                     // power over √z without its z term,
+    double power_z = 0;                       // which is power_z z
+    std::array<Linear<double>, kMaxContacts> normal, tangential1, tangential2;
+    double z_velocity_limit = 0, mu[kMaxContacts] = {};
+    double z_a = 0, power_a = 0;
+    Joints jerk_a, torque_a;
+    std::array<double, kMaxContacts> normal_a{}, tangential1_a{}, tangential2_a{};
+  };
+  void enter(int k);
   bool torque_holds_on_its_curve(int c, double z_end, double rz) const;  // the slow path
 
   const Problem& p_;
+  Joints acceleration_limit_ = Joints::Constant(INFINITY);
   Joints jerk_limit_ = Joints::Constant(INFINITY);  // infinite when jerk is not checked
-  // Within the torque curve's minorant (torque_at_rest_ - torque_slope_ √z at a sample) a torque
-  // needs no look-up of its curve.
-  Joints torque_at_rest_ = Joints::Constant(INFINITY);
-  std::vector<Joints> torque_slope_;      // per sample: the minorant's slope times |q'|
-  std::vector<double> z_velocity_limit_;  // at every sample
-  std::vector<Checkpoint> checkpoints_;   // c = 1 .. N_ch at index c - 1
-  int first_sample_ = 0;                  // of grid point k
+  // Within a line below the torque curve (torque_at_rest_ - slope |q̇|) a torque needs no look-up
+  // of its curve.
+  Joints torque_at_rest_ = Joints::Constant(INFINITY), torque_line_slope_ = Joints::Zero();
+  std::vector<Checkpoint> checkpoints_;  // c = 1 .. N_ch at index c - 1
+  int k_ = -1;                           // the interval entered
   Interval bounds_{1, -1};
 };
 

@@ -314,9 +314,12 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
           ++counts[t];
           if (!fan.feasible(z_end)) return Outcome::infeasible;
           const Segment seg = Segment::cubic(start, z_end, h);
-          const Node arrival{from.time + seg.duration(), i, k, seg.end(), safety.safe((k + 1) * h, seg.end())};
+          Node arrival{from.time + seg.duration(), i, k, seg.end()};
           const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
           Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
+          // A later arrival cannot beat a safe one, whatever its own safety.
+          if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
+          arrival.safe = safety.safe((k + 1) * h, arrival.state);
           if (arrival.better_than(to)) to = arrival;
           return Outcome::feasible;
         };

@@ -64,7 +64,7 @@ void CubicFan::enter(int k) {
   }
 }
 
-void CubicFan::aim(int k, const ZState& from) {
+void CubicFan::aim(int k, const ZState& from, const Interval& tried) {
   if (k != k_) enter(k);
   Interval I{-INFINITY, INFINITY};
   for (Checkpoint& cp : checkpoints_) {
@@ -84,10 +84,56 @@ void CubicFan::aim(int k, const ZState& from) {
     }
   }
   bounds_ = I;
+  proven_ = {std::max(I.lo, tried.lo), std::min(I.hi, tried.hi)};
+  if (proven_.empty() || !std::isfinite(proven_.lo) || !std::isfinite(proven_.hi)) {
+    proven_ = {1, -1};
+    return;
+  }
+  for (Checkpoint& cp : checkpoints_) prove(cp, proven_);
+}
+
+// Bounds of each constraint over the end values in W (all affine in z_e but for the factors √z,
+// which lie between √z at W's ends): a constraint whose bound holds cannot fail there.
+void CubicFan::prove(Checkpoint& x, const Interval& W) const {
+  const double z_lo = x.z_a + x.z.b * W.lo, z_hi = x.z_a + x.z.b * W.hi;  // z.b > 0
+  if (!(z_lo > 0)) {
+    x.jerk_open = x.torque_open = x.power_open = x.cone_open = true;
+    return;
+  }
+  const double r_lo = std::sqrt(z_lo), r_hi = std::sqrt(z_hi);
+  // Rounding: the bounds are computed differently from the values, so they keep a margin.
+  constexpr double kMargin = 1 - 1e-9;
+  const Joints jerk = (x.jerk_a + x.jerk.b * W.lo).abs().max((x.jerk_a + x.jerk.b * W.hi).abs()) * r_hi;
+  x.jerk_open = !((jerk - kMargin * jerk_limit_).maxCoeff() <= 0);
+  const Joints torque =
+      (x.torque_a + x.torque.b * W.lo).abs().max((x.torque_a + x.torque.b * W.hi).abs()) + x.torque_d.abs() * r_hi;
+  const Joints line = torque_at_rest_ - (x.torque_slope * r_lo).max(x.torque_slope * r_hi);
+  x.torque_open = !((torque - kMargin * line).maxCoeff() <= 0);
+  if (p_.has_power) {
+    const double m_lo = x.power_a + x.power.b * W.lo, m_hi = x.power_a + x.power.b * W.hi;
+    const double P_lo =
+        std::min({m_lo * r_lo, m_lo * r_hi, m_hi * r_lo, m_hi * r_hi}) + std::min(x.power_z * z_lo, x.power_z * z_hi);
+    const double P_hi =
+        std::max({m_lo * r_lo, m_lo * r_hi, m_hi * r_lo, m_hi * r_hi}) + std::max(x.power_z * z_lo, x.power_z * z_hi);
+    const double slack = 1e-9 * (std::abs(P_lo) + std::abs(P_hi));
+    x.power_open = !(P_lo - slack >= p_.power_min && P_hi + slack <= p_.power_max);
+  } else {
+    x.power_open = false;
+  }
+  x.cone_open = false;
+  for (int n = 0; n < p_.n_contacts; ++n) {
+    auto largest = [&](double a, double b) { return std::max(std::abs(a + b * W.lo), std::abs(a + b * W.hi)); };
+    const double t1 = largest(x.tangential1_a[n], x.tangential1[n].b),
+                 t2 = largest(x.tangential2_a[n], x.tangential2[n].b);
+    const double fN =
+        std::max(std::min(x.normal_a[n] + x.normal[n].b * W.lo, x.normal_a[n] + x.normal[n].b * W.hi), 0.0);
+    x.cone_open = x.cone_open || !(t1 * t1 + t2 * t2 <= kMargin * x.mu[n] * x.mu[n] * fN * fN);
+  }
 }
 
 bool CubicFan::feasible(double z_end) const {
   if (!(z_end >= bounds_.lo && z_end <= bounds_.hi)) return false;
+  const bool all = !(z_end >= proven_.lo && z_end <= proven_.hi);
   for (int c = p_.N_ch; c >= 1; --c) {  // the end first: most end values fail there
     const Checkpoint& x = checkpoints_[c - 1];
     const double z = x.z_a + x.z.b * z_end;
@@ -95,17 +141,21 @@ bool CubicFan::feasible(double z_end) const {
     const double rz = std::sqrt(z);
     // Value minus limit: <= 0 exactly where value <= limit (the difference of two doubles rounds
     // to zero only when they are equal).
-    const double jerk_excess = (((x.jerk_a + x.jerk.b * z_end) * rz).abs() - jerk_limit_).maxCoeff();
-    if (!(jerk_excess <= 0)) return false;
-    const double torque_excess =
-        ((x.torque_a + x.torque.b * z_end + x.torque_d * rz).abs() - (torque_at_rest_ - x.torque_slope * rz))
-            .maxCoeff();
-    if (!(torque_excess <= 0) && !torque_holds_on_its_curve(c, z_end, rz)) return false;
-    if (p_.has_power) {
+    if (all || x.jerk_open) {
+      const double jerk_excess = (((x.jerk_a + x.jerk.b * z_end) * rz).abs() - jerk_limit_).maxCoeff();
+      if (!(jerk_excess <= 0)) return false;
+    }
+    if (all || x.torque_open) {
+      const double torque_excess =
+          ((x.torque_a + x.torque.b * z_end + x.torque_d * rz).abs() - (torque_at_rest_ - x.torque_slope * rz))
+              .maxCoeff();
+      if (!(torque_excess <= 0) && !torque_holds_on_its_curve(c, z_end, rz)) return false;
+    }
+    if (p_.has_power && (all || x.power_open)) {
       const double P = (x.power_a + x.power.b * z_end) * rz + x.power_z * z;
       if (!(P >= p_.power_min && P <= p_.power_max)) return false;
     }
-    for (int n = 0; n < p_.n_contacts; ++n) {
+    for (int n = 0; n < p_.n_contacts && (all || x.cone_open); ++n) {
       const double fN = std::max(x.normal_a[n] + x.normal[n].b * z_end, 0.0);
       const double t1 = x.tangential1_a[n] + x.tangential1[n].b * z_end;
       const double t2 = x.tangential2_a[n] + x.tangential2[n].b * z_end;

@@ -5,8 +5,10 @@
 // the normal force (36) — bound z_e to one interval, found once per state, and the others (jerk
 // (33), torque (34), power (35), the friction cone (37)) keep their linear parts per checkpoint as
 // a + b z_e: one end value then costs a square root and a few multiply-adds per constraint and
-// checkpoint instead of evaluating every constraint anew. Same verdicts as Problem::feasible at
-// the checkpoints of Segment::cubic (to rounding); DP3 spends most of its time here.
+// checkpoint instead of evaluating every constraint anew. Over the range of end values DP3 will try
+// from the state, interval bounds of those parts show which constraints cannot fail at which
+// checkpoint; those are then skipped. Same verdicts as Problem::feasible at the checkpoints of
+// Segment::cubic (to rounding); DP3 spends most of its time here.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,8 +25,11 @@ class CubicFan {
  public:
   CubicFan(const Problem& problem, bool check_jerk);
 
-  // The cubics that continue `from` over grid interval k (from s_k to s_{k+1}).
-  void aim(int k, const ZState& from);
+  // The cubics that continue `from` over grid interval k (from s_k to s_{k+1}), to end values that
+  // will mostly lie in `tried`: over it (within the affine bounds) the fan bounds each checkpoint's
+  // constraints by interval arithmetic, and those that hold for every end value there are not
+  // evaluated for end values there. Outside it every constraint is evaluated.
+  void aim(int k, const ZState& from, const Interval& tried = {-INFINITY, INFINITY});
   // The end values that the affine constraints allow at every checkpoint (empty: none).
   const Interval& affine_bounds() const { return bounds_; }
   // True when the cubic to z_end meets every constraint at the interval's N_ch checkpoints, with
@@ -58,7 +63,10 @@ class CubicFan {
     double z_a = 0, power_a = 0;
     Joints jerk_a, torque_a;
     std::array<double, kMaxContacts> normal_a{}, tangential1_a{}, tangential2_a{};
+    // Which constraints must be evaluated for end values within proven_ (the others hold there).
+    bool jerk_open = true, torque_open = true, power_open = true, cone_open = true;
   };
+  void prove(Checkpoint& x, const Interval& W) const;
   void enter(int k);
   bool torque_holds_on_its_curve(int c, double z_end, double rz) const;  // the slow path
 
@@ -71,6 +79,7 @@ class CubicFan {
   std::vector<Checkpoint> checkpoints_;  // c = 1 .. N_ch at index c - 1
   int k_ = -1;                           // the interval entered
   Interval bounds_{1, -1};
+  Interval proven_{1, -1};  // the tried end values within the bounds
 };
 
 }  // namespace cograsp::planner

@@ -301,13 +301,13 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         const Node& from = nodes[k][i];
         if (!std::isfinite(from.time)) continue;
         const ZState& start = from.state;
-        CubicFan& fan = fans[t];
-        fan.aim(k, start);
         const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
         double Z2 = 0;
         const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
         const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
         const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
+        CubicFan& fan = fans[t];
+        fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
         // One end value: checked, and when feasible offered to the node it falls in.
         auto offer = [&](double z_end) {
           if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;

@@ -66,9 +66,12 @@ Tally compare(const Problem& p, bool jerk, int trials, unsigned seed) {
     const ZState from = riding
                             ? ZState{bound.z[k * p.N_ch] * (0.97 + 0.03 * u(rng)), slope, (2 * u(rng) - 1) * 0.05 * Z2}
                             : ZState{z, I.lo + u(rng) * (I.hi - I.lo), (2 * u(rng) - 1) * Z2};
-    fan.aim(k, from);
     const double pred = from.z + from.dz * h + 0.5 * from.ddz * h * h;
     const double w = riding ? 0.05 * from.z : (std::abs(from.ddz) + Z2) * h * h / 3;
+    // The constraints proven over the affine bounds alone, over all the end values tried, or over
+    // the middle half of them (the others are then checked in full).
+    const double tried = n % 3 == 0 ? INFINITY : n % 3 == 1 ? w : 0.5 * w;
+    fan.aim(k, from, {pred - tried, pred + tried});
     for (int m = 0; m < 20; ++m) {
       const double z_end = pred + (2 * u(rng) - 1) * w;
       const bool want = direct(p, k, from, z_end, jerk), got = fan.feasible(z_end);

@@ -254,24 +254,34 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   const int reach = std::max(1, std::min(kEndStages, (Ns - 2) / 2));
   const double jerk_at_rest = o.check_jerk ? path_limit(p, p.samples[0], &JointLimit::jerk) : 1e12;
   const double rest_jerk = std::isfinite(jerk_at_rest) ? jerk_at_rest * (1 - 1e-9) : 0.0;
-  for (int k = 1; k <= reach; ++k)
-    for (int j = 1; j < Nz; ++j)
-      for (const double jerk : {rest_jerk, 0.0}) {
-        const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
-        // A jerk phase that ends before the last interval is a shorter start continued by linear z
-        // (which a cubic with z'' = 0 does exactly), up to where its end value falls in a bucket:
-        // only starts whose jerk phase ends in their last interval are tried (20 times fewer).
-        if (jerk > 0 && seg.junction() <= (k - 1) * h) break;
-        if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
-          if (seg.junction() < seg.length()) continue;
-          break;  // it was the constant-jerk shape already: the fallback is the same segment
+  // On both threads, by end value (each (k, j) has its own slots).
+  auto leave_rest = [&](int t, int threads) {
+    for (int k = 1; k <= reach; ++k)
+      for (int j = 1 + t; j < Nz; j += threads)
+        for (const double jerk : {rest_jerk, 0.0}) {
+          const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
+          // A jerk phase that ends before the last interval is a shorter start continued by linear z
+          // (which a cubic with z'' = 0 does exactly), up to where its end value falls in a bucket:
+          // only starts whose jerk phase ends in their last interval are tried (20 times fewer).
+          if (jerk > 0 && seg.junction() <= (k - 1) * h) break;
+          if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
+            if (seg.junction() < seg.length()) continue;
+            break;  // it was the constant-jerk shape already: the fallback is the same segment
+          }
+          Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
+          arrival.start_jerk = jerk;
+          Node& to = nodes[k][slot(k, j, arrival.state.dz)];
+          if (arrival.better_than(to)) to = arrival;
+          break;  // the first shape that holds is the faster one
         }
-        Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
-        arrival.start_jerk = jerk;
-        Node& to = nodes[k][slot(k, j, arrival.state.dz)];
-        if (arrival.better_than(to)) to = arrival;
-        break;  // the first shape that holds is the faster one
-      }
+  };
+  {
+    const int threads = std::max(1, o.threads);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(leave_rest, t, threads);
+    leave_rest(0, threads);
+    for (auto& th : pool) th.join();
+  }
   bool started = false;
   for (int k = 1; k <= reach; ++k)
     for (const Node& n : nodes[k]) started = started || std::isfinite(n.time);

@@ -64,18 +64,17 @@ Segment Segment::start(double z_end, double h, double jerk) {
   s.t1_ = s.T_, s.sigma1_ = h, s.v1_ = std::sqrt(z_end);
   if (!(jerk > s.jerk_)) return s;
   // Jerk j for t1, then acceleration a1 = j t1: z(h) = v1² + 2 a1 (h - σ1) with v1 = j t1²/2 and
-  // σ1 = j t1³/6, increasing in t1 up to σ1 = h (the constant-jerk case); bisect for z_end.
-  const double J = jerk;
-  auto z_at_h = [&](double t1) {
-    const double v1 = 0.5 * J * t1 * t1, sigma1 = J * t1 * t1 * t1 / 6;
-    return v1 * v1 + 2 * J * t1 * (h - sigma1);
-  };
-  double lo = 0, hi = std::cbrt(6 * h / J);
-  for (int it = 0; it < 100 && hi - lo > 1e-16 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (z_at_h(mid) < z_end ? lo : hi) = mid;
+  // σ1 = j t1³/6, that is z(h) = 2 j h t1 - j² t1⁴ / 12, increasing and concave in t1 up to σ1 = h
+  // (the constant-jerk case). Newton from t1 = 0 then approaches the root from below, never past it.
+  const double J = jerk, t_max = std::cbrt(6 * h / J);
+  double t1 = 0;
+  for (int it = 0; it < 60; ++it) {
+    const double f = 2 * J * h * t1 - J * J * t1 * t1 * t1 * t1 / 12 - z_end, df = 2 * J * h - J * J * t1 * t1 * t1 / 3;
+    const double next = std::min(t1 - f / df, t_max);
+    if (!(next > t1)) break;
+    t1 = next;
   }
-  const double t1 = 0.5 * (lo + hi), a1 = J * t1;
+  const double a1 = J * t1;
   s.jerk_ = J, s.t1_ = t1, s.v1_ = 0.5 * J * t1 * t1, s.sigma1_ = J * t1 * t1 * t1 / 6;
   s.T_ = t1 + (std::sqrt(std::max(z_end, s.v1_ * s.v1_)) - s.v1_) / a1;
   return s;

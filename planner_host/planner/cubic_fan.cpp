@@ -34,6 +34,8 @@ void CubicFan::enter(int k) {
     cp.acceleration = cp.jerk =
         cp.torque = {{Joints::Zero(), Joints::Zero(), Joints::Zero()}, Joints::Zero(), Joints::Zero()};
     cp.torque_d = cp.torque_slope = Joints::Zero();
+    cp.acceleration_signed_limit = Joints::Constant(INFINITY), cp.acceleration_inverse = Joints::Ones();
+    cp.flat = false;
     for (int j = 0; j < p_.n_joints; ++j) {
       const JointCoefficients& q = s.joints[j];
       for (int i = 0; i < 3; ++i) {
@@ -42,6 +44,10 @@ void CubicFan::enter(int k) {
         cp.torque.r[i][j] = q.torque_linear(e[i].z, e[i].dz);
       }
       cp.acceleration.b[j] = q.acceleration(d.z, d.dz);
+      const double b = cp.acceleration.b[j];
+      cp.acceleration_signed_limit[j] = b > 0 ? acceleration_limit_[j] : b < 0 ? -acceleration_limit_[j] : INFINITY;
+      cp.acceleration_inverse[j] = b != 0 ? 1 / b : 1.0;
+      cp.flat = cp.flat || b == 0;
       cp.jerk.b[j] = q.jerk_over_rz(d.z, d.dz, d.ddz);
       cp.torque.b[j] = q.torque_linear(d.z, d.dz), cp.torque.c[j] = q.tc, cp.torque_d[j] = q.td;
       cp.torque_slope[j] = torque_line_slope_[j] * std::abs(q.dq);
@@ -71,8 +77,11 @@ void CubicFan::aim(int k, const ZState& from, const Interval& tried) {
     cp.z_a = cp.z.base(from);
     clip_linear(I, cp.z.b, cp.z_a, -INFINITY, cp.z_velocity_limit);
     const Joints acceleration = cp.acceleration.base(from);
-    for (int j = 0; j < p_.n_joints; ++j)
-      clip_linear(I, cp.acceleration.b[j], acceleration[j], -acceleration_limit_[j], acceleration_limit_[j]);
+    I.lo = std::max(I.lo, ((-cp.acceleration_signed_limit - acceleration) * cp.acceleration_inverse).maxCoeff());
+    I.hi = std::min(I.hi, ((cp.acceleration_signed_limit - acceleration) * cp.acceleration_inverse).minCoeff());
+    if (cp.flat)
+      for (int j = 0; j < p_.n_joints; ++j)
+        if (cp.acceleration.b[j] == 0 && !(std::abs(acceleration[j]) <= acceleration_limit_[j])) I = {1, -1};
     cp.jerk_a = cp.jerk.base(from);
     cp.torque_a = cp.torque.base(from);
     cp.power_a = cp.power.base(from);

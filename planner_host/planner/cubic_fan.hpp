@@ -56,8 +56,12 @@ class CubicFan {
     Linear<double> z;
     LinearJoints acceleration, jerk, torque;  // jerk over √z; torque without its √z term,
     Joints torque_d, torque_slope;            // which is torque_d √z; its line's slope times |q'|
-    Linear<double> power;                     // power over √z without its z term,
-    double power_z = 0;                       // which is power_z z
+    // The acceleration bounds z_e to [(-L - a) / b, (L - a) / b] with L = ±limit by the sign of b
+    // (1/b kept); where b = 0 to nothing (L infinite), but then |a| <= limit must hold (`flat`).
+    Joints acceleration_signed_limit, acceleration_inverse;
+    bool flat = false;
+    Linear<double> power;  // power over √z without its z term,
+    double power_z = 0;    // which is power_z z
     std::array<Linear<double>, kMaxContacts> normal, tangential1, tangential2;
     double z_velocity_limit = 0, mu[kMaxContacts] = {};
     double z_a = 0, power_a = 0;

@@ -27,6 +27,8 @@ constexpr int kMaxSteps = 12;
 // 0.7 → +1.8 %, 0.8 → +1.0 %, 0.9 → +12 %, 1.0 → +21 % above the double-S; too bold a share loses
 // the lineages that ride the limit, too timid a one brakes early.
 constexpr double kSheddingJerk = 0.8;
+// The share of the path jerk limit from which an arrival counts as braking (see the node classes).
+constexpr double kBrakingJerk = 0.7;
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
@@ -199,7 +201,7 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
 Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   Dp3Result result;
   const int Ns = p.N_s, Nz = o.N_z;
-  const int kBins = std::max(1, o.slope_bands);
+  const int kBins = std::clamp(o.arrivals_per_node, 1, 2);
   const double h = p.h();
   if (Ns < 4 || Nz < 2) {
     result.infeasible = {0, "DP3 needs N_s >= 4 and N_z >= 2"};
@@ -226,22 +228,21 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
       zmax[k] = std::min(zmax[k], kOptimumMargin * std::max(envelope.z[k * p.N_ch], 1e-9));
     }
   auto z_of = [&](int k, int i) { return zmax[k] * i / (Nz - 1); };
-  // Each node (s_k, z_j) holds `slope_bands` arrivals, one per band of z': an arrival rising from below
-  // and one falling from above are different states, and keeping only the earlier one (always the
-  // falling one) would leave a profile that can never rise again. The bands split the z' that the
-  // second-order constraints admit there.
-  std::vector<double> dz_range(Ns, 1.0);
-  for (int k = 0; k < Ns; ++k) {
-    double R = 0;
-    for (double f : {0.1, 0.4, 0.7, 0.95}) {
-      const Interval I = admissible_dz(p, p.sample(k, 0), f * zmax[k]);
-      if (I.lo <= I.hi) R = std::max({R, std::abs(I.lo), std::abs(I.hi)});
-    }
-    dz_range[k] = R > 0 && std::isfinite(R) ? R : 1.0;
-  }
-  auto slot = [&](int k, int j, double dz) {
-    const int b = std::clamp(static_cast<int>(std::floor((dz / dz_range[k] + 1) * 0.5 * kBins)), 0, kBins - 1);
-    return j * kBins + b;
+  // Each node (s_k, z_j) holds two arrivals: the earliest whose path jerk s⃛ = z'' √z / 2 is at
+  // least kBrakingJerk of the path's jerk limit J negative (shedding acceleration or ramping a
+  // deceleration in at the limit, which is what the time-optimal motion does between its start and
+  // its stop), and the earliest of the others. The arrivals that fall in one bucket differ mostly in
+  // their jerk, and keeping only the earliest keeps whichever coasts at that moment: on lines that
+  // accelerate straight into braking, the lineage that rode the jerk limit then lost its every safe
+  // continuation within a stage or two (+5 … +11 % above the double-S on 4 of 30 random lines).
+  // With the two classes all 41 measured lines are within 0.7 % (the split anywhere in -0.5 … -0.8
+  // within 1.4 %); classes by the sign of z' instead did not help them.
+  std::vector<double> path_jerk(Ns);
+  for (int k = 0; k < Ns; ++k) path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
+  auto slot = [&](int k, int j, const ZState& x) {
+    if (kBins == 1) return j;
+    const double sdddot = 0.5 * x.ddz * std::sqrt(std::max(x.z, 0.0));
+    return 2 * j + (sdddot < -kBrakingJerk * path_jerk[k] ? 0 : 1);
   };
   const int Nslots = Nz * kBins;
   std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nslots));
@@ -270,7 +271,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
           }
           Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
           arrival.start_jerk = jerk;
-          Node& to = nodes[k][slot(k, j, arrival.state.dz)];
+          Node& to = nodes[k][slot(k, j, arrival.state)];
           if (arrival.better_than(to)) to = arrival;
           break;  // the first shape that holds is the faster one
         }
@@ -326,7 +327,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
           const Segment seg = Segment::cubic(start, z_end, h);
           Node arrival{from.time + seg.duration(), i, k, seg.end()};
           const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-          Node& to = local[t][slot(k + 1, j, arrival.state.dz)];
+          Node& to = local[t][slot(k + 1, j, arrival.state)];
           // A later arrival cannot beat a safe one, whatever its own safety.
           if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
           arrival.safe = safety.safe((k + 1) * h, arrival.state);
@@ -398,14 +399,26 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   const double jerk_at_end = o.check_jerk ? path_limit(p, p.samples.back(), &JointLimit::jerk) : 1e12;
   const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * (1 - 1e-9) : 0.0;
   // A stop over L cannot take less than L over the largest speed the velocity limit allows on its
-  // way (5 % over it, as the limit is checked at checkpoints only): nodes that cannot beat the best
-  // stop so far even so are not tried.
+  // way (5 % over it, as the limit is checked at checkpoints only), nor less than the time along the
+  // controllable envelope of the second-order problem, above which no motion can still come to
+  // rest (5 % over it in z, for the two discretisations; z linear between samples, where
+  // ∫ ds / √z = 2 Δs / (√z_a + √z_b) exactly): nodes that cannot beat the best stop so far even so
+  // are not tried.
   const int first = std::max(1, Ns - 1 - reach);
-  std::vector<double> v_cap(Ns, 0.0);
+  std::vector<double> v_cap(Ns, 0.0), rest_time(Ns, 0.0);
   for (int c = static_cast<int>(p.samples.size()) - 1, k = Ns - 1; k >= first; --k) {
     double z = k + 1 < Ns ? v_cap[k + 1] * v_cap[k + 1] : 0.0;
     for (; c >= k * p.N_ch; --c) z = std::max(z, p.z_velocity_limit(p.samples[c]));
     v_cap[k] = std::sqrt(z);
+  }
+  if (envelope.feasible) {
+    const std::vector<double>& zc = envelope.z_controllable;
+    const double ds = 1.0 / (static_cast<double>(zc.size()) - 1);
+    double T = 0;
+    for (int c = static_cast<int>(zc.size()) - 2; c >= first * p.N_ch; --c) {
+      T += 2 * ds / (std::sqrt(1.05 * zc[c]) + std::sqrt(1.05 * zc[c + 1]));
+      if (c % p.N_ch == 0) rest_time[c / p.N_ch] = T;
+    }
   }
   struct Stop {
     double time = kInf, jerk = 0;
@@ -421,7 +434,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
         const Node& from = nodes[k][i];
         if (!std::isfinite(from.time) || n++ % threads != t) continue;
         const double L = (Ns - 1 - k) * h;
-        if (from.time + L / (1.05 * v_cap[k]) >= best.time) continue;
+        if (from.time + std::max(L / (1.05 * v_cap[k]), rest_time[k]) >= best.time) continue;
         for (const double jerk : {end_jerk, 0.0}) {
           Segment seg;
           if (!Segment::stop(from.state, L, seg, jerk)) continue;

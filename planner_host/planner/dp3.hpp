@@ -21,7 +21,9 @@ struct Dp3Options {
   int N_z = 1020;
   int threads = 2;
   bool check_jerk = true;
-  int slope_bands = 1;  // arrivals kept per node, by band of z' (1: one per node, the plain DP3)
+  // 1: the earliest arrival per node, the plain DP3; 2: also the earliest of those that shed
+  // acceleration at the jerk limit (see dp3.cpp for why).
+  int arrivals_per_node = 2;
   std::function<void(int stage, int stages)> progress;  // called after every stage
 };
 

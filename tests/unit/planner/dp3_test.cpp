@@ -81,6 +81,30 @@ TEST(Dp3, StraightLinesComeWithinTwoPercentOfTheDoubleSOptimum) {
   }
 }
 
+// Lines that accelerate straight into braking, without reaching their velocity limit: the path
+// limits (V, A, J) of four random lines on which DP3 with one arrival per node ended 5.6 … 9.6 %
+// above the double-S (its lineage that rode the jerk limit lost every safe continuation). Joint 1
+// moves 1 rad under those limits; the others move less under looser limits and never bind.
+TEST(Dp3, LinesThatAccelerateStraightIntoBrakingComeWithinTwoPercent) {
+  const std::array<std::array<double, 3>, 4> limits{
+      {{5.291, 33.305, 847.85}, {8.728, 39.483, 1701.27}, {9.229, 55.417, 1598.83}, {6.802, 40.388, 1731.77}}};
+  for (std::size_t n = 0; n < limits.size(); ++n) {
+    const auto [V, A, J] = limits[n];
+    Line l;
+    for (int i = 0; i < 6; ++i) {
+      l.q0[i] = -0.5, l.q1[i] = i == 0 ? 0.5 : -0.5 + 0.1 * i;
+      l.v[i] = i == 0 ? V : 4 * V, l.a[i] = i == 0 ? A : 4 * A, l.j[i] = i == 0 ? J : 4 * J;
+    }
+    auto task = load_plan_task(joint_scenario("braking_line" + std::to_string(n), l, 100, 1000));
+    const PlanResult r = make_plan(*task, PlanOptions{});
+    const double T = closed_form(l);
+    std::printf("braking line %zu: DP3 %.5f s, double-S %.5f s (%+.2f %%)\n", n, r.profile.duration_s, T,
+                100 * (r.profile.duration_s / T - 1));
+    EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.02 * T);
+  }
+}
+
 // With the jerk limits made 1000 times larger the same lines are second-order problems, whose optimum
 // is the trapezoidal profile in closed form: DP3 comes within 1 % of it, and the reachability bound
 // agrees with it (issue 5).

@@ -4,6 +4,7 @@
 #include "planner_host/planner/reachability.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -40,8 +41,13 @@ struct Node {
   bool safe = false;      // the state can still brake below the controllable envelope (see `safe`)
   double start_jerk = 0;  // from rest: the jerk its start segment was made with (Segment::start)
 
-  // Safe arrivals win over unsafe ones, then the earlier one.
-  bool better_than(const Node& o) const { return safe != o.safe ? safe : time < o.time; }
+  // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
+  // that the winner does not depend on which thread offered it first.
+  bool better_than(const Node& o) const {
+    if (safe != o.safe) return safe;
+    if (time != o.time) return time < o.time;
+    return std::tie(pred_stage, pred, state.z) < std::tie(o.pred_stage, o.pred, o.state.z);
+  }
 };
 
 // The path parameter's own limit at sample x from a joint limit (jerk or acceleration): the
@@ -307,71 +313,76 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nslots));
     std::vector<long> counts(threads, 0);
     const double dz_next = zmax[k + 1] / (Nz - 1);
+    // The threads take the nodes in chunks as they go: one of this machine's cores is sometimes
+    // much slower than the other (shared host), and a fixed split then waits for it.
+    std::atomic<int> next{kBins};
+    constexpr int kChunk = 32;
     auto work = [&](int t) {
-      for (int i = kBins + t; i < Nslots; i += threads) {
-        const Node& from = nodes[k][i];
-        if (!std::isfinite(from.time)) continue;
-        const ZState& start = from.state;
-        const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
-        double Z2 = 0;
-        const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
-        const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
-        const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
-        CubicFan& fan = fans[t];
-        fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
-        // One end value: checked, and when feasible offered to the node it falls in.
-        auto offer = [&](double z_end) {
-          if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
-          ++counts[t];
-          if (!fan.feasible(z_end)) return Outcome::infeasible;
-          const Segment seg = Segment::cubic(start, z_end, h);
-          Node arrival{from.time + seg.duration(), i, k, seg.end()};
-          const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-          Node& to = local[t][slot(k + 1, j, arrival.state)];
-          // A later arrival cannot beat a safe one, whatever its own safety.
-          if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
-          arrival.safe = safety.safe((k + 1) * h, arrival.state);
-          if (arrival.better_than(to)) to = arrival;
-          return Outcome::feasible;
-        };
-        // A time-optimal profile rides its constraints, and the step between end values is too
-        // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
-        // feasibility changes between two end values, bisect for the edge and offer it too.
-        auto edge = [&](double ok, double bad) {
-          for (int it = 0; it < kEdgeSteps; ++it) {
-            const double mid = 0.5 * (ok + bad);
-            (offer(mid) == Outcome::feasible ? ok : bad) = mid;
-          }
-        };
-        // Outward from the prediction in both directions; the feasible end values form an interval
-        // around it in practice, so each direction stops at its first failure after a success.
-        // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
-        // interval: ringing), and with a large jerk limit the grid of end values lands on no
-        // settled state. So three end values are always tried as well: the one that ends with
-        // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
-        // to z' = z'' = 0 (whose second step is the z'' = 0 end value of the next stage).
-        offer(pred - start.ddz * h * h / 6);
-        offer(pred - (start.dz + start.ddz * h) * h / 3);
-        offer(pred - (start.dz + 1.5 * start.ddz * h) * h / 6);
-        const Outcome at_pred = offer(pred);
-        for (int dir : {+1, -1}) {
-          bool found = at_pred == Outcome::feasible;
-          Outcome prev = at_pred;
-          double z_prev = pred;
-          for (int q = dir; q <= m && q >= -m; q += dir) {
-            const double z_end = pred + q * step;
-            const Outcome r = offer(z_end);
-            if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
-            if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
-            if (r == Outcome::feasible) {
-              found = true;
-            } else if (found) {
-              break;
+      for (int begin = next.fetch_add(kChunk); begin < Nslots; begin = next.fetch_add(kChunk))
+        for (int i = begin; i < std::min(begin + kChunk, Nslots); ++i) {
+          const Node& from = nodes[k][i];
+          if (!std::isfinite(from.time)) continue;
+          const ZState& start = from.state;
+          const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
+          double Z2 = 0;
+          const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
+          const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
+          const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
+          CubicFan& fan = fans[t];
+          fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
+          // One end value: checked, and when feasible offered to the node it falls in.
+          auto offer = [&](double z_end) {
+            if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
+            ++counts[t];
+            if (!fan.feasible(z_end)) return Outcome::infeasible;
+            const Segment seg = Segment::cubic(start, z_end, h);
+            Node arrival{from.time + seg.duration(), i, k, seg.end()};
+            const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
+            Node& to = local[t][slot(k + 1, j, arrival.state)];
+            // A later arrival cannot beat a safe one, whatever its own safety.
+            if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
+            arrival.safe = safety.safe((k + 1) * h, arrival.state);
+            if (arrival.better_than(to)) to = arrival;
+            return Outcome::feasible;
+          };
+          // A time-optimal profile rides its constraints, and the step between end values is too
+          // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
+          // feasibility changes between two end values, bisect for the edge and offer it too.
+          auto edge = [&](double ok, double bad) {
+            for (int it = 0; it < kEdgeSteps; ++it) {
+              const double mid = 0.5 * (ok + bad);
+              (offer(mid) == Outcome::feasible ? ok : bad) = mid;
             }
-            prev = r, z_prev = z_end;
+          };
+          // Outward from the prediction in both directions; the feasible end values form an interval
+          // around it in practice, so each direction stops at its first failure after a success.
+          // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
+          // interval: ringing), and with a large jerk limit the grid of end values lands on no
+          // settled state. So three end values are always tried as well: the one that ends with
+          // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
+          // to z' = z'' = 0 (whose second step is the z'' = 0 end value of the next stage).
+          offer(pred - start.ddz * h * h / 6);
+          offer(pred - (start.dz + start.ddz * h) * h / 3);
+          offer(pred - (start.dz + 1.5 * start.ddz * h) * h / 6);
+          const Outcome at_pred = offer(pred);
+          for (int dir : {+1, -1}) {
+            bool found = at_pred == Outcome::feasible;
+            Outcome prev = at_pred;
+            double z_prev = pred;
+            for (int q = dir; q <= m && q >= -m; q += dir) {
+              const double z_end = pred + q * step;
+              const Outcome r = offer(z_end);
+              if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
+              if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
+              if (r == Outcome::feasible) {
+                found = true;
+              } else if (found) {
+                break;
+              }
+              prev = r, z_prev = z_end;
+            }
           }
         }
-      }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);

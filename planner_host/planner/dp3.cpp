@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <thread>
 #include <tuple>
@@ -243,8 +245,11 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // continuation within a stage or two (+5 … +11 % above the double-S on 4 of 30 random lines).
   // With the two classes all 41 measured lines are within 0.7 % (the split anywhere in -0.5 … -0.8
   // within 1.4 %); classes by the sign of z' instead did not help them.
-  std::vector<double> path_jerk(Ns);
-  for (int k = 0; k < Ns; ++k) path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
+  std::vector<double> path_jerk(Ns), path_acceleration(Ns);
+  for (int k = 0; k < Ns; ++k) {
+    path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
+    path_acceleration[k] = path_limit(p, p.sample(k, 0), &JointLimit::acceleration);
+  }
   auto slot = [&](int k, int j, const ZState& x) {
     if (kBins == 1) return j;
     const double sdddot = 0.5 * x.ddz * std::sqrt(std::max(x.z, 0.0));
@@ -289,6 +294,24 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     leave_rest(0, threads);
     for (auto& th : pool) th.join();
   }
+  // And into each of those stages the start whose constant acceleration is the path's acceleration
+  // limit, the exact opening of the time-optimal motion: a grid end value leaves that acceleration
+  // up to a bucket short, which with large jerk limits cost up to 0.7 % (14 of 60 random lines
+  // more than 1 % above the second-order optimum without it, 2 with it).
+  if (rest_jerk > 0 && std::isfinite(path_acceleration[0]))
+    for (int k = 1; k <= reach; ++k) {
+      const double J = rest_jerk, a1 = path_acceleration[0] * (1 - 1e-9), t1 = a1 / J;
+      const double v1 = 0.5 * J * t1 * t1, sigma1 = J * t1 * t1 * t1 / 6;
+      const double z_end = v1 * v1 + 2 * a1 * (k * h - sigma1);
+      if (!(sigma1 < k * h) || !(z_end < zmax[k])) continue;
+      const Segment seg = Segment::start(z_end, k * h, J);
+      if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
+      Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
+      arrival.start_jerk = J;
+      const int j = std::clamp(static_cast<int>(std::lround(z_end / (zmax[k] / (Nz - 1)))), 1, Nz - 1);
+      Node& to = nodes[k][slot(k, j, arrival.state)];
+      if (arrival.better_than(to)) to = arrival;
+    }
   bool started = false;
   for (int k = 1; k <= reach; ++k)
     for (const Node& n : nodes[k]) started = started || std::isfinite(n.time);
@@ -358,12 +381,18 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
           // around it in practice, so each direction stops at its first failure after a success.
           // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
           // interval: ringing), and with a large jerk limit the grid of end values lands on no
-          // settled state. So three end values are always tried as well: the one that ends with
+          // settled state. So five end values are always tried as well: the one that ends with
           // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
-          // to z' = z'' = 0 (whose second step is the z'' = 0 end value of the next stage).
+          // to z'' = 0 with z' = 0 or z' = ±2 A (A the path's acceleration limit along q'): cruise and
+          // both limits of the time-optimal bang-bang motion. The second step is then the z'' = 0
+          // end value of the next stage; the first ends at pred + (z'_T - z' - 1.5 z'' h) h / 6.
+          // Without the settle to ±2 A, a line with large jerk limits that cruises at its velocity
+          // limit could not switch to braking at the limit in time (11 of 30 random lines more than
+          // 1 % above the second-order optimum, worst +2.0 %; with it 3 of 30, worst +1.3 %).
           offer(pred - start.ddz * h * h / 6);
           offer(pred - (start.dz + start.ddz * h) * h / 3);
-          offer(pred - (start.dz + 1.5 * start.ddz * h) * h / 6);
+          for (const double target : {0.0, -2 * path_acceleration[k + 1], 2 * path_acceleration[k + 1]})
+            if (std::isfinite(target)) offer(pred + (target - start.dz - 1.5 * start.ddz * h) * h / 6);
           const Outcome at_pred = offer(pred);
           for (int dir : {+1, -1}) {
             bool found = at_pred == Outcome::feasible;

@@ -105,6 +105,29 @@ TEST(Dp3, LinesThatAccelerateStraightIntoBrakingComeWithinTwoPercent) {
   }
 }
 
+// With very large jerk limits, lines that cruise at their velocity limit: the path limits of four
+// random lines that ended 1.5 … 2.0 % above the second-order optimum while DP3 could settle only to
+// z' = 0, not to braking at the acceleration limit (they began to brake a tenth of the path early).
+TEST(Dp3, WithVeryLargeJerkLimitsACruiseTurnsIntoBrakingInTime) {
+  const std::array<std::array<double, 3>, 4> limits{
+      {{3.407, 14.727, 701361}, {5.291, 33.305, 847847}, {1.670, 18.838, 672581}, {2.573, 15.519, 1579123}}};
+  for (std::size_t n = 0; n < limits.size(); ++n) {
+    const auto [V, A, J] = limits[n];
+    Line l;
+    for (int i = 0; i < 6; ++i) {
+      l.q0[i] = -0.5, l.q1[i] = i == 0 ? 0.5 : -0.5 + 0.1 * i;
+      l.v[i] = i == 0 ? V : 4 * V, l.a[i] = i == 0 ? A : 4 * A, l.j[i] = i == 0 ? J : 4 * J;
+    }
+    auto task = load_plan_task(joint_scenario("cruise_line" + std::to_string(n), l, 100, 1000));
+    const PlanResult r = make_plan(*task, PlanOptions{});
+    const double T = test::trapezoid_duration(1.0, V, A);
+    std::printf("cruise line %zu: DP3 %.5f s, trapezoid %.5f s (%+.2f %%)\n", n, r.profile.duration_s, T,
+                100 * (r.profile.duration_s / T - 1));
+    EXPECT_GE(r.profile.duration_s, 0.995 * T);
+    EXPECT_LE(r.profile.duration_s, 1.01 * T);
+  }
+}
+
 // With the jerk limits made 1000 times larger the same lines are second-order problems, whose optimum
 // is the trapezoidal profile in closed form: DP3 comes within 1 % of it, and the reachability bound
 // agrees with it (issue 5).

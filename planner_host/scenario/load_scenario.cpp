@@ -62,13 +62,14 @@ ContactSpec read_contact(const YamlNode& n, const AdmittanceSettings& adm) {
   const YamlNode f = n["friction"];
   f.expect_keys({"coefficient", "friction_angle_deg", "safety_factor"});
   if (f.has("coefficient")) {
-    c.friction_coefficient = positive(f["coefficient"]);
+    c.friction_coefficient = c.physical_friction_coefficient = positive(f["coefficient"]);
   } else {
     const YamlNode angle = f["friction_angle_deg"];
     const double rho = angle.as_double();
     if (!(rho > 0 && rho < 90)) throw angle.error("must be within (0, 90) degrees");
     const double safety = f.has("safety_factor") ? positive(f["safety_factor"]) : 1.0;
-    c.friction_coefficient = safety * std::tan(rho * kDeg);  // the paper's μ = 0.9 tan ρ
+    c.physical_friction_coefficient = std::tan(rho * kDeg);
+    c.friction_coefficient = safety * c.physical_friction_coefficient;  // the paper's μ = 0.9 tan ρ
   }
   const YamlNode fn = n["normal_force_N"];
   fn.expect_keys({"min", "max"});

@@ -49,7 +49,10 @@ struct ObjectSpec {
 };
 
 struct ContactSpec {
-  double friction_coefficient = 0;  // μ
+  double friction_coefficient = 0;  // μ the planner keeps the contact forces within (31)–(37)
+  // The contact's own μ, which the SIL plant has: tan ρ when the scenario gives the friction angle
+  // and a safety factor (the factor is the planner's margin against it), else μ itself.
+  double physical_friction_coefficient = 0;
   double normal_force_min_N = 0;
   double normal_force_max_N = 0;
   double penetration_m = 0;  // virtual penetration Δx

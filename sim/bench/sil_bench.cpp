@@ -46,7 +46,7 @@ PlantSetup plant_setup(const planner::PlanScenario& s) {
   p.object.mass_kg = g.object.mass_kg;
   p.object.inertia_kg_m2 = g.object.inertia_kg_m2;
   for (int i = 0; i < 2; ++i) p.object.faces[i] = {g.object.grasps[i].R_SE, g.object.grasps[i].r_SE_m};
-  p.contact.friction.mu = g.contact.friction_coefficient;
+  p.contact.friction.mu = g.contact.physical_friction_coefficient;  // the plan's μ keeps a margin to it
   p.contact.stiffness_N_m = g.sil.contact_stiffness_N_m;
   p.contact.damping_N_s_m = g.sil.contact_damping_N_s_m;
   p.gravity = s.gravity_m_s2();

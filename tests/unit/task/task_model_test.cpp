@@ -29,6 +29,13 @@ class PaperTask : public ::testing::Test {
 scenario::Scenario* PaperTask::scenario_ = nullptr;
 TaskModel* PaperTask::model_ = nullptr;
 
+// The paper plans with μ = 0.9 tan 28°; the contact itself (and so the SIL plant) has tan 28°.
+TEST_F(PaperTask, ThePlanKeepsItsFrictionMarginToTheContactsOwnCoefficient) {
+  const double rho = 28 * std::acos(-1.0) / 180;
+  EXPECT_NEAR(scenario_->contact.physical_friction_coefficient, std::tan(rho), 1e-12);
+  EXPECT_NEAR(scenario_->contact.friction_coefficient, 0.9 * std::tan(rho), 1e-12);
+}
+
 TEST_F(PaperTask, InverseKinematicsReproducesTheContactPosesAlongThePath) {
   for (int i = 0; i <= 200; ++i) {
     const double s = i / 200.0;

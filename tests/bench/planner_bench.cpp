@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/dp3.hpp"
 #include "planner_host/planner/plan_task.hpp"
 #include "tests/support/robots.hpp"
@@ -53,6 +54,40 @@ void BM_FeasibleAtACheckpoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FeasibleAtACheckpoint);
+
+// The same verdict through DP3's cubic fan: one end value, all N_ch checkpoints of an interval (the
+// fan aimed once at a state near the second-order optimum; the end values sweep the jerk window).
+void BM_CubicFanEndValue(benchmark::State& state) {
+  const Problem& p = problem("paper_fast", 102);
+  CubicFan fan(p, true);
+  const int k = 50;
+  const double z = 0.5 * p.z_velocity_limit(p.sample(k, 0));
+  const ZState from{z, 0.0, 0.0};
+  fan.aim(k, from);
+  double z_end = z * (1 - 1e-3);
+  long feasible = 0;
+  for (auto _ : state) {
+    feasible += fan.feasible(z_end);
+    z_end = z_end < z * (1 + 1e-3) ? z_end + 1e-6 * z : z * (1 - 1e-3);
+  }
+  state.counters["feasible_share"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_CubicFanEndValue);
+
+// Aiming the fan at one state: what DP3 pays once per node.
+void BM_CubicFanAim(benchmark::State& state) {
+  const Problem& p = problem("paper_fast", 102);
+  CubicFan fan(p, true);
+  const int k = 50;
+  const double z = 0.5 * p.z_velocity_limit(p.sample(k, 0));
+  fan.aim(k, {z, 0, 0});
+  double dz = 0;
+  for (auto _ : state) {
+    fan.aim(k, {z, dz, 0}, {0.99 * z, 1.01 * z});
+    dz += 1e-9;
+  }
+}
+BENCHMARK(BM_CubicFanAim);
 
 BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
 BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);

@@ -4,10 +4,7 @@
 #include "planner_host/planner/reachability.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <thread>
 #include <tuple>
@@ -243,8 +240,8 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // their jerk, and keeping only the earliest keeps whichever coasts at that moment: on lines that
   // accelerate straight into braking, the lineage that rode the jerk limit then lost its every safe
   // continuation within a stage or two (+5 … +11 % above the double-S on 4 of 30 random lines).
-  // With the two classes all 41 measured lines are within 0.7 % (the split anywhere in -0.5 … -0.8
-  // within 1.4 %); classes by the sign of z' instead did not help them.
+  // With the two classes all 58 measured lines are within 0.66 % (the split anywhere in
+  // -0.5 … -0.8 keeps them within 1.4 %); classes by the sign of z' instead did not help them.
   std::vector<double> path_jerk(Ns), path_acceleration(Ns);
   for (int k = 0; k < Ns; ++k) {
     path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
@@ -296,7 +293,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   }
   // And into each of those stages the start whose constant acceleration is the path's acceleration
   // limit, the exact opening of the time-optimal motion: a grid end value leaves that acceleration
-  // up to a bucket short, which with large jerk limits cost up to 0.7 % (14 of 60 random lines
+  // up to a bucket short, which with large jerk limits cost up to 0.7 % (5 of 50 random lines
   // more than 1 % above the second-order optimum without it, 2 with it).
   if (rest_jerk > 0 && std::isfinite(path_acceleration[0]))
     for (int k = 1; k <= reach; ++k) {
@@ -336,82 +333,81 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nslots));
     std::vector<long> counts(threads, 0);
     const double dz_next = zmax[k + 1] / (Nz - 1);
-    // The threads take the nodes in chunks as they go: one of this machine's cores is sometimes
-    // much slower than the other (shared host), and a fixed split then waits for it.
-    std::atomic<int> next{kBins};
-    constexpr int kChunk = 32;
+    // Each thread takes every `threads`-th node: a fixed split, so that which arrival a thread keeps
+    // among exactly equal ones (the first it offers) does not vary from run to run. (Taking nodes in
+    // chunks as they go waits less for the slower core of this shared machine, but then the ties
+    // fall differently: a line with large jerk limits moved from +0.50 to +1.04 %.)
     auto work = [&](int t) {
-      for (int begin = next.fetch_add(kChunk); begin < Nslots; begin = next.fetch_add(kChunk))
-        for (int i = begin; i < std::min(begin + kChunk, Nslots); ++i) {
-          const Node& from = nodes[k][i];
-          if (!std::isfinite(from.time)) continue;
-          const ZState& start = from.state;
-          const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
-          double Z2 = 0;
-          const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
-          const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
-          const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
-          CubicFan& fan = fans[t];
-          fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
-          // One end value: checked, and when feasible offered to the node it falls in.
-          auto offer = [&](double z_end) {
-            if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
-            ++counts[t];
-            if (!fan.feasible(z_end)) return Outcome::infeasible;
-            const Segment seg = Segment::cubic(start, z_end, h);
-            Node arrival{from.time + seg.duration(), i, k, seg.end()};
-            const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-            Node& to = local[t][slot(k + 1, j, arrival.state)];
-            // A later arrival cannot beat a safe one, whatever its own safety.
-            if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
-            arrival.safe = safety.safe((k + 1) * h, arrival.state);
-            if (arrival.better_than(to)) to = arrival;
-            return Outcome::feasible;
-          };
-          // A time-optimal profile rides its constraints, and the step between end values is too
-          // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
-          // feasibility changes between two end values, bisect for the edge and offer it too.
-          auto edge = [&](double ok, double bad) {
-            for (int it = 0; it < kEdgeSteps; ++it) {
-              const double mid = 0.5 * (ok + bad);
-              (offer(mid) == Outcome::feasible ? ok : bad) = mid;
+      for (int i = kBins + t; i < Nslots; i += threads) {
+        const Node& from = nodes[k][i];
+        if (!std::isfinite(from.time)) continue;
+        const ZState& start = from.state;
+        const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
+        double Z2 = 0;
+        const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
+        const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
+        const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
+        CubicFan& fan = fans[t];
+        fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
+        // One end value: checked, and when feasible offered to the node it falls in.
+        auto offer = [&](double z_end) {
+          if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
+          ++counts[t];
+          if (!fan.feasible(z_end)) return Outcome::infeasible;
+          const Segment seg = Segment::cubic(start, z_end, h);
+          Node arrival{from.time + seg.duration(), i, k, seg.end()};
+          const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
+          Node& to = local[t][slot(k + 1, j, arrival.state)];
+          // A later arrival cannot beat a safe one, whatever its own safety.
+          if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
+          arrival.safe = safety.safe((k + 1) * h, arrival.state);
+          if (arrival.better_than(to)) to = arrival;
+          return Outcome::feasible;
+        };
+        // A time-optimal profile rides its constraints, and the step between end values is too
+        // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
+        // feasibility changes between two end values, bisect for the edge and offer it too.
+        auto edge = [&](double ok, double bad) {
+          for (int it = 0; it < kEdgeSteps; ++it) {
+            const double mid = 0.5 * (ok + bad);
+            (offer(mid) == Outcome::feasible ? ok : bad) = mid;
+          }
+        };
+        // Outward from the prediction in both directions; the feasible end values form an interval
+        // around it in practice, so each direction stops at its first failure after a success.
+        // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
+        // interval: ringing), and with a large jerk limit the grid of end values lands on no
+        // settled state. So five end values are always tried as well: the one that ends with
+        // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
+        // to z'' = 0 with z' = 0 or z' = ±2 A (A the path's acceleration limit along q'): cruise and
+        // both limits of the time-optimal bang-bang motion. The second step is then the z'' = 0
+        // end value of the next stage; the first ends at pred + (z'_T - z' - 1.5 z'' h) h / 6.
+        // Without the settle to ±2 A, a line with large jerk limits that cruises at its velocity
+        // limit could not switch to braking at the limit in time (11 of 30 random lines more than
+        // 1 % above the second-order optimum, worst +2.0 %; with it 3 of 30, worst +1.3 %).
+        offer(pred - start.ddz * h * h / 6);
+        offer(pred - (start.dz + start.ddz * h) * h / 3);
+        for (const double target : {0.0, -2 * path_acceleration[k + 1], 2 * path_acceleration[k + 1]})
+          if (std::isfinite(target)) offer(pred + (target - start.dz - 1.5 * start.ddz * h) * h / 6);
+        const Outcome at_pred = offer(pred);
+        for (int dir : {+1, -1}) {
+          bool found = at_pred == Outcome::feasible;
+          Outcome prev = at_pred;
+          double z_prev = pred;
+          for (int q = dir; q <= m && q >= -m; q += dir) {
+            const double z_end = pred + q * step;
+            const Outcome r = offer(z_end);
+            if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
+            if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
+            if (r == Outcome::feasible) {
+              found = true;
+            } else if (found) {
+              break;
             }
-          };
-          // Outward from the prediction in both directions; the feasible end values form an interval
-          // around it in practice, so each direction stops at its first failure after a success.
-          // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
-          // interval: ringing), and with a large jerk limit the grid of end values lands on no
-          // settled state. So five end values are always tried as well: the one that ends with
-          // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
-          // to z'' = 0 with z' = 0 or z' = ±2 A (A the path's acceleration limit along q'): cruise and
-          // both limits of the time-optimal bang-bang motion. The second step is then the z'' = 0
-          // end value of the next stage; the first ends at pred + (z'_T - z' - 1.5 z'' h) h / 6.
-          // Without the settle to ±2 A, a line with large jerk limits that cruises at its velocity
-          // limit could not switch to braking at the limit in time (11 of 30 random lines more than
-          // 1 % above the second-order optimum, worst +2.0 %; with it 3 of 30, worst +1.3 %).
-          offer(pred - start.ddz * h * h / 6);
-          offer(pred - (start.dz + start.ddz * h) * h / 3);
-          for (const double target : {0.0, -2 * path_acceleration[k + 1], 2 * path_acceleration[k + 1]})
-            if (std::isfinite(target)) offer(pred + (target - start.dz - 1.5 * start.ddz * h) * h / 6);
-          const Outcome at_pred = offer(pred);
-          for (int dir : {+1, -1}) {
-            bool found = at_pred == Outcome::feasible;
-            Outcome prev = at_pred;
-            double z_prev = pred;
-            for (int q = dir; q <= m && q >= -m; q += dir) {
-              const double z_end = pred + q * step;
-              const Outcome r = offer(z_end);
-              if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
-              if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
-              if (r == Outcome::feasible) {
-                found = true;
-              } else if (found) {
-                break;
-              }
-              prev = r, z_prev = z_end;
-            }
+            prev = r, z_prev = z_end;
           }
         }
+      }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);

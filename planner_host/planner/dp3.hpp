@@ -1,8 +1,10 @@
 // DP3: time-optimal path following with jerk limits by dynamic programming (section V.C, after
 // Kaserer, Gattringer, Müller 2019). Grid s_0..s_{N_s-1}, N_z values of z = ṡ² per grid point from 0
 // up to the velocity-limit curve. A transition from (s_k, z_i) to (s_{k+1}, z_j) is the segment that
-// continues the best incoming segment of (s_k, z_i) with continuous z, z', z'' and ends at z_j; every
-// constraint is checked at the N_ch checkpoints inside it, its time is ∫ ds/√z. The first segment
+// continues an incoming segment kept at (s_k, z_i) with continuous z, z', z'' and ends at z_j; every
+// constraint is checked at the N_ch checkpoints inside it (cubic_fan.hpp), its time is ∫ ds/√z. A
+// node keeps its best arrival of each of two classes (shedding acceleration at the jerk limit or
+// not: `arrivals_per_node`), the plain DP3 one arrival. The first segment
 // leaves rest and the last arrives at rest under bounded path jerk (segment.hpp); each may span
 // several grid intervals, so that the DP can choose their natural lengths.
 #pragma once

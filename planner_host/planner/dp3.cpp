@@ -91,14 +91,32 @@ class Safety {
     // (τ = h / ṡ) it goes linearly from its present value j0 to -J, and the speed may peak on the way.
     if (v > 0 && std::isfinite(x.ddz)) {
       const double j0 = 0.5 * x.ddz * v, tau = h_ / v;
-      double v_max = v;
-      for (int n = 1; n <= 8; ++n) {
-        const double t = tau * n / 8;
-        v_max = std::max(v_max, v + a * t + j0 * t * t / 2 - (J + j0) * t * t * t / (6 * tau));
+      // The ramp ends early where the acceleration reaches the deceleration limit -A, which the
+      // shedding then holds: a large jerk limit would take it far below -A within τ (a(t) = a + j0 t
+      // - (J + j0) t² / (2 τ)), and the speed with it, and call the switch to braking unsafe an
+      // interval early (2 of 50 random lines with jerk limits x1000 more than 1 % above the
+      // second-order optimum; with the z' classes below, none).
+      double t_end = tau;
+      {
+        const double c2 = -(J + j0) / (2 * tau), c1 = j0, c0 = a + A;
+        if (a + j0 * tau + c2 * tau * tau < -A) {
+          const double disc = c1 * c1 - 4 * c2 * c0;
+          if (disc >= 0 && c2 != 0) {
+            const double r = std::sqrt(disc), t1 = (-c1 + r) / (2 * c2), t2 = (-c1 - r) / (2 * c2);
+            double t = tau;
+            for (const double c : {t1, t2})
+              if (c > 0 && c < t) t = c;
+            t_end = t;
+          }
+        }
       }
-      const double s1 = s + v * tau + a * tau * tau / 2 + (3 * j0 - J) * tau * tau * tau / 24;
-      const double v1 = v + a * tau + (2 * j0 - J) * tau * tau / 6;
-      a = a + (j0 - J) * tau / 2;
+      auto v_at = [&](double t) { return v + a * t + j0 * t * t / 2 - (J + j0) * t * t * t / (6 * tau); };
+      double v_max = v;
+      for (int n = 1; n <= 8; ++n) v_max = std::max(v_max, v_at(t_end * n / 8));
+      const double t = t_end;
+      const double s1 = s + v * t + a * t * t / 2 + j0 * t * t * t / 6 - (J + j0) * t * t * t * t / (24 * tau);
+      const double v1 = v_at(t);
+      a = a + j0 * t - (J + j0) * t * t / (2 * tau);
       if (!(s1 < 1) || !(v1 > 0) || v_max * v_max > envelope(s1) * (1 + 1e-9)) return false;
       s = s1, v = v1;
     }
@@ -206,7 +224,8 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
 Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   Dp3Result result;
   const int Ns = p.N_s, Nz = o.N_z;
-  const int kBins = std::clamp(o.arrivals_per_node, 1, 2);
+  // Slots per node: one, or the braking class and two more (see `slot`).
+  const int kBins = o.arrivals_per_node <= 1 ? 1 : 3;
   const double h = p.h();
   if (Ns < 4 || Nz < 2) {
     result.infeasible = {0, "DP3 needs N_s >= 4 and N_z >= 2"};
@@ -247,10 +266,21 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
     path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
     path_acceleration[k] = path_limit(p, p.sample(k, 0), &JointLimit::acceleration);
   }
+  // Where the jerk limit hardly restricts one interval, the problem is second order and the
+  // arrivals in a bucket differ in z' instead: there the others split by the sign of z'
+  // (accelerating or braking at the limit), which took the last large-jerk lines within 1 % (worst
+  // of 58 +0.93 %). The measure: one interval's z'' range over the z range, 2 J / √z_max h² / 6 /
+  // z_max, at its smallest along the path; 0.0002–0.0013 for the paper scenarios and lines with
+  // the usual jerk limits, 0.9–1.2 with them 1000 times larger, so the split at 0.1 is far from both.
+  double restriction = kInf;
+  for (int k = 1; k + 1 < Ns; ++k)
+    restriction = std::min(restriction, 2 * path_jerk[k] / std::sqrt(std::max(zmax[k], 1e-12)) * h * h / 6 / zmax[k]);
+  const bool second_order = !(restriction < 0.1);
   auto slot = [&](int k, int j, const ZState& x) {
     if (kBins == 1) return j;
     const double sdddot = 0.5 * x.ddz * std::sqrt(std::max(x.z, 0.0));
-    return 2 * j + (sdddot < -kBrakingJerk * path_jerk[k] ? 0 : 1);
+    if (sdddot < -kBrakingJerk * path_jerk[k]) return 3 * j;
+    return 3 * j + (second_order && x.dz >= 0 ? 2 : 1);
   };
   const int Nslots = Nz * kBins;
   std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nslots));

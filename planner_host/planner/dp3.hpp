@@ -4,7 +4,8 @@
 // continues an incoming segment kept at (s_k, z_i) with continuous z, z', z'' and ends at z_j; every
 // constraint is checked at the N_ch checkpoints inside it (cubic_fan.hpp), its time is ∫ ds/√z. A
 // node keeps its best arrival of each of two classes (shedding acceleration at the jerk limit or
-// not: `arrivals_per_node`), the plain DP3 one arrival. The first segment
+// not; the latter split by the sign of z' where the jerk limit hardly matters: `arrivals_per_node`),
+// the plain DP3 one arrival. The first segment
 // leaves rest and the last arrives at rest under bounded path jerk (segment.hpp); each may span
 // several grid intervals, so that the DP can choose their natural lengths.
 #pragma once
@@ -24,7 +25,8 @@ struct Dp3Options {
   int threads = 2;
   bool check_jerk = true;
   // 1: the earliest arrival per node, the plain DP3; 2: also the earliest of those that shed
-  // acceleration at the jerk limit (see dp3.cpp for why).
+  // acceleration at the jerk limit, and where the jerk limit hardly restricts an interval the
+  // others apart by the sign of z' (see dp3.cpp for why).
   int arrivals_per_node = 2;
   std::function<void(int stage, int stages)> progress;  // called after every stage
 };

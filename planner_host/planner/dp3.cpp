@@ -259,7 +259,7 @@ Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
   // their jerk, and keeping only the earliest keeps whichever coasts at that moment: on lines that
   // accelerate straight into braking, the lineage that rode the jerk limit then lost its every safe
   // continuation within a stage or two (+5 … +11 % above the double-S on 4 of 30 random lines).
-  // With the two classes all 58 measured lines are within 0.66 % (the split anywhere in
+  // With the two classes all 58 measured lines are within 0.54 % (the split anywhere in
   // -0.5 … -0.8 keeps them within 1.4 %); classes by the sign of z' instead did not help them.
   std::vector<double> path_jerk(Ns), path_acceleration(Ns);
   for (int k = 0; k < Ns; ++k) {

@@ -57,13 +57,16 @@ BENCHMARK(BM_FeasibleAtACheckpoint);
 
 // The same verdict through DP3's cubic fan: one end value, all N_ch checkpoints of an interval (the
 // fan aimed once at a state near the second-order optimum; the end values sweep the jerk window).
+constexpr int kFanStage = 50;  // mid-path
+double half_velocity_limit(const Problem& p) {
+  return 0.5 * p.z_velocity_limit(p.sample(kFanStage, 0));
+}
+
 void BM_CubicFanEndValue(benchmark::State& state) {
   const Problem& p = problem("paper_fast", 102);
   CubicFan fan(p, true);
-  const int k = 50;
-  const double z = 0.5 * p.z_velocity_limit(p.sample(k, 0));
-  const ZState from{z, 0.0, 0.0};
-  fan.aim(k, from);
+  const double z = half_velocity_limit(p);
+  fan.aim(kFanStage, {z, 0.0, 0.0});
   double z_end = z * (1 - 1e-3);
   long feasible = 0;
   for (auto _ : state) {
@@ -78,12 +81,10 @@ BENCHMARK(BM_CubicFanEndValue);
 void BM_CubicFanAim(benchmark::State& state) {
   const Problem& p = problem("paper_fast", 102);
   CubicFan fan(p, true);
-  const int k = 50;
-  const double z = 0.5 * p.z_velocity_limit(p.sample(k, 0));
-  fan.aim(k, {z, 0, 0});
+  const double z = half_velocity_limit(p);
   double dz = 0;
   for (auto _ : state) {
-    fan.aim(k, {z, dz, 0}, {0.99 * z, 1.01 * z});
+    fan.aim(kFanStage, {z, dz, 0}, {0.99 * z, 1.01 * z});
     dz += 1e-9;
   }
 }

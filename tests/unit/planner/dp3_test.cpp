@@ -81,51 +81,57 @@ TEST(Dp3, StraightLinesComeWithinTwoPercentOfTheDoubleSOptimum) {
   }
 }
 
-// Lines that accelerate straight into braking, without reaching their velocity limit: the path
-// limits (V, A, J) of four random lines on which DP3 with one arrival per node ended 5.6 … 9.6 %
-// above the double-S (its lineage that rode the jerk limit lost every safe continuation). Joint 1
-// moves 1 rad under those limits; the others move less under looser limits and never bind.
-TEST(Dp3, LinesThatAccelerateStraightIntoBrakingComeWithinTwoPercent) {
-  const std::array<std::array<double, 3>, 4> limits{
-      {{5.291, 33.305, 847.85}, {8.728, 39.483, 1701.27}, {9.229, 55.417, 1598.83}, {6.802, 40.388, 1731.77}}};
+// A line whose path limits are (V, A, J): joint 1 moves 1 rad under them, the others move less under
+// looser limits and never bind.
+Line single_joint_line(const std::array<double, 3>& limits) {
+  const auto [V, A, J] = limits;
+  Line l;
+  for (int i = 0; i < 6; ++i) {
+    l.q0[i] = -0.5, l.q1[i] = i == 0 ? 0.5 : -0.5 + 0.1 * i;
+    l.v[i] = i == 0 ? V : 4 * V, l.a[i] = i == 0 ? A : 4 * A, l.j[i] = i == 0 ? J : 4 * J;
+  }
+  return l;
+}
+
+// DP3's t_e on each line against its optimum T: not below it (but for the checkpoints) and at most
+// `tolerance` above it.
+template <class Optimum>
+void expect_near_optimum(const std::string& name, const std::array<std::array<double, 3>, 4>& limits, Optimum optimum,
+                         double tolerance) {
   for (std::size_t n = 0; n < limits.size(); ++n) {
-    const auto [V, A, J] = limits[n];
-    Line l;
-    for (int i = 0; i < 6; ++i) {
-      l.q0[i] = -0.5, l.q1[i] = i == 0 ? 0.5 : -0.5 + 0.1 * i;
-      l.v[i] = i == 0 ? V : 4 * V, l.a[i] = i == 0 ? A : 4 * A, l.j[i] = i == 0 ? J : 4 * J;
-    }
-    auto task = load_plan_task(joint_scenario("braking_line" + std::to_string(n), l, 100, 1000));
+    const Line l = single_joint_line(limits[n]);
+    auto task = load_plan_task(joint_scenario(name + std::to_string(n), l, 100, 1000));
     const PlanResult r = make_plan(*task, PlanOptions{});
-    const double T = closed_form(l);
-    std::printf("braking line %zu: DP3 %.5f s, double-S %.5f s (%+.2f %%)\n", n, r.profile.duration_s, T,
+    const double T = optimum(l);
+    std::printf("%s %zu: DP3 %.5f s, optimum %.5f s (%+.2f %%)\n", name.c_str(), n, r.profile.duration_s, T,
                 100 * (r.profile.duration_s / T - 1));
     EXPECT_GE(r.profile.duration_s, 0.995 * T);
-    EXPECT_LE(r.profile.duration_s, 1.02 * T);
+    EXPECT_LE(r.profile.duration_s, (1 + tolerance) * T);
   }
+}
+
+// Lines that accelerate straight into braking, without reaching their velocity limit: the path
+// limits (V, A, J) of four random lines on which DP3 with one arrival per node ended 5.6 … 9.6 %
+// above the double-S (its lineage that rode the jerk limit lost every safe continuation).
+TEST(Dp3, LinesThatAccelerateStraightIntoBrakingComeWithinTwoPercent) {
+  expect_near_optimum(
+      "braking_line",
+      {{{5.291, 33.305, 847.85}, {8.728, 39.483, 1701.27}, {9.229, 55.417, 1598.83}, {6.802, 40.388, 1731.77}}},
+      closed_form, 0.02);
 }
 
 // With very large jerk limits, lines that cruise at their velocity limit: the path limits of four
 // random lines that ended 1.5 … 2.0 % above the second-order optimum while DP3 could settle only to
 // z' = 0, not to braking at the acceleration limit (they began to brake a tenth of the path early).
 TEST(Dp3, WithVeryLargeJerkLimitsACruiseTurnsIntoBrakingInTime) {
-  const std::array<std::array<double, 3>, 4> limits{
-      {{3.407, 14.727, 701361}, {5.291, 33.305, 847847}, {1.670, 18.838, 672581}, {2.573, 15.519, 1579123}}};
-  for (std::size_t n = 0; n < limits.size(); ++n) {
-    const auto [V, A, J] = limits[n];
-    Line l;
-    for (int i = 0; i < 6; ++i) {
-      l.q0[i] = -0.5, l.q1[i] = i == 0 ? 0.5 : -0.5 + 0.1 * i;
-      l.v[i] = i == 0 ? V : 4 * V, l.a[i] = i == 0 ? A : 4 * A, l.j[i] = i == 0 ? J : 4 * J;
-    }
-    auto task = load_plan_task(joint_scenario("cruise_line" + std::to_string(n), l, 100, 1000));
-    const PlanResult r = make_plan(*task, PlanOptions{});
-    const double T = test::trapezoid_duration(1.0, V, A);
-    std::printf("cruise line %zu: DP3 %.5f s, trapezoid %.5f s (%+.2f %%)\n", n, r.profile.duration_s, T,
-                100 * (r.profile.duration_s / T - 1));
-    EXPECT_GE(r.profile.duration_s, 0.995 * T);
-    EXPECT_LE(r.profile.duration_s, 1.01 * T);
-  }
+  expect_near_optimum(
+      "cruise_line",
+      {{{3.407, 14.727, 701361}, {5.291, 33.305, 847847}, {1.670, 18.838, 672581}, {2.573, 15.519, 1579123}}},
+      [](const Line& l) {
+        const PathLimits p = path_limits(l);
+        return test::trapezoid_duration(1.0, p.v, p.a);
+      },
+      0.01);
 }
 
 // With the jerk limits made 1000 times larger the same lines are second-order problems, whose optimum

@@ -1,5 +1,5 @@
-# Host side: input files, the robot description, the planner and the command line.
-add_library(cograsp_io STATIC io/yaml_reader.cpp)
+# Host side: input files, the robot description, the task model, the planner, the controller setup.
+add_library(cograsp_io STATIC io/yaml_reader.cpp io/files.cpp)
 target_link_libraries(cograsp_io PUBLIC cograsp_firmware_headers yaml-cpp PRIVATE cograsp_warnings)
 
 add_library(cograsp_robot STATIC robot/load_urdf.cpp robot/drive_file.cpp robot/robot_description.cpp
@@ -11,14 +11,12 @@ add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object
                                 task/grasp.cpp task/robot_kinematics.cpp task/coefficients.cpp task/task_model.cpp task/check_report.cpp)
 target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE cograsp_warnings)
 
-add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/cubic_fan.cpp planner/dp3.cpp planner/task_problem.cpp
+add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/segment_check.cpp planner/cubic_fan.cpp
+                                   planner/safety_ranking.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/plan_task.cpp
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)
-target_compile_definitions(cograsp_planner PRIVATE COGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_subdirectory(cli)
 
 # The controller's configuration from a scenario (host): for tests, the SIL bench and the image.
 add_library(cograsp_controller_setup STATIC control/controller_setup.cpp)
-target_link_libraries(cograsp_controller_setup PUBLIC cograsp_table_compiler cograsp_firmware_control PRIVATE cograsp_warnings)
+target_link_libraries(cograsp_controller_setup PUBLIC cograsp_planner cograsp_firmware_control PRIVATE cograsp_warnings)

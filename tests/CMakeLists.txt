@@ -18,6 +18,7 @@ cograsp_test(model_test
   SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
           unit/model/fixed_model_test.cpp unit/model/scaling_plan_test.cpp
   LIBS cograsp_robot cograsp_firmware_model Eigen3::Eigen LABELS unit)
+cograsp_test(io_test SOURCES unit/io/files_test.cpp LIBS cograsp_io LABELS unit)
 cograsp_test(num_test
   SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp unit/num/proven_intervals_test.cpp
   LIBS cograsp_firmware_headers LABELS unit)
@@ -26,13 +27,14 @@ cograsp_test(task_test
   LIBS cograsp_task LABELS unit)
 cograsp_test(planner_test
   SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp unit/planner/cubic_fan_test.cpp
+          unit/planner/safety_ranking_test.cpp
   LIBS cograsp_planner LABELS unit)
 cograsp_test(tables_test
   SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp
   LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp
-  LIBS cograsp_controller_setup cograsp_firmware_replay LABELS unit)
+  LIBS cograsp_controller_setup cograsp_table_compiler cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
   SOURCES unit/sim/plant_test.cpp unit/sim/dense_lu_test.cpp
   LIBS cograsp_sil LABELS unit)
@@ -42,6 +44,7 @@ cograsp_test(hal_test
   LIBS cograsp_can_budget cograsp_can_sim LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
+          unit/robot/fixed_model_hash_test.cpp
   LIBS cograsp_robot LABELS unit)
 
 add_subdirectory(cli)
@@ -59,12 +62,33 @@ endif()
 if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
   add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
   set_tests_properties(format.clang_format PROPERTIES LABELS unit)
+  # The folder layering of README.md's Layers table, and the check's refusals on two small trees.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(layering ${PROJECT_SOURCE_DIR}/scripts/check_layering.py)
+  add_test(NAME layering.includes COMMAND Python3::Interpreter ${layering} ${PROJECT_SOURCE_DIR})
+  foreach(tree upward_include cyclic_table)
+    add_test(NAME layering.refuses_${tree}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE} "-DARGS=${layering}|${CMAKE_CURRENT_SOURCE_DIR}/data/layering/${tree}"
+                     -DEXPECT_EXIT=1 -DEXPECT_OUTPUT=may -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  endforeach()
+  # Long algorithms are cut into named phases: no function of the planner or the SIL bench is longer
+  # than 80 lines; the check refuses one of 85.
+  set(length ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py)
+  add_test(NAME layering.function_length
+           COMMAND Python3::Interpreter ${length} --max-lines 80 ${PROJECT_SOURCE_DIR}/planner_host/planner
+                   ${PROJECT_SOURCE_DIR}/sim/bench)
+  add_test(NAME layering.refuses_a_long_function
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
+                   "-DARGS=${length}|--max-lines|80|${CMAKE_CURRENT_SOURCE_DIR}/data/function_length"
+                   "-DEXPECT_OUTPUT=long_function is 85 lines" -DEXPECT_EXIT=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+  set_tests_properties(layering.includes layering.refuses_upward_include layering.refuses_cyclic_table
+                       layering.function_length layering.refuses_a_long_function PROPERTIES LABELS unit)
 endif()
 
 # The controller on a whole paper plan and its table (made by the CLI tests' fixtures).
 add_executable(control_replay_test unit/control/fixed_vs_double_test.cpp unit/control/supervisor_test.cpp
                                    unit/control/control_over_can_test.cpp unit/sim/sil_test.cpp)
-target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_sil cograsp_can_sim cograsp_test_support
+target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_table_compiler cograsp_sil cograsp_can_sim cograsp_test_support
                       GTest::gtest_main cograsp_warnings)
 gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate

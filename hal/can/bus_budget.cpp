@@ -24,4 +24,17 @@ BusBudget bus_budget(const std::vector<BusAssignment>& buses, double cycle_s, do
   return budget;
 }
 
+FewestBuses fewest_buses(BusKind kind, std::uint32_t bit_rate, std::uint32_t data_bit_rate, int drives, int ft_sensors,
+                         double cycle_s, double margin, int max_buses) {
+  for (int n = 1; n <= max_buses; ++n) {
+    std::vector<BusAssignment> buses(static_cast<std::size_t>(n));
+    for (int d = 0; d < drives; ++d) ++buses[static_cast<std::size_t>(d % n)].spec.drives;
+    for (int s = 0; s < ft_sensors; ++s) ++buses[static_cast<std::size_t>(n - 1 - s % n)].spec.ft_sensors;
+    for (auto& b : buses) b.spec.kind = kind, b.spec.nominal_bit_rate = bit_rate, b.spec.data_bit_rate = data_bit_rate;
+    const BusBudget budget = bus_budget(buses, cycle_s, margin);
+    if (budget.fits) return {n, budget.shortest_cycle_s};
+  }
+  return {};
+}
+
 }  // namespace cograsp::hal::can

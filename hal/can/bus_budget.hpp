@@ -2,6 +2,7 @@
 // `cograsp bus-budget` (host side of bus_time.hpp).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,15 @@ struct BusBudget {
 };
 
 BusBudget bus_budget(const std::vector<BusAssignment>& buses, double cycle_s, double margin);
+
+// The fewest buses of one kind and rate (at most `max_buses`) that carry `drives` drives and
+// `ft_sensors` F/T sensors in the cycle: drives dealt round-robin, the sensors on the last buses
+// (those with fewest drives). buses = 0 when none fits.
+struct FewestBuses {
+  int buses = 0;
+  double shortest_cycle_s = 0;  // of that assignment
+};
+FewestBuses fewest_buses(BusKind kind, std::uint32_t bit_rate, std::uint32_t data_bit_rate, int drives, int ft_sensors,
+                         double cycle_s, double margin, int max_buses);
 
 }  // namespace cograsp::hal::can

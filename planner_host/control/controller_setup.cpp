@@ -7,7 +7,6 @@
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
-#include "tables/compiler/plan_signals.hpp"
 
 namespace cograsp::control_setup {
 namespace {
@@ -70,7 +69,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   s.singular_pivot_min = st.singular_pivot_min;
   c.period = grasp->planner.period_s;
   c.period_us = static_cast<std::uint32_t>(std::lround(grasp->planner.period_s * 1e6));
-  c.model_hash = tables::scenario_model_hash(scenario);
+  c.model_hash = scenario.model_hash();
   return c;
 }
 

@@ -49,17 +49,17 @@ void CubicFan::enter(int k) {
       cp.acceleration_inverse[j] = b != 0 ? 1 / b : 1.0;
       cp.flat = cp.flat || b == 0;
       cp.jerk.b[j] = q.jerk_over_rz(d.z, d.dz, d.ddz);
-      cp.torque.b[j] = q.torque_linear(d.z, d.dz), cp.torque.c[j] = q.tc, cp.torque_d[j] = q.td;
+      cp.torque.b[j] = q.torque_linear(d.z, d.dz), cp.torque.c[j] = q.c_Q, cp.torque_d[j] = q.d_Q;
       cp.torque_slope[j] = torque_line_slope_[j] * std::abs(q.dq);
     }
-    cp.power = {{}, s.power_linear(d.z, d.dz), s.pc};
+    cp.power = {{}, s.power_linear(d.z, d.dz), s.c_P};
     for (int i = 0; i < 3; ++i) cp.power.r[i] = s.power_linear(e[i].z, e[i].dz);
-    cp.power_z = s.pd;
+    cp.power_z = s.d_P;
     for (int n = 0; n < p_.n_contacts; ++n) {
       const ContactCoefficients& f = s.contacts[n];
-      cp.normal[n] = {{}, f.normal_linear(d.z, d.dz), f.nc};
-      cp.tangential1[n] = {{}, f.tangential1_linear(d.z, d.dz), f.tc1};
-      cp.tangential2[n] = {{}, f.tangential2_linear(d.z, d.dz), f.tc2};
+      cp.normal[n] = {{}, f.normal_linear(d.z, d.dz), f.c_N};
+      cp.tangential1[n] = {{}, f.tangential1_linear(d.z, d.dz), f.c_T1};
+      cp.tangential2[n] = {{}, f.tangential2_linear(d.z, d.dz), f.c_T2};
       for (int i = 0; i < 3; ++i) {
         cp.normal[n].r[i] = f.normal_linear(e[i].z, e[i].dz);
         cp.tangential1[n].r[i] = f.tangential1_linear(e[i].z, e[i].dz);

@@ -1,34 +1,47 @@
 #include "planner_host/planner/dp3.hpp"
 
-#include "planner_host/planner/cubic_fan.hpp"
-#include "planner_host/planner/reachability.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <tuple>
+
+#include "planner_host/planner/cubic_fan.hpp"
+#include "planner_host/planner/parallel_for.hpp"
+#include "planner_host/planner/reachability.hpp"
+#include "planner_host/planner/safety_ranking.hpp"
+#include "planner_host/planner/segment_check.hpp"
 
 namespace cograsp::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// No jerk-limited profile is faster than the second-order one, so z stays below its controllable
+// envelope and near its optimum; the margins cover the two problems' different discretisations.
 constexpr double kEnvelopeMargin = 1.02;
 constexpr double kOptimumMargin = 1.05;
+// The start and the stop segment each span at most this many grid intervals.
 constexpr int kEndStages = 20;
-constexpr int kEdgeSteps = 4;  // bisections for an edge of the feasible end values (to 1/16 of a step)
-// At most this many end values each way from the prediction: with a large jerk limit the window
-// spans hundreds of buckets, and the steps then grow (the edges are still bisected).
+// Bisections for an edge of the feasible end values (to 1/16 of a step).
+constexpr int kEdgeSteps = 4;
+// At most this many end values each way from the prediction (with a large jerk limit the window
+// spans hundreds of buckets); the steps grow instead, and the edges are still bisected.
 constexpr int kMaxSteps = 12;
-// The safety ranking assumes an acceleration is shed with this share of the path jerk limit: the
-// cubics follow the jerk limit (z'' ∝ 1/√z, curved in s) only approximately and end on discrete
-// values, so a state that needs the whole limit to shed in time turns unsafe a few stages later.
-// Measured on the test line that just reaches its velocity limit (the other three hardly notice):
-// 0.7 → +1.8 %, 0.8 → +1.0 %, 0.9 → +12 %, 1.0 → +21 % above the double-S; too bold a share loses
-// the lineages that ride the limit, too timid a one brakes early.
-constexpr double kSheddingJerk = 0.8;
-// The share of the path jerk limit from which an arrival counts as braking (see the node classes).
-constexpr double kBrakingJerk = 0.7;
+// The end values tried from a node lie this fraction of the z'' range the jerk limit allows apart.
+constexpr int kStepsPerJerkRange = 3;
+// An arrival whose path jerk is below -this share of the path's jerk limit sheds acceleration at
+// the limit (the braking class of a node).
+constexpr double kBrakingJerkShare = 0.7;
+// Where one interval's z'' range over the z range stays at or above this everywhere, the jerk limit
+// hardly restricts an interval and the problem is second order in effect.
+constexpr double kSecondOrderRestriction = 0.1;
+// A stop's time bounds: the speed may exceed the velocity limit between checkpoints, and z the
+// controllable envelope of the other discretisation, by this factor.
+constexpr double kStopSpeedMargin = 1.05;
+constexpr double kStopEnvelopeMargin = 1.05;
+// Limits are used a hair inside, so that rounding does not fail the segments made with them.
+constexpr double kInside = 1 - 1e-9;
+// The path jerk at rest when jerk is not checked: as good as unlimited.
+constexpr double kUnlimitedJerk = 1e12;
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
@@ -37,7 +50,7 @@ struct Node {
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
   int pred_stage = -1;
   ZState state;           // of the incoming segment at its end
-  bool safe = false;      // the state can still brake below the controllable envelope (see `safe`)
+  bool safe = false;      // SafetyRanking::safe
   double start_jerk = 0;  // from rest: the jerk its start segment was made with (Segment::start)
 
   // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
@@ -47,158 +60,20 @@ struct Node {
     if (time != o.time) return time < o.time;
     return std::tie(pred_stage, pred, state.z) < std::tie(o.pred_stage, o.pred, o.state.z);
   }
+  void keep_if_better(const Node& arrival) {
+    if (arrival.better_than(*this)) *this = arrival;
+  }
 };
 
-// The path parameter's own limit at sample x from a joint limit (jerk or acceleration): the
-// smallest limit / |q'| of the joints that move (exact for straight joint-space lines, where the
-// joint's value is q' times the path's; infinite when none moves).
-double path_limit(const Problem& p, const Sample& x, double JointLimit::*limit) {
-  double L = kInf;
-  for (int j = 0; j < p.n_joints; ++j) {
-    const double d = std::abs(x.joints[j].dq);
-    if (d > 1e-9) L = std::min(L, p.limits[j].*limit / d);
-  }
-  return L;
-}
-
-// Keeping one arrival per node, the fastest one tends to carry the most acceleration (or, braking,
-// the most deceleration), and so may be unable to remove it in time: every node would then hold a
-// doomed state. A state counts as safe when (1) removing its acceleration at the path's jerk limit
-// (a share of it, kSheddingJerk, reached only at the end of the next interval) keeps z below the
-// controllable envelope of the second-order problem (the largest z from which rest at s = 1 is
-// reachable), and (2) from there it can still come to rest by s = 1 under the path's jerk and
-// deceleration limits (the shortest jerk-limited stopping distance fits). The path limits
-// are those of the joint limits along q' (exact for straight joint-space lines, an estimate
-// elsewhere); safety only ranks arrivals, every segment is still checked against all constraints.
-class Safety {
- public:
-  Safety(const Problem& p, const std::vector<double>& z_controllable) : zc_(z_controllable), h_(p.h()) {
-    const int n = static_cast<int>(p.samples.size());
-    jerk_.resize(n);
-    decel_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      jerk_[i] = path_limit(p, p.samples[i], &JointLimit::jerk);
-      decel_[i] = path_limit(p, p.samples[i], &JointLimit::acceleration);
-    }
-  }
-
-  bool safe(double s, const ZState& x) const {
-    if (zc_.empty()) return true;
-    double a = 0.5 * x.dz, v = std::sqrt(std::max(x.z, 0.0));
-    const int i = index(s);
-    const double J = kSheddingJerk * jerk_[i], A = decel_[i];
-    // The segments keep z'' continuous, so the path jerk cannot jump to -J: over the next interval
-    // (τ = h / ṡ) it goes linearly from its present value j0 to -J, and the speed may peak on the way.
-    if (v > 0 && std::isfinite(x.ddz)) {
-      const double j0 = 0.5 * x.ddz * v, tau = h_ / v;
-      // The ramp ends early where the acceleration reaches the deceleration limit -A, which the
-      // shedding then holds: a large jerk limit would take it far below -A within τ (a(t) = a + j0 t
-      // - (J + j0) t² / (2 τ)), and the speed with it, and call the switch to braking unsafe an
-      // interval early (2 of 50 random lines with jerk limits x1000 more than 1 % above the
-      // second-order optimum; with the z' classes below, none).
-      double t_end = tau;
-      {
-        const double c2 = -(J + j0) / (2 * tau), c1 = j0, c0 = a + A;
-        if (a + j0 * tau + c2 * tau * tau < -A) {
-          const double disc = c1 * c1 - 4 * c2 * c0;
-          if (disc >= 0 && c2 != 0) {
-            const double r = std::sqrt(disc), t1 = (-c1 + r) / (2 * c2), t2 = (-c1 - r) / (2 * c2);
-            double t = tau;
-            for (const double c : {t1, t2})
-              if (c > 0 && c < t) t = c;
-            t_end = t;
-          }
-        }
-      }
-      auto v_at = [&](double t) { return v + a * t + j0 * t * t / 2 - (J + j0) * t * t * t / (6 * tau); };
-      double v_max = v;
-      for (int n = 1; n <= 8; ++n) v_max = std::max(v_max, v_at(t_end * n / 8));
-      const double t = t_end;
-      const double s1 = s + v * t + a * t * t / 2 + j0 * t * t * t / 6 - (J + j0) * t * t * t * t / (24 * tau);
-      const double v1 = v_at(t);
-      a = a + j0 * t - (J + j0) * t * t / (2 * tau);
-      if (!(s1 < 1) || !(v1 > 0) || v_max * v_max > envelope(s1) * (1 + 1e-9)) return false;
-      s = s1, v = v1;
-    }
-    if (a <= 0) return v * v <= envelope(s) * (1 + 1e-9) && stopping_distance(v, -a, A, J) <= (1 - s) * (1 + 1e-6);
-    const double tau = a / J;
-    const double v_peak = v + a * a / (2 * J);
-    const double s_peak = s + v * tau + 0.5 * a * tau * tau - J * tau * tau * tau / 6;
-    return s_peak < 1 && v_peak * v_peak <= envelope(s_peak) * (1 + 1e-9) &&
-           stopping_distance(v_peak, 0.0, A, J) <= (1 - s_peak) * (1 + 1e-6);
-  }
-
-  // The shortest distance to rest from speed v and deceleration d >= 0 under deceleration limit A
-  // and jerk limit J: raise the deceleration (to A at most), hold it, lower it to zero as the speed
-  // reaches zero. Infinite when the deceleration cannot be removed before the speed is gone.
-  static double stopping_distance(double v, double d, double A, double J) {
-    if (d * d / (2 * J) > v) return kInf;
-    double dp = std::sqrt(J * v + 0.5 * d * d);
-    double t2 = 0;
-    if (dp > A) {
-      dp = std::max(A, d);
-      t2 = std::max(0.0, (v - (dp * dp - d * d) / (2 * J) - dp * dp / (2 * J)) / dp);
-    }
-    const double t1 = (dp - d) / J, t3 = dp / J;
-    const double x1 = v * t1 - 0.5 * d * t1 * t1 - J * t1 * t1 * t1 / 6;
-    const double v1 = v - d * t1 - 0.5 * J * t1 * t1;
-    const double x2 = v1 * t2 - 0.5 * dp * t2 * t2;
-    const double v2 = v1 - dp * t2;
-    const double x3 = v2 * t3 - 0.5 * dp * t3 * t3 + J * t3 * t3 * t3 / 6;
-    return x1 + x2 + x3;
-  }
-
- private:
-  int index(double s) const {
-    return std::clamp(static_cast<int>(std::lround(s * (zc_.size() - 1))), 0, static_cast<int>(zc_.size()) - 1);
-  }
-  double envelope(double s) const {
-    const double x = std::clamp(s, 0.0, 1.0) * (zc_.size() - 1);
-    const int i = std::min(static_cast<int>(x), static_cast<int>(zc_.size()) - 2);
-    const double f = x - i;
-    return (1 - f) * zc_[i] + f * zc_[i + 1];
-  }
-  const std::vector<double>& zc_;
-  double h_;
-  std::vector<double> jerk_, decel_;
+struct Stop {
+  double time = kInf, jerk = 0;
+  int stage = -1, node = -1;
 };
-
-// Checks a segment that starts at grid point k and spans `n` grid intervals at all their
-// checkpoints; false at the first violation or where z <= 0 short of a stop's end.
-bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool jerk) {
-  const double h = p.h();
-  const int last = n * p.N_ch;
-  for (int c = last; c >= 1; --c) {  // the end first: most transitions fail there
-    const ZState zs = seg.at(c * h / p.N_ch);
-    if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
-    if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
-  }
-  // Where a start's jerk phase ends or a braking stop's final one begins, the jerk (with the terms
-  // in ṡ and s̈ of a curved path) is largest, and it may lie between checkpoints: check both sides
-  // of it too, with the nearest checkpoint's coefficients.
-  const double s1 = seg.junction();
-  if (s1 > 0 && s1 < seg.length()) {
-    const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
-    for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
-      const ZState zs = seg.at(side);
-      if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
-    }
-  }
-  // At a rest point z'' is infinite but the joint jerk is q' times the path jerk: check it there.
-  if (jerk && seg.shape() != Segment::Shape::polynomial) {
-    const bool at_end = seg.shape() == Segment::Shape::stop;
-    const Sample& x = p.samples[k * p.N_ch + (at_end ? last : 0)];
-    const double sj = std::abs(seg.path_jerk(at_end ? seg.length() : 0.0));
-    for (int j = 0; j < p.n_joints; ++j)
-      if (std::abs(x.joints[j].dq) * sj > p.limits[j].jerk) return false;
-  }
-  return true;
-}
 
 // A conservative window of end values: along the segment |z''| stays below the jerk limit's bound
-// Z2 (for the most restrictive joint), so |z_end - z_pred| <= (|z0''| + Z2) h²/6; doubled for safety.
-double window(const Problem& p, const Sample& x, const ZState& from, double h, double* z2 = nullptr) {
-  double Z2 = kInf;
+// Z2 (of the most restrictive joint), so |z_end - z_pred| <= (|z0''| + Z2) h²/6; doubled for safety.
+double window(const Problem& p, const Sample& x, const ZState& from, double h, double& Z2) {
+  Z2 = kInf;
   const double rz = std::sqrt(std::max(from.z, 1e-12));
   for (int j = 0; j < p.n_joints; ++j) {
     const JointCoefficients& c = x.joints[j];
@@ -206,8 +81,395 @@ double window(const Problem& p, const Sample& x, const ZState& from, double h, d
     if (d < 1e-9) continue;
     Z2 = std::min(Z2, 2 * (p.limits[j].jerk / rz + std::abs(c.dddq) * from.z + 1.5 * std::abs(c.ddq * from.dz)) / d);
   }
-  if (z2) *z2 = Z2;
   return 2 * (std::abs(from.ddz) + Z2) * h * h / 6;
+}
+
+// The DP over the node grid: stage k holds N_z values of z from 0 to zmax[k], each node up to three
+// arrivals (slots). Phases in order: the grid, leaving rest, the stages, coming to rest, backtracking.
+class Dp3 {
+ public:
+  Dp3(const Problem& p, const Dp3Options& o)
+      : p_(p), o_(o), Ns_(p.N_s), Nz_(o.N_z), threads_(std::max(1, o.threads)), h_(p.h()) {}
+  Dp3Result solve();
+
+ private:
+  // One thread's share of a stage: its own fan and its own copy of the next stage's slots.
+  struct StageWorker {
+    CubicFan fan;
+    std::vector<Node> arrivals;
+    long checked = 0;
+  };
+  // The cubics tried from one node over one interval.
+  struct Transition {
+    int k, i;
+    const Node& from;
+    double dz_next;  // the next stage's bucket width
+    StageWorker& worker;
+  };
+
+  bool build_grid(Dp3Result& result);
+  void tighten_by_second_order();
+  bool jerk_restricts_some_interval() const;
+  int slot(int k, int j, const ZState& x) const;
+  double z_of(int k, int i) const { return zmax_[k] * i / (Nz_ - 1); }
+
+  void leave_rest();
+  void start_into(int k, int j);
+  void open_at_the_acceleration_limit(int k);
+  bool started() const;
+
+  bool advance_stage(int k, std::vector<StageWorker>& workers);
+  void continue_from(const Transition& tr) const;
+  Outcome try_end_value(const Transition& tr, double z_end) const;
+  void bisect_edge(const Transition& tr, double ok, double bad) const;
+  void search_outward(const Transition& tr, double pred, double step, int m, Outcome at_pred) const;
+
+  Stop come_to_rest() const;
+  void stop_time_bounds(int first, std::vector<double>& v_cap, std::vector<double>& rest_time) const;
+  SpeedProfile backtrack(const Stop& stop) const;
+
+  const Problem& p_;
+  const Dp3Options& o_;
+  const int Ns_, Nz_, threads_;
+  const double h_;
+  int bins_ = 1, slots_ = 0, reach_ = 1;
+  bool second_order_ = false;
+  double rest_jerk_ = 0;
+  std::vector<double> zmax_, path_jerk_, path_acceleration_;
+  SecondOrderResult envelope_;
+  std::optional<SafetyRanking> safety_;
+  std::vector<std::vector<Node>> nodes_;  // [stage][slot]
+  long checked_ = 0;
+};
+
+Dp3Result Dp3::solve() {
+  Dp3Result result;
+  if (!build_grid(result)) return result;
+  leave_rest();
+  if (!started()) {
+    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p_, p_.sample(0, 0), zmax_[1])};
+    return result;
+  }
+  std::vector<StageWorker> workers;
+  for (int t = 0; t < threads_; ++t) workers.push_back({CubicFan(p_, o_.check_jerk), {}, 0});
+  for (int k = 1; k + 1 <= Ns_ - 2; ++k) {
+    if (!advance_stage(k, workers)) {
+      const Sample& x = p_.sample(k + 1, 0);
+      result.infeasible = {x.s, explain_infeasible(p_, x, zmax_[k + 1])};
+      result.transitions_checked = checked_;
+      return result;
+    }
+    if (o_.progress) o_.progress(k + 1, Ns_ - 1);
+  }
+  const Stop stop = come_to_rest();
+  result.transitions_checked = checked_;
+  if (stop.node < 0) {
+    const Sample& x = p_.sample(Ns_ - 2, 0);
+    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p_, x, zmax_[Ns_ - 2])};
+    return result;
+  }
+  result.profile = backtrack(stop);
+  return result;
+}
+
+// The grid: z up to the velocity-limit curve, tightened by the second-order solution; the path's own
+// limits along q'; the node classes.
+bool Dp3::build_grid(Dp3Result& result) {
+  if (Ns_ < 4 || Nz_ < 2) {
+    result.infeasible = {0, "DP3 needs N_s >= 4 and N_z >= 2"};
+    return false;
+  }
+  zmax_.resize(Ns_);
+  for (int k = 0; k < Ns_; ++k) {
+    zmax_[k] = p_.z_velocity_limit(p_.sample(k, 0));
+    if (!std::isfinite(zmax_[k])) {
+      result.infeasible = {p_.sample(k, 0).s, "no joint moves along the path here (q' = 0)"};
+      return false;
+    }
+  }
+  envelope_ = solve_second_order(p_);
+  safety_.emplace(p_, envelope_.z_controllable);
+  tighten_by_second_order();
+  path_jerk_.resize(Ns_);
+  path_acceleration_.resize(Ns_);
+  for (int k = 0; k < Ns_; ++k) {
+    path_jerk_[k] = o_.check_jerk ? path_limit(p_, p_.sample(k, 0), &JointLimit::jerk) : kInf;
+    path_acceleration_[k] = path_limit(p_, p_.sample(k, 0), &JointLimit::acceleration);
+  }
+  second_order_ = !jerk_restricts_some_interval();
+  bins_ = o_.arrivals_per_node <= 1 ? 1 : 3;
+  slots_ = Nz_ * bins_;
+  nodes_.assign(Ns_, std::vector<Node>(slots_));
+  reach_ = std::max(1, std::min(kEndStages, (Ns_ - 2) / 2));
+  return true;
+}
+
+// The second-order optimum is the pointwise largest z of all profiles that meet (31), (32),
+// (34)–(37); a jerk-limited profile is one of them, so it lies below: the N_z values are spent there.
+void Dp3::tighten_by_second_order() {
+  if (!envelope_.feasible) return;
+  for (int k = 1; k + 1 < Ns_; ++k) {
+    zmax_[k] = std::min(zmax_[k], kEnvelopeMargin * envelope_.z_controllable[k * p_.N_ch]);
+    zmax_[k] = std::min(zmax_[k], kOptimumMargin * std::max(envelope_.z[k * p_.N_ch], 1e-9));
+  }
+}
+
+// One interval's z'' range over the z range, 2 J / √z_max h² / 6 / z_max, at its smallest.
+bool Dp3::jerk_restricts_some_interval() const {
+  double restriction = kInf;
+  for (int k = 1; k + 1 < Ns_; ++k)
+    restriction =
+        std::min(restriction, 2 * path_jerk_[k] / std::sqrt(std::max(zmax_[k], 1e-12)) * h_ * h_ / 6 / zmax_[k]);
+  return restriction < kSecondOrderRestriction;
+}
+
+// The slot of node (k, j) an arrival goes to. A bucket's arrivals differ mostly in their jerk, and
+// keeping only the earliest keeps whichever coasts at that moment: the lineage that rides the jerk
+// limit into braking would be lost. So the braking ones (path jerk s⃛ = z'' √z / 2 below
+// -kBrakingJerkShare J) have their own slot; where the problem is second order in effect they
+// differ in z' instead, and the others split by its sign.
+int Dp3::slot(int k, int j, const ZState& x) const {
+  if (bins_ == 1) return j;
+  const double sdddot = 0.5 * x.ddz * std::sqrt(std::max(x.z, 0.0));
+  if (sdddot < -kBrakingJerkShare * path_jerk_[k]) return 3 * j;
+  return 3 * j + (second_order_ && x.dz >= 0 ? 2 : 1);
+}
+
+// Leaving rest: one start segment into each of the first stages (the DP chooses its natural
+// length), with the largest path jerk the joints allow at rest, then constant acceleration: the
+// opening of the time-optimal double-S motion. On both threads, by end value.
+void Dp3::leave_rest() {
+  const double jerk_at_rest = o_.check_jerk ? path_limit(p_, p_.samples[0], &JointLimit::jerk) : kUnlimitedJerk;
+  rest_jerk_ = std::isfinite(jerk_at_rest) ? jerk_at_rest * kInside : 0.0;
+  parallel_for(threads_, [&](int t) {
+    for (int k = 1; k <= reach_; ++k)
+      for (int j = 1 + t; j < Nz_; j += threads_) start_into(k, j);
+  });
+  if (rest_jerk_ > 0 && std::isfinite(path_acceleration_[0]))
+    for (int k = 1; k <= reach_; ++k) open_at_the_acceleration_limit(k);
+}
+
+// The start to node (k, j): the double-S opening, or where that fails the constraints (a curved
+// path adds jerk terms in ṡ), the constant jerk that just reaches the end value.
+void Dp3::start_into(int k, int j) {
+  for (const double jerk : {rest_jerk_, 0.0}) {
+    const Segment seg = Segment::start(z_of(k, j), k * h_, jerk);
+    // A jerk phase that ends before the last interval is a shorter start continued by linear z,
+    // which a cubic with z'' = 0 does exactly: only those ending in their last interval are tried.
+    if (jerk > 0 && seg.junction() <= (k - 1) * h_) return;
+    if (!segment_feasible(p_, 0, k, seg, o_.check_jerk)) {
+      if (seg.junction() < seg.length()) continue;
+      return;  // it was the constant-jerk shape already: the fallback is the same segment
+    }
+    Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
+    arrival.start_jerk = jerk;
+    nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+    return;  // the first shape that holds is the faster one
+  }
+}
+
+// The start whose constant acceleration is exactly the path's acceleration limit: the grid's end
+// values leave that acceleration up to a bucket short.
+void Dp3::open_at_the_acceleration_limit(int k) {
+  const double J = rest_jerk_, a1 = path_acceleration_[0] * kInside, t1 = a1 / J;
+  const double v1 = 0.5 * J * t1 * t1, sigma1 = J * t1 * t1 * t1 / 6;
+  const double z_end = v1 * v1 + 2 * a1 * (k * h_ - sigma1);
+  if (!(sigma1 < k * h_) || !(z_end < zmax_[k])) return;
+  const Segment seg = Segment::start(z_end, k * h_, J);
+  if (!segment_feasible(p_, 0, k, seg, o_.check_jerk)) return;
+  Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
+  arrival.start_jerk = J;
+  const int j = std::clamp(static_cast<int>(std::lround(z_end / (zmax_[k] / (Nz_ - 1)))), 1, Nz_ - 1);
+  nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+}
+
+bool Dp3::started() const {
+  for (int k = 1; k <= reach_; ++k)
+    for (const Node& n : nodes_[k])
+      if (std::isfinite(n.time)) return true;
+  return false;
+}
+
+// Stage k to k + 1: the cubic continuations of every node, each thread taking every threads-th node
+// (a fixed split: which of exactly equal arrivals a thread keeps must not vary from run to run).
+bool Dp3::advance_stage(int k, std::vector<StageWorker>& workers) {
+  const double dz_next = zmax_[k + 1] / (Nz_ - 1);
+  for (StageWorker& w : workers) w.arrivals.assign(slots_, Node{}), w.checked = 0;
+  parallel_for(threads_, [&](int t) {
+    for (int i = bins_ + t; i < slots_; i += threads_)
+      if (std::isfinite(nodes_[k][i].time)) continue_from({k, i, nodes_[k][i], dz_next, workers[t]});
+  });
+  std::vector<Node>& next = nodes_[k + 1];
+  for (const StageWorker& w : workers) {
+    checked_ += w.checked;
+    for (int j = bins_; j < slots_; ++j)
+      if (std::isfinite(w.arrivals[j].time)) next[j].keep_if_better(w.arrivals[j]);
+  }
+  for (int j = bins_; j < slots_; ++j)
+    if (std::isfinite(next[j].time)) return true;
+  return false;
+}
+
+// The end values tried from one node. A bucket of width Δz keeps the exact state of its best
+// arrival; end values as coarse as the buckets would move z'' in steps of 6 Δz / h², several times
+// what the jerk limit allows, so they are spaced by a fraction of the z'' range the jerk limit
+// allows, across the jerk window around the continuation's prediction. Five settling end values
+// come first: C2 cubics pass a disturbance on growing (ringing), and with a large jerk limit the
+// grid of end values lands on no settled state.
+void Dp3::continue_from(const Transition& tr) const {
+  const ZState& start = tr.from.state;
+  const double h = h_, zmax = zmax_[tr.k + 1];
+  const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
+  double Z2 = 0;
+  const double w = std::min(window(p_, p_.sample(tr.k, 0), start, h, Z2), zmax);
+  const double step =
+      std::max({std::min(Z2 * h * h / (6 * kStepsPerJerkRange), tr.dz_next), 1e-12 * zmax, w / kMaxSteps});
+  const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz_);
+  tr.worker.fan.aim(tr.k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax)});
+  // Ending with z'' = 0; ending level (z' = 0); the first step of the two-interval settle to z'' = 0
+  // with z' = 0 or ±2 A (A the path's acceleration limit along q'): cruise and both limits of the
+  // bang-bang motion. Its second step is the next stage's z'' = 0 end value.
+  try_end_value(tr, pred - start.ddz * h * h / 6);
+  try_end_value(tr, pred - (start.dz + start.ddz * h) * h / 3);
+  const double A = path_acceleration_[tr.k + 1];
+  for (const double target : {0.0, -2 * A, 2 * A})
+    if (std::isfinite(target)) try_end_value(tr, pred + (target - start.dz - 1.5 * start.ddz * h) * h / 6);
+  search_outward(tr, pred, step, m, try_end_value(tr, pred));
+}
+
+// Outward from the prediction in both directions: the feasible end values form an interval around
+// it in practice, so each direction stops at its first failure after a success. A time-optimal
+// profile rides its constraints and the steps are too coarse to land on one: where feasibility
+// changes between two end values, the edge is bisected and offered too.
+void Dp3::search_outward(const Transition& tr, double pred, double step, int m, Outcome at_pred) const {
+  for (const int dir : {+1, -1}) {
+    bool found = at_pred == Outcome::feasible;
+    Outcome prev = at_pred;
+    double z_prev = pred;
+    for (int q = dir; q <= m && q >= -m; q += dir) {
+      const double z_end = pred + q * step;
+      const Outcome r = try_end_value(tr, z_end);
+      if (r == Outcome::feasible && prev == Outcome::infeasible) bisect_edge(tr, z_end, z_prev);
+      if (r == Outcome::infeasible && prev == Outcome::feasible) bisect_edge(tr, z_prev, z_end);
+      if (r == Outcome::feasible) {
+        found = true;
+      } else if (found) {
+        break;
+      }
+      prev = r, z_prev = z_end;
+    }
+  }
+}
+
+void Dp3::bisect_edge(const Transition& tr, double ok, double bad) const {
+  for (int it = 0; it < kEdgeSteps; ++it) {
+    const double mid = 0.5 * (ok + bad);
+    (try_end_value(tr, mid) == Outcome::feasible ? ok : bad) = mid;
+  }
+}
+
+// The DP3 transition: the cubic to z_end checked at the interval's checkpoints and, when feasible,
+// offered to the node it falls in.
+Outcome Dp3::try_end_value(const Transition& tr, double z_end) const {
+  if (!(z_end > 0) || z_end > zmax_[tr.k + 1]) return Outcome::outside;
+  ++tr.worker.checked;
+  if (!tr.worker.fan.feasible(z_end)) return Outcome::infeasible;
+  const Segment seg = Segment::cubic(tr.from.state, z_end, h_);
+  Node arrival{tr.from.time + seg.duration(), tr.i, tr.k, seg.end()};
+  const int j = std::clamp(static_cast<int>(std::lround(z_end / tr.dz_next)), 1, Nz_ - 1);
+  Node& to = tr.worker.arrivals[slot(tr.k + 1, j, arrival.state)];
+  if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;  // a later one cannot beat a safe one
+  arrival.safe = safety_->safe((tr.k + 1) * h_, arrival.state);
+  to.keep_if_better(arrival);
+  return Outcome::feasible;
+}
+
+// Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state there,
+// braking (the end of a double-S, with the largest path jerk the joints allow at rest) or smooth;
+// the earliest that holds. Equal times by stage and node, so that the threads do not matter.
+Stop Dp3::come_to_rest() const {
+  const double jerk_at_end = o_.check_jerk ? path_limit(p_, p_.samples.back(), &JointLimit::jerk) : kUnlimitedJerk;
+  const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * kInside : 0.0;
+  const int first = std::max(1, Ns_ - 1 - reach_);
+  std::vector<double> v_cap, rest_time;
+  stop_time_bounds(first, v_cap, rest_time);
+  std::vector<Stop> stops(threads_);
+  parallel_for(threads_, [&](int t) {
+    Stop& best = stops[t];
+    int n = 0;
+    for (int k = first; k <= Ns_ - 2; ++k)
+      for (int i = slots_ - 1; i >= bins_; --i) {
+        const Node& from = nodes_[k][i];
+        if (!std::isfinite(from.time) || n++ % threads_ != t) continue;
+        const double L = (Ns_ - 1 - k) * h_;
+        if (from.time + std::max(L / (kStopSpeedMargin * v_cap[k]), rest_time[k]) >= best.time) continue;
+        for (const double jerk : {end_jerk, 0.0}) {
+          Segment seg;
+          if (!Segment::stop(from.state, L, seg, jerk)) continue;
+          if (from.time + seg.duration() >= best.time) continue;
+          if (!segment_feasible(p_, k, Ns_ - 1 - k, seg, o_.check_jerk)) continue;
+          best = {from.time + seg.duration(), jerk, k, i};
+        }
+      }
+  });
+  Stop chosen;
+  for (const Stop& c : stops)
+    if (c.time < chosen.time ||
+        (c.time == chosen.time && std::tie(c.stage, c.node) < std::tie(chosen.stage, chosen.node)))
+      chosen = c;
+  return chosen;
+}
+
+// A stop over L from stage k cannot take less than L over the largest speed the velocity limit
+// allows on its way, nor less than the time along the controllable envelope, above which no motion
+// can still come to rest (z linear between samples: ∫ ds / √z = 2 Δs / (√z_a + √z_b) exactly).
+// Nodes that cannot beat the best stop so far even so are not tried.
+void Dp3::stop_time_bounds(int first, std::vector<double>& v_cap, std::vector<double>& rest_time) const {
+  v_cap.assign(Ns_, 0.0);
+  rest_time.assign(Ns_, 0.0);
+  for (int c = static_cast<int>(p_.samples.size()) - 1, k = Ns_ - 1; k >= first; --k) {
+    double z = k + 1 < Ns_ ? v_cap[k + 1] * v_cap[k + 1] : 0.0;
+    for (; c >= k * p_.N_ch; --c) z = std::max(z, p_.z_velocity_limit(p_.samples[c]));
+    v_cap[k] = std::sqrt(z);
+  }
+  if (!envelope_.feasible) return;
+  const std::vector<double>& zc = envelope_.z_controllable;
+  const double ds = 1.0 / (static_cast<double>(zc.size()) - 1);
+  double T = 0;
+  for (int c = static_cast<int>(zc.size()) - 2; c >= first * p_.N_ch; --c) {
+    T += 2 * ds / (std::sqrt(kStopEnvelopeMargin * zc[c]) + std::sqrt(kStopEnvelopeMargin * zc[c + 1]));
+    if (c % p_.N_ch == 0) rest_time[c / p_.N_ch] = T;
+  }
+}
+
+// Back along the predecessors, rebuilding each segment exactly as it was chosen.
+SpeedProfile Dp3::backtrack(const Stop& stop) const {
+  SpeedProfile prof;
+  prof.duration_s = stop.time;
+  std::vector<std::pair<int, int>> chain;  // (stage, node) from the last before the stop back to the first
+  for (int k = stop.stage, i = stop.node; k >= 1;) {
+    chain.emplace_back(k, i);
+    const Node& n = nodes_[k][i];
+    if (n.pred < 0) break;
+    i = n.pred, k = n.pred_stage;
+  }
+  std::reverse(chain.begin(), chain.end());
+  const auto [k1, i1] = chain.front();
+  prof.segments.push_back(Segment::start(nodes_[k1][i1].state.z, k1 * h_, nodes_[k1][i1].start_jerk));
+  prof.segment_start.push_back(0.0);
+  for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
+    const auto [k, i] = chain[c];
+    const auto [kn, in] = chain[c + 1];
+    prof.segments.push_back(Segment::cubic(nodes_[k][i].state, nodes_[kn][in].state.z, h_));
+    prof.segment_start.push_back(k * h_);
+  }
+  Segment last;
+  Segment::stop(nodes_[stop.stage][stop.node].state, (Ns_ - 1 - stop.stage) * h_, last, stop.jerk);
+  prof.segments.push_back(last);
+  prof.segment_start.push_back(stop.stage * h_);
+  prof.z.assign(Ns_, 0.0);
+  for (const auto& [k, i] : chain) prof.z[k] = nodes_[k][i].state.z;
+  return prof;
 }
 
 }  // namespace
@@ -221,344 +483,8 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
   return p.describe(best) + " (at best " + std::to_string(best.value) + " times its limit)";
 }
 
-Dp3Result solve_dp3(const Problem& p, const Dp3Options& o) {
-  Dp3Result result;
-  const int Ns = p.N_s, Nz = o.N_z;
-  // Slots per node: one, or the braking class and two more (see `slot`).
-  const int kBins = o.arrivals_per_node <= 1 ? 1 : 3;
-  const double h = p.h();
-  if (Ns < 4 || Nz < 2) {
-    result.infeasible = {0, "DP3 needs N_s >= 4 and N_z >= 2"};
-    return result;
-  }
-  std::vector<double> zmax(Ns);
-  for (int k = 0; k < Ns; ++k) {
-    zmax[k] = p.z_velocity_limit(p.sample(k, 0));
-    if (!std::isfinite(zmax[k])) {
-      result.infeasible = {p.sample(k, 0).s, "no joint moves along the path here (q' = 0)"};
-      return result;
-    }
-  }
-  // No jerk-limited motion is faster than the second-order one: its controllable envelope bounds z
-  // (with a margin for its different discretisation), and the N_z values span only up to it.
-  const SecondOrderResult envelope = solve_second_order(p);
-  const Safety safety(p, envelope.z_controllable);
-  // Tighter still: the second-order optimum is the pointwise largest z of all profiles that meet
-  // (31), (32), (34)–(37); a jerk-limited profile is one of them, so it lies below (a margin covers
-  // the two discretisations). Spending the N_z values only there makes them finer.
-  if (envelope.feasible)
-    for (int k = 1; k + 1 < Ns; ++k) {
-      zmax[k] = std::min(zmax[k], kEnvelopeMargin * envelope.z_controllable[k * p.N_ch]);
-      zmax[k] = std::min(zmax[k], kOptimumMargin * std::max(envelope.z[k * p.N_ch], 1e-9));
-    }
-  auto z_of = [&](int k, int i) { return zmax[k] * i / (Nz - 1); };
-  // Each node (s_k, z_j) holds two arrivals: the earliest whose path jerk s⃛ = z'' √z / 2 is at
-  // least kBrakingJerk of the path's jerk limit J negative (shedding acceleration or ramping a
-  // deceleration in at the limit, which is what the time-optimal motion does between its start and
-  // its stop), and the earliest of the others. The arrivals that fall in one bucket differ mostly in
-  // their jerk, and keeping only the earliest keeps whichever coasts at that moment: on lines that
-  // accelerate straight into braking, the lineage that rode the jerk limit then lost its every safe
-  // continuation within a stage or two (+5 … +11 % above the double-S on 4 of 30 random lines).
-  // With the two classes all 58 measured lines are within 0.54 % (the split anywhere in
-  // -0.5 … -0.8 keeps them within 1.4 %); classes by the sign of z' instead did not help them.
-  std::vector<double> path_jerk(Ns), path_acceleration(Ns);
-  for (int k = 0; k < Ns; ++k) {
-    path_jerk[k] = o.check_jerk ? path_limit(p, p.sample(k, 0), &JointLimit::jerk) : kInf;
-    path_acceleration[k] = path_limit(p, p.sample(k, 0), &JointLimit::acceleration);
-  }
-  // Where the jerk limit hardly restricts one interval, the problem is second order and the
-  // arrivals in a bucket differ in z' instead: there the others split by the sign of z'
-  // (accelerating or braking at the limit), which took the last large-jerk lines within 1 % (worst
-  // of 58 +0.93 %). The measure: one interval's z'' range over the z range, 2 J / √z_max h² / 6 /
-  // z_max, at its smallest along the path; 0.0002–0.0013 for the paper scenarios and lines with
-  // the usual jerk limits, 0.9–1.2 with them 1000 times larger, so the split at 0.1 is far from both.
-  double restriction = kInf;
-  for (int k = 1; k + 1 < Ns; ++k)
-    restriction = std::min(restriction, 2 * path_jerk[k] / std::sqrt(std::max(zmax[k], 1e-12)) * h * h / 6 / zmax[k]);
-  const bool second_order = !(restriction < 0.1);
-  auto slot = [&](int k, int j, const ZState& x) {
-    if (kBins == 1) return j;
-    const double sdddot = 0.5 * x.ddz * std::sqrt(std::max(x.z, 0.0));
-    if (sdddot < -kBrakingJerk * path_jerk[k]) return 3 * j;
-    return 3 * j + (second_order && x.dz >= 0 ? 2 : 1);
-  };
-  const int Nslots = Nz * kBins;
-  std::vector<std::vector<Node>> nodes(Ns, std::vector<Node>(Nslots));
-
-  // Leaving rest: one start segment into any of the first stages (its natural length is not a
-  // grid interval; the DP picks the best). Tried with the largest path jerk the joints allow at
-  // rest (q' s⃛ within each joint's jerk limit), which then holds a constant acceleration, the
-  // opening of the time-optimal double-S motion; where that fails the constraints (a curved path
-  // adds jerk terms in ṡ), under the constant jerk that just reaches the end value.
-  const int reach = std::max(1, std::min(kEndStages, (Ns - 2) / 2));
-  const double jerk_at_rest = o.check_jerk ? path_limit(p, p.samples[0], &JointLimit::jerk) : 1e12;
-  const double rest_jerk = std::isfinite(jerk_at_rest) ? jerk_at_rest * (1 - 1e-9) : 0.0;
-  // On both threads, by end value (each (k, j) has its own slots).
-  auto leave_rest = [&](int t, int threads) {
-    for (int k = 1; k <= reach; ++k)
-      for (int j = 1 + t; j < Nz; j += threads)
-        for (const double jerk : {rest_jerk, 0.0}) {
-          const Segment seg = Segment::start(z_of(k, j), k * h, jerk);
-          // A jerk phase that ends before the last interval is a shorter start continued by linear z
-          // (which a cubic with z'' = 0 does exactly), up to where its end value falls in a bucket:
-          // only starts whose jerk phase ends in their last interval are tried (20 times fewer).
-          if (jerk > 0 && seg.junction() <= (k - 1) * h) break;
-          if (!segment_feasible(p, 0, k, seg, o.check_jerk)) {
-            if (seg.junction() < seg.length()) continue;
-            break;  // it was the constant-jerk shape already: the fallback is the same segment
-          }
-          Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
-          arrival.start_jerk = jerk;
-          Node& to = nodes[k][slot(k, j, arrival.state)];
-          if (arrival.better_than(to)) to = arrival;
-          break;  // the first shape that holds is the faster one
-        }
-  };
-  {
-    const int threads = std::max(1, o.threads);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(leave_rest, t, threads);
-    leave_rest(0, threads);
-    for (auto& th : pool) th.join();
-  }
-  // And into each of those stages the start whose constant acceleration is the path's acceleration
-  // limit, the exact opening of the time-optimal motion: a grid end value leaves that acceleration
-  // up to a bucket short, which with large jerk limits cost up to 0.7 % (5 of 50 random lines
-  // more than 1 % above the second-order optimum without it, 2 with it).
-  if (rest_jerk > 0 && std::isfinite(path_acceleration[0]))
-    for (int k = 1; k <= reach; ++k) {
-      const double J = rest_jerk, a1 = path_acceleration[0] * (1 - 1e-9), t1 = a1 / J;
-      const double v1 = 0.5 * J * t1 * t1, sigma1 = J * t1 * t1 * t1 / 6;
-      const double z_end = v1 * v1 + 2 * a1 * (k * h - sigma1);
-      if (!(sigma1 < k * h) || !(z_end < zmax[k])) continue;
-      const Segment seg = Segment::start(z_end, k * h, J);
-      if (!segment_feasible(p, 0, k, seg, o.check_jerk)) continue;
-      Node arrival{seg.duration(), -1, 0, seg.end(), safety.safe(k * h, seg.end())};
-      arrival.start_jerk = J;
-      const int j = std::clamp(static_cast<int>(std::lround(z_end / (zmax[k] / (Nz - 1)))), 1, Nz - 1);
-      Node& to = nodes[k][slot(k, j, arrival.state)];
-      if (arrival.better_than(to)) to = arrival;
-    }
-  bool started = false;
-  for (int k = 1; k <= reach; ++k)
-    for (const Node& n : nodes[k]) started = started || std::isfinite(n.time);
-  if (!started) {
-    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p, p.sample(0, 0), zmax[1])};
-    return result;
-  }
-
-  // Stages 2 .. N_s - 2: cubic continuations. Each node is a bucket of width Δz around its grid
-  // value that keeps the exact state (z, z', z'') of its best arrival. A grid of end values as
-  // coarse as the buckets would move z'' in steps of 6 Δz / h² (several times what the jerk limit
-  // allows at the paper's grid), so the end values tried from a node are spaced finer: by 1/K of the
-  // z'' range that the jerk limit allows, across the jerk window around the continuation's prediction.
-  // With the edges of the feasible ones bisected, a third of the range does as well as a tenth did
-  // (measured on the straight lines and the paper scenarios) at half the transitions.
-  constexpr int K = 3;
-  long checked = 0;
-  std::vector<CubicFan> fans;
-  for (int t = 0; t < std::max(1, o.threads); ++t) fans.emplace_back(p, o.check_jerk);
-  for (int k = 1; k + 1 <= Ns - 2; ++k) {
-    const int threads = std::max(1, o.threads);
-    std::vector<std::vector<Node>> local(threads, std::vector<Node>(Nslots));
-    std::vector<long> counts(threads, 0);
-    const double dz_next = zmax[k + 1] / (Nz - 1);
-    // Each thread takes every `threads`-th node: a fixed split, so that which arrival a thread keeps
-    // among exactly equal ones (the first it offers) does not vary from run to run. (Taking nodes in
-    // chunks as they go waits less for the slower core of this shared machine, but then the ties
-    // fall differently: a line with large jerk limits moved from +0.50 to +1.04 %.)
-    auto work = [&](int t) {
-      for (int i = kBins + t; i < Nslots; i += threads) {
-        const Node& from = nodes[k][i];
-        if (!std::isfinite(from.time)) continue;
-        const ZState& start = from.state;
-        const double pred = start.z + start.dz * h + 0.5 * start.ddz * h * h;
-        double Z2 = 0;
-        const double w = std::min(window(p, p.sample(k, 0), start, h, &Z2), zmax[k + 1]);
-        const double step = std::max({std::min(Z2 * h * h / (6 * K), dz_next), 1e-12 * zmax[k + 1], w / kMaxSteps});
-        const int m = std::min(static_cast<int>(std::ceil(w / step)), Nz);
-        CubicFan& fan = fans[t];
-        fan.aim(k, start, {std::max(pred - m * step, 0.0), std::min(pred + m * step, zmax[k + 1])});
-        // One end value: checked, and when feasible offered to the node it falls in.
-        auto offer = [&](double z_end) {
-          if (!(z_end > 0) || z_end > zmax[k + 1]) return Outcome::outside;
-          ++counts[t];
-          if (!fan.feasible(z_end)) return Outcome::infeasible;
-          const Segment seg = Segment::cubic(start, z_end, h);
-          Node arrival{from.time + seg.duration(), i, k, seg.end()};
-          const int j = std::clamp(static_cast<int>(std::lround(z_end / dz_next)), 1, Nz - 1);
-          Node& to = local[t][slot(k + 1, j, arrival.state)];
-          // A later arrival cannot beat a safe one, whatever its own safety.
-          if (to.safe && !(arrival.time < to.time)) return Outcome::feasible;
-          arrival.safe = safety.safe((k + 1) * h, arrival.state);
-          if (arrival.better_than(to)) to = arrival;
-          return Outcome::feasible;
-        };
-        // A time-optimal profile rides its constraints, and the step between end values is too
-        // coarse to land on one (a third of the jerk range moves z'' by a third of its limit): where
-        // feasibility changes between two end values, bisect for the edge and offer it too.
-        auto edge = [&](double ok, double bad) {
-          for (int it = 0; it < kEdgeSteps; ++it) {
-            const double mid = 0.5 * (ok + bad);
-            (offer(mid) == Outcome::feasible ? ok : bad) = mid;
-          }
-        };
-        // Outward from the prediction in both directions; the feasible end values form an interval
-        // around it in practice, so each direction stops at its first failure after a success.
-        // Cubics that keep z'' continuous pass a disturbance on growing (about -3.7 times per
-        // interval: ringing), and with a large jerk limit the grid of end values lands on no
-        // settled state. So five end values are always tried as well: the one that ends with
-        // z'' = 0, the one that ends level (z' = 0), and the first step of the two-interval settle
-        // to z'' = 0 with z' = 0 or z' = ±2 A (A the path's acceleration limit along q'): cruise and
-        // both limits of the time-optimal bang-bang motion. The second step is then the z'' = 0
-        // end value of the next stage; the first ends at pred + (z'_T - z' - 1.5 z'' h) h / 6.
-        // Without the settle to ±2 A, a line with large jerk limits that cruises at its velocity
-        // limit could not switch to braking at the limit in time (11 of 30 random lines more than
-        // 1 % above the second-order optimum, worst +2.0 %; with it 3 of 30, worst +1.3 %).
-        offer(pred - start.ddz * h * h / 6);
-        offer(pred - (start.dz + start.ddz * h) * h / 3);
-        for (const double target : {0.0, -2 * path_acceleration[k + 1], 2 * path_acceleration[k + 1]})
-          if (std::isfinite(target)) offer(pred + (target - start.dz - 1.5 * start.ddz * h) * h / 6);
-        const Outcome at_pred = offer(pred);
-        for (int dir : {+1, -1}) {
-          bool found = at_pred == Outcome::feasible;
-          Outcome prev = at_pred;
-          double z_prev = pred;
-          for (int q = dir; q <= m && q >= -m; q += dir) {
-            const double z_end = pred + q * step;
-            const Outcome r = offer(z_end);
-            if (r == Outcome::feasible && prev == Outcome::infeasible) edge(z_end, z_prev);
-            if (r == Outcome::infeasible && prev == Outcome::feasible) edge(z_prev, z_end);
-            if (r == Outcome::feasible) {
-              found = true;
-            } else if (found) {
-              break;
-            }
-            prev = r, z_prev = z_end;
-          }
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (auto& th : pool) th.join();
-    bool any = false;
-    for (int t = 0; t < threads; ++t) {
-      checked += counts[t];
-      for (int j = kBins; j < Nslots; ++j)
-        if (std::isfinite(local[t][j].time) && local[t][j].better_than(nodes[k + 1][j])) nodes[k + 1][j] = local[t][j];
-    }
-    for (int j = kBins; j < Nslots; ++j) any = any || std::isfinite(nodes[k + 1][j].time);
-    if (!any) {
-      const Sample& x = p.sample(k + 1, 0);
-      result.infeasible = {x.s, explain_infeasible(p, x, zmax[k + 1])};
-      result.transitions_checked = checked;
-      return result;
-    }
-    if (o.progress) o.progress(k + 1, Ns - 1);
-  }
-
-  // Coming to rest at s = 1: one stop segment from any of the last stages, matched to the state
-  // there. Tried braking (the end of a double-S: the largest path jerk the joints allow at rest for
-  // the final phase) and smooth; the faster one that holds.
-  const double jerk_at_end = o.check_jerk ? path_limit(p, p.samples.back(), &JointLimit::jerk) : 1e12;
-  const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * (1 - 1e-9) : 0.0;
-  // A stop over L cannot take less than L over the largest speed the velocity limit allows on its
-  // way (5 % over it, as the limit is checked at checkpoints only), nor less than the time along the
-  // controllable envelope of the second-order problem, above which no motion can still come to
-  // rest (5 % over it in z, for the two discretisations; z linear between samples, where
-  // ∫ ds / √z = 2 Δs / (√z_a + √z_b) exactly): nodes that cannot beat the best stop so far even so
-  // are not tried.
-  const int first = std::max(1, Ns - 1 - reach);
-  std::vector<double> v_cap(Ns, 0.0), rest_time(Ns, 0.0);
-  for (int c = static_cast<int>(p.samples.size()) - 1, k = Ns - 1; k >= first; --k) {
-    double z = k + 1 < Ns ? v_cap[k + 1] * v_cap[k + 1] : 0.0;
-    for (; c >= k * p.N_ch; --c) z = std::max(z, p.z_velocity_limit(p.samples[c]));
-    v_cap[k] = std::sqrt(z);
-  }
-  if (envelope.feasible) {
-    const std::vector<double>& zc = envelope.z_controllable;
-    const double ds = 1.0 / (static_cast<double>(zc.size()) - 1);
-    double T = 0;
-    for (int c = static_cast<int>(zc.size()) - 2; c >= first * p.N_ch; --c) {
-      T += 2 * ds / (std::sqrt(1.05 * zc[c]) + std::sqrt(1.05 * zc[c + 1]));
-      if (c % p.N_ch == 0) rest_time[c / p.N_ch] = T;
-    }
-  }
-  struct Stop {
-    double time = kInf, jerk = 0;
-    int stage = -1, node = -1;
-  };
-  const int threads = std::max(1, o.threads);
-  std::vector<Stop> stops(threads);
-  auto find_stop = [&](int t) {
-    Stop& best = stops[t];
-    int n = 0;
-    for (int k = first; k <= Ns - 2; ++k)
-      for (int i = Nslots - 1; i >= kBins; --i) {
-        const Node& from = nodes[k][i];
-        if (!std::isfinite(from.time) || n++ % threads != t) continue;
-        const double L = (Ns - 1 - k) * h;
-        if (from.time + std::max(L / (1.05 * v_cap[k]), rest_time[k]) >= best.time) continue;
-        for (const double jerk : {end_jerk, 0.0}) {
-          Segment seg;
-          if (!Segment::stop(from.state, L, seg, jerk)) continue;
-          if (from.time + seg.duration() >= best.time) continue;
-          if (!segment_feasible(p, k, Ns - 1 - k, seg, o.check_jerk)) continue;
-          best = {from.time + seg.duration(), jerk, k, i};
-        }
-      }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(find_stop, t);
-    find_stop(0);
-    for (auto& th : pool) th.join();
-  }
-  // The earliest; equal times by stage and node, so that the result does not depend on the threads.
-  Stop chosen;
-  for (const Stop& c : stops)
-    if (c.time < chosen.time ||
-        (c.time == chosen.time && std::tie(c.stage, c.node) < std::tie(chosen.stage, chosen.node)))
-      chosen = c;
-  const int best = chosen.node, best_stage = chosen.stage;
-  const double best_time = chosen.time, best_jerk = chosen.jerk;
-  result.transitions_checked = checked;
-  if (best < 0) {
-    const Sample& x = p.sample(Ns - 2, 0);
-    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p, x, zmax[Ns - 2])};
-    return result;
-  }
-
-  // Back along the predecessors, rebuilding each segment exactly as it was chosen.
-  SpeedProfile prof;
-  prof.duration_s = best_time;
-  std::vector<std::pair<int, int>> chain;  // (stage, node) from the last before the stop back to the first
-  for (int k = best_stage, i = best; k >= 1;) {
-    chain.emplace_back(k, i);
-    const Node& n = nodes[k][i];
-    if (n.pred < 0) break;
-    i = n.pred, k = n.pred_stage;
-  }
-  std::reverse(chain.begin(), chain.end());
-  const auto [k1, i1] = chain.front();
-  prof.segments.push_back(Segment::start(nodes[k1][i1].state.z, k1 * h, nodes[k1][i1].start_jerk));
-  prof.segment_start.push_back(0.0);
-  for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
-    const auto [k, i] = chain[c];
-    const auto [kn, in] = chain[c + 1];
-    prof.segments.push_back(Segment::cubic(nodes[k][i].state, nodes[kn][in].state.z, h));
-    prof.segment_start.push_back(k * h);
-  }
-  Segment last;
-  Segment::stop(nodes[best_stage][best].state, (Ns - 1 - best_stage) * h, last, best_jerk);
-  prof.segments.push_back(last);
-  prof.segment_start.push_back(best_stage * h);
-  prof.z.assign(Ns, 0.0);
-  for (const auto& [k, i] : chain) prof.z[k] = nodes[k][i].state.z;
-  result.profile = std::move(prof);
-  return result;
+Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options) {
+  return Dp3(problem, options).solve();
 }
 
 }  // namespace cograsp::planner

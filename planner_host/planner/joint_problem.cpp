@@ -61,10 +61,10 @@ Sample joint_sample(const scenario::JointScenario& s, const task::Chain6& chain,
     const auto& d = chain.drives[j];
     const double coulomb = jp.dq[j] > 0 ? d.coulomb_positive : (jp.dq[j] < 0 ? d.coulomb_negative : 0.0);
     x.joints[j] = {jp.dq[j], jp.ddq[j], jp.dddq[j], 0.5 * Mq1[j], b[j], c[j] + coulomb, d.viscous * jp.dq[j]};
-    x.pa += x.joints[j].ta * jp.dq[j];
-    x.pb += x.joints[j].tb * jp.dq[j];
-    x.pc += x.joints[j].tc * jp.dq[j];
-    x.pd += x.joints[j].td * jp.dq[j];
+    x.a_P += x.joints[j].a_Q * jp.dq[j];
+    x.b_P += x.joints[j].b_Q * jp.dq[j];
+    x.c_P += x.joints[j].c_Q * jp.dq[j];
+    x.d_P += x.joints[j].d_Q * jp.dq[j];
   }
   return x;
 }

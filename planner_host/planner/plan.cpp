@@ -3,12 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include "planner_host/io/input_error.hpp"
+#include "planner_host/io/files.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -18,17 +16,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw io::input_error(path, 0, "", "cannot write");
-    out << text;
-    if (!out.flush()) throw io::input_error(path, 0, "", "cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   const scenario::PlannerSettings& st = task.settings();
@@ -89,17 +76,15 @@ std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double perio
   return out;
 }
 
-nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o) {
-  std::filesystem::create_directories(dir);
-  const Problem& p = r.problem;
-  const double h = p.h();
-  const double period = task.settings().period_s;
+namespace {
 
-  // The active constraint of every segment: the largest use of a limit at its checkpoints.
+// The active constraint of every segment: the largest use of a limit at its checkpoints.
+nlohmann::json segments_json(const Problem& p, const SpeedProfile& profile) {
+  const double h = p.h();
   nlohmann::json segments = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.profile.segments.size(); ++k) {
-    const Segment& seg = r.profile.segments[k];
-    const double s0 = r.profile.segment_start[k];
+  for (std::size_t k = 0; k < profile.segments.size(); ++k) {
+    const Segment& seg = profile.segments[k];
+    const double s0 = profile.segment_start[k];
     const int first = static_cast<int>(std::lround(s0 / h * p.N_ch));
     const int count = static_cast<int>(std::lround(seg.length() / h * p.N_ch));
     Ratio worst{-1, Kind::velocity, 0};
@@ -117,9 +102,19 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                         {"active", p.describe(worst)},
                         {"ratio", worst.value}});
   }
+  return segments;
+}
 
-  // trajectory.csv
-  const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
+// How close the motion runs to its limits, over the samples where it moves (rest is at the grasp's
+// own limits): the smallest largest use of a limit, and the share of samples above 0.9.
+struct Closeness {
+  double min_active = INFINITY, above_90 = 0;
+};
+
+// trajectory.csv: one row per controller sample, the joints' motion and torques, the power and the
+// contact forces; written atomically.
+Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem& p,
+                           const std::vector<ProfileSample>& samples) {
   const int R = task.robots();
   std::ostringstream csv;
   csv.precision(10);
@@ -131,7 +126,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   if (task.has_contacts())
     for (int rb = 1; rb <= R; ++rb) csv << ",r" << rb << "_fN,r" << rb << "_fT";
   csv << "\n";
-  double min_active = INFINITY, above_90 = 0;
+  Closeness close;
   for (const ProfileSample& x : samples) {
     const PathState st = task.at(x.s);
     const double z = x.z, dz = x.dz, rz = std::sqrt(z);
@@ -157,15 +152,17 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
         csv << "," << f.normal(z, dz) << "," << f.tangential(z, dz);
       }
     csv << "\n";
-    // How close the motion runs to its limits (z > 0: moving; rest is at the grasp's own limits).
     if (x.z > 0) {
       const double w = p.worst(c, z, dz, 2 * x.sdddot / rz, true).value;
-      min_active = std::min(min_active, w);
-      above_90 += (w >= 0.9);
+      close.min_active = std::min(close.min_active, w);
+      close.above_90 += (w >= 0.9);
     }
   }
-  write_file_atomically(dir + "/trajectory.csv", csv.str());
+  io::write_file_atomically(dir + "/trajectory.csv", csv.str());
+  return close;
+}
 
+nlohmann::json limits_json(const Problem& p) {
   nlohmann::json limits = nlohmann::json::array();
   for (const JointLimit& l : p.limits) {
     limits.push_back({{"robot", l.robot},
@@ -176,6 +173,20 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                       {"torque_speed_rad_s", l.torque.speed()},
                       {"torque_N_m", l.torque.torque()}});
   }
+  return {{"joints", limits},
+          {"power_W", p.has_power ? nlohmann::json({p.power_min, p.power_max}) : nlohmann::json(nullptr)},
+          {"normal_force_N", p.n_contacts ? nlohmann::json({p.normal_min, p.normal_max}) : nlohmann::json(nullptr)}};
+}
+
+}  // namespace
+
+nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o) {
+  std::filesystem::create_directories(dir);
+  const Problem& p = r.problem;
+  const double period = task.settings().period_s;
+  const nlohmann::json segments = segments_json(p, r.profile);
+  const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
+  const Closeness close = write_trajectory(dir, task, p, samples);
   nlohmann::json plan;
   plan["scenario"] = task.name();
   plan["scenario_file"] = std::filesystem::absolute(task.scenario_file()).string();
@@ -191,21 +202,12 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   plan["transitions_checked"] = r.transitions;
   plan["jerk_scale"] = o.jerk_scale;
   plan["closest_to_limits"] = {
-      {"min_over_time_of_largest_ratio", min_active},
-      {"fraction_of_time_above_0.9", samples.size() > 1 ? above_90 / (samples.size() - 2) : 0.0}};
-  plan["limits"] = {
-      {"joints", limits},
-      {"power_W", p.has_power ? nlohmann::json({p.power_min, p.power_max}) : nlohmann::json(nullptr)},
-      {"normal_force_N", p.n_contacts ? nlohmann::json({p.normal_min, p.normal_max}) : nlohmann::json(nullptr)}};
+      {"min_over_time_of_largest_ratio", close.min_active},
+      {"fraction_of_time_above_0.9", samples.size() > 1 ? close.above_90 / (samples.size() - 2) : 0.0}};
+  plan["limits"] = limits_json(p);
   plan["segments"] = segments;
-  write_file_atomically(dir + "/plan.json", plan.dump(2) + "\n");
+  io::write_file_atomically(dir + "/plan.json", plan.dump(2) + "\n");
   return plan;
-}
-
-bool write_plan_plots(const std::string& dir) {
-  const std::string script = std::string(COGRASP_SOURCE_DIR) + "/scripts/plot_plan.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
-  return std::system(cmd.c_str()) == 0;
 }
 
 }  // namespace cograsp::planner

@@ -1,5 +1,5 @@
 // `cograsp plan`: DP3 and the second-order bound for a scenario, and the plan directory
-// (plan.json, trajectory.csv at the controller period, plots), written to temporary names first.
+// (plan.json, trajectory.csv at the controller period), written to temporary names first.
 #pragma once
 
 #include <functional>
@@ -46,11 +46,5 @@ std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double pe
 
 // plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.
 nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options);
-
-// Runs scripts/plot_plan.py on a plan directory; false (with a warning) when matplotlib is missing.
-bool write_plan_plots(const std::string& dir);
-
-// Writes `text` to path through a temporary file and a rename.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace cograsp::planner

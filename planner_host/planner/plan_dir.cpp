@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/robot/fixed_chain.hpp"
 
 namespace cograsp::planner {
 
@@ -71,6 +72,15 @@ const task::RobotKinematics& PlanScenario::robot(int r) const {
 
 const scenario::Vec3& PlanScenario::gravity_m_s2() const {
   return grasp_ ? grasp_->gravity_m_s2 : joint_space_->gravity_m_s2;
+}
+
+std::uint64_t PlanScenario::model_hash() const {
+  std::vector<robot::PlacedChain> placed;
+  for (int r = 0; r < robots(); ++r) {
+    const task::RobotKinematics& k = robot(r);
+    placed.push_back({k.chain(), num::transpose_times(k.setup().base_in_world.rotation, gravity_m_s2())});
+  }
+  return robot::fixed_model_hash(placed);
 }
 
 PlanDirectory read_plan_directory(const std::string& dir) {

@@ -3,6 +3,7 @@
 // its robots. Errors name the file, the line and the column.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -40,6 +41,8 @@ class PlanScenario {
   const scenario::Vec3& gravity_m_s2() const;
   const scenario::Scenario* grasp() const { return grasp_.get(); }  // null in joint-space mode
   const task::TaskModel* task_model() const { return model_.get(); }
+  // The model hash of the robots as the controller holds them (robot::fixed_model_hash).
+  std::uint64_t model_hash() const;
 
  private:
   std::string file_;

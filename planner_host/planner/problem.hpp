@@ -19,26 +19,26 @@ constexpr int kMaxContacts = 2;
 // term), constants and factors of √z: DP3's cubic fan (cubic_fan.hpp) evaluates the linear parts
 // once per state and end-value direction, everything else evaluates them directly.
 struct JointCoefficients {
-  double dq = 0, ddq = 0, dddq = 0;       // q', q'', q''' (31)–(33)
-  double ta = 0, tb = 0, tc = 0, td = 0;  // Q = ta z' + tb z + tc + td √z (34)
+  double dq = 0, ddq = 0, dddq = 0;           // q', q'', q''' (31)–(33)
+  double a_Q = 0, b_Q = 0, c_Q = 0, d_Q = 0;  // Q = a_Q z' + b_Q z + c_Q + d_Q √z (34)
   // The joint acceleration q'' z + q' z' / 2 (32), and the joint jerk (33) over √z.
   double acceleration(double z, double dz) const { return ddq * z + 0.5 * dq * dz; }
   double jerk_over_rz(double z, double dz, double ddz) const { return dddq * z + 1.5 * ddq * dz + 0.5 * dq * ddz; }
-  double torque_linear(double z, double dz) const { return ta * dz + tb * z; }
+  double torque_linear(double z, double dz) const { return a_Q * dz + b_Q * z; }
   // With rz = √z passed in: the DP evaluates many constraints at one z.
-  double torque(double z, double dz, double rz) const { return torque_linear(z, dz) + tc + td * rz; }
+  double torque(double z, double dz, double rz) const { return torque_linear(z, dz) + c_Q + d_Q * rz; }
 };
 
 struct ContactCoefficients {
-  double na = 0, nb = 0, nc = 0;                                // f_N = na z' + nb z + nc (36)
-  double ta1 = 0, tb1 = 0, tc1 = 0, ta2 = 0, tb2 = 0, tc2 = 0;  // tangential components
-  double mu = 0;                                                // the cone (37) from these and μ
-  double normal_linear(double z, double dz) const { return na * dz + nb * z; }
-  double tangential1_linear(double z, double dz) const { return ta1 * dz + tb1 * z; }
-  double tangential2_linear(double z, double dz) const { return ta2 * dz + tb2 * z; }
-  double normal(double z, double dz) const { return normal_linear(z, dz) + nc; }
+  double a_N = 0, b_N = 0, c_N = 0;                                   // f_N = a_N z' + b_N z + c_N (36)
+  double a_T1 = 0, b_T1 = 0, c_T1 = 0, a_T2 = 0, b_T2 = 0, c_T2 = 0;  // tangential components
+  double mu = 0;                                                      // the cone (37) from these and μ
+  double normal_linear(double z, double dz) const { return a_N * dz + b_N * z; }
+  double tangential1_linear(double z, double dz) const { return a_T1 * dz + b_T1 * z; }
+  double tangential2_linear(double z, double dz) const { return a_T2 * dz + b_T2 * z; }
+  double normal(double z, double dz) const { return normal_linear(z, dz) + c_N; }
   double tangential(double z, double dz) const {
-    const double t1 = tangential1_linear(z, dz) + tc1, t2 = tangential2_linear(z, dz) + tc2;
+    const double t1 = tangential1_linear(z, dz) + c_T1, t2 = tangential2_linear(z, dz) + c_T2;
     return std::sqrt(t1 * t1 + t2 * t2);
   }
 };
@@ -46,14 +46,14 @@ struct ContactCoefficients {
 struct Sample {
   double s = 0;
   std::array<JointCoefficients, kMaxJoints> joints{};
-  double pa = 0, pb = 0, pc = 0, pd = 0;  // P = (pa z' + pb z + pc) √z + pd z (35)
-  double power_linear(double z, double dz) const { return pa * dz + pb * z; }
-  double power(double z, double dz, double rz) const { return (power_linear(z, dz) + pc) * rz + pd * z; }
+  double a_P = 0, b_P = 0, c_P = 0, d_P = 0;  // P = (a_P z' + b_P z + c_P) √z + d_P z (35)
+  double power_linear(double z, double dz) const { return a_P * dz + b_P * z; }
+  double power(double z, double dz, double rz) const { return (power_linear(z, dz) + c_P) * rz + d_P * z; }
   std::array<ContactCoefficients, kMaxContacts> contacts{};
 };
 
 // A motor characteristic: the torque limit as a piecewise-linear function of |q̇|. The slopes are
-// kept: DP3 evaluates the limit some 10^8 times per plan, and a division each time was a fifth of it.
+// kept, since DP3 evaluates the limit in its innermost loop.
 class TorqueCurve {
  public:
   TorqueCurve() = default;                                             // no torque limit

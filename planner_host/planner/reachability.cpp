@@ -23,17 +23,17 @@ Interval admissible_dz(const Problem& p, const Sample& x, double z) {
     clip(I, 0.5 * c.dq, c.ddq * z, -l.acceleration, l.acceleration);
     if (!l.torque.empty()) {
       const double T = l.torque.at(c.dq * rz);
-      clip(I, c.ta, c.tb * z + c.tc + c.td * rz, -T, T);
+      clip(I, c.a_Q, c.b_Q * z + c.c_Q + c.d_Q * rz, -T, T);
     }
   }
-  if (p.has_power && rz > 0) clip(I, x.pa * rz, x.pb * z * rz + x.pc * rz + x.pd * z, p.power_min, p.power_max);
+  if (p.has_power && rz > 0) clip(I, x.a_P * rz, x.b_P * z * rz + x.c_P * rz + x.d_P * z, p.power_min, p.power_max);
   for (int i = 0; i < p.n_contacts; ++i) {
     const ContactCoefficients& c = x.contacts[i];
-    clip(I, c.na, c.nb * z + c.nc, p.normal_min, p.normal_max);
+    clip(I, c.a_N, c.b_N * z + c.c_N, p.normal_min, p.normal_max);
     // Cone: A u² + B u + C <= 0.
     const double mu2 = c.mu * c.mu;
-    const double tA1 = c.ta1, tA2 = c.ta2, tN = c.na;
-    const double m1 = c.tb1 * z + c.tc1, m2 = c.tb2 * z + c.tc2, mN = c.nb * z + c.nc;
+    const double tA1 = c.a_T1, tA2 = c.a_T2, tN = c.a_N;
+    const double m1 = c.b_T1 * z + c.c_T1, m2 = c.b_T2 * z + c.c_T2, mN = c.b_N * z + c.c_N;
     const double A = tA1 * tA1 + tA2 * tA2 - mu2 * tN * tN;
     const double B = 2 * (tA1 * m1 + tA2 * m2 - mu2 * tN * mN);
     const double C = m1 * m1 + m2 * m2 - mu2 * mN * mN;

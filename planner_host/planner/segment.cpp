@@ -113,83 +113,85 @@ double braking_residual(const ZState& e, double h, double j, double tb, std::arr
   return cubic_value(c, sa) - vb * vb;
 }
 
+// The root of f in [lo, hi], where f(lo) = f_lo and f(hi) has the other sign, by bisection.
+template <class F>
+double bisect_root(const F& f, double lo, double hi, double f_lo) {
+  for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double f_mid = f(mid);
+    if ((f_mid > 0) == (f_lo > 0)) {
+      lo = mid, f_lo = f_mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 bool Segment::stop(const ZState& e, double h, Segment& out, double jerk) {
   if (!(e.z > 0)) return false;
-  if (jerk > 0) {
-    // Roots of the mismatch over the final phase's duration (up to the whole of h), the fastest
-    // whose cubic stays above z = 0.
-    const double tb_max = std::cbrt(6 * h / jerk);
-    constexpr int n = 64;
-    std::array<double, 4> c{};
-    bool found = false;
-    double prev_tb = 0, prev_r = braking_residual(e, h, jerk, 0.0, c);
-    for (int i = 1; i < n; ++i) {
-      const double tb = tb_max * i / n;
-      const double r = braking_residual(e, h, jerk, tb, c);
-      if ((r > 0) != (prev_r > 0)) {
-        double lo = prev_tb, hi = tb, rlo = prev_r;
-        for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          const double rm = braking_residual(e, h, jerk, mid, c);
-          if ((rm > 0) == (rlo > 0)) {
-            lo = mid, rlo = rm;
-          } else {
-            hi = mid;
-          }
-        }
-        const double t_b = 0.5 * (lo + hi);
-        braking_residual(e, h, jerk, t_b, c);
-        const double sa = h - jerk * t_b * t_b * t_b / 6;
-        bool moving = true;
-        for (int k = 1; k <= 32 && moving; ++k) {
-          const double x = sa * k / 32;
-          moving = cubic_value(c, x) > 0;
-        }
-        if (moving) {
-          Segment s;
-          s.shape_ = Shape::stop;
-          s.h_ = h;
-          s.c_ = c;
-          s.jerk_ = jerk, s.t1_ = t_b, s.sigma1_ = sa, s.v1_ = 0.5 * jerk * t_b * t_b;
-          s.T_ = cubic_time_to_slow_end(c, sa) + t_b;
-          if (!found || s.T_ < out.T_) out = s;
-          found = true;
-        }
+  return jerk > 0 ? braking_stop(e, h, jerk, out) : smooth_stop(e, h, out);
+}
+
+// Roots of the mismatch over the final phase's duration (up to the whole of h), the fastest whose
+// cubic stays above z = 0.
+bool Segment::braking_stop(const ZState& e, double h, double jerk, Segment& out) {
+  const double tb_max = std::cbrt(6 * h / jerk);
+  constexpr int n = 64;
+  std::array<double, 4> c{};
+  auto residual = [&](double tb) { return braking_residual(e, h, jerk, tb, c); };
+  bool found = false;
+  double prev_tb = 0, prev_r = residual(0.0);
+  for (int i = 1; i < n; ++i) {
+    const double tb = tb_max * i / n;
+    const double r = residual(tb);
+    if ((r > 0) != (prev_r > 0)) {
+      const double t_b = bisect_root(residual, prev_tb, tb, prev_r);
+      residual(t_b);
+      const double sa = h - jerk * t_b * t_b * t_b / 6;
+      bool moving = true;
+      for (int k = 1; k <= 32 && moving; ++k) {
+        const double x = sa * k / 32;
+        moving = cubic_value(c, x) > 0;
       }
-      prev_tb = tb, prev_r = r;
+      if (moving) {
+        Segment s;
+        s.shape_ = Shape::stop;
+        s.h_ = h;
+        s.c_ = c;
+        s.jerk_ = jerk, s.t1_ = t_b, s.sigma1_ = sa, s.v1_ = 0.5 * jerk * t_b * t_b;
+        s.T_ = cubic_time_to_slow_end(c, sa) + t_b;
+        if (!found || s.T_ < out.T_) out = s;
+        found = true;
+      }
     }
-    return found;
+    prev_tb = tb, prev_r = r;
   }
+  return found;
+}
+
+// Scan durations around h/v for the first sign change of the jerk mismatch, then bisect; the first
+// whose speed stays positive until rest.
+bool Segment::smooth_stop(const ZState& e, double h, Segment& out) {
   const double v = std::sqrt(e.z), a = 0.5 * e.dz, entry_jerk = 0.5 * e.ddz * v;
-  // Scan durations around h/v for the first sign change of the jerk mismatch, then bisect.
   const double T0 = 0.2 * h / v, T1 = 20 * h / v;
   const int n = 200;
   std::array<double, 3> p{};
-  double prev_T = T0, prev_r = stop_residual(T0, h, v, a, entry_jerk, p);
+  auto residual = [&](double T) { return stop_residual(T, h, v, a, entry_jerk, p); };
+  double prev_T = T0, prev_r = residual(T0);
   const double ratio = std::pow(T1 / T0, 1.0 / n);
   for (int i = 1; i <= n; ++i) {
     const double T = prev_T * ratio;
-    const double r = stop_residual(T, h, v, a, entry_jerk, p);
+    const double r = residual(T);
     if ((r > 0) != (prev_r > 0)) {
-      double lo = prev_T, hi = T, rlo = prev_r;
-      for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        const double rm = stop_residual(mid, h, v, a, entry_jerk, p);
-        if ((rm > 0) == (rlo > 0)) {
-          lo = mid, rlo = rm;
-        } else {
-          hi = mid;
-        }
-      }
       Segment s;
       s.shape_ = Shape::stop;
       s.h_ = h;
-      s.T_ = 0.5 * (lo + hi);
+      s.T_ = bisect_root(residual, prev_T, T, prev_r);
       stop_residual(s.T_, h, v, a, entry_jerk, s.p_);
-      // The speed must stay positive until rest: p'(τ) > 0 on (0, T].
-      bool moving = true;
+      bool moving = true;  // p'(τ) > 0 on (0, T]
       for (int k = 1; k <= 64 && moving; ++k) moving = poly_dp(s.p_, s.T_ * k / 64) > 0;
       if (moving) {
         out = s;

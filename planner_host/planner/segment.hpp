@@ -49,6 +49,8 @@ class Segment {
   double length() const { return h_; }
 
  private:
+  static bool braking_stop(const ZState& entry, double h, double jerk, Segment& out);
+  static bool smooth_stop(const ZState& entry, double h, Segment& out);
   double tau_at(double distance_to_go) const;  // stop: the time to go at that distance
   Shape shape_ = Shape::polynomial;
   double h_ = 0;

@@ -14,7 +14,7 @@ Sample task_sample(const task::PathPoint& p, double mu) {
     x.contacts[r] = {c.normal.a,      c.normal.b,      c.normal.c,      c.tangential1.a, c.tangential1.b,
                      c.tangential1.c, c.tangential2.a, c.tangential2.b, c.tangential2.c, mu};
   }
-  x.pa = p.power_a, x.pb = p.power_b, x.pc = p.power_c, x.pd = p.power_d;
+  x.a_P = p.power_a, x.b_P = p.power_b, x.c_P = p.power_c, x.d_P = p.power_d;
   return x;
 }
 

@@ -1,11 +1,17 @@
 // A double chain converted parameter by parameter into another quantity policy (the
-// fixed-point formats, or the range probes), and back.
+// fixed-point formats, or the range probes), and back; and the model hash of robots so converted.
 #pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
 
 #include "firmware/model/chain.hpp"
 #include "firmware/model/fixed_quantities.hpp"
 #include "firmware/model/quantities.hpp"
 #include "firmware/num/fixed_host.hpp"
+#include "tables/format/model_hash.hpp"
+#include "tables/format/table_format.hpp"
 
 namespace cograsp::robot {
 
@@ -69,6 +75,24 @@ model::Chain<Q, N> convert_chain(const model::Chain<model::DoubleQuantities, N>&
 template <int N>
 model::Chain<FQ, N> to_fixed_chain(const model::Chain<model::DoubleQuantities, N>& c) {
   return convert_chain<FQ>(c);
+}
+
+// One robot as the controller holds its model: the chain, and gravity in the robot's base frame.
+struct PlacedChain {
+  model::Chain<model::DoubleQuantities, 6> chain;
+  num::Vec3<double> gravity_in_base;
+};
+
+// The model hash (tables::model_hash) of robots in the firmware's fixed-point formats: what a table
+// and the controller's configuration must agree on.
+inline std::uint64_t fixed_model_hash(std::span<const PlacedChain> robots) {
+  std::array<tables::RobotModel, tables::kMaxRobots> models{};
+  const int count = static_cast<int>(std::min(robots.size(), models.size()));
+  for (int r = 0; r < count; ++r) {
+    models[r].chain = to_fixed_chain(robots[r].chain);
+    models[r].gravity_in_base = from_double_v<FQ::LinearAcceleration>(robots[r].gravity_in_base);
+  }
+  return tables::model_hash(models.data(), count);
 }
 
 }  // namespace cograsp::robot

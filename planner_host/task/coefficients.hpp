@@ -33,7 +33,7 @@ struct PathPoint {
   double s = 0;
   path::ObjectKinematics object;
   std::array<RobotCoefficients, 2> robots;
-  // Power of both robots together (35): P = pa z' √z + pb z √z + pc √z + pd z.
+  // Power of both robots together (35): P = (power_a z' + power_b z + power_c) √z + power_d z.
   double power_a = 0, power_b = 0, power_c = 0, power_d = 0;
 
   Vec6d torque(int r, double z, double dz) const;          // (3)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner_host/planner/plan_dir.hpp"
+#include "sim/bench/sensor_models.hpp"
 #include "sim/plant/plant.hpp"
 
 namespace cograsp::sim {
@@ -20,16 +21,11 @@ namespace cograsp::sim {
 struct SilOptions {
   double hold_s = 0.3;       // simulated after the table's end
   double time_limit_s = 10;  // the whole run at most
-  double slip_threshold_m = 0.5e-3;
-  // Geometric errors of the plant's robots against the controller's model: each base offset by this
-  // much (a fixed pseudo-random direction per robot) and each joint origin by up to a tenth of it.
-  // The paper's uncalibrated robots were off by up to 10 mm.
-  double geometric_error_m = 0;
-  double ft_noise_N = 0.2;  // standard deviation of the F/T force noise (moment: 1/100 of it in N m)
-  double ft_bias_N = 1.5;   // constant sensor bias (the tare removes it)
-  double ft_resolution_N = 1.0 / 32;
-  double ft_filter_hz = 500;  // the sensor's own first-order low-pass, sampled at the controller rate
-  int encoder_counts_per_rev = 1 << 17;
+  // Geometric errors of the plant's robots against the controller's model (initial_state.hpp:
+  // perturb); negative: the scenario's sil.geometric_error_m. The paper's robots were off by up
+  // to 10 mm.
+  double geometric_error_m = -1;
+  SensorSettings sensors;      // the F/T noise comes from the scenario's sil section
   bool record_replay = false;  // keep the controller's inputs and outputs (SilResult::replay)
   std::function<void(const std::string&)> progress;
 };
@@ -59,7 +55,5 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options)
 
 // sil.csv and summary.json into dir, atomically; replay.bin too when recorded.
 void write_sil(const std::string& dir, const SilResult& result);
-// sil.png by scripts/plot_sil.py; false (with the script's message) when matplotlib is missing.
-bool write_sil_plots(const std::string& dir);
 
 }  // namespace cograsp::sim

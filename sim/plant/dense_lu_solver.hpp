@@ -1,7 +1,6 @@
 // CVODE's dense direct linear solver for the Newton matrix I − γJ, on DenseLu: the same algorithm
 // as SUNDIALS' SUNLinSol_Dense (LU with partial pivoting, then two triangular solves) behind the same
-// SUNLinearSolver interface, for a size fixed at compile time. SUNDIALS' version took 43 % of a SIL
-// run's instructions on the 43-state plant (callgrind); this one about a third of that.
+// SUNLinearSolver interface, for a size fixed at compile time (docs/sil.md: what SUNDIALS' own cost).
 #pragma once
 
 #include <sundials/sundials_context.h>

@@ -52,7 +52,7 @@ void update_jacobian(JacobianCache& c, double* y, const double* f0, double* f1) 
 }
 
 // The Newton matrix A = I − γJ, written directly: CVODE's default keeps its own copy of J and scales
-// it into A in two more passes (11 % of a SIL run's instructions). jok false: CVODE holds J to be
+// it into A in two more passes (docs/sil.md has what that cost). jok false: CVODE holds J to be
 // stale, and it is rebuilt unless it has served fewer than kJacobianReuse setups.
 int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok, booleantype* jcur, realtype gamma,
                   void* user, N_Vector tmp1, N_Vector, N_Vector) {
@@ -160,8 +160,7 @@ void Integrator::advance_to(double t_end, std::vector<RootEvent>& events) {
   total_steps_ += n, total_setups_ += ls;
   restart();
   // The first step after a restart: a twentieth of the tick instead of CVODE's own, much smaller
-  // estimate (10 % fewer instructions per simulated second, counted with callgrind; a quarter of the
-  // tick is too long and is rejected).
+  // estimate (a quarter of the tick is too long and is rejected).
   check(CVodeSetInitStep(cvode_, 0.05 * (t_end - t_)), "CVodeSetInitStep");
   check(CVodeSetStopTime(cvode_, t_end), "CVodeSetStopTime");
   N_Vector y = static_cast<N_Vector>(y_);

@@ -1,12 +1,11 @@
 #include "tables/compiler/plan_signals.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
 #include "firmware/model/task_space.hpp"
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/scalar_double.hpp"
+#include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
 #include "tables/format/model_hash.hpp"
@@ -99,23 +98,10 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
   return out;
 }
 
-std::uint64_t scenario_model_hash(const planner::PlanScenario& scenario) {
-  std::array<RobotModel, kMaxRobots> models{};
-  for (int r = 0; r < scenario.robots(); ++r) {
-    const task::RobotKinematics& k = scenario.robot(r);
-    models[r].chain = robot::to_fixed_chain(k.chain());
-    const num::Vec3<double> g = num::transpose_times(k.setup().base_in_world.rotation, scenario.gravity_m_s2());
-    models[r].gravity_in_base = robot::from_double_v<model::FixedQuantities::LinearAcceleration>(g);
-  }
-  return model_hash(models.data(), scenario.robots());
-}
-
 std::uint64_t file_hash(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw io::input_error(file, 0, "", "cannot open");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes = io::read_bytes(file);
   Fnv1a64 h;
-  h.add_bytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  h.add_bytes(bytes.data(), bytes.size());
   return h.value();
 }
 

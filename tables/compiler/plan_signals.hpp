@@ -33,8 +33,6 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
 std::array<double, 6> inverse_root_task_inertia(const model::Chain<model::DoubleQuantities, 6>& chain,
                                                 const std::array<double, 6>& q);
 
-// The model hash (tables::model_hash) of the scenario's robots as the controller holds them.
-std::uint64_t scenario_model_hash(const planner::PlanScenario& scenario);
 // FNV-1a of the scenario file's bytes.
 std::uint64_t file_hash(const std::string& file);
 

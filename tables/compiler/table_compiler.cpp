@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "firmware/num/fixed_host.hpp"
+#include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
-#include "planner_host/planner/plan.hpp"
+#include "planner_host/planner/plan_dir.hpp"
 #include "tables/reader/table_interpolator.hpp"
 
 namespace cograsp::tables {
@@ -179,20 +178,14 @@ CompileResult compile_plan_directory(const std::string& dir, const Tolerances& t
   const planner::PlanScenario scenario(plan.scenario_file());
   if (progress) progress("tool motion at " + std::to_string(plan.trajectory.samples()) + " samples");
   const PlanSignals signals = plan_signals(plan, scenario);
-  const TableIdentity id{scenario_model_hash(scenario), file_hash(plan.scenario_file())};
+  const TableIdentity id{scenario.model_hash(), file_hash(plan.scenario_file())};
   if (progress) progress("choosing knot spacing and degree");
   CompileResult r = compile_table(signals, id, tol);
   const std::string bin(r.table.begin(), r.table.end());
-  planner::write_file_atomically(dir + "/table.bin", bin);
-  planner::write_file_atomically(dir + "/table.cpp", table_source(r.table, plan.scenario_file()));
+  io::write_file_atomically(dir + "/table.bin", bin);
+  io::write_file_atomically(dir + "/table.cpp", table_source(r.table, plan.scenario_file()));
   r.report += "model hash " + hex64(id.model_hash) + ", scenario hash " + hex64(id.scenario_hash) + "\n";
   return r;
-}
-
-std::vector<std::uint8_t> read_table_file(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw io::input_error(file, 0, "", "cannot open");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 namespace {
@@ -213,7 +206,7 @@ std::string describe_header(const TableHeader& h) {
 }  // namespace
 
 TableCheck inspect_table(const std::string& file) {
-  const std::vector<std::uint8_t> t = read_table_file(file);
+  const std::vector<std::uint8_t> t = io::read_bytes(file);
   TableHeader h;
   const TableError e = parse_table(t.data(), t.size(), h);
   TableCheck c;
@@ -250,7 +243,7 @@ TableCheck inspect_table(const std::string& file) {
 }
 
 TableCheck verify_table(const std::string& file, const std::string& plan_dir, const Tolerances& tol) {
-  const std::vector<std::uint8_t> t = read_table_file(file);
+  const std::vector<std::uint8_t> t = io::read_bytes(file);
   TableHeader h;
   TableCheck c;
   const TableError e = parse_table(t.data(), t.size(), h);
@@ -265,7 +258,7 @@ TableCheck verify_table(const std::string& file, const std::string& plan_dir, co
   }
   const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir);
   const planner::PlanScenario scenario(plan.scenario_file());
-  const std::uint64_t model = scenario_model_hash(scenario);
+  const std::uint64_t model = scenario.model_hash();
   if (model != h.model_hash) {
     c.report += "FAIL: " + std::string(describe(TableError::model_mismatch)) + ": table " + hex64(h.model_hash) +
                 ", scenario " + plan.scenario_file() + " " + hex64(model) + "\n";

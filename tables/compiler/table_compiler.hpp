@@ -64,7 +64,6 @@ struct TableCheck {
   bool passed = false;
   std::string report;
 };
-std::vector<std::uint8_t> read_table_file(const std::string& file);  // throws io::InputError
 TableCheck inspect_table(const std::string& file);
 // Integrity, and with a plan directory: model and scenario hashes and the interpolation error.
 TableCheck verify_table(const std::string& file, const std::string& plan_dir, const Tolerances& tol);

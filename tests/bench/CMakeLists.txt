@@ -6,4 +6,4 @@ target_link_libraries(planner_bench PRIVATE cograsp_planner cograsp_test_support
 add_executable(table_bench table_bench.cpp)
 target_link_libraries(table_bench PRIVATE cograsp_table_compiler cograsp_test_support benchmark::benchmark cograsp_warnings)
 add_executable(controller_bench controller_bench.cpp)
-target_link_libraries(controller_bench PRIVATE cograsp_controller_setup cograsp_test_support benchmark::benchmark cograsp_warnings)
+target_link_libraries(controller_bench PRIVATE cograsp_controller_setup cograsp_table_compiler cograsp_test_support benchmark::benchmark cograsp_warnings)

@@ -13,6 +13,7 @@
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/control/controller_setup.hpp"
+#include "planner_host/io/files.hpp"
 #include "tables/compiler/table_compiler.hpp"
 
 namespace cograsp::test {
@@ -88,7 +89,7 @@ struct ControlReplay {
         scenario(plan.scenario_file()),
         double_config(control_setup::double_config(scenario)),
         fixed_config(control_setup::fixed_config(double_config)),
-        table(tables::read_table_file(dir + "/table.bin")) {
+        table(io::read_bytes(dir + "/table.bin")) {
     table_status = control::open_table(fixed_config, table.data(), table.size(), view);
     if (table_status == tables::TableError::ok) {
       interpolator = std::make_unique<tables::TableInterpolator>(view);

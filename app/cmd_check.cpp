@@ -1,7 +1,7 @@
 #include <iostream>
 #include <memory>
 
-#include "planner_host/cli/commands.hpp"
+#include "app/commands.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/check_report.hpp"
 

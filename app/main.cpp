@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "planner_host/cli/commands.hpp"
+#include "app/commands.hpp"
 #include "planner_host/io/input_error.hpp"
 
 int main(int argc, char** argv) {

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "app/commands.hpp"
 #include "hal/can/sim_drive_node.hpp"
 #include "hal/can/sim_ft_node.hpp"
 #include "hal/can/socketcan_bus.hpp"
-#include "planner_host/cli/commands.hpp"
 #include "planner_host/io/input_error.hpp"
 
 namespace cograsp::cli {

@@ -2,7 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "planner_host/cli/commands.hpp"
+#include "app/commands.hpp"
+#include "app/plots.hpp"
 #include "planner_host/planner/plan.hpp"
 
 namespace cograsp::cli {
@@ -31,7 +32,7 @@ void add_plan_command(CLI::App& app, Commands& commands) {
       try {
         const planner::PlanResult r = planner::make_plan(*task, o->plan);
         const auto plan = planner::write_plan(o->out, *task, r, o->plan);
-        if (o->plots && !planner::write_plan_plots(o->out)) std::cerr << "plan: warning: plots not written\n";
+        if (o->plots && !write_plan_plots(o->out)) std::cerr << "plan: warning: plots not written\n";
         std::printf(
             "%s: t_e = %.4f s (DP3), second-order bound %.4f s, jerk limits cost %.1f %%; DP3 %.3f s, %ld transitions "
             "-> %s\n",

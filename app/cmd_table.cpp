@@ -1,7 +1,7 @@
 #include <iostream>
 #include <memory>
 
-#include "planner_host/cli/commands.hpp"
+#include "app/commands.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "tables/compiler/table_compiler.hpp"
 

@@ -1,7 +1,8 @@
 #include <iostream>
 #include <memory>
 
-#include "planner_host/cli/commands.hpp"
+#include "app/commands.hpp"
+#include "app/plots.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "sim/bench/sil_bench.hpp"
 
@@ -41,7 +42,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       try {
         const sim::SilResult r = sim::run_sil(plan, opt);
         sim::write_sil(o->out, r);
-        if (o->plots && !sim::write_sil_plots(o->out)) std::cerr << "sil: warning: no plots (python3-matplotlib?)\n";
+        if (o->plots && !write_sil_plots(o->out)) std::cerr << "sil: warning: no plots (python3-matplotlib?)\n";
         std::cout << r.summary.dump(2) << "\n-> " << o->out << "/sil.csv, " << o->out << "/summary.json\n";
         return r.held ? 0 : 1;
       } catch (const io::InputError&) {

@@ -1,0 +1,36 @@
+#include "planner_host/planner/segment_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cograsp::planner {
+
+bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool jerk) {
+  const double h = p.h();
+  const int last = n * p.N_ch;
+  for (int c = last; c >= 1; --c) {  // the end first: most segments fail there
+    const ZState zs = seg.at(c * h / p.N_ch);
+    if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
+    if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
+  }
+  // The jerk (with the terms in ṡ and s̈ of a curved path) is largest at a junction, which may lie
+  // between checkpoints: both sides of it, with the nearest checkpoint's coefficients.
+  const double s1 = seg.junction();
+  if (s1 > 0 && s1 < seg.length()) {
+    const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
+    for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
+      const ZState zs = seg.at(side);
+      if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
+    }
+  }
+  if (jerk && seg.shape() != Segment::Shape::polynomial) {
+    const bool at_end = seg.shape() == Segment::Shape::stop;
+    const Sample& x = p.samples[k * p.N_ch + (at_end ? last : 0)];
+    const double sj = std::abs(seg.path_jerk(at_end ? seg.length() : 0.0));
+    for (int j = 0; j < p.n_joints; ++j)
+      if (std::abs(x.joints[j].dq) * sj > p.limits[j].jerk) return false;
+  }
+  return true;
+}
+
+}  // namespace cograsp::planner

@@ -1,5 +1,7 @@
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/plots.hpp"
@@ -15,6 +17,8 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     double geometric_error = -1;
     bool plots = true;
     bool record = false;
+    double friction = -1, mass = -1;
+    std::vector<double> drive_fault;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -27,6 +31,15 @@ void add_sil_command(CLI::App& app, Commands& commands) {
                   "Metres the simulated robots are off their model (bases; joints by a tenth); "
                   "default: the scenario's sil.geometric_error_m")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--friction", o->friction,
+                  "What if: the contacts' own friction coefficient (default: the scenario's, without the "
+                  "planner's safety factor)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--object-mass", o->mass, "What if: the object's mass in kg, its inertia scaled with it")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--drive-fault", o->drive_fault,
+                  "What if: drive ROBOT JOINT (1-based) reports a fault from T seconds of simulated time on")
+      ->expected(3);
   cmd->add_flag("!--no-plots", o->plots, "Skip sil.png");
   cmd->add_flag("--record", o->record,
                 "Also write replay.bin: the controller's configuration, inputs and outputs of every cycle "
@@ -38,6 +51,17 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       opt.hold_s = o->hold;
       opt.geometric_error_m = o->geometric_error;
       opt.record_replay = o->record;
+      if (o->friction >= 0) opt.friction_coefficient = o->friction;
+      if (o->mass > 0) opt.object_mass_kg = o->mass;
+      if (!o->drive_fault.empty()) {
+        const auto& f = o->drive_fault;
+        if (f[0] != 1 && f[0] != 2) throw io::input_error("--drive-fault", 0, "ROBOT", "must be 1 or 2");
+        if (f[1] < 1 || f[1] > 6 || f[1] != std::floor(f[1]))
+          throw io::input_error("--drive-fault", 0, "JOINT", "must be a joint 1 to 6");
+        if (!(f[2] >= 0)) throw io::input_error("--drive-fault", 0, "T", "must be a time >= 0 s");
+        opt.drive_fault = {static_cast<int>(f[0]) - 1, static_cast<int>(f[1]) - 1, f[2]};
+      }
+      planner::require_plan_scenario(o->scenario, plan);
       opt.progress = [](const std::string& m) { std::cerr << "sil: " << m << '\n'; };
       try {
         const sim::SilResult r = sim::run_sil(plan, opt);

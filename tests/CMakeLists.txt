@@ -94,6 +94,15 @@ gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUE
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
              FIXTURES_REQUIRED "plan_moderate;table_moderate")
 
+# verify held against the moderate plan with one limit tightened at a time, and the model hash
+# against edited scenarios (the plan and its table made by the CLI tests' fixtures).
+add_executable(plan_checks_test unit/planner/verify_limits_test.cpp unit/tables/model_hash_test.cpp)
+target_link_libraries(plan_checks_test PRIVATE cograsp_planner cograsp_table_compiler cograsp_controller_setup
+                      cograsp_test_support GTest::gtest_main cograsp_warnings)
+gtest_discover_tests(plan_checks_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
+  PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
+             FIXTURES_REQUIRED "plan_moderate;table_moderate")
+
 # The CAN HAL end to end on a real Linux CAN stack: a qemu-x86_64 guest with Debian's kernel (this
 # machine's own kernel has no CAN). In the release tree only: once is enough.
 if(NOT COGRASP_SANITIZE)

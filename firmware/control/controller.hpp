@@ -120,8 +120,9 @@ class Controller {
     }
   }
 
-  // Faults first (the first latched wins), then the transitions; mode_cycles_ is the index of this
-  // cycle within the current mode (0 on a mode's first cycle).
+  // Faults first (the first latched is recorded, the most severe reaction rules), then the
+  // transitions; mode_cycles_ is the index of this cycle within the current mode (0 on a mode's
+  // first cycle).
   void supervise(const CycleInputs<P>& in) {
     const SupervisorConfig<P>& sc = config_->supervisor;
     mode_cycles_ = mode_cycles_ == UINT32_MAX ? 0 : mode_cycles_ + 1;
@@ -258,12 +259,15 @@ class Controller {
     settled_cycles_ = 0;
   }
 
-  // The first fault wins and stays; its reaction decides the mode.
-  void latch(Fault f, int robot, int channel) {
-    if (fault_.fault != Fault::none) return;
-    fault_ = {f, cycle_, static_cast<std::uint8_t>(robot), static_cast<std::uint8_t>(channel), 0};
-    mode_ = reaction(f);
-    mode_cycles_ = 0;
+  // The first fault's record stays latched; the reaction escalates to the most severe one seen (a
+  // drive fault while holding stops the drives), never back. Out of line: a cycle without a fault
+  // only tests the conditions.
+  [[gnu::noinline, gnu::cold]] void latch(Fault f, int robot, int channel) {
+    if (fault_.fault == Fault::none)
+      fault_ = {f, cycle_, static_cast<std::uint8_t>(robot), static_cast<std::uint8_t>(channel), 0};
+    const Mode m = more_severe(mode_, reaction(f));
+    mode_cycles_ = m == mode_ ? mode_cycles_ : 0;
+    mode_ = m;
   }
 
   static std::uint32_t saturating_increment(std::uint32_t x) { return x == UINT32_MAX ? x : x + 1; }

@@ -42,6 +42,15 @@ constexpr Mode reaction(Fault f) {
                                                                                               : Mode::fault_hold;
 }
 
+// How severe a mode is as a fault's reaction: running modes 0, holding 1, quick stop 2, refused 3.
+// A later fault may make the reaction more severe, never less.
+constexpr int severity(Mode m) {
+  return m == Mode::refused ? 3 : m == Mode::quick_stop ? 2 : m == Mode::fault_hold ? 1 : 0;
+}
+constexpr Mode more_severe(Mode now, Mode reaction) {
+  return severity(reaction) > severity(now) ? reaction : now;
+}
+
 struct FaultRecord {
   Fault fault = Fault::none;
   std::uint32_t cycle = 0;       // controller cycle at which it was latched

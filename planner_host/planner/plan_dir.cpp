@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
 
@@ -98,6 +99,13 @@ PlanDirectory read_plan_directory(const std::string& dir) {
   }
   d.trajectory = read_trajectory(dir + "/trajectory.csv");
   return d;
+}
+
+void require_plan_scenario(const std::string& scenario_file, const PlanDirectory& plan) {
+  if (io::read_bytes(scenario_file) != io::read_bytes(plan.scenario_file()))
+    throw io::input_error(
+        scenario_file, 0, "",
+        "is not the scenario the plan was made for (" + plan.dir + "/plan.json names " + plan.scenario_file() + ")");
 }
 
 }  // namespace cograsp::planner

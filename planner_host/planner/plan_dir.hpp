@@ -63,4 +63,8 @@ struct PlanDirectory {
 // Reads plan.json and trajectory.csv of `dir`; throws io::InputError.
 PlanDirectory read_plan_directory(const std::string& dir);
 
+// Throws io::InputError naming `scenario_file` unless it holds the same bytes as the scenario the
+// plan was made for: a tool that takes both must not run one plan against another scenario.
+void require_plan_scenario(const std::string& scenario_file, const PlanDirectory& plan);
+
 }  // namespace cograsp::planner

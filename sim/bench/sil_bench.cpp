@@ -180,6 +180,24 @@ std::array<std::array<double, 6>, 2> joint_torques(const Plant& plant, const Dev
   return tau;
 }
 
+// The what-if variations of SilOptions, checked.
+void vary(PlantSetup& setup, const SilOptions& opt) {
+  if (opt.friction_coefficient) {
+    if (!(*opt.friction_coefficient >= 0)) throw std::invalid_argument("sil: the friction coefficient must be >= 0");
+    setup.contact.friction.mu = *opt.friction_coefficient;
+  }
+  if (opt.object_mass_kg) {
+    if (!(*opt.object_mass_kg > 0)) throw std::invalid_argument("sil: the object's mass must be > 0 kg");
+    const double ratio = *opt.object_mass_kg / setup.object.mass_kg;
+    for (auto& row : setup.object.inertia_kg_m2.m)
+      for (double& x : row) x *= ratio;
+    setup.object.mass_kg = *opt.object_mass_kg;
+  }
+  const SilOptions::DriveFault& f = opt.drive_fault;
+  if (f.robot >= 0 && (f.robot > 1 || f.joint < 0 || f.joint > 5 || !(f.at_s >= 0)))
+    throw std::invalid_argument("sil: an injected drive fault needs robot 1 or 2, joint 1 to 6 and a time >= 0");
+}
+
 bool finished(control::Mode mode) {
   return mode == control::Mode::fault_hold || mode == control::Mode::quick_stop || mode == control::Mode::refused;
 }
@@ -204,6 +222,12 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   run.period_s = cut.config().period_us * 1e-6;
   PlantSetup setup = plant_setup(scenario);
   perturb(setup, run.geometric_error_m);
+  vary(setup, opt);
+  run.friction_coefficient = setup.contact.friction.mu, run.object_mass_kg = setup.object.mass_kg;
+  const SilOptions::DriveFault& fault = opt.drive_fault;
+  if (fault.robot >= 0)
+    run.injected_drive_fault = "robot " + std::to_string(fault.robot + 1) + " joint " +
+                               std::to_string(fault.joint + 1) + " from t = " + std::to_string(fault.at_s) + " s";
   Plant plant(setup);
   plant.set_object_supported(true);
   Integrator integ(plant, initial_state(setup, scenario, cut.table()));
@@ -221,6 +245,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::uint32_t n = 0; integ.time() < opt.time_limit_s; ++n) {
     const double* y = integ.state();
+    if (fault.robot >= 0 && integ.time() >= fault.at_s) devices.drives[fault.robot][fault.joint].fault = true;
     for (int r = 0; r < 2; ++r) {
       sample_encoders(plant, r, y, sensors.encoder_counts_per_rev, devices.drives[r]);
       ft.sample(plant, r, y, n, devices.ft[r]);

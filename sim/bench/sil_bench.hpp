@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,14 @@ struct SilOptions {
   // perturb); negative: the scenario's sil.geometric_error_m. The paper's robots were off by up
   // to 10 mm.
   double geometric_error_m = -1;
-  SensorSettings sensors;      // the F/T noise comes from the scenario's sil section
+  SensorSettings sensors;  // the F/T noise comes from the scenario's sil section
+  // What-if variations of the plant against the plan's scenario (none when unset).
+  std::optional<double> friction_coefficient;  // the contacts' own μ
+  std::optional<double> object_mass_kg;        // the inertia scales with it (the same box, denser)
+  struct DriveFault {
+    int robot = -1, joint = -1;  // robot < 0: none
+    double at_s = 0;             // simulated time from which the drive reports a fault
+  } drive_fault;
   bool record_replay = false;  // keep the controller's inputs and outputs (SilResult::replay)
   std::function<void(const std::string&)> progress;
 };

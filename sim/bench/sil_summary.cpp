@@ -68,7 +68,11 @@ nlohmann::json summarize(const std::vector<SilSample>& samples, const scenario::
                             {"rhs_evaluations", integ.rhs_evaluations()},
                             {"cvode_steps", integ.steps()},
                             {"cvode_factorizations", integ.setups()},
-                            {"contact_events", contact_events}};
+                            {"contact_events", contact_events},
+                            {"plant",
+                             {{"friction_coefficient", run.friction_coefficient},
+                              {"object_mass_kg", run.object_mass_kg},
+                              {"injected_drive_fault", run.injected_drive_fault}}}};
   held = run.released && !dropped && forces.slip_max_m < slip_threshold && f.fault == control::Fault::none &&
          controller.mode() == control::Mode::hold_end;
   summary["grasp_held"] = held;

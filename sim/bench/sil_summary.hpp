@@ -18,6 +18,8 @@ struct RunFacts {
   double period_s = 0;
   double geometric_error_m = 0;
   double wall_s = 0;
+  double friction_coefficient = 0, object_mass_kg = 0;  // the plant's
+  std::string injected_drive_fault;                     // empty: none
 };
 
 // The summary (summary.json) and whether the grasp held: released, no drop (contact lost or the

@@ -113,6 +113,28 @@ cograsp_cli_test(sil_without_table EXIT 2 OUTPUT "table.bin: cannot open"
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_none)
 set_tests_properties(cli.sil_without_table PROPERTIES FIXTURES_REQUIRED plan_nojerk)
+# ... and exit 1 where it cannot hold, with the reason in the summary: a slippery contact, an object
+# too heavy for the band (12 kg: 2 μ f_N < m g at the band's top), a drive that faults mid-motion.
+set(moderate ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml)
+set(sil_fails slippery_contact "--friction|0.05" "\"dropped\": true.*\"grasp_held\": false"
+              object_too_heavy "--object-mass|12" "\"dropped\": true.*\"grasp_held\": false"
+              drive_fault_mid_motion "--drive-fault|2|3|0.3"
+              "\"fault\": \"drive fault\".*\"final_mode\": \"quick_stop\".*\"grasp_held\": false")
+while(sil_fails)
+  list(POP_FRONT sil_fails name what expected)
+  cograsp_cli_test(sil_${name} EXIT 1 OUTPUT "${expected}"
+                   ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/sil_${name} ${what} --no-plots)
+  set_tests_properties(cli.sil_${name} PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
+endwhile()
+cograsp_cli_test(sil_other_scenario EXIT 2 OUTPUT "slippery.yaml: is not the scenario the plan was made for"
+                 ARGS sil ${data}/slippery.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_other --no-plots)
+cograsp_cli_test(sil_drive_fault_no_such_joint EXIT 2 OUTPUT "--drive-fault: JOINT: must be a joint 1 to 6"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_other --drive-fault 1 7 0.3 --no-plots)
+set_tests_properties(cli.sil_other_scenario cli.sil_drive_fault_no_such_joint
+                     PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 # The fast plan on robots 10 mm off their model (the paper's uncalibrated robots): the grasp holds
 # but the normal force leaves the 80…120 N band (issue 8; the summary says by how much and how long).
 cograsp_cli_test(sil_paper_fast_geometric_error EXIT 0

@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "firmware/app/control_cycle.hpp"
 #include "tests/support/control_replay.hpp"
@@ -247,12 +249,138 @@ TEST_F(Supervisor, SingularJacobianHolds) {
   expect(Mode::fault_hold, Fault::singular);
 }
 
-TEST_F(Supervisor, TheFirstFaultStaysLatched) {
-  run_until(Mode::follow, 10);
-  inject([](auto& in) { in.timing.overrun = true; });
-  inject([](auto& in) { in.drives[0][0].status = hal::DriveStatus::fault; });
-  EXPECT_EQ(controller_->fault().fault, Fault::cycle_overrun);
-  EXPECT_EQ(controller_->mode(), Mode::fault_hold);
+// A threshold at its edge: one fresh run gets `inside` for a cycle and must not fault, another gets
+// `outside` and must latch `fault` in that very cycle.
+struct Edge {
+  Mode mode;  // where the edge is probed, after 20 nominal cycles there
+  std::function<void(control::FixedCycleInputs&)> inside, outside;
+  Fault fault;
+  int robot, channel;
+};
+
+class SupervisorEdges : public Supervisor {
+ protected:
+  void probe(const Edge& e) {
+    for (const bool out : {false, true}) {
+      controller_ = std::make_unique<control::FixedController>(config_, *replay_->interpolator);
+      controller_->boot(tables::TableError::ok);
+      run_until(e.mode, 20);
+      inject(out ? e.outside : e.inside);
+      if (out) {
+        expect(control::reaction(e.fault), e.fault, e.robot, e.channel);
+      } else {
+        EXPECT_EQ(controller_->fault().fault, Fault::none) << control::describe(controller_->fault().fault);
+        EXPECT_EQ(controller_->mode(), e.mode);
+      }
+    }
+  }
+  // The F/T force along x that the controller reads as normal force f_N (the tare took 1.5 N of
+  // bias from the replay's sensor).
+  static FixedForce reads_as_normal_force(double f_N) { return num::to_fixed_as<FixedForce>(1.5 + f_N); }
+};
+
+TEST_F(SupervisorEdges, GraspForceBandLow) {
+  const double lo = num::to_double(config_.supervisor.grasp_force_min);
+  probe({Mode::follow, [&](auto& in) { in.ft[0].force.x = reads_as_normal_force(lo + 0.01); },
+         [&](auto& in) { in.ft[0].force.x = reads_as_normal_force(lo - 0.01); }, Fault::grasp_force_low, 0, 0});
+}
+
+TEST_F(SupervisorEdges, GraspForceBandHigh) {
+  const double hi = num::to_double(config_.supervisor.grasp_force_max);
+  probe({Mode::follow, [&](auto& in) { in.ft[1].force.x = reads_as_normal_force(hi - 0.01); },
+         [&](auto& in) { in.ft[1].force.x = reads_as_normal_force(hi + 0.01); }, Fault::grasp_force_high, 1, 0});
+}
+
+TEST_F(SupervisorEdges, FollowingError) {
+  const double G = 1 / replay_->double_config.robots[1].inverse_gear[3];
+  const double limit = replay_->double_config.supervisor.following_error_limit;
+  auto off_by = [&](double e) {
+    return [this, G, e](control::FixedCycleInputs& in) {
+      const double q = num::to_double(controller_->robot(1).admittance.q_c[3]);
+      in.drives[1][3].position = num::to_fixed_as<hal::FixedFormats::MotorAngle>((q - e) * G);
+    };
+  };
+  probe({Mode::follow, off_by(0.99 * limit), off_by(1.01 * limit), Fault::following_error, 1, 3});
+}
+
+TEST_F(SupervisorEdges, ForceSensorRange) {
+  const double range = num::to_double(config_.supervisor.ft_force_range);
+  probe({Mode::follow, [&](auto& in) { in.ft[0].force.y = num::to_fixed_as<FixedForce>(-(range - 0.01)); },
+         [&](auto& in) { in.ft[0].force.y = num::to_fixed_as<FixedForce>(-range); }, Fault::ft_out_of_range, 0, 1});
+}
+
+TEST_F(SupervisorEdges, MomentSensorRange) {
+  const double range = num::to_double(config_.supervisor.ft_moment_range);
+  probe({Mode::press, [&](auto& in) { in.ft[1].moment.z = num::to_fixed_as<FixedMoment>(range - 0.001); },
+         [&](auto& in) { in.ft[1].moment.z = num::to_fixed_as<FixedMoment>(range); }, Fault::ft_out_of_range, 1, 5});
+}
+
+// A fault of either class, injected over the cycles it needs.
+struct Injection {
+  const char* name;
+  Fault fault;
+  Mode reaction;
+  std::function<void(control::FixedCycleInputs&)> edit;
+  std::uint32_t cycles;
+};
+
+// Every drive of both robots: held (enabled, torque within half its limit) or quick-stopped.
+void expect_all_drives(const control::FixedCycleOutputs& out, const control::FixedControllerConfig& config, Mode mode,
+                       const std::string& what) {
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) {
+      const auto& d = out.drives[r][j];
+      if (mode == Mode::quick_stop) {
+        EXPECT_TRUE(d.quick_stop) << what << ", robot " << r << " joint " << j;
+        EXPECT_FALSE(d.enable) << what << ", robot " << r << " joint " << j;
+        EXPECT_EQ(d.torque.raw, 0) << what << ", robot " << r << " joint " << j;
+      } else {
+        const auto half = num::shift_down(config.robots[r].motor_torque_limit[j], 1);
+        EXPECT_FALSE(d.quick_stop) << what << ", robot " << r << " joint " << j;
+        EXPECT_TRUE(d.enable) << what << ", robot " << r << " joint " << j;
+        EXPECT_LE(d.torque, half) << what << ", robot " << r << " joint " << j;
+        EXPECT_GE(d.torque, -half) << what << ", robot " << r << " joint " << j;
+      }
+    }
+}
+
+// The first fault's record stays; the reaction is the most severe seen: a drive fault or timeout
+// while holding stops every drive, and a hold-class fault after a quick stop leaves it stopped.
+TEST_F(Supervisor, TheReactionEscalatesToTheMostSevereFaultSeenInEitherOrder) {
+  const std::vector<Injection> hold = {
+      {"F/T error", Fault::ft_error, Mode::fault_hold, [](auto& in) { in.ft[1].error = true; }, 1},
+      {"cycle overrun", Fault::cycle_overrun, Mode::fault_hold, [](auto& in) { in.timing.overrun = true; }, 1},
+      {"grasp force low", Fault::grasp_force_low, Mode::fault_hold,
+       [](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(1.5 + 5.0); }, 1},
+      {"following error", Fault::following_error, Mode::fault_hold,
+       [](auto& in) { in.drives[0][2].position = hal::FixedFormats::MotorAngle::from_raw(INT32_MAX); }, 1}};
+  const std::vector<Injection> stop = {
+      {"drive fault", Fault::drive_fault, Mode::quick_stop,
+       [](auto& in) { in.drives[1][5].status = hal::DriveStatus::fault; }, 1},
+      {"drive timeout", Fault::drive_timeout, Mode::quick_stop, [](auto& in) { in.drives[0][1].fresh = false; },
+       config_.supervisor.drive_timeout_cycles}};
+  for (const Injection& h : hold)
+    for (const Injection& q : stop)
+      for (const bool hold_first : {true, false}) {
+        const Injection& first = hold_first ? h : q;
+        const Injection& second = hold_first ? q : h;
+        const std::string what = std::string(first.name) + " then " + second.name;
+        controller_ = std::make_unique<control::FixedController>(config_, *replay_->interpolator);
+        controller_->boot(tables::TableError::ok);
+        run_until(Mode::follow, 10);
+        control::FixedCycleOutputs out{};
+        for (std::uint32_t n = 0; n < first.cycles; ++n) out = inject(first.edit);
+        ASSERT_EQ(controller_->mode(), first.reaction) << what;
+        ASSERT_EQ(controller_->fault().fault, first.fault) << what;
+        expect_all_drives(out, config_, first.reaction, what + ", after the first");
+        for (std::uint32_t n = 0; n < second.cycles; ++n) out = inject(second.edit);
+        EXPECT_EQ(controller_->mode(), Mode::quick_stop) << what;
+        EXPECT_EQ(controller_->fault().fault, first.fault) << what << ": the first record stays";
+        expect_all_drives(out, config_, Mode::quick_stop, what + ", after the second");
+        for (int n = 0; n < 3; ++n) out = step(replay_->inputs(*controller_));
+        EXPECT_EQ(controller_->mode(), Mode::quick_stop) << what << ": never back";
+        expect_all_drives(out, config_, Mode::quick_stop, what + ", later");
+      }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "planner_host/planner/plan.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scenario_edit.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -50,19 +51,16 @@ TEST(PaperPlan, BothScenariosPlanWithinTheLimitsAndFastIsFaster) {
   EXPECT_LT(fast.result.profile.duration_s, moderate.result.profile.duration_s);
   EXPECT_GE(moderate.result.profile.duration_s, moderate.result.bound.duration_s);
   EXPECT_GE(fast.result.profile.duration_s, fast.result.bound.duration_s);
+  // Regression bounds: 0.1 % above the t_e measured (0.34303 s, 0.25827 s; docs/planner.md).
+  EXPECT_LE(moderate.result.profile.duration_s, 0.34303 * 1.001);
+  EXPECT_LE(fast.result.profile.duration_s, 0.25827 * 1.001);
 }
 
 TEST(PaperPlan, AGraspFrictionCannotHoldIsInfeasibleAtRest) {
-  std::ifstream in(test::source_path("examples/paper_moderate.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::string robots = test::source_path("examples/robots/");
-  for (std::size_t pos; (pos = text.find(" robots/")) != std::string::npos;) text.replace(pos, 8, " " + robots);
-  const std::string from = "friction: {friction_angle_deg: 28, safety_factor: 0.9}";
-  text.replace(text.find(from), from.size(), "friction: {coefficient: 0.05}");  // μ f_N = 5 N < m g / 2
-  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_slippery.yaml").string();
-  std::ofstream(file) << text;
+  // μ f_N = 5 N < m g / 2
+  const std::string file = test::edited_scenario(
+      "examples/paper_moderate.yaml", "slippery",
+      {{"friction: {friction_angle_deg: 28, safety_factor: 0.9}", "friction: {coefficient: 0.05}"}});
   auto task = load_plan_task(file);
   try {
     make_plan(*task, PlanOptions{});

@@ -1,0 +1,170 @@
+// `verify` on the failing side, limit by limit: the moderate paper plan, its trajectory unchanged,
+// held against one limit made tighter until the plan uses 1.04 of it (velocity, acceleration, jerk,
+// torque with its speed curve, power in plan.json; the normal-force band on either side and the
+// friction coefficient in its scenario). Exactly that limit must fail, every other pass.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "planner_host/planner/plan_dir.hpp"
+#include "planner_host/planner/verify.hpp"
+#include "tests/support/scenario_edit.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+constexpr double kTarget = 1.04;  // the use of the tightened limit
+
+class VerifyLimits : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* d = std::getenv("COGRASP_PLAN_DIR");
+    if (!d) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+    source_ = d;
+    nominal_ = verify_plan(source_);
+    ASSERT_TRUE(nominal_.passed()) << format_verify_report(nominal_);
+  }
+
+  double use(const std::string& constraint) const {
+    for (const LimitUse& u : nominal_.uses)
+      if (u.constraint == constraint) return u.worst;
+    ADD_FAILURE() << "no constraint '" << constraint << "'";
+    return 0;
+  }
+
+  // A copy of the plan with plan.json edited (and its scenario replaced by `scenario` if given).
+  std::string edited(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
+                     const std::string& scenario = "") const {
+    const auto dir = std::filesystem::temp_directory_path() / ("cograsp_verify_" + name);
+    std::filesystem::create_directories(dir);
+    for (const char* f : {"trajectory.csv"}) {
+      std::filesystem::copy_file(source_ + "/" + f, dir / f, std::filesystem::copy_options::overwrite_existing);
+    }
+    nlohmann::json plan;
+    std::ifstream(source_ + "/plan.json") >> plan;
+    edit(plan);
+    if (!scenario.empty()) plan["scenario_file"] = scenario;
+    std::ofstream(dir / "plan.json") << plan.dump(2);
+    return dir.string();
+  }
+
+  // Exactly the constraints starting with `failing` fail, at about kTarget; all others pass.
+  void expect_only(const std::string& dir, const std::string& failing) const {
+    const VerifyReport r = verify_plan(dir);
+    EXPECT_FALSE(r.passed()) << format_verify_report(r);
+    int failed = 0;
+    for (const LimitUse& u : r.uses) {
+      const bool named = u.constraint.rfind(failing, 0) == 0;
+      if (u.worst > 1.01) {
+        ++failed;
+        EXPECT_TRUE(named) << u.constraint << " fails too (" << u.worst << ")";
+        EXPECT_NEAR(u.worst, kTarget, 0.01) << u.constraint;
+      }
+    }
+    EXPECT_GE(failed, 1) << "nothing fails";
+  }
+
+  // Index of robot 'left' joint_n's limits in plan.json.
+  static nlohmann::json& joint(nlohmann::json& plan, int j) { return plan["limits"]["joints"][j]; }
+
+  std::string source_;
+  VerifyReport nominal_;
+};
+
+// Each joint limit kind: the joint with the largest use of it, its limit scaled to make that kTarget.
+TEST_F(VerifyLimits, Velocity) {
+  const double u = use("velocity of robot 'left' joint_4");
+  expect_only(edited("velocity",
+                     [&](nlohmann::json& p) {
+                       joint(p, 3)["velocity_rad_s"] = joint(p, 3)["velocity_rad_s"].get<double>() * u / kTarget;
+                     }),
+              "velocity of robot 'left' joint_4");
+}
+
+TEST_F(VerifyLimits, Acceleration) {
+  const double u = use("acceleration of robot 'left' joint_4");
+  expect_only(edited("acceleration",
+                     [&](nlohmann::json& p) {
+                       joint(p, 3)["acceleration_rad_s2"] =
+                           joint(p, 3)["acceleration_rad_s2"].get<double>() * u / kTarget;
+                     }),
+              "acceleration of robot 'left' joint_4");
+}
+
+TEST_F(VerifyLimits, Jerk) {
+  const double u = use("jerk of robot 'left' joint_3");
+  expect_only(edited("jerk",
+                     [&](nlohmann::json& p) {
+                       joint(p, 2)["jerk_rad_s3"] = joint(p, 2)["jerk_rad_s3"].get<double>() * u / kTarget;
+                     }),
+              "jerk of robot 'left' joint_3");
+}
+
+// The whole speed-dependent curve scaled: the use is the torque over the curve at the joint's speed.
+TEST_F(VerifyLimits, TorqueUnderItsSpeedCurve) {
+  const double u = use("torque of robot 'left' joint_3");
+  expect_only(edited("torque",
+                     [&](nlohmann::json& p) {
+                       auto& t = joint(p, 2)["torque_N_m"];
+                       for (auto& x : t) x = x.get<double>() * u / kTarget;
+                     }),
+              "torque of robot 'left' joint_3");
+}
+
+TEST_F(VerifyLimits, Power) {
+  const double u = use("power of all robots");
+  expect_only(edited("power",
+                     [&](nlohmann::json& p) {
+                       auto& w = p["limits"]["power_W"];
+                       w = {w[0].get<double>() * u / kTarget, w[1].get<double>() * u / kTarget};
+                     }),
+              "power of all robots");
+}
+
+// The band [lo, hi] placed so that the plan's smallest (or largest) f_N, from trajectory.csv, uses
+// kTarget of the half band on its side and the other side stays well inside.
+class VerifyNormalForce : public VerifyLimits {
+ protected:
+  std::string band_scenario(const std::string& name, bool low) const {
+    const Trajectory csv = read_trajectory(source_ + "/trajectory.csv");
+    double fmin = INFINITY, fmax = -INFINITY;
+    for (const char* c : {"r1_fN", "r2_fN"})
+      for (const double f : csv.column(c)) fmin = std::min(fmin, f), fmax = std::max(fmax, f);
+    const double half = fmax - fmin;
+    const double mid = low ? fmin + kTarget * half : fmax - kTarget * half;
+    const std::string band =
+        "normal_force_N: {min: " + std::to_string(mid - half) + ", max: " + std::to_string(mid + half) + "}";
+    return test::edited_scenario("examples/paper_moderate.yaml", name, {{"normal_force_N: {min: 80, max: 120}", band}});
+  }
+};
+
+TEST_F(VerifyNormalForce, BelowItsBand) {
+  expect_only(edited(
+                  "normal_low", [](nlohmann::json&) {}, band_scenario("verify_normal_low", true)),
+              "normal force at the contact");
+}
+
+TEST_F(VerifyNormalForce, AboveItsBand) {
+  expect_only(edited(
+                  "normal_high", [](nlohmann::json&) {}, band_scenario("verify_normal_high", false)),
+              "normal force at the contact");
+}
+
+TEST_F(VerifyLimits, FrictionCone) {
+  const double u = use("friction cone at the contact of robot 'left'");
+  const double mu = 0.9 * std::tan(28 * M_PI / 180) * u / kTarget;
+  const std::string scenario = test::edited_scenario("examples/paper_moderate.yaml", "verify_cone",
+                                                     {{"friction: {friction_angle_deg: 28, safety_factor: 0.9}",
+                                                       "friction: {coefficient: " + std::to_string(mu) + "}"}});
+  expect_only(edited(
+                  "cone", [](nlohmann::json&) {}, scenario),
+              "friction cone at the contact of robot 'left'");
+}
+
+}  // namespace
+}  // namespace cograsp::planner

@@ -33,7 +33,7 @@ foreach(pair "m7;mps2-an500" "m4;mps2-an386" "m4-soft;mps2-an386")
   list(GET pair 1 machine)
   add_test(NAME qemu.arith_vectors_${core}
            COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:arith_vectors_host> -DQEMU=${COGRASP_QEMU_ARM} -DMACHINE=${machine}
-                   -DIMAGE=${COGRASP_FIRMWARE_DIR_${core}}/firmware/targets/arith_vectors.elf
+                   -DIMAGE=${COGRASP_FIRMWARE_DIR_${core}}/firmware/targets/arith_vectors.elf -DEXPECT_SETS=14
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_vectors.cmake)
   set_tests_properties(qemu.arith_vectors_${core} PROPERTIES LABELS qemu TIMEOUT 180)
 endforeach()
@@ -66,3 +66,9 @@ add_test(NAME budget.report_fails_over_limit
                  -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=budget: OVER: stack, worst path \\(B\\), CAN bus time"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 set_tests_properties(budget.report_fails_over_limit PROPERTIES LABELS qemu TIMEOUT 300)
+
+# The comparison itself on the failing side: two empty outputs are equal, and must not pass.
+add_test(NAME firmware.compare_vectors_refuses_empty_outputs
+         COMMAND ${CMAKE_COMMAND} -DHOST=/bin/true -DQEMU=/bin/true -DMACHINE=none -DIMAGE=none -DEXPECT_SETS=14
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_vectors.cmake)
+set_tests_properties(firmware.compare_vectors_refuses_empty_outputs PROPERTIES LABELS unit WILL_FAIL TRUE)

@@ -27,6 +27,10 @@ using namespace cograsp::hal::can;
 
 int failures = 0;
 
+// A frame the kernel defers to ksoftirqd in a guest on a loaded host arrives a cycle late (see
+// KernelRig::settle): events and feedback may be up to this many cycles later than on a bus.
+constexpr int kLateCycles = 2;
+
 void check(bool ok, const std::string& what) {
   std::printf("%s %s\n", ok ? "PASS" : "FAIL", what.c_str());
   failures += ok ? 0 : 1;
@@ -109,6 +113,7 @@ SimDriveParams node(std::uint8_t id) {
 
 void scenario(const std::string& interface, bool fd) {
   const std::string on = " (" + interface + (fd ? ", CAN FD)" : ", classic CAN)");
+  const std::string late = std::to_string(1 + kLateCycles) + " cycles";
   KernelRig r(interface, fd, {node(1), node(2), node(3)});
   check(r.run_until([&] { return r.master->state() == MasterState::operational; }, 2000),
         "boot-up and configuration" + on);
@@ -127,14 +132,24 @@ void scenario(const std::string& interface, bool fd) {
         "enable" + on);
   for (int n = 0; n < 200; ++n) r.cycle();
   bool torque = true, feedback = true;
+  std::string ages;
   for (int i = 0; i < 3; ++i) {
     torque = torque && std::abs(r.nodes[i]->applied_torque_N_m() - 0.25 * (i + 1)) < 1e-9;
+    // The feedback's age in cycles: two on a bus (sent in one cycle's SYNC, read in the next), a
+    // whole number of cycles more if frames were late.
     const double travel = r.nodes[i]->motor_velocity_rad_s() * r.cfg.cycle_us * 1e-6;
     const double lag = r.nodes[i]->motor_angle_rad() - cograsp::num::to_double(r.master->feedback(i).position);
-    feedback = feedback && r.master->feedback(i).fresh && std::abs(lag - 2 * travel) < 0.01 * travel + 1e-4;
+    const double age = lag / travel;
+    const long whole = std::lround(age);
+    ages.append(" ").append(std::to_string(age).substr(0, 5));
+    feedback = feedback && r.master->feedback(i).fresh && whole >= 2 && whole <= 2 + kLateCycles &&
+               std::abs(lag - whole * travel) < 0.01 * travel + 1e-4;
   }
   check(torque, "torque commands reach the drives" + on);
-  check(feedback, "position and velocity feedback every cycle" + on);
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for chained string operator+.
+  std::string what = "position and velocity feedback every cycle, 2 to ";
+  what.append(std::to_string(2 + kLateCycles)).append(" cycles old (were").append(ages).append(")").append(on);
+  check(feedback, what);
   r.ft->wrench[0] = 95.0, r.ft->wrench[5] = -0.75;
   const std::uint32_t before = r.ft_sample.counter;
   for (int n = 0; n < 5; ++n) r.cycle();
@@ -160,15 +175,15 @@ void scenario(const std::string& interface, bool fd) {
   Frame bad = fd ? tpdo_fd_frame(5, {}) : tpdo1_frame(5, {});
   bad.length = fd ? 8 : 5;
   intruder.send(bad);
-  m.cycle();
-  check(m.master->fault().fault == MasterFault::bad_frame, "a TPDO with the wrong DLC is a fault" + on);
+  check(m.run_until([&] { return m.master->fault().fault == MasterFault::bad_frame; }, 1 + kLateCycles),
+        std::string("a TPDO with the wrong DLC is a fault within ").append(late).append(on));
   KernelRig u(interface, fd, {node(6)});
   u.run_until([&] { return u.master->state() == MasterState::operational; }, 2000);
   Frame foreign;
   foreign.id = 0x321, foreign.length = 8;
   intruder.send(foreign);
-  u.cycle();
-  check(u.master->fault().fault == MasterFault::unexpected_frame, "an unknown COB-ID is a fault" + on);
+  check(u.run_until([&] { return u.master->fault().fault == MasterFault::unexpected_frame; }, 1 + kLateCycles),
+        std::string("an unknown COB-ID is a fault within ").append(late).append(on));
 
   SimDriveParams faulty = node(7);
   faulty.boot_in_fault = true;

@@ -1,7 +1,8 @@
 // The admittance law produces the admittance it promises: with an ideal position loop (the robot is
 // where q_c says), a step wrench along one contact-frame axis moves Δz along that axis as the
-// second-order system (6) with the controller's own m_i (38), d_i = 2 ξ_i sqrt(k_i m_i) and k_i does,
-// and leaves the other axes alone.
+// second-order system (6) with m_i = k_M / σ_i² (38), d_i = 2 ξ_i sqrt(k_i m_i) and k_i computed from
+// the scenario and the task inertia, not read back from the controller, and leaves the other axes
+// alone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,22 +40,28 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
   for (int i = 0; i < 3; ++i) ref.inverse_root_mass[i] = sigma[i], ref.inverse_root_inertia[i] = sigma[i + 3];
 
   const double dt = config.period;
+  const auto& adm = scenario.grasp()->admittance;
   for (int axis = 0; axis < 6; ++axis) {
+    // From the scenario and the task inertia alone (38): m = k_M Λ_ii = k_M / σ², d = 2 ξ √(k m).
+    const double k = adm.K_E[axis], m = adm.k_M / (sigma[axis] * sigma[axis]);
+    const double d = 2 * adm.xi[axis] * std::sqrt(k * m);
     AdmittanceState<P> s{};
     s.q_c = q0;
     model::ToolWrench<Q> h{};
     const double H = axis < 3 ? 10.0 : 0.5;  // N, N m
     (axis < 3 ? h.force[axis] : h.moment[axis - 3]) = H;
-    const double k = axis < 3 ? c.stiffness_linear[axis] : c.stiffness_angular[axis - 3];
     AdmittanceResult<P> a{};
-    double worst = 0, worst_discrete = 0, worst_other = 0, m = 0, d = 0;
+    double worst = 0, worst_discrete = 0, worst_other = 0;
     double x = 0, v = 0;  // the same semi-implicit Euler on the scalar equation
     int steps = 1;
     for (int n = 0; n <= steps; ++n) {
       admittance_step(c, ref, s, h, a);
       if (n == 0) {
-        m = 1 / (axis < 3 ? a.inverse_mass_linear[axis] : a.inverse_mass_angular[axis - 3]);
-        d = m * (axis < 3 ? a.damping_rate_linear[axis] : a.damping_rate_angular[axis - 3]);
+        // The controller's own 1/m and d/m agree with them.
+        const double inverse_m = axis < 3 ? a.inverse_mass_linear[axis] : a.inverse_mass_angular[axis - 3];
+        const double d_over_m = axis < 3 ? a.damping_rate_linear[axis] : a.damping_rate_angular[axis - 3];
+        EXPECT_NEAR(inverse_m * m, 1, 1e-12) << "axis " << axis;
+        EXPECT_NEAR(d_over_m * m / d, 1, 1e-12) << "axis " << axis;
         const double xi = d / (2 * std::sqrt(k * m)), slow = std::sqrt(k / m) * (xi - std::sqrt(xi * xi - 1));
         steps = static_cast<int>(12 / slow / dt);  // until the slow pole has decayed to e^-12
       }
@@ -68,17 +75,21 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
         if (o != axis) worst_other = std::max(worst_other, std::abs(z[o]));
       integrate(s, a.ddq_c, dt);
     }
-    std::printf(
-        "axis %d: m = %.4g, d = %.4g, k = %.4g: |Δz - scalar Euler| <= %.2e, |Δz - continuous| <= %.2e of the step\n",
-        axis + 1, m, d, k, worst_discrete / (H / k), worst / (H / k));
     const double settled = axis < 3 ? a.position_error[axis] : a.rotation_error[axis - 3];
+    std::printf(
+        "axis %d: m = %.4g, d = %.4g, k = %.4g: |Δz - scalar Euler| <= %.2e, |Δz - continuous| <= %.2e, settled "
+        "%.2e off, other axes %.2e (of the step)\n",
+        axis + 1, m, d, k, worst_discrete / (H / k), worst / (H / k), std::abs(settled / (H / k) - 1),
+        worst_other / (H / k));
     // Against the scalar recurrence: what is left is M_E changing as the pose moves and the
-    // frames turning. Against the continuous response: plus the discretisation, largest on the
-    // stiff wrist axes (fast pole times 400 µs up to 0.8).
-    EXPECT_LT(worst_discrete, 0.005 * H / k) << "axis " << axis << ", m = " << m << ", d = " << d;
+    // frames turning (measured up to 1.1e-6 of the step). Against the continuous response: plus
+    // the discretisation, largest on the stiff wrist axes (fast pole times 400 µs up to 0.8;
+    // measured up to 1.2e-2).
+    EXPECT_LT(worst_discrete, 1e-4 * H / k) << "axis " << axis << ", m = " << m << ", d = " << d;
     EXPECT_LT(worst, 0.02 * H / k) << "axis " << axis << ", m = " << m << ", d = " << d;
-    EXPECT_NEAR(settled, H / k, 1e-3 * H / k) << "axis " << axis;
-    EXPECT_LT(worst_other, 0.01 * H / k) << "axis " << axis << ": the other axes moved";
+    // Settled but for e^-12 of the slow pole (6.1e-6; measured 6.3e-6 to 6.8e-6).
+    EXPECT_NEAR(settled, H / k, 2e-5 * H / k) << "axis " << axis;
+    EXPECT_LT(worst_other, 1e-5 * H / k) << "axis " << axis << ": the other axes moved";  // measured <= 1.6e-6
   }
 }
 

@@ -97,10 +97,14 @@ TEST(FixedModel, MatchesDoubleOnRandomRacer3States) {
   RecordProperty("worst_position_m", std::to_string(w.position_m));
   RecordProperty("worst_orientation_rad", std::to_string(w.orientation_rad));
   RecordProperty("worst_jacobian", std::to_string(w.jacobian));
-  EXPECT_LE(w.position_m, 10e-6);
-  EXPECT_LE(w.orientation_rad, 1e-5);
-  EXPECT_LE(w.jacobian, 1e-5);
-  for (int j = 0; j < 6; ++j) EXPECT_LE(w.torque_fraction[j], 0.0005) << "joint " << j + 1;
+  // Measured: 1.1e-8 m (3 LSB of Q3.28), 4.3e-9 rad, 1.0e-8, J̇q̇ 2.7e-5 m/s² and 9.3e-6 rad/s²,
+  // torques up to 1.2e-6 of Table I; the bounds are under ten times that.
+  EXPECT_LE(w.position_m, 1e-7);
+  EXPECT_LE(w.orientation_rad, 4e-8);
+  EXPECT_LE(w.jacobian, 1e-7);
+  EXPECT_LE(w.jdot_linear, 2.5e-4);
+  EXPECT_LE(w.jdot_angular, 9e-5);
+  for (int j = 0; j < 6; ++j) EXPECT_LE(w.torque_fraction[j], 1e-5) << "joint " << j + 1;
 }
 
 // A joint about a principal axis ±e_k takes the short turn (kinematics.hpp); it must give what the

@@ -189,6 +189,75 @@ TEST(TableInterpolation, ReproducesPolynomialsAndKeepsTheHermiteBound) {
   }
 }
 
+// Output k of signal s, component c, of a reference, in double.
+double output(const RobotReference& r, int s, int k, int c) {
+  switch (s) {
+    case 0:
+      return k == 0 ? num::to_double(r.q[c]) : k == 1 ? num::to_double(r.dq[c]) : num::to_double(r.ddq[c]);
+    case 1:
+      return k == 0   ? num::to_double(r.position[c])
+             : k == 1 ? num::to_double(r.velocity[c])
+                      : num::to_double(r.acceleration[c]);
+    case 2:
+      return num::to_double(r.rotation.m[c / 3][c % 3]);
+    case 3:
+      return k == 0 ? num::to_double(r.angular_velocity[c]) : num::to_double(r.angular_acceleration[c]);
+    case 4:
+      return num::to_double(r.normal_force);
+    case 5:
+      return num::to_double(r.inverse_root_mass[c]);
+    default:
+      return num::to_double(r.inverse_root_inertia[c]);
+  }
+}
+
+// Every signal the controller reads (joints, tool position, rotation, angular velocity, normal force,
+// task inertia), both robots, at knot spacings 4 and 16 with and without the extra order: between
+// knots each output stays within the Hermite remainder bound of its own n = stored orders - k plus
+// the rounding of its format (a few LSB). The synthetic motion is x0 + A S(t/T) per component (the
+// angular velocity its rate), so max|f^(m)| is max|A| max|S^(m)| / T^m, zero beyond degree 7.
+TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
+  double max_S[9] = {};
+  for (int m = 0; m <= 8; ++m)
+    for (int i = 0; i <= 2000; ++i) max_S[m] = std::max(max_S[m], std::abs(test::smoothstep7(i / 2000.0, m)));
+  for (const int spacing : {4, 16})
+    for (const int extra : {0, 1}) {
+      const SmallTable t = small_table(2, true, {static_cast<std::uint32_t>(spacing), extra});
+      TableView v;
+      ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+      const TableInterpolator interp(v);
+      const double T = (t.signals.plan_samples - 1) * 400e-6, h = spacing * 400e-6;
+      double worst_ratio[kSignalsPerRobot] = {};
+      RobotReference ref[2];
+      for (std::uint32_t i = 0; i < t.signals.plan_samples; ++i) {
+        interp.at(i, ref);
+        for (int r = 0; r < 2; ++r)
+          for (int s = 0; s < kSignalsPerRobot; ++s) {
+            const SignalSpec& sp = kSignalSpecs[s];
+            const int K = stored_orders(sp, extra), rate = s == 3 ? 1 : 0;
+            for (int k = 0; k < sp.outputs; ++k)
+              for (int c = 0; c < sp.components; ++c) {
+                const double A = (s == 2 ? 0.3 : 1.0) * (0.5 + 0.1 * c + 0.05 * r);
+                const int n = K - k, m = k + 2 * n + rate;  // the derivative of S in the remainder
+                double f = 1;
+                for (int q = 2; q <= 2 * n; ++q) f *= q;
+                const double remainder = m > 7 ? 0.0 : A * max_S[m] / std::pow(T, m) * std::pow(h / 2, 2 * n) / f;
+                const double bound = remainder + 8 * std::ldexp(1.0, -sp.frac_bits[k]);
+                const double error = std::abs(output(ref[r], s, k, c) - t.signals.samples[i][r][s][k][c]);
+                ASSERT_LE(error, bound) << "signal " << s << " order " << k << " component " << c << " robot " << r
+                                        << " sample " << i << " spacing " << spacing << " extra " << extra;
+                worst_ratio[s] = std::max(worst_ratio[s], error / bound);
+              }
+          }
+      }
+      // Not only rounding: at spacing 16 the linear paths (f_N, σ) show their interpolation error.
+      if (spacing == 16) {
+        EXPECT_GT(worst_ratio[4], 0.2) << "normal force, extra " << extra;
+        EXPECT_GT(worst_ratio[5], 0.2) << "inverse root mass, extra " << extra;
+      }
+    }
+}
+
 // A knot at every sample (the paper plans' tables) reads the stored values; at a knot the Hermite
 // path gives exactly the same, so both paths agree bit for bit where they meet.
 TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {

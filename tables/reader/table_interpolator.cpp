@@ -72,17 +72,22 @@ void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeig
 }  // namespace
 
 TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
+  if (!view.is_open()) return;  // open checked spacing (1..64) and period (> 0)
   const TableHeader& hd = view.header();
   // h = spacing · period_us / 10^6 s as a 31-bit mantissa (once, outside the cycle).
   const std::uint64_t num = std::uint64_t{hd.knot_spacing} * hd.period_us, den = 1000000;
   int shift = 0;
-  while ((num << shift) < (den << 30)) ++shift;
+  for (int i = 0; i < 64 && (num << shift) < (den << 30); ++i) ++shift;
   h_ = {static_cast<std::int64_t>(((num << shift) + den / 2) / den), shift};
   for (std::uint32_t j = 0; j <= hd.knot_spacing && j <= kMaxKnotSpacing; ++j)
     tau_[j] = static_cast<std::int32_t>(((std::uint64_t{j} << 30) + hd.knot_spacing / 2) / hd.knot_spacing);
 }
 
 void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
+  if (!view_->is_open()) {  // a refused table: the zero reference (the choice is the table's)
+    for (int r = 0; r < kMaxRobots; ++r) out[r] = RobotReference{};
+    return;
+  }
   const TableHeader& hd = view_->header();
   const std::uint32_t s = std::min(sample, hd.sample_count - 1);
   const std::uint32_t knot = std::min(s / hd.knot_spacing, hd.knot_count - 2);

@@ -20,14 +20,15 @@ struct TimeStep {
 
 class TableInterpolator {
  public:
-  // Requires an open view that outlives the interpolator.
+  // The view must outlive the interpolator. A closed view (a refused table) gives the zero
+  // reference at every sample, in bounded time, so that a refused controller can still run.
   explicit TableInterpolator(const TableView& view);
 
   const TableView& view() const { return *view_; }
 
   std::uint32_t sample_count() const { return view_->header().sample_count; }
 
-  // out[r] for every robot r of the table.
+  // out[r] for every robot r of the table; of a closed view, kMaxRobots zero references.
   void at(std::uint32_t sample, RobotReference* out) const;
 
  private:

@@ -160,6 +160,14 @@ cograsp_cli_test(bus_budget_missing EXIT 2 OUTPUT "nothere.yaml: cannot open" AR
 # cograsp replay refuses what is not a recording, naming the file.
 cograsp_cli_test(replay_not_a_recording EXIT 2 OUTPUT "not_a_recording.bin: not a replay recording"
                  ARGS replay ${data}/not_a_recording.bin --table ${data}/not_a_recording.bin)
+# ... and replays a recording against a table the controller refuses to its end (it hung before):
+# every cycle differs from the recording, exit 1.
+if(COGRASP_CROSS)
+  cograsp_cli_test(replay_refused_table EXIT 1
+                   OUTPUT "refuses the table: .*replaying its refusal.*[1-9][0-9]* cycles, [1-9][0-9]* differ"
+                   ARGS replay ${PROJECT_BINARY_DIR}/replay/sil/replay.bin --table ${data}/not_a_recording.bin
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/replay_refused.txt)
+endif()
 # can-sim on this machine, whose kernel has no CAN: a clear error naming the interface, exit 2
 # (tests/vm runs the simulated nodes on a real CAN stack).
 cograsp_cli_test(can_sim_no_such_interface EXIT 2 OUTPUT "--interface nocan0: SocketCAN nocan0: "

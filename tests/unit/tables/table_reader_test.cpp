@@ -288,6 +288,29 @@ TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
   }
 }
 
+// A refused table (here truncated, so its header is never parsed) leaves the view closed; the
+// interpolator over it must still construct and answer at once, with the zero reference: a refused
+// controller keeps running its cycle on it (it hung in the constructor before).
+TEST(TableInterpolation, AClosedViewGivesTheZeroReference) {
+  SmallTable t = small_table(2, true, {16, 0});
+  t.bytes.resize(t.bytes.size() / 2);
+  TableView v;
+  ASSERT_NE(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+  ASSERT_FALSE(v.is_open());
+  const TableInterpolator interp(v);
+  EXPECT_EQ(interp.sample_count(), 0u);
+  for (const std::uint32_t sample : {0u, 1u, 1000u, 0xFFFFFFFFu}) {
+    RobotReference ref[kMaxRobots];
+    for (RobotReference& r : ref) r.q[0] = model::FixedQuantities::Angle::from_raw(12345);  // not zero before
+    interp.at(sample, ref);
+    for (const RobotReference& r : ref) {
+      for (int j = 0; j < 6; ++j) EXPECT_EQ(r.q[j].raw, 0);
+      EXPECT_EQ(r.normal_force.raw, 0);
+      EXPECT_EQ(r.rotation.m[0][0].raw, 0);
+    }
+  }
+}
+
 TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
   const SmallTable t = small_table(1, false, {16, 1});
   TableView v;

@@ -55,8 +55,7 @@ void add_can_sim_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--drives", o->drives, "Drive node ids, comma-separated (e.g. 1,2,3,4,5,6)");
   cmd->add_option("--ft", o->sensors, "F/T sensor node ids, comma-separated");
   cmd->add_flag("--fd", o->fd, "CAN FD frames (the interface must have MTU 72)");
-  cmd->add_option("--duration", o->duration, "Seconds to run (default: until interrupted)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", o->duration, "Seconds to run (default: until interrupted)")->check(non_negative());
   cmd->add_option("--cycle-us", o->cycle_us, "Node step period, microseconds")->check(CLI::Range(100u, 100000u));
   cmd->callback([&commands, o] {
     commands.action = [o] {

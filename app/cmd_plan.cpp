@@ -19,15 +19,22 @@ void add_plan_command(CLI::App& app, Commands& commands) {
       app.add_subcommand("plan", "Time-optimal jerk-limited motion (DP3) for a scenario, into a plan directory");
   cmd->add_option("SCENARIO", o->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--out", o->out, "Plan directory (plan.json, trajectory.csv, plots)")->required();
-  cmd->add_option("--N_s", o->plan.N_s, "Path grid points (default: the scenario's)");
-  cmd->add_option("--N_z", o->plan.N_z, "Values of z per grid point (default: the scenario's)");
-  cmd->add_option("--N_ch", o->plan.N_ch, "Checkpoints per segment (default: the scenario's)");
-  cmd->add_option("--threads", o->plan.threads, "Threads for DP3")->capture_default_str();
-  cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")->capture_default_str();
+  const scenario::GridLimits& g = scenario::kGrid;
+  cmd->add_option("--N_s", o->plan.N_s, "Path grid points (default: the scenario's)")
+      ->check(CLI::Range(g.N_s_min, g.N_s_max));
+  cmd->add_option("--N_z", o->plan.N_z, "Values of z per grid point (default: the scenario's)")
+      ->check(CLI::Range(g.N_z_min, g.N_z_max));
+  cmd->add_option("--N_ch", o->plan.N_ch, "Checkpoints per segment (default: the scenario's)")
+      ->check(CLI::Range(g.N_ch_min, g.N_ch_max));
+  cmd->add_option("--threads", o->plan.threads, "Threads for DP3")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")
+      ->capture_default_str()
+      ->check(positive());
   cmd->add_flag("!--no-plots", o->plots, "Skip the PNG plots");
   cmd->callback([&commands, o] {
     commands.action = [o] {
       o->plan.progress = [](const std::string& m) { std::cerr << "plan: " << m << '\n'; };
+      require_output_directory(o->out, {"plan.json", "trajectory.csv", "plan.png", "speed.png"}, {o->scenario});
       auto task = planner::load_plan_task(o->scenario);
       try {
         const planner::PlanResult r = planner::make_plan(*task, o->plan);

@@ -25,8 +25,9 @@ void add_replay_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--table", o->table, "The table the recording was made with (the plan's table.bin)")->required();
   cmd->add_option("--out", o->out, "Write the per-cycle lines here instead of stdout");
   cmd->add_option("--timing-cycles", o->timing_cycles,
-                  "Also time this many controller cycles (the recording over and over) and report median and max")
-      ->check(CLI::NonNegativeNumber);
+                  "Also time this many controller cycles (the recording over and over) and report median and max; "
+                  "at most 10^8 (0.4 GB of timings)")
+      ->check(CLI::Range(0L, 100000000L));
   cmd->add_option("--timing-json", o->timing_json, "Write the timing figures to this JSON file");
   cmd->callback([&commands, o] {
     commands.action = [o] {

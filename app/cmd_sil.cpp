@@ -26,17 +26,19 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   cmd->add_option("SCENARIO", o->scenario, "Scenario file (must be the plan's)")->required();
   cmd->add_option("--plan", o->plan, "Plan directory with table.bin (cograsp plan, cograsp table compile)")->required();
   cmd->add_option("--out", o->out, "Output directory: sil.csv, summary.json")->required();
-  cmd->add_option("--hold", o->hold, "Seconds simulated after the table's end")->capture_default_str();
+  cmd->add_option("--hold", o->hold, "Seconds simulated after the table's end")
+      ->capture_default_str()
+      ->check(non_negative());
   cmd->add_option("--geometric-error", o->geometric_error,
                   "Metres the simulated robots are off their model (bases; joints by a tenth); "
                   "default: the scenario's sil.geometric_error_m")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--friction", o->friction,
                   "What if: the contacts' own friction coefficient (default: the scenario's, without the "
                   "planner's safety factor)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--object-mass", o->mass, "What if: the object's mass in kg, its inertia scaled with it")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_option("--drive-fault", o->drive_fault,
                   "What if: drive ROBOT JOINT (1-based) reports a fault from T seconds of simulated time on")
       ->expected(3);
@@ -62,6 +64,9 @@ void add_sil_command(CLI::App& app, Commands& commands) {
         opt.drive_fault = {static_cast<int>(f[0]) - 1, static_cast<int>(f[1]) - 1, f[2]};
       }
       planner::require_plan_scenario(o->scenario, plan);
+      require_output_directory(
+          o->out, {"sil.csv", "summary.json", "replay.bin", "sil.png"},
+          {o->scenario, o->plan + "/plan.json", o->plan + "/trajectory.csv", o->plan + "/table.bin"});
       opt.progress = [](const std::string& m) { std::cerr << "sil: " << m << '\n'; };
       try {
         const sim::SilResult r = sim::run_sil(plan, opt);

@@ -24,13 +24,13 @@ struct TableOptions {
 void add_tolerances(CLI::App* cmd, TableOptions& o) {
   cmd->add_option("--position-tol", o.position, "Largest position error, rad and m (also rotation entries)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_option("--velocity-tol", o.velocity, "Largest velocity error, rad/s and m/s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_option("--acceleration-tol", o.acceleration, "Largest acceleration error, rad/s² and m/s²")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
 }
 
 // Errors of the table tools that are not input errors (no layout meets the tolerances, a value does

@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace cograsp::cli {
 
@@ -12,6 +15,36 @@ struct Commands {
   std::function<int()> action;
   int run() const { return action ? action() : 2; }
 };
+
+// Finite numbers in a range, with a message a user reads at a glance ("-1: must be a number >= 0").
+inline CLI::Validator finite_at_least(double lo, bool inclusive, double hi = 1e300) {
+  const std::string want = std::string(inclusive ? ">= " : "> ") + CLI::detail::to_string(lo);
+  return CLI::Validator(
+      [lo, hi, inclusive, want](std::string& text) -> std::string {
+        double x = 0;
+        std::size_t used = 0;
+        try {
+          x = std::stod(text, &used);
+        } catch (...) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(x) || x > hi || (inclusive ? !(x >= lo) : !(x > lo)))
+          return text + ": must be a finite number " + want;
+        return {};
+      },
+      "NUMBER " + want);
+}
+inline CLI::Validator non_negative() {
+  return finite_at_least(0, true);
+}
+inline CLI::Validator positive() {
+  return finite_at_least(0, false);
+}
+
+// An output directory a command may write `outputs` into: not an existing file, and none of the
+// outputs one of its `inputs` (a plan must not overwrite its own scenario). Throws io::InputError.
+void require_output_directory(const std::string& dir, const std::vector<std::string>& outputs,
+                              const std::vector<std::string>& inputs);
 
 void add_model_command(CLI::App& app, Commands& commands);
 void add_check_command(CLI::App& app, Commands& commands);

@@ -1,11 +1,12 @@
 // cograsp: the host command line. Each subcommand is a thin layer over a library function; no
-// algorithm lives here. Exit codes: 0 success, 1 a check failed, 2 bad input or usage.
+// algorithm lives here. Exit codes: 0 success, 1 a check failed, 2 bad input or usage, 3 no feasible
+// motion (plan), 70 an internal error (error_boundary.hpp).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 #include "app/commands.hpp"
-#include "planner_host/io/input_error.hpp"
+#include "app/error_boundary.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cograsp: time-optimal cooperative grasping with two robots (planner, tables, SIL bench)"};
@@ -27,10 +28,5 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  try {
-    return commands.run();
-  } catch (const cograsp::io::InputError& e) {
-    std::cerr << "cograsp: error: " << e.what() << '\n';
-    return 2;
-  }
+  return cograsp::cli::run_guarded([&] { return commands.run(); });
 }

@@ -1,18 +1,37 @@
 #include "planner_host/io/yaml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <utility>
 
 namespace cograsp::io {
 
 YamlNode YamlNode::load_file(const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw input_error(file, 0, "", "cannot open file");
+  // A directory, a FIFO or a device is no input file (reading a FIFO would wait for ever).
+  if (!std::filesystem::is_regular_file(status)) throw input_error(file, 0, "", "is not a regular file");
   std::ifstream probe(file);
   if (!probe) throw input_error(file, 0, "", "cannot open file");
   try {
-    return YamlNode(YAML::LoadFile(file), file, "");
+    YAML::Node root = YAML::LoadFile(file);
+    if (!root.IsDefined() || root.IsNull()) throw input_error(file, 0, "", "is empty (expected a YAML map)");
+    return YamlNode(root, file, "");
   } catch (const YAML::Exception& e) {
     throw input_error(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg);
+  } catch (const std::ios_base::failure& e) {
+    throw input_error(file, 0, "", std::string("cannot read: ") + e.what());
   }
+}
+
+std::string YamlNode::key_of(const YAML::Node& key) const {
+  if (!key.IsScalar()) {
+    const YAML::Mark m = key.Mark();
+    throw input_error(file_, m.is_null() ? line() : m.line + 1, path_, "a key must be a plain name, not a map or list");
+  }
+  return key.Scalar();
 }
 
 int YamlNode::line() const {
@@ -58,14 +77,22 @@ std::size_t YamlNode::size() const {
 std::vector<std::string> YamlNode::keys() const {
   expect_map();
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(key_of(kv.first));
   return out;
 }
 
 void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
   expect_map();
+  std::vector<std::pair<std::string, int>> seen;  // key, line
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_of(kv.first);
+    const YAML::Mark km = kv.first.Mark();
+    const int key_line = km.is_null() ? line() : km.line + 1;
+    for (const auto& [k, l] : seen)
+      if (k == key)
+        throw input_error(file_, key_line, path_.empty() ? key : path_ + "." + key,
+                          "given twice (first on line " + std::to_string(l) + ")");
+    seen.emplace_back(key, key_line);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (!known) {

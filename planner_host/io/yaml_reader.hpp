@@ -48,6 +48,7 @@ class YamlNode {
   InputError error(const std::string& message) const;
 
  private:
+  std::string key_of(const YAML::Node& key) const;  // a map's key: a scalar, else an error here
   YAML::Node node_;
   std::string file_;
   std::string path_;

@@ -487,4 +487,9 @@ Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options) {
   return Dp3(problem, options).solve();
 }
 
+std::size_t dp3_grid_bytes(int N_s, int N_z, const Dp3Options& options) {
+  const std::size_t bins = options.arrivals_per_node <= 1 ? 1 : 3;
+  return static_cast<std::size_t>(N_s) * static_cast<std::size_t>(N_z) * bins * sizeof(Node);
+}
+
 }  // namespace cograsp::planner

@@ -11,8 +11,23 @@
 namespace cograsp::planner {
 namespace {
 
+constexpr std::size_t kPlanMemoryBytes = std::size_t{4} << 30;
+constexpr double kMaxTrajectorySamples = 1e7;  // trajectory.csv of about 4 GB
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Refuses a grid whose problem and DP3 nodes would not fit in kPlanMemoryBytes, with the figure.
+void require_grid_fits(int N_s, int N_z, int N_ch, const Dp3Options& d) {
+  const std::size_t samples = static_cast<std::size_t>(N_s - 1) * static_cast<std::size_t>(N_ch) + 1;
+  const std::size_t bytes = samples * sizeof(Sample) + dp3_grid_bytes(N_s, N_z, d);
+  if (bytes > kPlanMemoryBytes) {
+    char m[200];
+    std::snprintf(m, sizeof m, "the grid N_s %d, N_z %d, N_ch %d needs about %.1f GB, more than the %.0f GB allowed",
+                  N_s, N_z, N_ch, bytes * 1e-9, kPlanMemoryBytes * 1e-9);
+    throw std::invalid_argument(m);
+  }
 }
 
 }  // namespace
@@ -20,6 +35,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   const scenario::PlannerSettings& st = task.settings();
   const int N_s = o.N_s ? o.N_s : st.N_s, N_z = o.N_z ? o.N_z : st.N_z, N_ch = o.N_ch ? o.N_ch : st.N_ch;
+  require_grid_fits(N_s, N_z, N_ch, Dp3Options{});
   PlanResult r;
   auto t0 = std::chrono::steady_clock::now();
   if (o.progress)
@@ -185,6 +201,13 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   const Problem& p = r.problem;
   const double period = task.settings().period_s;
   const nlohmann::json segments = segments_json(p, r.profile);
+  const double count = std::ceil(r.profile.duration_s / period);
+  if (!(count <= kMaxTrajectorySamples)) {
+    char m[200];
+    std::snprintf(m, sizeof m, "the motion takes %.6g s: %.3g samples of %.6g s, more than %.0e", r.profile.duration_s,
+                  count, period, kMaxTrajectorySamples);
+    throw std::invalid_argument(m);
+  }
   const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
   const Closeness close = write_trajectory(dir, task, p, samples);
   nlohmann::json plan;

@@ -70,9 +70,10 @@ double positive(const YamlNode& n) {
   return v;
 }
 
-int positive_int(const YamlNode& n, int min) {
+int positive_int(const YamlNode& n, int min, int max) {
   const int v = n.as_int();
-  if (v < min) throw n.error("must be an integer >= " + std::to_string(min));
+  if (v < min || v > max)
+    throw n.error("must be an integer from " + std::to_string(min) + " to " + std::to_string(max));
   return v;
 }
 
@@ -148,10 +149,14 @@ void read_planner(const YamlNode& root, PlannerSettings& s) {
   if (!root.has("planner")) return;
   const YamlNode p = root["planner"];
   p.expect_keys({"N_s", "N_z", "N_ch", "period_s", "condition_limit"});
-  if (p.has("N_s")) s.N_s = positive_int(p["N_s"], 4);
-  if (p.has("N_z")) s.N_z = positive_int(p["N_z"], 2);
-  if (p.has("N_ch")) s.N_ch = positive_int(p["N_ch"], 1);
-  if (p.has("period_s")) s.period_s = positive(p["period_s"]);
+  if (p.has("N_s")) s.N_s = positive_int(p["N_s"], kGrid.N_s_min, kGrid.N_s_max);
+  if (p.has("N_z")) s.N_z = positive_int(p["N_z"], kGrid.N_z_min, kGrid.N_z_max);
+  if (p.has("N_ch")) s.N_ch = positive_int(p["N_ch"], kGrid.N_ch_min, kGrid.N_ch_max);
+  if (p.has("period_s")) {
+    s.period_s = positive(p["period_s"]);
+    if (!(s.period_s >= kGrid.period_min_s && s.period_s <= kGrid.period_max_s))
+      throw p["period_s"].error("must be from 1e-5 s to 1 s (the controller's cycle)");
+  }
   if (p.has("condition_limit")) s.condition_limit = positive(p["condition_limit"]);
 }
 

@@ -16,7 +16,7 @@ Pose read_pose(const io::YamlNode& n);
 Vec6 read_vec6(const io::YamlNode& n);
 Vec6 read_positive6(const io::YamlNode& parent, const char* rad_key, const char* deg_key);  // deg converted
 double positive(const io::YamlNode& n);
-int positive_int(const io::YamlNode& n, int min);
+int positive_int(const io::YamlNode& n, int min, int max = 1 << 30);
 std::string path_beside(const io::YamlNode& n, const std::string& scenario_file);
 // A robot entry; `torque_required` false lets limits.torque_N_m be absent (no torque constraint).
 RobotSetup read_robot(const io::YamlNode& n, const std::string& file, bool torque_required = true);

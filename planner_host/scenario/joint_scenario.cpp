@@ -50,6 +50,12 @@ JointScenario load_joint_scenario(const std::string& file) {
       if (q[j] < l.lower_rad || q[j] > l.upper_rad)
         throw w.at(k).at(j).error("outside the range of " + s.robot.robot.joints[j].name);
     }
+    if (k > 0) {
+      double d2 = 0;
+      for (int j = 0; j < 6; ++j) d2 += (q[j] - s.waypoints_rad.back()[j]) * (q[j] - s.waypoints_rad.back()[j]);
+      if (!(std::sqrt(d2) >= 1e-6))  // the path's parameter runs along it: no length, no path
+        throw w.at(k).error("the same configuration as waypoint " + std::to_string(k - 1) + " (within 1 µrad)");
+    }
     s.waypoints_rad.push_back(q);
   }
   if (root.has("power_W")) {

@@ -90,6 +90,9 @@ ContactSpec read_contact(const YamlNode& n, const AdmittanceSettings& adm) {
   return c;
 }
 
+constexpr double kLargestCoordinate_m = 1000;  // a workcell, not a planet
+constexpr double kSmallestStep_m = 1e-6;       // between waypoints, position plus rotation length
+
 PathSpec read_path(const YamlNode& n) {
   n.expect_keys({"interpolation", "waypoints", "rotation_length_m_per_rad"});
   PathSpec p;
@@ -103,6 +106,19 @@ PathSpec read_path(const YamlNode& n) {
   w.expect_sequence(2);
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Pose pose = read_pose(w.at(k));
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(pose.origin[i]) <= kLargestCoordinate_m))
+        throw w.at(k).error("a position beyond " + std::to_string(static_cast<int>(kLargestCoordinate_m)) +
+                            " m from the world origin");
+    if (k > 0) {
+      // The path's parameter runs along the poses: two that coincide leave it no length to run.
+      const auto& prev = p.waypoints.back();
+      const Vec3 d = pose.origin - prev.position_m;
+      const double apart = std::sqrt(num::dot(d, d)) +
+                           p.rotation_length_m_per_rad * math::rotation_angle_between(prev.rotation, pose.rotation);
+      if (!(apart >= kSmallestStep_m))
+        throw w.at(k).error("the same pose as waypoint " + std::to_string(k - 1) + " (within 1 µm and 1 µrad)");
+    }
     p.waypoints.push_back({pose.origin, pose.rotation});
   }
   return p;

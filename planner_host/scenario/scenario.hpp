@@ -70,6 +70,16 @@ struct PathSpec {
   double rotation_length_m_per_rad = 0.1;  // weight of rotation in the chord-length parameterisation
 };
 
+// What a grid may be: DP3 keeps N_s x N_z x 3 arrivals of 72 bytes and the problem (N_s - 1) N_ch
+// samples of about 1 KB, so the largest grids need a few GB; the period is the controller's cycle.
+struct GridLimits {
+  int N_s_min = 4, N_s_max = 20000;
+  int N_z_min = 2, N_z_max = 100000;
+  int N_ch_min = 1, N_ch_max = 100;
+  double period_min_s = 1e-5, period_max_s = 1;
+};
+inline constexpr GridLimits kGrid{};
+
 struct PlannerSettings {
   int N_s = 102;
   int N_z = 1020;

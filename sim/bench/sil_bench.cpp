@@ -13,6 +13,7 @@
 #include "hal/sim/sim_devices.hpp"
 #include "planner_host/control/controller_setup.hpp"
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/input_error.hpp"
 #include "sim/bench/initial_state.hpp"
 #include "sim/bench/sil_summary.hpp"
 #include "sim/plant/integrator.hpp"
@@ -51,7 +52,8 @@ class ControllerUnderTest {
         table_(io::read_bytes(plan.dir + "/table.bin")) {
     const tables::TableError status = control::open_table(config_, table_.data(), table_.size(), view_);
     if (status != tables::TableError::ok)
-      throw std::runtime_error(plan.dir + "/table.bin: the controller refuses the table: " + tables::describe(status));
+      throw io::input_error(plan.dir + "/table.bin", 0, "",
+                            std::string("the controller refuses the table: ") + tables::describe(status));
     interpolator_ = std::make_unique<tables::TableInterpolator>(view_);
     controller_ = std::make_unique<control::FixedController>(config_, *interpolator_);
     controller_->boot(status);

@@ -174,3 +174,34 @@ cograsp_cli_test(can_sim_no_such_interface EXIT 2 OUTPUT "--interface nocan0: So
                  ARGS can-sim --interface nocan0 --drives 1,2 --duration 0.01)
 cograsp_cli_test(can_sim_bad_node EXIT 2 OUTPUT "--drives: '200' is not a CANopen node id"
                  ARGS can-sim --interface vcan0 --drives 1,200)
+
+# Bad input gets a clear error naming the file and key, exit 2, never an abort (issue 22's examples).
+set(bad ${data}/robustness)
+cograsp_cli_test(bad_repeated_waypoint EXIT 2 OUTPUT "repeated_waypoint.yaml:[0-9]+: path.waypoints\\[2\\]: the same pose as waypoint 1"
+                 ARGS check ${bad}/repeated_waypoint.yaml)
+cograsp_cli_test(bad_duplicate_key EXIT 2 OUTPUT "duplicate_key.yaml:[0-9]+: power_W: given twice \\(first on line [0-9]+\\)"
+                 ARGS check ${bad}/duplicate_key.yaml)
+cograsp_cli_test(bad_map_as_key EXIT 2 OUTPUT "map_as_key.yaml:[0-9]+: a key must be a plain name"
+                 ARGS check ${bad}/map_as_key.yaml)
+cograsp_cli_test(bad_empty_drive_file EXIT 2 OUTPUT "empty.drives.yaml: is empty" ARGS check ${bad}/empty_drive_file.yaml)
+cograsp_cli_test(bad_directory_as_drive_file EXIT 2 OUTPUT "robustness/?: is not a regular file"
+                 ARGS check ${bad}/directory_as_drive_file.yaml)
+cograsp_cli_test(bad_negative_checkpoints EXIT 2 OUTPUT "--N_ch: Value -1 not in range 1 to 100"
+                 ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_ch -1)
+cograsp_cli_test(bad_grid_too_large EXIT 2 OUTPUT "needs about [0-9.]+ GB, more than the 4 GB allowed"
+                 ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_s 20000 --N_z 100000)
+cograsp_cli_test(bad_out_is_a_file EXIT 2 OUTPUT "paper_moderate.yaml: exists and is not a directory"
+                 ARGS plan ${moderate} --out ${moderate})
+cograsp_cli_test(bad_sil_joint_space EXIT 2 OUTPUT "sil needs a cooperative-grasping scenario"
+                 ARGS sil ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_joint
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sil)
+set_tests_properties(cli.bad_sil_joint_space PROPERTIES FIXTURES_REQUIRED plan_joint)
+cograsp_cli_test(bad_sil_negative_hold EXIT 2 OUTPUT "--hold: -1: must be a finite number >= 0"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sil
+                      --hold -1)
+cograsp_cli_test(bad_sil_nan_error EXIT 2 OUTPUT "--geometric-error: nan: must be a finite number >= 0"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sil
+                      --geometric-error nan)
+cograsp_cli_test(bad_replay_timing_cycles EXIT 2 OUTPUT "--timing-cycles: Value 4000000000000000000 not in range"
+                 ARGS replay ${data}/not_a_recording.bin --table ${data}/not_a_recording.bin
+                      --timing-cycles 4000000000000000000)

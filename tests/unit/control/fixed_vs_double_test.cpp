@@ -68,7 +68,7 @@ TEST(FixedVsDouble, TorqueCommandsOverAWholePaperTrajectory) {
       sign_changes);
   EXPECT_EQ(follow_cycles + 1, replay.interpolator->sample_count()) << "the whole table was followed";
   EXPECT_EQ(fixed.mode(), control::Mode::hold_end);
-  EXPECT_LE(worst, 1e-3);
+  EXPECT_LE(worst, 3e-4);  // measured 0.0052 % to 0.0089 % of the limit on the plans of the last sessions
 }
 
 }  // namespace

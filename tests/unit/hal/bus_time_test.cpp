@@ -1,5 +1,7 @@
 // The bus-time arithmetic against closed forms and an independent count: the worst-case number of
 // stuff bits, found by trying every bit string, and the published frame lengths.
+// Tolerances: the times are whole bits at whole bit rates, exact but for the conversion to µs
+// (1e-9 µs is rounding).
 #include <gtest/gtest.h>
 
 #include <algorithm>

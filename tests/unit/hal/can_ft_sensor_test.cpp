@@ -69,7 +69,7 @@ TEST(CanFtSensor, CalibratedWrenchesEverySyncClassicAndFd) {
     EXPECT_NEAR(num::to_double(s.force.x), 95.0 - 1.5, 1.0 / 64);  // bias removed, to the resolution
     EXPECT_NEAR(num::to_double(s.force.y), -3.25, 1.0 / 64);
     EXPECT_NEAR(num::to_double(s.force.z), 12.0, 1.0 / 64);
-    EXPECT_NEAR(num::to_double(s.moment.x), 0.5, 1e-3);
+    EXPECT_NEAR(num::to_double(s.moment.x), 0.5, 1e-3);  // moments: a count is 1e-3 N m
     EXPECT_NEAR(num::to_double(s.moment.y), -0.125, 1e-3);
     EXPECT_NEAR(num::to_double(s.moment.z), 1.75, 1e-3);
     EXPECT_EQ(s.saturated, 0);

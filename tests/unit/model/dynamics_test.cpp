@@ -1,5 +1,8 @@
 // RNEA, the mass matrix (CRBA) and Λ of the generic model (double instantiation), held against each
 // other and against independent recomputations.
+// Tolerances: the identities hold exactly, so the bounds are rounding of double over sums of a few
+// dozen terms (1e-12 to 1e-9, relative to the matrices' size); against central differences
+// (1e-7, 1e-6) they bound the differences' truncation error, O(h²) with h = 1e-5.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The solve against a known solution; its rounding grows as 1 / (smallest pivot), which the
+// tolerance follows (1e-9 of it: double rounding with margin for the growth).
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,6 +1,7 @@
 // The cubic fan against the direct check: for states and end values like those DP3 tries, the fan's
 // verdict equals Problem::feasible at every checkpoint of Segment::cubic (with z > 0 there), except
 // where the end value lies on the edge of the feasible set to rounding.
+// The minorant equals the curve at its speed to rounding (1e-9 relative).
 #include <gtest/gtest.h>
 
 #include <random>

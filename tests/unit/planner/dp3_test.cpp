@@ -148,13 +148,15 @@ TEST(Dp3, WithVeryLargeJerkLimitsTheSecondOrderOptimumIsMet) {
     const double T = test::trapezoid_duration(1.0, p.v, p.a);
     std::printf("line %d, jerk x1000: DP3 %.5f s, second order %.5f s (closed form %.5f s, DP3 %+.2f %%)\n", trial,
                 r.profile.duration_s, r.bound.duration_s, T, 100 * (r.profile.duration_s / T - 1));
-    EXPECT_NEAR(r.bound.duration_s, T, 0.005 * T);
+    EXPECT_NEAR(r.bound.duration_s, T, 1e-4 * T);  // z linear between samples: exact but for its switches (< 1e-5)
     EXPECT_GE(r.profile.duration_s, 0.995 * T);
     EXPECT_LE(r.profile.duration_s, 1.01 * T);
   }
 }
 
-// The chosen profile keeps z, z' and z'' continuous where segments meet.
+// The chosen profile keeps z, z' and z'' continuous where segments meet: each segment starts from the
+// state its predecessor ends with, so what differs is the rounding of a cubic evaluated at σ = h,
+// amplified by 1/h for z' and 1/h² for z''.
 TEST(Dp3, ProfileIsContinuousInZAndItsFirstTwoDerivatives) {
   std::mt19937 rng(3);
   const Line l = random_line(rng);
@@ -171,6 +173,8 @@ TEST(Dp3, ProfileIsContinuousInZAndItsFirstTwoDerivatives) {
   }
 }
 
+// The segments against their closed forms: tolerances are rounding of the values involved (the
+// time integrals, by Gauss-Legendre, exact for these shapes to 1e-12 ... 1e-9).
 TEST(Segment, CubicContinuesAndStartStopAreExact) {
   const ZState from{4.0, 3.0, -20.0};
   const Segment c = Segment::cubic(from, 4.5, 0.01);

@@ -63,6 +63,8 @@ class VerifyLimits : public ::testing::Test {
       if (u.worst > 1.01) {
         ++failed;
         EXPECT_TRUE(named) << u.constraint << " fails too (" << u.worst << ")";
+        // Scaled limits give kTarget to rounding; the band is placed from trajectory.csv's f_N while
+        // verify recomputes f_N from the object's motion (about 0.05 N of a 20 N half band).
         EXPECT_NEAR(u.worst, kTarget, 0.01) << u.constraint;
       }
     }

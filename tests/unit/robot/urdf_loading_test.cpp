@@ -1,4 +1,6 @@
 // URDF loading: chains between named links, fixed joints folded in, limits, and clear errors.
+// Tolerances: the expected values are exact sums of the file's numbers, so the bounds are rounding
+// (1e-15 for a few additions, 1e-12 for torques of several products).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,8 @@
 // The tool motion a table stores, recomputed independently: the Taylor-series forward kinematics
 // (RobotKinematics::tool_motion) against central differences of the plain forward kinematics along
 // a smooth joint motion of the paper's robot.
+// Tolerances: the same forward kinematics (1e-12, rounding); against central differences 1e-6,
+// which bounds their truncation error O(h²) at the step used.
 #include <gtest/gtest.h>
 
 #include <cmath>

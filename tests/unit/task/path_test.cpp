@@ -1,5 +1,8 @@
 // The object path: a C⁴ quintic spline through the waypoints; ω_S and its derivatives against
 // finite differences of R_IS(s).
+// Tolerances: at the knots and for vanishing derivatives the spline is exact (1e-12, 1e-9:
+// rounding); continuity across knots and the finite differences are bounded by the differences'
+// truncation error, growing with the derivative's order (1e-8 ... 1e-4).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,9 @@
 // The task model on the paper's scenario: IK along the path, derivatives against finite
 // differences, and the coefficients of (31)–(37) against an independent evaluation of the robots'
 // and the object's dynamics on time-parameterised trajectories.
+// Tolerances: closed forms to rounding (1e-12, 1e-9); the independent evaluation takes another
+// order of operations through the same quantities (1e-8 relative); the finite differences are
+// bounded by their truncation error, growing with the order (1e-6 ... 1e-4).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 # Host side: input files, the robot description, the task model, the planner, the controller setup.
-add_library(cograsp_io STATIC io/yaml_reader.cpp io/files.cpp)
+add_library(cograsp_io STATIC io/yaml_reader.cpp io/files.cpp io/number_text.cpp)
 target_link_libraries(cograsp_io PUBLIC cograsp_firmware_headers yaml-cpp PRIVATE cograsp_warnings)
 
 add_library(cograsp_robot STATIC robot/load_urdf.cpp robot/drive_file.cpp robot/robot_description.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/number_text.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -133,7 +134,9 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
                            const std::vector<ProfileSample>& samples) {
   const int R = task.robots();
   std::ostringstream csv;
-  csv.precision(10);
+  // Every number in its shortest exact form: verify differentiates q three times, and ten digits
+  // left a rounding noise of several rad/s³ in its jerk at 400 µs.
+  const auto num = [](double v) { return io::shortest_text(v); };
   csv << "t,s,sdot,sddot";
   for (int rb = 1; rb <= R; ++rb)
     for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
@@ -146,26 +149,26 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
   for (const ProfileSample& x : samples) {
     const PathState st = task.at(x.s);
     const double z = x.z, dz = x.dz, rz = std::sqrt(z);
-    csv << x.t << "," << x.s << "," << x.sdot << "," << x.sddot;
+    csv << num(x.t) << "," << num(x.s) << "," << num(x.sdot) << "," << num(x.sddot);
     for (int rb = 0; rb < R; ++rb) {
       const task::JointPathPoint& jp = st.robots[rb];
-      for (int j = 0; j < 6; ++j) csv << "," << jp.q[j];
-      for (int j = 0; j < 6; ++j) csv << "," << jp.dq[j] * rz;
-      for (int j = 0; j < 6; ++j) csv << "," << jp.ddq[j] * z + 0.5 * jp.dq[j] * dz;
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.q[j]);
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.dq[j] * rz);
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz);
       // The joint jerk (eq. 2) as q3 sdot^3 + 3 q2 sdot sddot + q1 sdddot: exact also at rest.
       for (int j = 0; j < 6; ++j)
-        csv << "," << jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot;
+        csv << "," << num(jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot);
       for (int j = 0; j < 6; ++j) {
         const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
-        csv << "," << c.torque(z, dz, rz);
+        csv << "," << num(c.torque(z, dz, rz));
       }
     }
     const Sample& c = st.coefficients;
-    csv << "," << c.power(z, dz, rz);
+    csv << "," << num(c.power(z, dz, rz));
     if (task.has_contacts())
       for (int rb = 0; rb < R; ++rb) {
         const ContactCoefficients& f = c.contacts[rb];
-        csv << "," << f.normal(z, dz) << "," << f.tangential(z, dz);
+        csv << "," << num(f.normal(z, dz)) << "," << num(f.tangential(z, dz));
       }
     csv << "\n";
     if (x.z > 0) {

@@ -1,10 +1,13 @@
 #include "planner_host/planner/plan_dir.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/io/number_text.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
 
 namespace cograsp::planner {
@@ -31,16 +34,24 @@ Trajectory read_trajectory(const std::string& file) {
   std::getline(in, line);
   std::stringstream hs(line);
   for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  c.rounding.assign(c.header.size(), 0.0);
+  std::vector<int> digits(c.header.size(), 0);
+  std::vector<double> largest(c.header.size(), 0.0);
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
     std::vector<double> row;
     std::stringstream ls(line);
     for (std::string v; std::getline(ls, v, ',');) {
-      try {
-        row.push_back(std::stod(v));
-      } catch (...) {
-        throw io::input_error(file, n, "", "not a number: '" + v + "'");
+      io::ParsedNumber x;
+      const std::size_t col = row.size();
+      if (!io::parse_number(v, x))
+        throw io::input_error(file, n, col < c.header.size() ? c.header[col] : "",
+                              "not a finite decimal number: '" + v + "'");
+      row.push_back(x.value);
+      if (col < c.rounding.size()) {
+        digits[col] = std::max(digits[col], x.digits);
+        largest[col] = std::max(largest[col], std::abs(x.value));
       }
     }
     if (row.size() != c.header.size())
@@ -48,6 +59,12 @@ Trajectory read_trajectory(const std::string& file) {
     c.rows.push_back(row);
   }
   if (c.rows.size() < 5) throw io::input_error(file, 0, "", "too few samples (at least 5 expected)");
+  // A column written with every bit carries only the double's own rounding; one written to P
+  // significant digits (trailing zeros dropped) half a unit of the P-th digit of its largest value.
+  for (std::size_t k = 0; k < c.rounding.size(); ++k)
+    c.rounding[k] = digits[k] >= io::kFullPrecisionDigits || largest[k] == 0
+                        ? largest[k] * 0x1p-53
+                        : 0.5 * std::pow(10.0, std::floor(std::log10(largest[k])) - digits[k] + 1);
   return c;
 }
 

@@ -21,6 +21,7 @@ struct Trajectory {
   std::string file;
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
+  std::vector<double> rounding;                     // per column: the largest rounding of its text (io::parse_number)
   int column_index(const std::string& name) const;  // throws io::InputError naming the column
   std::vector<double> column(const std::string& name) const;
   std::size_t samples() const { return rows.size(); }

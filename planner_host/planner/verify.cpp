@@ -1,5 +1,7 @@
 #include "planner_host/planner/verify.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -147,12 +149,34 @@ void check_contact(const PlanUnderCheck& c, int rb, std::size_t i, const math::V
            grasp.contact.friction_coefficient * std::max(fN, 0.0), c.t[i]);
 }
 
+// The most that a rounding of each joint's q column can add to its third-difference jerk: r / Δt³,
+// with r the column's text rounding or the double's own (2^-52 of |q|), whichever is larger.
+std::array<double, 6> jerk_rounding(const Trajectory& csv, const JointSeries& x, int rb, double dt) {
+  std::array<double, 6> noise{};
+  for (int j = 0; j < 6; ++j) {
+    std::string name = "r";
+    name.append(std::to_string(rb + 1)).append("_q").append(std::to_string(j + 1));
+    double q_max = 0;
+    for (const double q : x.q[j]) q_max = std::max(q_max, std::abs(q));
+    const double r = std::max(csv.rounding[csv.column_index(name)], q_max * 0x1p-52);
+    noise[j] = r / (dt * dt * dt);
+  }
+  return noise;
+}
+
 // Robot rb at every sample: its contact, and per joint velocity, acceleration, jerk and the torque
 // (RNEA with the tool's wrench) under its speed-dependent limit; its power added to `power`.
-void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& uses, std::vector<double>& power) {
+void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& uses, std::vector<double>& power,
+                 VerifyReport& report) {
   const task::RobotKinematics& rk = c.scene.robot(rb);
   const std::string who = "robot '" + c.joints[6 * rb]["robot"].get<std::string>() + "'";
   const JointSeries x = joint_series(csv, rb, c.dt);
+  const std::array<double, 6> noise = jerk_rounding(csv, x, rb, c.dt);
+  for (int j = 0; j < 6; ++j) {
+    const double limit = c.joints[6 * rb + j]["jerk_rad_s3"].get<double>() / c.jerk_scale;
+    report.jerk_rounding_rad_s3 = std::max(report.jerk_rounding_rad_s3, noise[j]);
+    report.jerk_rounding_of_limit = std::max(report.jerk_rounding_of_limit, noise[j] / limit);
+  }
   const auto& base = rk.setup().base_in_world;
   const math::Vec3 g_base = num::transpose_times(base.rotation, c.gravity);
   for (std::size_t i = 0; i < c.n; ++i) {
@@ -176,7 +200,8 @@ void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& u
       // Third differences are unreliable over the first and last two samples. The scenario's jerk
       // limit: a plan made with --jerk-scale is held against the real one.
       if (i >= 2 && i + 2 < c.n)
-        uses.add("jerk of " + name, x.qddd[j][i], jl["jerk_rad_s3"].get<double>() / c.jerk_scale, c.t[i]);
+        uses.add("jerk of " + name, std::max(0.0, std::abs(x.qddd[j][i]) - noise[j]),
+                 jl["jerk_rad_s3"].get<double>() / c.jerk_scale, c.t[i]);
       uses.add("torque of " + name, tau[j], torque_curve(jl).at(x.qd[j][i]), c.t[i]);
       power[i] += tau[j] * x.qd[j][i];
     }
@@ -206,12 +231,15 @@ VerifyReport verify_plan(const std::string& dir) {
   Uses uses;
   std::vector<double> power(c.n, 0.0);
   const int R = static_cast<int>(c.joints.size()) / 6;
-  for (int rb = 0; rb < R; ++rb) check_robot(c, csv, rb, uses, power);
+  VerifyReport rounding;
+  for (int rb = 0; rb < R; ++rb) check_robot(c, csv, rb, uses, power, rounding);
   const auto& pw = plan.at("limits").at("power_W");
   if (!pw.is_null())
     for (std::size_t i = 0; i < c.n; ++i)
       uses.add("power of all robots", power[i], power[i] >= 0 ? pw[1].get<double>() : -pw[0].get<double>(), c.t[i]);
-  return uses.report();
+  VerifyReport r = uses.report();
+  r.jerk_rounding_rad_s3 = rounding.jerk_rounding_rad_s3, r.jerk_rounding_of_limit = rounding.jerk_rounding_of_limit;
+  return r;
 }
 
 std::string format_verify_report(const VerifyReport& r) {
@@ -222,6 +250,11 @@ std::string format_verify_report(const VerifyReport& r) {
                   u.worst > 1.01 ? "  EXCEEDED" : "");
     out += line;
   }
+  std::snprintf(line, sizeof line,
+                "jerk by third differences of q: the rounding of trajectory.csv adds at most %.3g rad/s^3 "
+                "(%.3g %% of a jerk limit), taken off\n",
+                r.jerk_rounding_rad_s3, 100 * r.jerk_rounding_of_limit);
+  out += line;
   std::snprintf(line, sizeof line, "worst use of a limit: %.4f -> %s\n", r.worst,
                 r.passed() ? "PASS" : "FAIL (> 1.01)");
   return out + line;

@@ -1,5 +1,7 @@
 // `cograsp verify DIR`: re-checks a plan's trajectory.csv independently of the planner's
-// coefficient tables. Joint velocities, accelerations and jerks by finite differences of q(t);
+// coefficient tables. Joint velocities, accelerations and jerks by central differences of q(t) (the
+// jerk's stencil (q[i+3] - 3 q[i+1] + 3 q[i-1] - q[i-3]) / 8Δt³ turns a rounding r of q into at most
+// r / Δt³, which is reported and taken off);
 // torques by RNEA at those, plus the grasp wrench from the object's motion (its pose along the path
 // at s(t), differentiated in time, through the Newton–Euler equations and the wrench distribution
 // 19–22); contact forces from the same wrenches. Reports the worst use of every limit.
@@ -19,6 +21,9 @@ struct LimitUse {
 struct VerifyReport {
   std::vector<LimitUse> uses;  // one per constraint kind and robot
   double worst = 0;
+  // What the rounding of q in trajectory.csv can add to the jerk from third differences, at most
+  // (rad/s³, and as a share of that joint's limit): the jerk's use counts only what lies beyond it.
+  double jerk_rounding_rad_s3 = 0, jerk_rounding_of_limit = 0;
   bool passed() const { return worst <= 1.01; }  // the planner's checkpoints leave up to 1 %
 };
 

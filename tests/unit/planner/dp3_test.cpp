@@ -8,6 +8,7 @@
 #include <random>
 
 #include "planner_host/planner/plan.hpp"
+#include "planner_host/planner/verify.hpp"
 #include "tests/support/robots.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
@@ -151,6 +152,46 @@ TEST(Dp3, WithVeryLargeJerkLimitsTheSecondOrderOptimumIsMet) {
     EXPECT_NEAR(r.bound.duration_s, T, 1e-4 * T);  // z linear between samples: exact but for its switches (< 1e-5)
     EXPECT_GE(r.profile.duration_s, 0.995 * T);
     EXPECT_LE(r.profile.duration_s, 1.01 * T);
+  }
+}
+
+// verify on straight lines with small (tens of rad/s³) and large jerk limits, both ways: the plan as
+// made passes (with ten digits in trajectory.csv the rounding of q alone gave small limits 1.04 to
+// 1.17 of their jerk), and a plan made with every jerk limit 5 % above the real one fails on a jerk
+// and on nothing else.
+TEST(Dp3, VerifyJudgesSmallAndLargeJerkLimitsBothWays) {
+  for (const double jerk : {30.0, 3000.0}) {
+    Line l{};
+    for (int i = 0; i < 6; ++i) {
+      l.q0[i] = -0.4 + 0.1 * i, l.q1[i] = 0.5 - 0.05 * i;
+      l.v[i] = 2, l.a[i] = 20, l.j[i] = jerk * (1 + 0.1 * i);
+    }
+    auto task = load_plan_task(joint_scenario("verify_j" + std::to_string(static_cast<int>(jerk)), l, 100, 1000));
+    for (const double scale : {1.0, 1.05}) {
+      PlanOptions o;
+      o.jerk_scale = scale;
+      const PlanResult r = make_plan(*task, o);
+      const std::string dir = (std::filesystem::temp_directory_path() /
+                               ("cograsp_verify_jerk_" + std::to_string(static_cast<int>(jerk * scale))))
+                                  .string();
+      write_plan(dir, *task, r, o);
+      const VerifyReport v = verify_plan(dir);
+      double worst_jerk = 0, worst_other = 0;
+      for (const LimitUse& u : v.uses)
+        (u.constraint.rfind("jerk", 0) == 0 ? worst_jerk : worst_other) =
+            std::max(u.constraint.rfind("jerk", 0) == 0 ? worst_jerk : worst_other, u.worst);
+      std::printf(
+          "jerk limits from %g rad/s^3, planned x%.2f: worst jerk use %.4f, others %.4f; rounding %.3g rad/s^3\n", jerk,
+          scale, worst_jerk, worst_other, v.jerk_rounding_rad_s3);
+      EXPECT_LE(worst_other, 1.01) << format_verify_report(v);
+      EXPECT_LT(v.jerk_rounding_of_limit, 1e-4) << "trajectory.csv must carry q to the last bit";
+      if (scale == 1.0) {
+        EXPECT_TRUE(v.passed()) << format_verify_report(v);
+      } else {
+        EXPECT_FALSE(v.passed()) << format_verify_report(v);
+        EXPECT_GT(worst_jerk, 1.03);
+      }
+    }
   }
 }
 

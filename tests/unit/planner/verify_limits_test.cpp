@@ -78,6 +78,63 @@ class VerifyLimits : public ::testing::Test {
   VerifyReport nominal_;
 };
 
+// verify's values, not only its verdicts, against the planner's own columns of trajectory.csv (joint
+// rates from the path's derivatives and z; torques, power and contact forces from the coefficients):
+// a verify that computed a constraint wrongly, by a constant factor say, would still pass the
+// tightened limits below, since they are scaled by its own uses.
+TEST_F(VerifyLimits, UsesAgreeWithThePlannersOwnColumns) {
+  const Trajectory csv = read_trajectory(source_ + "/trajectory.csv");
+  nlohmann::json plan;
+  std::ifstream(source_ + "/plan.json") >> plan;
+  const auto& joints = plan["limits"]["joints"];
+  auto largest = [&](const std::string& column, const std::function<double(std::size_t, double)>& use) {
+    const std::vector<double> x = csv.column(column);
+    double m = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) m = std::max(m, use(i, x[i]));
+    return m;
+  };
+  auto torque_limit = [](const nlohmann::json& l, double qd) {  // the curve, linear between its points
+    const std::vector<double> v = l["torque_speed_rad_s"], t = l["torque_N_m"];
+    const double a = std::abs(qd);
+    if (a >= v.back()) return t.back();
+    std::size_t k = 1;
+    while (v[k] < a) ++k;
+    return t[k - 1] + (t[k] - t[k - 1]) * (a - v[k - 1]) / (v[k] - v[k - 1]);
+  };
+  const std::vector<double> qd_r2_2 = csv.column("r2_qd2"), fN = csv.column("r1_fN");
+  const double mu = 0.9 * std::tan(28 * M_PI / 180);
+  auto ratio = [](double limit) { return [limit](std::size_t, double x) { return std::abs(x) / limit; }; };
+  // Tolerances: ten times the differences measured (1e-5 velocity, 1.6e-4 acceleration, 7.7e-4
+  // jerk, where the differences smooth its jumps; 2e-5 to 7e-5 for the others).
+  struct Expected {
+    std::string constraint;
+    double from_columns, tolerance;
+  };
+  const std::vector<Expected> expected = {
+      {"velocity of robot 'right' joint_4", largest("r2_qd4", ratio(joints[9]["velocity_rad_s"])), 1e-4},
+      {"acceleration of robot 'right' joint_4", largest("r2_qdd4", ratio(joints[9]["acceleration_rad_s2"])), 1e-3},
+      {"jerk of robot 'left' joint_6", largest("r1_qddd6", ratio(joints[5]["jerk_rad_s3"])), 5e-3},
+      {"torque of robot 'right' joint_2",
+       largest("r2_tau2", [&](std::size_t i, double x) { return std::abs(x) / torque_limit(joints[7], qd_r2_2[i]); }),
+       5e-4},
+      {"power of all robots",
+       largest("power",
+               [&](std::size_t, double x) {
+                 const auto& w = plan["limits"]["power_W"];
+                 return x >= 0 ? x / w[1].get<double>() : x / w[0].get<double>();
+               }),
+       5e-4},
+      {"normal force at the contact of robot 'left'",
+       largest("r1_fN", [](std::size_t, double x) { return std::abs(x - 100) / 20; }), 2e-4},
+      {"friction cone at the contact of robot 'left'",
+       largest("r1_fT", [&](std::size_t i, double x) { return x / (mu * fN[i]); }), 3e-4}};
+  for (const Expected& e : expected) {
+    const double v = use(e.constraint);
+    std::printf("%-45s verify %.5f, planner %.5f\n", e.constraint.c_str(), v, e.from_columns);
+    EXPECT_NEAR(v, e.from_columns, e.tolerance) << e.constraint;
+  }
+}
+
 // Each joint limit kind: the joint with the largest use of it, its limit scaled to make that kTarget.
 TEST_F(VerifyLimits, Velocity) {
   const double u = use("velocity of robot 'left' joint_4");

@@ -2,6 +2,8 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "planner_host/planner/joint_check_report.hpp"
+#include "planner_host/scenario/joint_scenario.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/check_report.hpp"
 
@@ -18,6 +20,11 @@ void add_check_command(CLI::App& app, Commands& commands) {
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->callback([&commands, o] {
     commands.action = [o] {
+      if (scenario::scenario_mode(o->scenario) == "joint_space") {
+        const nlohmann::json report = planner::joint_check_report(scenario::load_joint_scenario(o->scenario));
+        std::cout << (o->json ? report.dump(2) + "\n" : planner::format_joint_check_report(report));
+        return report["ok"].get<bool>() ? 0 : 1;
+      }
       const scenario::Scenario s = scenario::load_scenario(o->scenario);
       const task::TaskModel model(s);
       const nlohmann::json report = task::check_report(model);

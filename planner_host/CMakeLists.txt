@@ -14,7 +14,8 @@ target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE co
 add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/segment_check.cpp planner/cubic_fan.cpp
                                    planner/safety_ranking.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/plan_task.cpp
-                                   planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp)
+                                   planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp
+                                   planner/joint_check_report.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)
 
 # The controller's configuration from a scenario (host): for tests, the SIL bench and the image.

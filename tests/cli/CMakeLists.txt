@@ -205,3 +205,8 @@ cograsp_cli_test(bad_sil_nan_error EXIT 2 OUTPUT "--geometric-error: nan: must b
 cograsp_cli_test(bad_replay_timing_cycles EXIT 2 OUTPUT "--timing-cycles: Value 4000000000000000000 not in range"
                  ARGS replay ${data}/not_a_recording.bin --table ${data}/not_a_recording.bin
                       --timing-cycles 4000000000000000000)
+# check reads joint-space scenarios too (it refused the shipped example), and fails a spline that
+# leaves a joint's range between waypoints inside it.
+cograsp_cli_test(check_joint_line EXIT 0 OUTPUT "joint space\\): OK" ARGS check ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml)
+cograsp_cli_test(check_spline_leaves_range EXIT 1 OUTPUT "FAIL: a joint leaves its range.*joint_2 .*LEAVES IT"
+                 ARGS check ${bad}/spline_leaves_range.yaml)

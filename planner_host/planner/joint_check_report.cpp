@@ -1,0 +1,95 @@
+#include "planner_host/planner/joint_check_report.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "planner_host/planner/joint_problem.hpp"
+#include "planner_host/task/robot_kinematics.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+constexpr int kSamples = 1000;  // along s, as `check` of a grasp walks its path
+
+}  // namespace
+
+nlohmann::json joint_check_report(const scenario::JointScenario& s) {
+  const JointPath path(s);
+  const task::RobotKinematics robot(s.robot);
+  std::array<double, 6> lo, hi, leaves_at;
+  lo.fill(INFINITY), hi.fill(-INFINITY), leaves_at.fill(-1);
+  double length = 0, max_cond = 0, min_manip = INFINITY, s_manip = 0;
+  task::Vec6d prev{};
+  for (int i = 0; i <= kSamples; ++i) {
+    const double si = static_cast<double>(i) / kSamples;
+    const task::Vec6d q = path.at(si).q;
+    double step = 0;
+    for (int j = 0; j < 6; ++j) {
+      lo[j] = std::min(lo[j], q[j]), hi[j] = std::max(hi[j], q[j]);
+      const auto& l = s.robot.robot.joints[j].limits;
+      if (leaves_at[j] < 0 && (q[j] < l.lower_rad || q[j] > l.upper_rad)) leaves_at[j] = si;
+      step += i > 0 ? (q[j] - prev[j]) * (q[j] - prev[j]) : 0.0;
+    }
+    length += std::sqrt(step);
+    const task::Mat66 J = robot.jacobian_world(q);
+    const double manip = std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
+    if (manip < min_manip) min_manip = manip, s_manip = si;
+    max_cond = std::max(max_cond, robot.condition_number(q));
+    prev = q;
+  }
+  nlohmann::json joints = nlohmann::json::array();
+  bool ok = true;
+  for (int j = 0; j < 6; ++j) {
+    const auto& jd = s.robot.robot.joints[j];
+    const double span = jd.limits.upper_rad - jd.limits.lower_rad;
+    ok = ok && leaves_at[j] < 0;
+    joints.push_back(
+        {{"name", jd.name},
+         {"min_rad", lo[j]},
+         {"max_rad", hi[j]},
+         {"limits_rad", {jd.limits.lower_rad, jd.limits.upper_rad}},
+         {"range_used_percent", 100 * (hi[j] - lo[j]) / span},
+         {"leaves_its_range_at_s", leaves_at[j] < 0 ? nlohmann::json(nullptr) : nlohmann::json(leaves_at[j])}});
+  }
+  return {{"scenario", s.name},
+          {"file", s.file},
+          {"mode", "joint_space"},
+          {"ok", ok},
+          {"path", {{"waypoints", s.waypoints_rad.size()}, {"interpolation", s.interpolation}, {"length_rad", length}}},
+          {"robot",
+           {{"name", s.robot.name},
+            {"min_manipulability", min_manip},
+            {"min_manipulability_at_s", s_manip},
+            {"max_condition_number", max_cond},
+            {"joints", joints}}}};
+}
+
+std::string format_joint_check_report(const nlohmann::json& r) {
+  std::string t;
+  char line[256];
+  std::snprintf(line, sizeof line, "scenario %s (%s, joint space): %s\n", r["scenario"].get<std::string>().c_str(),
+                r["file"].get<std::string>().c_str(), r["ok"].get<bool>() ? "OK" : "FAIL: a joint leaves its range");
+  t += line;
+  std::snprintf(line, sizeof line, "  path: %zu waypoints, %s, length %.3f rad in joint space\n",
+                r["path"]["waypoints"].get<std::size_t>(), r["path"]["interpolation"].get<std::string>().c_str(),
+                r["path"]["length_rad"].get<double>());
+  t += line;
+  const auto& rb = r["robot"];
+  std::snprintf(line, sizeof line, "  robot %s: min manipulability %.4f at s = %.3f, max condition number %.1f\n",
+                rb["name"].get<std::string>().c_str(), rb["min_manipulability"].get<double>(),
+                rb["min_manipulability_at_s"].get<double>(), rb["max_condition_number"].get<double>());
+  t += line;
+  for (const auto& j : rb["joints"]) {
+    std::snprintf(line, sizeof line,
+                  "    %-10s %8.3f .. %8.3f rad  (limits %7.3f .. %7.3f, %5.1f %% of the range used)%s\n",
+                  j["name"].get<std::string>().c_str(), j["min_rad"].get<double>(), j["max_rad"].get<double>(),
+                  j["limits_rad"][0].get<double>(), j["limits_rad"][1].get<double>(),
+                  j["range_used_percent"].get<double>(), j["leaves_its_range_at_s"].is_null() ? "" : "  LEAVES IT");
+    t += line;
+  }
+  return t;
+}
+
+}  // namespace cograsp::planner

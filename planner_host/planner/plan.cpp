@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/number_text.hpp"
@@ -134,9 +135,8 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
                            const std::vector<ProfileSample>& samples) {
   const int R = task.robots();
   std::ostringstream csv;
-  // Every number in its shortest exact form: verify differentiates q three times, and ten digits
-  // left a rounding noise of several rad/s³ in its jerk at 400 µs.
-  const auto num = [](double v) { return io::shortest_text(v); };
+  // Every number in its shortest exact form (num below): verify differentiates q three times, and
+  // ten digits left a rounding noise of several rad/s³ in its jerk at 400 µs.
   csv << "t,s,sdot,sddot";
   for (int rb = 1; rb <= R; ++rb)
     for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
@@ -146,29 +146,39 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
     for (int rb = 1; rb <= R; ++rb) csv << ",r" << rb << "_fN,r" << rb << "_fT";
   csv << "\n";
   Closeness close;
+  // Nothing non-finite is written: a value that is not stops the plan, naming it, s and t.
+  const auto num = [&](double v, const char* what, const ProfileSample& at) {
+    if (!std::isfinite(v)) {
+      char m[160];
+      std::snprintf(m, sizeof m, "trajectory.csv: %s is %g at s = %.6g, t = %.6g s", what, v, at.s, at.t);
+      throw std::runtime_error(m);
+    }
+    return io::shortest_text(v);
+  };
   for (const ProfileSample& x : samples) {
     const PathState st = task.at(x.s);
     const double z = x.z, dz = x.dz, rz = std::sqrt(z);
-    csv << num(x.t) << "," << num(x.s) << "," << num(x.sdot) << "," << num(x.sddot);
+    csv << num(x.t, "t", x) << "," << num(x.s, "s", x) << "," << num(x.sdot, "sdot", x) << ","
+        << num(x.sddot, "sddot", x);
     for (int rb = 0; rb < R; ++rb) {
       const task::JointPathPoint& jp = st.robots[rb];
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.q[j]);
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.dq[j] * rz);
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz);
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.q[j], "q", x);
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.dq[j] * rz, "qd", x);
+      for (int j = 0; j < 6; ++j) csv << "," << num(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz, "qdd", x);
       // The joint jerk (eq. 2) as q3 sdot^3 + 3 q2 sdot sddot + q1 sdddot: exact also at rest.
       for (int j = 0; j < 6; ++j)
-        csv << "," << num(jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot);
+        csv << "," << num(jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot, "qddd", x);
       for (int j = 0; j < 6; ++j) {
         const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
-        csv << "," << num(c.torque(z, dz, rz));
+        csv << "," << num(c.torque(z, dz, rz), "tau", x);
       }
     }
     const Sample& c = st.coefficients;
-    csv << "," << num(c.power(z, dz, rz));
+    csv << "," << num(c.power(z, dz, rz), "power", x);
     if (task.has_contacts())
       for (int rb = 0; rb < R; ++rb) {
         const ContactCoefficients& f = c.contacts[rb];
-        csv << "," << num(f.normal(z, dz)) << "," << num(f.tangential(z, dz));
+        csv << "," << num(f.normal(z, dz), "fN", x) << "," << num(f.tangential(z, dz), "fT", x);
       }
     csv << "\n";
     if (x.z > 0) {

@@ -195,6 +195,9 @@ void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& u
     for (int j = 0; j < 6; ++j) {
       const auto& jl = c.joints[6 * rb + j];
       const std::string name = who + " " + jl["joint"].get<std::string>();
+      const auto& range = rk.setup().robot.joints[j].limits;  // the URDF's, as the scenario loaded it
+      uses.add("range of " + name, x.q[j][i] - 0.5 * (range.lower_rad + range.upper_rad),
+               0.5 * (range.upper_rad - range.lower_rad), c.t[i]);
       uses.add("velocity of " + name, x.qd[j][i], jl["velocity_rad_s"], c.t[i]);
       uses.add("acceleration of " + name, x.qdd[j][i], jl["acceleration_rad_s2"], c.t[i]);
       // Third differences are unreliable over the first and last two samples. The scenario's jerk

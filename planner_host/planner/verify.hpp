@@ -4,7 +4,8 @@
 // r / Δt³, which is reported and taken off);
 // torques by RNEA at those, plus the grasp wrench from the object's motion (its pose along the path
 // at s(t), differentiated in time, through the Newton–Euler equations and the wrench distribution
-// 19–22); contact forces from the same wrenches. Reports the worst use of every limit.
+// 19–22); contact forces from the same wrenches; joint positions against their ranges. Reports the
+// worst use of every limit.
 #pragma once
 
 #include <string>

@@ -105,8 +105,14 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
     if (!link->parent_joint)
       throw io::input_error(urdf_file, 0, "<link name=\"" + tip_link + "\">",
                             "tip link is not below base link '" + base_link + "' on one serial chain");
+    // A chain up from the tip passes each link once: more steps than links is a cycle of joints.
+    if (path.size() > model->links_.size())
+      throw io::input_error(urdf_file, 0, "<joint name=\"" + link->parent_joint->name + "\">",
+                            "the joints form a cycle (a link is its own ancestor)");
     path.push_back(link->parent_joint);
-    link = model->getLink(link->parent_joint->parent_link_name);
+    const std::string parent = link->parent_joint->parent_link_name;
+    link = model->getLink(parent);
+    if (!link) throw io::input_error(urdf_file, 0, "<link name=\"" + parent + "\">", "parent link not found");
   }
 
   RobotDescription robot;

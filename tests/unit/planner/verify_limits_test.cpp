@@ -4,13 +4,16 @@
 // friction coefficient in its scenario). Exactly that limit must fail, every other pass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/verify.hpp"
 #include "tests/support/scenario_edit.hpp"
@@ -212,6 +215,31 @@ TEST_F(VerifyNormalForce, AboveItsBand) {
   expect_only(edited(
                   "normal_high", [](nlohmann::json&) {}, band_scenario("verify_normal_high", false)),
               "normal force at the contact");
+}
+
+// The left robot's joint_3 moved by a constant offset in trajectory.csv until it uses kTarget of its
+// URDF range (the task model keeps planned paths inside their ranges, so the plan must be edited):
+// its rates are unchanged, and what else the offset moves (gravity torques, the tool's pose) stays
+// inside its limits.
+TEST_F(VerifyLimits, JointRange) {
+  const Trajectory csv = read_trajectory(source_ + "/trajectory.csv");
+  const int col = csv.column_index("r1_q3");
+  const double lower = -2.704, upper = 1.57;  // racer3.urdf joint_3
+  const double mid = 0.5 * (lower + upper), half = 0.5 * (upper - lower);
+  double far = 0;  // the plan's q farthest below the middle
+  for (const auto& row : csv.rows) far = std::min(far, row[col] - mid);
+  const double offset = -kTarget * half - far;  // moves the farthest point to kTarget below
+  const std::string dir = edited("range", [](nlohmann::json&) {});
+  std::ofstream out(dir + "/trajectory.csv");
+  for (std::size_t k = 0; k < csv.header.size(); ++k) out << (k ? "," : "") << csv.header[k];
+  out << "\n";
+  for (const auto& row : csv.rows) {
+    for (std::size_t k = 0; k < row.size(); ++k)
+      out << (k ? "," : "") << io::shortest_text(row[k] + (static_cast<int>(k) == col ? offset : 0.0));
+    out << "\n";
+  }
+  out.close();
+  expect_only(dir, "range of robot 'left' joint_3");
 }
 
 TEST_F(VerifyLimits, FrictionCone) {

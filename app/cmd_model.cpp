@@ -17,9 +17,12 @@ void add_model_command(CLI::App& app, Commands& commands) {
   cmd->add_option("URDF", o->urdf, "Robot description")->required();
   cmd->add_option("--base", o->base, "Base link of the chain")->required();
   cmd->add_option("--tip", o->tip, "Tip link (tool frame) of the chain")->required();
-  cmd->add_option("--q", o->query.q, "Joint positions [rad], comma-separated")->required()->delimiter(',');
-  cmd->add_option("--qd", o->query.qd, "Joint velocities [rad/s] (default 0)")->delimiter(',');
-  cmd->add_option("--qdd", o->query.qdd, "Joint accelerations [rad/s^2] (default 0)")->delimiter(',');
+  cmd->add_option("--q", o->query.q, "Joint positions [rad], comma-separated")
+      ->required()
+      ->delimiter(',')
+      ->check(finite());
+  cmd->add_option("--qd", o->query.qd, "Joint velocities [rad/s] (default 0)")->delimiter(',')->check(finite());
+  cmd->add_option("--qdd", o->query.qdd, "Joint accelerations [rad/s^2] (default 0)")->delimiter(',')->check(finite());
   cmd->add_option("--drives", o->drives, "Drive file: rotor inertia and friction (default: rigid bodies only)");
   cmd->callback([&commands, o] {
     commands.action = [o] {

@@ -34,6 +34,20 @@ inline CLI::Validator finite_at_least(double lo, bool inclusive, double hi = 1e3
       },
       "NUMBER " + want);
 }
+inline CLI::Validator finite() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double x = 0;
+        try {
+          x = std::stod(text, &used);
+        } catch (...) {
+          used = 0;
+        }
+        return used == text.size() && std::isfinite(x) ? std::string() : text + ": must be a finite number";
+      },
+      "NUMBER");
+}
 inline CLI::Validator non_negative() {
   return finite_at_least(0, true);
 }

@@ -4,12 +4,17 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cograsp::io {
 
 // Writes `bytes` to path through path + ".tmp" and a rename.
 void write_file_atomically(const std::string& path, const std::string& bytes);
+
+// Files that belong together (a table and its source): every one written to its temporary name
+// first, then all renamed in order; when a write fails none is replaced.
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // The file's bytes; throws io::InputError when it cannot be opened or is not a regular file.
 std::vector<std::uint8_t> read_bytes(const std::string& path);

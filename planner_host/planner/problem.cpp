@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace cograsp::planner {
 
 TorqueCurve::TorqueCurve(std::vector<double> speed, std::vector<double> torque)
     : speed_(std::move(speed)), torque_(std::move(torque)) {
+  if (speed_.size() != torque_.size() || (!speed_.empty() && speed_.front() != 0))
+    throw std::invalid_argument("a torque curve needs as many torques as speeds, the first speed 0");
+  for (std::size_t k = 1; k < speed_.size(); ++k)
+    if (!(speed_[k] > speed_[k - 1])) throw std::invalid_argument("a torque curve's speeds must ascend");
   for (std::size_t k = 1; k < speed_.size(); ++k)
     slope_.push_back((torque_[k] - torque_[k - 1]) / (speed_[k] - speed_[k - 1]));
 }

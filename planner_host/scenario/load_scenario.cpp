@@ -61,6 +61,10 @@ ContactSpec read_contact(const YamlNode& n, const AdmittanceSettings& adm) {
   ContactSpec c;
   const YamlNode f = n["friction"];
   f.expect_keys({"coefficient", "friction_angle_deg", "safety_factor"});
+  if (f.has("coefficient") == f.has("friction_angle_deg"))
+    throw f.error("give exactly one of coefficient or friction_angle_deg (with its safety_factor)");
+  if (f.has("coefficient") && f.has("safety_factor"))
+    throw f["safety_factor"].error("belongs to friction_angle_deg; a coefficient is used as given");
   if (f.has("coefficient")) {
     c.friction_coefficient = c.physical_friction_coefficient = positive(f["coefficient"]);
   } else {

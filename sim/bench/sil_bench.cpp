@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -50,6 +51,13 @@ class ControllerUnderTest {
   ControllerUnderTest(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario)
       : config_(control_setup::fixed_config(control_setup::double_config(scenario))),
         table_(io::read_bytes(plan.dir + "/table.bin")) {
+    // A table older than the plan's trajectory was compiled from an earlier plan.
+    std::error_code e;
+    const auto table_time = std::filesystem::last_write_time(plan.dir + "/table.bin", e);
+    const auto plan_time = std::filesystem::last_write_time(plan.dir + "/trajectory.csv", e);
+    if (!e && table_time < plan_time)
+      throw io::input_error(plan.dir + "/table.bin", 0, "",
+                            "is older than the plan's trajectory.csv (run cograsp table compile " + plan.dir + ")");
     const tables::TableError status = control::open_table(config_, table_.data(), table_.size(), view_);
     if (status != tables::TableError::ok)
       throw io::input_error(plan.dir + "/table.bin", 0, "",

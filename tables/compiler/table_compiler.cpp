@@ -182,8 +182,9 @@ CompileResult compile_plan_directory(const std::string& dir, const Tolerances& t
   if (progress) progress("choosing knot spacing and degree");
   CompileResult r = compile_table(signals, id, tol);
   const std::string bin(r.table.begin(), r.table.end());
-  io::write_file_atomically(dir + "/table.bin", bin);
-  io::write_file_atomically(dir + "/table.cpp", table_source(r.table, plan.scenario_file()));
+  // table.cpp first: the table itself is the newer of the two, and both or neither are replaced.
+  io::write_files_atomically(
+      {{dir + "/table.cpp", table_source(r.table, plan.scenario_file())}, {dir + "/table.bin", bin}});
   r.report += "model hash " + hex64(id.model_hash) + ", scenario hash " + hex64(id.scenario_hash) + "\n";
   return r;
 }

@@ -214,3 +214,14 @@ cograsp_cli_test(check_spline_leaves_range EXIT 1 OUTPUT "FAIL: a joint leaves i
 cograsp_cli_test(bad_cyclic_urdf EXIT 2 OUTPUT "cyclic.urdf: <joint name=\"a_to_b\">: the joints form a cycle"
                  ARGS model ${bad}/cyclic.urdf --base base_link --tip b --q 0,0)
 set_tests_properties(cli.bad_cyclic_urdf PROPERTIES TIMEOUT 20)
+# sil refuses a table older than its plan's trajectory (compiled from an earlier plan).
+add_test(NAME cli.stale_table_setup
+         COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/plan_stale' && cp -r '${CMAKE_CURRENT_BINARY_DIR}/plan_moderate' '${CMAKE_CURRENT_BINARY_DIR}/plan_stale' && sleep 0.05 && touch '${CMAKE_CURRENT_BINARY_DIR}/plan_stale/trajectory.csv'")
+set_tests_properties(cli.stale_table_setup PROPERTIES FIXTURES_SETUP plan_stale FIXTURES_REQUIRED "plan_moderate;table_moderate"
+                     LABELS integration)
+cograsp_cli_test(sil_stale_table EXIT 2 OUTPUT "plan_stale/table.bin: is older than the plan's trajectory.csv"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_stale --out ${CMAKE_CURRENT_BINARY_DIR}/sil_stale
+                      --no-plots)
+set_tests_properties(cli.sil_stale_table PROPERTIES FIXTURES_REQUIRED plan_stale)
+cograsp_cli_test(bad_friction_twice EXIT 2 OUTPUT "friction_twice.yaml:[0-9]+: contact.friction: give exactly one of coefficient or"
+                 ARGS check ${bad}/friction_twice.yaml)

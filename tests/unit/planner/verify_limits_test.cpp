@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/verify.hpp"
@@ -240,6 +241,32 @@ TEST_F(VerifyLimits, JointRange) {
   }
   out.close();
   expect_only(dir, "range of robot 'left' joint_3");
+}
+
+// plan.json's limits are checked before use, each refusal naming its key (a torque curve of
+// mismatched lengths read past its buffer, no joints at all passed vacuously).
+TEST_F(VerifyLimits, RefusesLimitsItCannotUse) {
+  struct Bad {
+    const char* name;
+    std::function<void(nlohmann::json&)> edit;
+    const char* key;
+  };
+  const std::vector<Bad> bad = {
+      {"curve", [](nlohmann::json& p) { p["limits"]["joints"][2]["torque_N_m"].erase(0); }, "limits.joints[2]"},
+      {"no_joints", [](nlohmann::json& p) { p["limits"]["joints"] = nlohmann::json::array(); }, "limits.joints"},
+      {"power", [](nlohmann::json& p) { p["limits"]["power_W"] = {1200}; }, "limits.power_W"},
+      {"jerk_scale", [](nlohmann::json& p) { p["jerk_scale"] = 0; }, "jerk_scale"},
+      {"velocity", [](nlohmann::json& p) { p["limits"]["joints"][0]["velocity_rad_s"] = -1; },
+       "limits.joints[0].velocity_rad_s"}};
+  for (const Bad& b : bad) {
+    try {
+      verify_plan(edited(std::string("bad_") + b.name, b.edit));
+      ADD_FAILURE() << b.name << ": accepted";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(b.key), std::string::npos) << b.name << ": " << e.what();
+    }
+  }
+  EXPECT_NO_THROW(verify_plan(edited("good", [](nlohmann::json&) {})));
 }
 
 TEST_F(VerifyLimits, FrictionCone) {

@@ -11,6 +11,8 @@ import os
 import re
 import sys
 
+from check_report import finish
+
 KEYWORDS = re.compile(r"^(namespace|class|struct|union|enum|extern)\b|^(template\s*<.*>\s*)?(class|struct|union)\b")
 CONTROL = re.compile(r"^(if|for|while|switch|do|else|try|catch)\b")
 
@@ -105,12 +107,8 @@ def main(argv):
                 longest = (length, f"{f}:{first} {name}")
             if length > limit:
                 too_long.append(f"{f}:{first}: {name} is {length} lines (at most {limit})")
-    for t in too_long:
-        print("check_function_length: " + t, file=sys.stderr)
-    if too_long:
-        return 1
-    print(f"check_function_length: {len(files)} files, longest function {longest[0]} lines ({longest[1]})")
-    return 0
+    return finish("check_function_length", too_long,
+                  f"{len(files)} files, longest function {longest[0]} lines ({longest[1]})")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ import os
 import re
 import sys
 
+from check_report import finish
+
 SOURCES = (".cpp", ".hpp", ".h", ".cc")
 SKIP = ("tests", "build", ".git", "examples", "docs", "scripts", "cmake")
 
@@ -30,8 +32,8 @@ def read_table(readme):
         folder = cells[0].strip("`")
         allowed = [a.strip().strip("`") for a in cells[1].split(",") if a.strip() and a.strip() != "—"]
         rows.append((folder, allowed))
-    for folder, allowed in rows:
-        if allowed == ["ground"] or "ground" in allowed:
+    for folder, allowed in rows:  # the ground: the rows before the first that stands on it
+        if "ground" in allowed:
             break
         ground.append(folder)
     if not rows:
@@ -39,7 +41,7 @@ def read_table(readme):
     return rows, ground
 
 
-def check_table(rows, ground):
+def check_table(rows):
     errors, seen = [], set()
     for folder, allowed in rows:
         for a in allowed:
@@ -64,7 +66,7 @@ def unit_of(path, folders):
 def main(argv):
     root = os.path.abspath(argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(__file__), ".."))
     rows, ground = read_table(os.path.join(root, "README.md"))
-    errors = check_table(rows, ground)
+    errors = check_table(rows)
     allowed = {f: set(ground if "ground" in a else []) | {x for x in a if x != "ground"} for f, a in rows}
     folders = [f for f, _ in rows]
     include = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
@@ -93,12 +95,7 @@ def main(argv):
                         errors.append(f"{rel}:{n}: includes {m.group(1)}, in no folder of the Layers table")
                     elif target != unit and target not in allowed[unit]:
                         errors.append(f"{rel}:{n}: {unit} may not include {target} ({m.group(1)})")
-    for e in errors:
-        print("check_layering: " + e, file=sys.stderr)
-    if errors:
-        return 1
-    print(f"check_layering: {files} files, {len(rows)} folders: every include goes down the Layers table")
-    return 0
+    return finish("check_layering", errors, f"{files} files, {len(rows)} folders: every include goes down the Layers table")
 
 
 if __name__ == "__main__":

@@ -140,32 +140,28 @@ TEST_F(VerifyLimits, UsesAgreeWithThePlannersOwnColumns) {
 }
 
 // Each joint limit kind: the joint with the largest use of it, its limit scaled to make that kTarget.
-TEST_F(VerifyLimits, Velocity) {
-  const double u = use("velocity of robot 'left' joint_4");
-  expect_only(edited("velocity",
-                     [&](nlohmann::json& p) {
-                       joint(p, 3)["velocity_rad_s"] = joint(p, 3)["velocity_rad_s"].get<double>() * u / kTarget;
-                     }),
-              "velocity of robot 'left' joint_4");
+class VerifyJointLimits : public VerifyLimits {
+ protected:
+  void tighten(const char* key, int joint_index, const std::string& constraint) {
+    const double u = use(constraint);
+    expect_only(edited(key,
+                       [&](nlohmann::json& p) {
+                         joint(p, joint_index)[key] = joint(p, joint_index)[key].get<double>() * u / kTarget;
+                       }),
+                constraint);
+  }
+};
+
+TEST_F(VerifyJointLimits, Velocity) {
+  tighten("velocity_rad_s", 3, "velocity of robot 'left' joint_4");
 }
 
-TEST_F(VerifyLimits, Acceleration) {
-  const double u = use("acceleration of robot 'left' joint_4");
-  expect_only(edited("acceleration",
-                     [&](nlohmann::json& p) {
-                       joint(p, 3)["acceleration_rad_s2"] =
-                           joint(p, 3)["acceleration_rad_s2"].get<double>() * u / kTarget;
-                     }),
-              "acceleration of robot 'left' joint_4");
+TEST_F(VerifyJointLimits, Acceleration) {
+  tighten("acceleration_rad_s2", 3, "acceleration of robot 'left' joint_4");
 }
 
-TEST_F(VerifyLimits, Jerk) {
-  const double u = use("jerk of robot 'left' joint_3");
-  expect_only(edited("jerk",
-                     [&](nlohmann::json& p) {
-                       joint(p, 2)["jerk_rad_s3"] = joint(p, 2)["jerk_rad_s3"].get<double>() * u / kTarget;
-                     }),
-              "jerk of robot 'left' joint_3");
+TEST_F(VerifyJointLimits, Jerk) {
+  tighten("jerk_rad_s3", 2, "jerk of robot 'left' joint_3");
 }
 
 // The whole speed-dependent curve scaled: the use is the torque over the curve at the joint's speed.

@@ -1,5 +1,6 @@
 // The plant's dense LU against SUNDIALS' own dense solver (the same algorithm, so the same pivots)
-// and against the definition: A x = b, A A⁻¹ = I.
+// and against the definition: A x = b, A A⁻¹ = I. Tolerances are rounding of double over the 43-state
+// elimination (1e-14 residuals, 1e-13 between the two solvers, 1e-12 for the inverse).
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>

@@ -1,4 +1,6 @@
 // Grasp kinetostatics (eqs. 11–22): the identities the paper states, checked numerically.
+// The identities are exact: tolerances are rounding of double over a few products of unit-size
+// entries (1e-14) or with lever arms and wrench sums (1e-12).
 #include <gtest/gtest.h>
 
 #include <random>

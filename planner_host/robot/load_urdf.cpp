@@ -88,6 +88,15 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
   if (!model)
     throw io::input_error(urdf_file, 0, "",
                           "not a valid URDF" + (handler.messages.empty() ? "" : ": " + handler.messages));
+  // urdfdom links its links to their children by shared pointers: joints that form a cycle would
+  // keep the model alive for ever. Everything needed is copied out, so the links are unlinked when
+  // this function ends, normally or by a refusal.
+  struct Unlink {
+    const urdf::ModelInterface& m;
+    ~Unlink() {
+      for (const auto& [name, link] : m.links_) link->child_links.clear();
+    }
+  } unlink{*model};
 
   const auto link_named = [&](const std::string& name, const char* role) {
     urdf::LinkConstSharedPtr link = model->getLink(name);

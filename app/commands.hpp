@@ -4,10 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "planner_host/io/number_text.hpp"
 
 namespace cograsp::cli {
 
@@ -16,43 +17,26 @@ struct Commands {
   int run() const { return action ? action() : 2; }
 };
 
-// Finite numbers in a range, with a message a user reads at a glance ("-1: must be a number >= 0").
-inline CLI::Validator finite_at_least(double lo, bool inclusive, double hi = 1e300) {
-  const std::string want = std::string(inclusive ? ">= " : "> ") + CLI::detail::to_string(lo);
+// A finite decimal number (io::parse_number) that `accept` takes, with a message a user reads at a
+// glance ("-1: must be a finite number >= 0"); `want` says what is taken.
+template <class Accept>
+CLI::Validator finite_number(Accept accept, const std::string& want) {
   return CLI::Validator(
-      [lo, hi, inclusive, want](std::string& text) -> std::string {
-        double x = 0;
-        std::size_t used = 0;
-        try {
-          x = std::stod(text, &used);
-        } catch (...) {
-          used = 0;
-        }
-        if (used != text.size() || !std::isfinite(x) || x > hi || (inclusive ? !(x >= lo) : !(x > lo)))
-          return text + ": must be a finite number " + want;
-        return {};
+      [accept, want](std::string& text) -> std::string {
+        io::ParsedNumber x;
+        if (io::parse_number(text, x) && accept(x.value)) return {};
+        return text + ": must be a finite number" + (want.empty() ? "" : " " + want);
       },
-      "NUMBER " + want);
+      want.empty() ? "NUMBER" : "NUMBER " + want);
 }
 inline CLI::Validator finite() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        std::size_t used = 0;
-        double x = 0;
-        try {
-          x = std::stod(text, &used);
-        } catch (...) {
-          used = 0;
-        }
-        return used == text.size() && std::isfinite(x) ? std::string() : text + ": must be a finite number";
-      },
-      "NUMBER");
+  return finite_number([](double) { return true; }, "");
 }
 inline CLI::Validator non_negative() {
-  return finite_at_least(0, true);
+  return finite_number([](double x) { return x >= 0; }, ">= 0");
 }
 inline CLI::Validator positive() {
-  return finite_at_least(0, false);
+  return finite_number([](double x) { return x > 0; }, "> 0");
 }
 
 // An output directory a command may write `outputs` into: not an existing file, and none of the

@@ -45,6 +45,11 @@ constexpr double kUnlimitedJerk = 1e12;
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
+// Slots per value of z: the plain DP3's one arrival, or the braking class and two more (Dp3::slot).
+int slots_per_z(const Dp3Options& o) {
+  return o.arrivals_per_node <= 1 ? 1 : 3;
+}
+
 struct Node {
   double time = kInf;
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
@@ -197,7 +202,7 @@ bool Dp3::build_grid(Dp3Result& result) {
     path_acceleration_[k] = path_limit(p_, p_.sample(k, 0), &JointLimit::acceleration);
   }
   second_order_ = !jerk_restricts_some_interval();
-  bins_ = o_.arrivals_per_node <= 1 ? 1 : 3;
+  bins_ = slots_per_z(o_);
   slots_ = Nz_ * bins_;
   nodes_.assign(Ns_, std::vector<Node>(slots_));
   reach_ = std::max(1, std::min(kEndStages, (Ns_ - 2) / 2));
@@ -487,9 +492,9 @@ Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options) {
   return Dp3(problem, options).solve();
 }
 
-std::size_t dp3_grid_bytes(int N_s, int N_z, const Dp3Options& options) {
-  const std::size_t bins = options.arrivals_per_node <= 1 ? 1 : 3;
-  return static_cast<std::size_t>(N_s) * static_cast<std::size_t>(N_z) * bins * sizeof(Node);
+std::size_t dp3_grid_bytes(int N_s, const Dp3Options& options) {
+  return static_cast<std::size_t>(N_s) * static_cast<std::size_t>(options.N_z) *
+         static_cast<std::size_t>(slots_per_z(options)) * sizeof(Node);
 }
 
 }  // namespace cograsp::planner

@@ -51,8 +51,9 @@ struct Dp3Result {
 
 Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options);
 
-// The memory DP3's node grid takes for N_s x N_z values of z (all arrivals of every node).
-std::size_t dp3_grid_bytes(int N_s, int N_z, const Dp3Options& options);
+// The memory DP3's node grid takes for N_s grid points of options.N_z values of z (all arrivals of
+// every node).
+std::size_t dp3_grid_bytes(int N_s, const Dp3Options& options);
 
 // The constraint that the most favourable z violates least at sample `x` (z' = z'' = 0): what to
 // say when no z is feasible there.

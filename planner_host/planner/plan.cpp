@@ -21,13 +21,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Refuses a grid whose problem and DP3 nodes would not fit in kPlanMemoryBytes, with the figure.
-void require_grid_fits(int N_s, int N_z, int N_ch, const Dp3Options& d) {
+void require_grid_fits(int N_s, int N_ch, const Dp3Options& d) {
   const std::size_t samples = static_cast<std::size_t>(N_s - 1) * static_cast<std::size_t>(N_ch) + 1;
-  const std::size_t bytes = samples * sizeof(Sample) + dp3_grid_bytes(N_s, N_z, d);
+  const std::size_t bytes = samples * sizeof(Sample) + dp3_grid_bytes(N_s, d);
   if (bytes > kPlanMemoryBytes) {
     char m[200];
     std::snprintf(m, sizeof m, "the grid N_s %d, N_z %d, N_ch %d needs about %.1f GB, more than the %.0f GB allowed",
-                  N_s, N_z, N_ch, bytes * 1e-9, kPlanMemoryBytes * 1e-9);
+                  N_s, d.N_z, N_ch, bytes * 1e-9, kPlanMemoryBytes * 1e-9);
     throw std::invalid_argument(m);
   }
 }
@@ -37,7 +37,10 @@ void require_grid_fits(int N_s, int N_z, int N_ch, const Dp3Options& d) {
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   const scenario::PlannerSettings& st = task.settings();
   const int N_s = o.N_s ? o.N_s : st.N_s, N_z = o.N_z ? o.N_z : st.N_z, N_ch = o.N_ch ? o.N_ch : st.N_ch;
-  require_grid_fits(N_s, N_z, N_ch, Dp3Options{});
+  Dp3Options d;
+  d.N_z = N_z;
+  d.threads = o.threads;
+  require_grid_fits(N_s, N_ch, d);
   PlanResult r;
   auto t0 = std::chrono::steady_clock::now();
   if (o.progress)
@@ -47,9 +50,6 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   r.sample_time_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  Dp3Options d;
-  d.N_z = N_z;
-  d.threads = o.threads;
   int last = -1;
   d.progress = [&](int stage, int stages) {
     const int pct = 100 * stage / stages;

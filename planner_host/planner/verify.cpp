@@ -60,20 +60,21 @@ TorqueCurve torque_curve(const nlohmann::json& j) {
 // jerk scale. Errors name the key.
 void check_limits(const nlohmann::json& plan, const std::string& file, int robots) {
   auto fail = [&](const std::string& key, const std::string& what) { throw io::input_error(file, 0, key, what); };
-  const nlohmann::json* joints = plan.contains("limits") ? &plan["limits"] : nullptr;
-  if (!joints || !joints->contains("joints") || !(*joints)["joints"].is_array())
+  auto positive_number = [](const nlohmann::json& x) {
+    return x.is_number() && x.get<double>() > 0 && std::isfinite(x.get<double>());
+  };
+  if (!plan.contains("limits") || !plan["limits"].contains("joints") || !plan["limits"]["joints"].is_array())
     fail("limits.joints", "missing (a list of the joints' limits)");
-  const nlohmann::json& list = (*joints)["joints"];
-  if (list.size() != static_cast<std::size_t>(6 * robots))
-    fail("limits.joints", "has " + std::to_string(list.size()) + " entries, the scenario's robots have " +
+  const nlohmann::json& limits = plan["limits"];
+  const nlohmann::json& joints = limits["joints"];
+  if (joints.size() != static_cast<std::size_t>(6 * robots))
+    fail("limits.joints", "has " + std::to_string(joints.size()) + " entries, the scenario's robots have " +
                               std::to_string(6 * robots) + " joints");
-  for (std::size_t k = 0; k < list.size(); ++k) {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
     const std::string at = "limits.joints[" + std::to_string(k) + "]";
-    const nlohmann::json& l = list[k];
+    const nlohmann::json& l = joints[k];
     for (const char* key : {"velocity_rad_s", "acceleration_rad_s2", "jerk_rad_s3"})
-      if (!l.contains(key) || !l[key].is_number() || !(l[key].get<double>() > 0) ||
-          !std::isfinite(l[key].get<double>()))
-        fail(at + "." + key, "must be a positive number");
+      if (!l.contains(key) || !positive_number(l[key])) fail(at + "." + key, "must be a positive number");
     for (const char* key : {"torque_speed_rad_s", "torque_N_m"})
       if (!l.contains(key) || !l[key].is_array()) fail(at + "." + key, "must be a list of numbers");
     try {
@@ -82,12 +83,14 @@ void check_limits(const nlohmann::json& plan, const std::string& file, int robot
       fail(at + ".torque_speed_rad_s", e.what());
     }
   }
-  const nlohmann::json& pw = (*joints).contains("power_W") ? (*joints)["power_W"] : nlohmann::json(nullptr);
-  if (!pw.is_null() && !(pw.is_array() && pw.size() == 2 && pw[0].is_number() && pw[1].is_number() &&
-                         pw[0].get<double>() < 0 && pw[1].get<double>() > 0))
-    fail("limits.power_W", "must be null or [min < 0, max > 0] in W");
-  const double scale = plan.value("jerk_scale", 1.0);
-  if (!(scale > 0) || !std::isfinite(scale)) fail("jerk_scale", "must be a positive number");
+  if (limits.contains("power_W") && !limits["power_W"].is_null()) {
+    const nlohmann::json& pw = limits["power_W"];
+    if (!(pw.is_array() && pw.size() == 2 && pw[0].is_number() && pw[1].is_number() && pw[0].get<double>() < 0 &&
+          pw[1].get<double>() > 0))
+      fail("limits.power_W", "must be null or [min < 0, max > 0] in W");
+  }
+  if (plan.contains("jerk_scale") && !positive_number(plan["jerk_scale"]))
+    fail("jerk_scale", "must be a positive number");
 }
 
 // A plan's trajectory and what it is held against: its limits and the scenario it was made for.

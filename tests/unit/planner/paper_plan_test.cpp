@@ -3,10 +3,6 @@
 // a grasp that friction cannot hold is reported as infeasible, naming the constraint.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "planner_host/planner/plan.hpp"
 #include "tests/support/robots.hpp"
 #include "tests/support/scenario_edit.hpp"

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "firmware/control/fixed_controller.hpp"
 #include "planner_host/control/controller_setup.hpp"
@@ -40,21 +39,6 @@ class ModelHash : public ::testing::Test {
     return control::open_table(config, table_.data(), table_.size(), view);
   }
 
-  // A copy of a shipped robot file with one text replaced.
-  static std::string edited_file(const std::string& relative, const std::string& name, const std::string& from,
-                                 const std::string& to) {
-    std::ifstream in(test::source_path(relative));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << relative << " has no '" << from << "'";
-    text.replace(at, from.size(), to);
-    const std::string file = (std::filesystem::temp_directory_path() / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-
   std::string plan_dir_;
   std::vector<std::uint8_t> table_;
 };
@@ -68,8 +52,9 @@ TEST_F(ModelHash, TheScenarioTheTableWasMadeForIsAccepted) {
 }
 
 TEST_F(ModelHash, CatchesADriveFileValue) {
-  const std::string drives = edited_file("examples/robots/racer3.drives.yaml", "cograsp_racer3_edited.drives.yaml",
-                                         "rotor_inertia_kg_m2: 1.5e-5", "rotor_inertia_kg_m2: 1.6e-5");
+  const std::string drives =
+      test::edited_file("examples/robots/racer3.drives.yaml", "cograsp_racer3_edited.drives.yaml",
+                        {{"rotor_inertia_kg_m2: 1.5e-5", "rotor_inertia_kg_m2: 1.6e-5"}});
   const std::string abs = test::source_path("examples/robots/racer3.drives.yaml");
   EXPECT_EQ(
       controller_verdict(test::edited_scenario(kScenario, "hash_drives", {{"drives: " + abs, "drives: " + drives}})),
@@ -90,8 +75,8 @@ TEST_F(ModelHash, CatchesATurnedBase) {
 }
 
 TEST_F(ModelHash, CatchesAUrdfInertia) {
-  const std::string urdf = edited_file("examples/robots/racer3.urdf", "cograsp_hash_racer3.urdf",
-                                       "ixx=\"0.031\" ixy=\"0.001\"", "ixx=\"0.032\" ixy=\"0.001\"");
+  const std::string urdf = test::edited_file("examples/robots/racer3.urdf", "cograsp_hash_racer3.urdf",
+                                             {{"ixx=\"0.031\" ixy=\"0.001\"", "ixx=\"0.032\" ixy=\"0.001\""}});
   const std::string abs = test::source_path("examples/robots/racer3.urdf");
   EXPECT_EQ(controller_verdict(test::edited_scenario(kScenario, "hash_urdf", {{"urdf: " + abs, "urdf: " + urdf}})),
             TableError::model_mismatch);

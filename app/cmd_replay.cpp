@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/replay_check.hpp"
+#include "planner_host/control/table_refusal.hpp"
 #include "planner_host/io/files.hpp"
 
 namespace cograsp::cli {
@@ -35,7 +36,8 @@ void add_replay_command(CLI::App& app, Commands& commands) {
       open_replay(o->recording, o->table, *r);
       if (r->table_status != tables::TableError::ok)
         std::cerr << "replay: " << o->table
-                  << ": the controller refuses the table: " << tables::describe(r->table_status)
+                  << ": the controller refuses the table: "
+                  << control_setup::describe_table_refusal(r->table_status, r->table_finding, r->config.period_us)
                   << " (replaying its refusal)\n";
 
       const ReplayComparison c = replay_and_compare(*r);

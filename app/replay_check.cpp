@@ -40,7 +40,7 @@ void open_replay(const std::string& recording_file, const std::string& table_fil
   const app::ReplayError e = r.view.open(r.recording.data(), r.recording.size());
   if (e != app::ReplayError::ok) throw io::input_error(recording_file, 0, "", app::describe(e));
   r.view.config(r.config);
-  r.table_status = control::open_table(r.config, r.table.data(), r.table.size(), r.table_view);
+  r.table_status = control::open_table(r.config, r.table.data(), r.table.size(), r.table_view, &r.table_finding);
 }
 
 ReplayComparison replay_and_compare(const Replay& r) {

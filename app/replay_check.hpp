@@ -19,6 +19,7 @@ struct Replay {
   control::FixedControllerConfig config{};
   tables::TableView table_view;
   tables::TableError table_status = tables::TableError::ok;  // a refused table is replayed as refused
+  tables::TableFinding table_finding;
 };
 
 // Reads both files; throws io::InputError naming the file when the recording is not one.

@@ -19,5 +19,5 @@ add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp plann
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)
 
 # The controller's configuration from a scenario (host): for tests, the SIL bench and the image.
-add_library(cograsp_controller_setup STATIC control/controller_setup.cpp)
+add_library(cograsp_controller_setup STATIC control/controller_setup.cpp control/table_refusal.cpp)
 target_link_libraries(cograsp_controller_setup PUBLIC cograsp_planner cograsp_firmware_control PRIVATE cograsp_warnings)

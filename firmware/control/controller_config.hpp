@@ -35,6 +35,11 @@ struct RobotConfig {
   // Position loop: joint-side PD gains.
   model::Array<typename P::PositionGain, kJoints> kp;
   model::Array<typename P::VelocityGain, kJoints> kd;
+  // The table's envelope, checked at boot (tables/reader/table_envelope.hpp): the joint ranges and
+  // the velocity and acceleration limits, each widened by the controller's margin.
+  model::Array<typename Q::Angle, kJoints> q_min, q_max;
+  model::Array<typename Q::AngularVelocity, kJoints> qd_max;
+  model::Array<typename Q::AngularAcceleration, kJoints> qdd_max;
 };
 
 template <class P>
@@ -43,6 +48,7 @@ struct SupervisorConfig {
   typename Q::Angle following_error_limit;             // |q_c - q| beyond it: fault
   typename Q::Force grasp_force_min, grasp_force_max;  // safety band of the measured f_N while carrying
   typename Q::Force press_force_min, press_force_max;  // press is done when f_N stays in this band
+  typename Q::Force planned_force_min, planned_force_max;  // a table's planned f_N must stay in this band
   typename Q::Force ft_force_range;                    // |f| at or beyond it counts as out of range
   typename Q::Torque ft_moment_range;
   std::uint32_t ft_stale_cycles;        // F/T counter unchanged this many cycles: stale

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "firmware/control/controller.hpp"
+#include "tables/reader/table_envelope.hpp"
 #include "tables/reader/table_interpolator.hpp"
 
 namespace cograsp::control {
@@ -12,10 +13,16 @@ using FixedControllerConfig = ControllerConfig<FixedControl>;
 using FixedCycleInputs = CycleInputs<FixedControl>;
 using FixedCycleOutputs = CycleOutputs<FixedControl>;
 
+// The configuration's joint ranges, velocity and acceleration limits and planned force band, in the
+// table's formats.
+tables::TableEnvelope table_envelope(const FixedControllerConfig& config);
+
 // Checks the table in place against the controller's configuration (robots, contact signals,
-// period, model hash), then boots the controller with the result. The view must outlive both.
+// period, model hash) and every value against table_envelope(config); the caller boots the
+// controller with the result. On a value finding the view stays closed and `where` (if given) says
+// where. The view must outlive the controller.
 tables::TableError open_table(const FixedControllerConfig& config, const std::uint8_t* table, std::size_t size,
-                              tables::TableView& view);
+                              tables::TableView& view, tables::TableFinding* where = nullptr);
 
 extern template class Controller<FixedControl, tables::TableInterpolator>;
 

@@ -40,6 +40,11 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
       rc.motor_torque_limit[j] = k.setup().limits.torque_N_m[j] / std::abs(G);
       rc.kp[j] = w * w * M[j][j];
       rc.kd[j] = 2 * w * M[j][j];
+      const robot::JointLimits& range = k.setup().robot.joints[static_cast<std::size_t>(j)].limits;
+      rc.q_min[j] = range.lower_rad - st.table_range_margin_rad;
+      rc.q_max[j] = range.upper_rad + st.table_range_margin_rad;
+      rc.qd_max[j] = k.setup().limits.velocity_rad_s[j] * st.table_limit_factor;
+      rc.qdd_max[j] = k.setup().limits.acceleration_rad_s2[j] * st.table_limit_factor;
     }
     rc.sensor_rotation = num::identity3(1.0);  // the sensor frame is the contact frame (assumed)
     rc.sensor_origin = {0, 0, 0};
@@ -58,6 +63,9 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   s.grasp_force_max = grasp->contact.normal_force_max_N * st.grasp_force_max_factor;
   s.press_force_min = grasp->contact.normal_force_min_N;
   s.press_force_max = s.grasp_force_max;  // enough to hold, not more than the safety band allows
+  const double force_margin = st.table_force_margin_fraction * grasp->contact.normal_force_max_N;
+  s.planned_force_min = grasp->contact.normal_force_min_N - force_margin;
+  s.planned_force_max = grasp->contact.normal_force_max_N + force_margin;
   s.ft_force_range = st.ft_force_range_N;
   s.ft_moment_range = st.ft_moment_range_N_m;
   s.ft_stale_cycles = st.ft_stale_cycles;
@@ -88,6 +96,10 @@ control::ControllerConfig<control::FixedControl> fixed_config(
       b.motor_torque_limit[j] = from_double<P::Hal::MotorTorque>(a.motor_torque_limit[j]);
       b.kp[j] = from_double<P::PositionGain>(a.kp[j]);
       b.kd[j] = from_double<P::VelocityGain>(a.kd[j]);
+      b.q_min[j] = from_double<Q::Angle>(a.q_min[j]);
+      b.q_max[j] = from_double<Q::Angle>(a.q_max[j]);
+      b.qd_max[j] = from_double<Q::AngularVelocity>(a.qd_max[j]);
+      b.qdd_max[j] = from_double<Q::AngularAcceleration>(a.qdd_max[j]);
     }
     b.sensor_rotation = from_double_m<Q::Real>(a.sensor_rotation);
     b.sensor_origin = from_double_v<Q::Length>(a.sensor_origin);
@@ -104,6 +116,8 @@ control::ControllerConfig<control::FixedControl> fixed_config(
   t.grasp_force_max = from_double<Q::Force>(s.grasp_force_max);
   t.press_force_min = from_double<Q::Force>(s.press_force_min);
   t.press_force_max = from_double<Q::Force>(s.press_force_max);
+  t.planned_force_min = from_double<Q::Force>(s.planned_force_min);
+  t.planned_force_max = from_double<Q::Force>(s.planned_force_max);
   t.ft_force_range = from_double<Q::Force>(s.ft_force_range);
   t.ft_moment_range = from_double<Q::Torque>(s.ft_moment_range);
   t.ft_stale_cycles = s.ft_stale_cycles;

@@ -24,6 +24,11 @@ struct ControllerSettings {
   unsigned press_timeout_cycles = 12500;  // 5 s
   int hold_torque_shift = 1;              // half the drive limit when holding after a fault
   double singular_pivot_min = 0.01;
+  // The table's envelope (table_envelope.hpp): joint ranges widened by this much, velocity and
+  // acceleration limits scaled by this factor, the planned force band widened by this fraction.
+  double table_range_margin_rad = 0.01;
+  double table_limit_factor = 1.05;
+  double table_force_margin_fraction = 0.05;
 };
 
 control::ControllerConfig<control::DoubleControl> double_config(const planner::PlanScenario& scenario,

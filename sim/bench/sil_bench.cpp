@@ -13,6 +13,7 @@
 #include "firmware/num/fixed_host.hpp"
 #include "hal/sim/sim_devices.hpp"
 #include "planner_host/control/controller_setup.hpp"
+#include "planner_host/control/table_refusal.hpp"
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "sim/bench/initial_state.hpp"
@@ -58,10 +59,12 @@ class ControllerUnderTest {
     if (!e && table_time < plan_time)
       throw io::input_error(plan.dir + "/table.bin", 0, "",
                             "is older than the plan's trajectory.csv (run cograsp table compile " + plan.dir + ")");
-    const tables::TableError status = control::open_table(config_, table_.data(), table_.size(), view_);
+    tables::TableFinding where;
+    const tables::TableError status = control::open_table(config_, table_.data(), table_.size(), view_, &where);
     if (status != tables::TableError::ok)
       throw io::input_error(plan.dir + "/table.bin", 0, "",
-                            std::string("the controller refuses the table: ") + tables::describe(status));
+                            "the controller refuses the table: " +
+                                control_setup::describe_table_refusal(status, where, config_.period_us));
     interpolator_ = std::make_unique<tables::TableInterpolator>(view_);
     controller_ = std::make_unique<control::FixedController>(config_, *interpolator_);
     controller_->boot(status);

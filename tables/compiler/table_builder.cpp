@@ -23,26 +23,6 @@ void append_u32(std::vector<std::uint8_t>& b, std::uint32_t v) {
 
 }  // namespace
 
-const char* signal_name(SignalKind k) {
-  switch (k) {
-    case SignalKind::joint_position:
-      return "joint_position";
-    case SignalKind::tool_position:
-      return "tool_position";
-    case SignalKind::tool_rotation:
-      return "tool_rotation";
-    case SignalKind::tool_angular_velocity:
-      return "tool_angular_velocity";
-    case SignalKind::normal_force:
-      return "normal_force";
-    case SignalKind::inverse_root_mass:
-      return "inverse_root_mass";
-    case SignalKind::inverse_root_inertia:
-      return "inverse_root_inertia";
-  }
-  return "?";
-}
-
 std::uint32_t knot_count(std::size_t samples, std::uint32_t spacing) {
   return static_cast<std::uint32_t>((samples - 1 + spacing - 1) / spacing + 1);
 }

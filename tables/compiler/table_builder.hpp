@@ -33,6 +33,5 @@ std::size_t table_size(int robots, bool contact, std::size_t samples, const Tabl
 // Requires signals.samples to cover (knot_count - 1) * spacing + 1 samples (extend_at_rest).
 std::vector<std::uint8_t> build_table(const PlanSignals& signals, const TableLayout& layout, const TableIdentity& id);
 
-const char* signal_name(SignalKind k);
 
 }  // namespace cograsp::tables

@@ -92,6 +92,27 @@ constexpr const SignalSpec& spec_of(SignalKind k) {
   return kSignalSpecs[static_cast<std::size_t>(k) - 1];
 }
 
+// The signal's name as docs/table-format.md and `table inspect` give it.
+constexpr const char* signal_name(SignalKind k) {
+  switch (k) {
+    case SignalKind::joint_position:
+      return "joint_position";
+    case SignalKind::tool_position:
+      return "tool_position";
+    case SignalKind::tool_rotation:
+      return "tool_rotation";
+    case SignalKind::tool_angular_velocity:
+      return "tool_angular_velocity";
+    case SignalKind::normal_force:
+      return "normal_force";
+    case SignalKind::inverse_root_mass:
+      return "inverse_root_mass";
+    case SignalKind::inverse_root_inertia:
+      return "inverse_root_inertia";
+  }
+  return "unknown";
+}
+
 // Signals per robot present in a table: all, or only the motion without contacts.
 constexpr int signals_per_robot(bool contact) {
   return contact ? kSignalsPerRobot : kMotionSignals;

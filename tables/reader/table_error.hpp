@@ -26,6 +26,14 @@ enum class TableError : std::uint8_t {
   signal_mismatch,     // directory: signal, robot, components, orders or Q format not as expected
   knot_not_monotonic,  // a knot's sample index is not knot * spacing
   not_at_rest,         // first or last knot moves: the motion must start and end at rest
+  // The values against the robots the controller drives (table_envelope.hpp):
+  joint_out_of_range,       // a joint position outside the joint's range
+  velocity_over_limit,      // a joint velocity beyond its limit
+  acceleration_over_limit,  // a joint acceleration beyond its limit
+  discontinuous,            // a joint jumps between knots farther than its limits allow
+  not_a_rotation,           // a tool rotation entry beyond 1
+  force_outside_band,       // the planned normal force outside the grasp-force band
+  not_positive,             // a task inertia signal (1/sqrt of a mass or inertia) not positive
 };
 
 constexpr const char* describe(TableError e) {
@@ -70,6 +78,20 @@ constexpr const char* describe(TableError e) {
       return "knot sample indices not increasing by the spacing";
     case TableError::not_at_rest:
       return "first or last knot is not at rest";
+    case TableError::joint_out_of_range:
+      return "a joint position outside the joint's range";
+    case TableError::velocity_over_limit:
+      return "a joint velocity beyond its limit";
+    case TableError::acceleration_over_limit:
+      return "a joint acceleration beyond its limit";
+    case TableError::discontinuous:
+      return "a joint jumps between knots farther than its velocity or acceleration limit allows";
+    case TableError::not_a_rotation:
+      return "a tool rotation entry beyond 1";
+    case TableError::force_outside_band:
+      return "the planned normal force outside the grasp-force band";
+    case TableError::not_positive:
+      return "a task inertia (1/sqrt of a mass or inertia) not positive";
   }
   return "unknown error";
 }

@@ -45,6 +45,7 @@ class TableView {
   // period, model hash). On error the view stays closed.
   TableError open(const std::uint8_t* data, std::size_t size, const TableExpectation& expected);
   bool is_open() const { return data_ != nullptr; }
+  void close() { data_ = nullptr; }
   const TableHeader& header() const { return header_; }
 
   // The stored raw value (in the order's Q format of table_format.hpp) of a signal component.

@@ -10,7 +10,8 @@ if(NOT COGRASP_CLANGXX)
   return()
 endif()
 
-set(reader_sources ${PROJECT_SOURCE_DIR}/tables/reader/table_view.cpp ${PROJECT_SOURCE_DIR}/tables/reader/hermite_weights.cpp
+set(reader_sources ${PROJECT_SOURCE_DIR}/tables/reader/table_view.cpp ${PROJECT_SOURCE_DIR}/tables/reader/table_envelope.cpp
+                   ${PROJECT_SOURCE_DIR}/tables/reader/hermite_weights.cpp
                    ${PROJECT_SOURCE_DIR}/tables/reader/table_interpolator.cpp)
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/table_reader_fuzzer)
 file(GLOB reader_headers ${PROJECT_SOURCE_DIR}/tables/format/*.hpp ${PROJECT_SOURCE_DIR}/tables/reader/*.hpp

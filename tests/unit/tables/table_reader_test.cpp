@@ -137,7 +137,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
 }
 
 TEST(TableReader, EveryErrorHasAReason) {
-  for (int e = 0; e <= static_cast<int>(TableError::not_at_rest); ++e)
+  for (int e = 0; e <= static_cast<int>(TableError::not_positive); ++e)
     EXPECT_STRNE(describe(static_cast<TableError>(e)), "unknown error") << e;
 }
 

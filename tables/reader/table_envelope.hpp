@@ -1,0 +1,45 @@
+// What a table's values must stay inside, for the robots the controller drives: a table that passes
+// its CRC can still be wrong (made for another robot, edited, written by a buggy compiler), so the
+// controller holds every knot against its own configuration before the first cycle.
+#pragma once
+
+#include <cstdint>
+
+#include "tables/format/table_format.hpp"
+#include "tables/reader/table_error.hpp"
+
+namespace cograsp::tables {
+
+// Raw values in the formats of the joint_position and normal_force signals (table_format.hpp):
+// q Q6.25 rad, q̇ Q7.24 rad/s, q̈ Q13.18 rad/s², f_N Q16.15 N. The margins are the caller's:
+// the envelope is the limit already widened by what the controller tolerates.
+struct JointEnvelope {
+  std::int32_t q_min = 0, q_max = 0;
+  std::int32_t qd_max = 0;
+  std::int32_t qdd_max = 0;
+};
+
+struct TableEnvelope {
+  JointEnvelope joints[kMaxRobots][kJoints];
+  std::int32_t normal_force_min = 0, normal_force_max = 0;
+};
+
+// Where a table left its envelope: the signal, robot (from 0), component (the joint for the joint
+// signals) and sample (knot · spacing).
+struct TableFinding {
+  SignalKind signal = SignalKind::joint_position;
+  std::uint8_t robot = 0;
+  std::uint8_t component = 0;
+  std::uint32_t sample = 0;
+};
+
+class TableView;
+
+// Every knot of an open view against the envelope: joint positions inside their range, velocities
+// and accelerations inside their limits, the planned normal force inside its band, rotations of
+// unit size, positive task inertias, and continuity: from one knot to the next a joint moves no
+// farther than its velocity limit allows over the knot interval (mean value theorem), and its
+// velocity changes no more than the acceleration limit allows. On a finding, `where` says where.
+TableError check_table_values(const TableView& view, const TableEnvelope& envelope, TableFinding& where);
+
+}  // namespace cograsp::tables

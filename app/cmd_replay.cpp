@@ -35,8 +35,7 @@ void add_replay_command(CLI::App& app, Commands& commands) {
       auto r = std::make_unique<Replay>();
       open_replay(o->recording, o->table, *r);
       if (r->table_status != tables::TableError::ok)
-        std::cerr << "replay: " << o->table
-                  << ": the controller refuses the table: "
+        std::cerr << "replay: " << o->table << ": the controller refuses the table: "
                   << control_setup::describe_table_refusal(r->table_status, r->table_finding, r->config.period_us)
                   << " (replaying its refusal)\n";
 

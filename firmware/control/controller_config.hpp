@@ -45,11 +45,11 @@ struct RobotConfig {
 template <class P>
 struct SupervisorConfig {
   using Q = typename P::Model;
-  typename Q::Angle following_error_limit;             // |q_c - q| beyond it: fault
-  typename Q::Force grasp_force_min, grasp_force_max;  // safety band of the measured f_N while carrying
-  typename Q::Force press_force_min, press_force_max;  // press is done when f_N stays in this band
+  typename Q::Angle following_error_limit;                 // |q_c - q| beyond it: fault
+  typename Q::Force grasp_force_min, grasp_force_max;      // safety band of the measured f_N while carrying
+  typename Q::Force press_force_min, press_force_max;      // press is done when f_N stays in this band
   typename Q::Force planned_force_min, planned_force_max;  // a table's planned f_N must stay in this band
-  typename Q::Force ft_force_range;                    // |f| at or beyond it counts as out of range
+  typename Q::Force ft_force_range;                        // |f| at or beyond it counts as out of range
   typename Q::Torque ft_moment_range;
   std::uint32_t ft_stale_cycles;        // F/T counter unchanged this many cycles: stale
   std::uint32_t drive_timeout_cycles;   // drive feedback not fresh this many cycles: timeout

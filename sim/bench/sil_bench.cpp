@@ -281,8 +281,11 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
       recorder.release(plant, y);
     }
     res.samples.push_back(recorder.sample(plant, y, integ.time(), controller, tau));
-    if (mode == control::Mode::hold_end) hold_left -= run.period_s;
-    if (hold_left <= 0 || finished(mode)) break;
+    if (mode == control::Mode::hold_end) {
+      if (hold_left <= 0) break;  // --hold 0 ends at the table's end, not before the motion
+      hold_left -= run.period_s;
+    }
+    if (finished(mode)) break;
     integ.advance_to((n + 1) * run.period_s, events);
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

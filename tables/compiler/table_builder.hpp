@@ -33,5 +33,4 @@ std::size_t table_size(int robots, bool contact, std::size_t samples, const Tabl
 // Requires signals.samples to cover (knot_count - 1) * spacing + 1 samples (extend_at_rest).
 std::vector<std::uint8_t> build_table(const PlanSignals& signals, const TableLayout& layout, const TableIdentity& id);
 
-
 }  // namespace cograsp::tables

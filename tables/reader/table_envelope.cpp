@@ -57,7 +57,8 @@ class Checker {
     for (int j = 0; j < kJoints; ++j) {
       const JointEnvelope& lim = envelope_.joints[r][j];
       const std::int32_t q = view_.raw(k, r, kJointSignal, 0, j);
-      if (q < lim.q_min || q > lim.q_max) return found(TableError::joint_out_of_range, SignalKind::joint_position, k, r, j);
+      if (q < lim.q_min || q > lim.q_max)
+        return found(TableError::joint_out_of_range, SignalKind::joint_position, k, r, j);
       if (distance(view_.raw(k, r, kJointSignal, 1, j), 0) > lim.qd_max)
         return found(TableError::velocity_over_limit, SignalKind::joint_position, k, r, j);
       if (distance(view_.raw(k, r, kJointSignal, 2, j), 0) > lim.qdd_max)

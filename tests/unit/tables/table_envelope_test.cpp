@@ -138,7 +138,8 @@ TEST(TableEnvelope, AJumpBetweenKnotsIsRefusedAndAStepInsideTheBoundPasses) {
   const std::int64_t h_us = std::int64_t{kSpacing} * 400;
   const std::int64_t allowed = std::int64_t{e.qd_max} * 2 * h_us / 1000000;  // in Q6.25 LSB
   // The neighbours of knot k are at rest at the same q: the step to and from it is the edit itself.
-  for (const auto& [step, expected] : {std::pair{allowed, TableError::ok}, std::pair{allowed + 8, TableError::discontinuous}}) {
+  for (const auto& [step, expected] :
+       {std::pair{allowed, TableError::ok}, std::pair{allowed + 8, TableError::discontinuous}}) {
     std::vector<std::uint8_t> b = f.bytes;
     store(b, value_offset(f.header, k, 0, 0, 0, 4), static_cast<std::int32_t>(q + step));
     TableFinding where;

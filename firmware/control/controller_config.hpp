@@ -40,6 +40,12 @@ struct RobotConfig {
   model::Array<typename Q::Angle, kJoints> q_min, q_max;
   model::Array<typename Q::AngularVelocity, kJoints> qd_max;
   model::Array<typename Q::AngularAcceleration, kJoints> qdd_max;
+  // ... and the tool's bounds that follow from them (tables::ToolEnvelope).
+  typename Q::Length tool_reach;
+  typename Q::LinearVelocity tool_speed_max;
+  typename Q::LinearAcceleration tool_acceleration_max;
+  typename Q::AngularVelocity tool_angular_speed_max;
+  typename Q::AngularAcceleration tool_angular_acceleration_max;
 };
 
 template <class P>

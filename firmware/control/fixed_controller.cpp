@@ -15,6 +15,8 @@ tables::TableEnvelope table_envelope(const FixedControllerConfig& config) {
     for (int j = 0; j < kJoints; ++j) {
       const RobotConfig<FixedControl>& c = config.robots[r];
       e.joints[r][j] = {c.q_min[j].raw, c.q_max[j].raw, c.qd_max[j].raw, c.qdd_max[j].raw};
+      e.tools[r] = {c.tool_reach.raw, c.tool_speed_max.raw, c.tool_acceleration_max.raw, c.tool_angular_speed_max.raw,
+                    c.tool_angular_acceleration_max.raw};
     }
   e.normal_force_min = config.supervisor.planned_force_min.raw;
   e.normal_force_max = config.supervisor.planned_force_max.raw;

@@ -15,6 +15,24 @@ using robot::from_double;
 using robot::from_double_m;
 using robot::from_double_v;
 
+// Bounds of the tool's motion for any motion inside the joint limits: the reach R is the sum of the
+// chain's offsets (joint origins and the tool), |ω| <= Σ q̇_max, |ω̇| <= Σ q̈_max + (Σ q̇_max)²,
+// |v| <= R Σ q̇_max, |a| <= R (Σ q̈_max + 2 (Σ q̇_max)²) (centripetal and Coriolis terms).
+void set_tool_bounds(control::RobotConfig<control::DoubleControl>& rc, double factor) {
+  auto length = [](const num::Vec3<double>& v) { return std::sqrt(num::dot(v, v)); };
+  double reach = length(rc.chain.tool.origin), speed = 0, acceleration = 0;
+  for (int j = 0; j < 6; ++j) {
+    reach += length(rc.chain.joints[j].origin);
+    speed += rc.qd_max[j];
+    acceleration += rc.qdd_max[j];
+  }
+  rc.tool_reach = reach * factor;
+  rc.tool_speed_max = reach * speed * factor;
+  rc.tool_acceleration_max = reach * (acceleration + 2 * speed * speed) * factor;
+  rc.tool_angular_speed_max = speed * factor;
+  rc.tool_angular_acceleration_max = (acceleration + speed * speed) * factor;
+}
+
 }  // namespace
 
 control::ControllerConfig<control::DoubleControl> double_config(const planner::PlanScenario& scenario,
@@ -46,6 +64,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
       rc.qd_max[j] = k.setup().limits.velocity_rad_s[j] * st.table_limit_factor;
       rc.qdd_max[j] = k.setup().limits.acceleration_rad_s2[j] * st.table_limit_factor;
     }
+    set_tool_bounds(rc, st.table_limit_factor);
     rc.sensor_rotation = num::identity3(1.0);  // the sensor frame is the contact frame (assumed)
     rc.sensor_origin = {0, 0, 0};
     const auto& a = grasp->admittance;
@@ -101,6 +120,11 @@ control::ControllerConfig<control::FixedControl> fixed_config(
       b.qd_max[j] = from_double<Q::AngularVelocity>(a.qd_max[j]);
       b.qdd_max[j] = from_double<Q::AngularAcceleration>(a.qdd_max[j]);
     }
+    b.tool_reach = from_double<Q::Length>(a.tool_reach);
+    b.tool_speed_max = from_double<Q::LinearVelocity>(a.tool_speed_max);
+    b.tool_acceleration_max = from_double<Q::LinearAcceleration>(a.tool_acceleration_max);
+    b.tool_angular_speed_max = from_double<Q::AngularVelocity>(a.tool_angular_speed_max);
+    b.tool_angular_acceleration_max = from_double<Q::AngularAcceleration>(a.tool_angular_acceleration_max);
     b.sensor_rotation = from_double_m<Q::Real>(a.sensor_rotation);
     b.sensor_origin = from_double_v<Q::Length>(a.sensor_origin);
     b.stiffness_linear = from_double_v<P::LinearStiffness>(a.stiffness_linear);

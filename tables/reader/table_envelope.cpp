@@ -6,7 +6,9 @@ namespace cograsp::tables {
 namespace {
 
 constexpr int kJointSignal = 0;
+constexpr int kToolPositionSignal = 1;
 constexpr int kRotationSignal = 2;
+constexpr int kAngularVelocitySignal = 3;
 constexpr int kForceSignal = 4;
 constexpr int kInverseRootMassSignal = 5;
 constexpr int kInverseRootInertiaSignal = 6;
@@ -34,6 +36,7 @@ class Checker {
     for (std::uint32_t k = 0; k < h.knot_count; ++k)
       for (int r = 0; r < h.robots; ++r) {
         TableError e = joints_at(k, r);
+        if (e == TableError::ok) e = tool_at(k, r);
         if (e == TableError::ok) e = rotation_at(k, r);
         if (e == TableError::ok && h.contact) e = contact_at(k, r);
         if (e != TableError::ok) return e;
@@ -78,6 +81,21 @@ class Checker {
       if (dq * 1000000 > std::int64_t{lim.qd_max} * 2 * h_us + kContinuityToleranceLsb * 1000000 ||
           dqd * 1000000 > std::int64_t{lim.qdd_max} * 64 * h_us + kContinuityToleranceLsb * 1000000)
         return found(TableError::discontinuous, SignalKind::joint_position, k + 1, r, j);
+    }
+    return TableError::ok;
+  }
+
+  TableError tool_at(std::uint32_t k, int r) {
+    const ToolEnvelope& lim = envelope_.tools[r];
+    const std::int32_t position_bounds[3] = {lim.reach, lim.speed, lim.acceleration};
+    const std::int32_t angular_bounds[2] = {lim.angular_speed, lim.angular_acceleration};
+    for (int c = 0; c < 3; ++c) {
+      for (int o = 0; o < 3; ++o)
+        if (distance(view_.raw(k, r, kToolPositionSignal, o, c), 0) > position_bounds[o])
+          return found(TableError::tool_beyond_reach, SignalKind::tool_position, k, r, c);
+      for (int o = 0; o < 2; ++o)
+        if (distance(view_.raw(k, r, kAngularVelocitySignal, o, c), 0) > angular_bounds[o])
+          return found(TableError::tool_beyond_reach, SignalKind::tool_angular_velocity, k, r, c);
     }
     return TableError::ok;
   }

@@ -19,8 +19,18 @@ struct JointEnvelope {
   std::int32_t qdd_max = 0;
 };
 
+// Bounds of the tool signals that any motion inside the joint limits keeps (per component, in the
+// formats of table_format.hpp): |r| Q3.28 m, |v| Q7.24 m/s, |a| Q14.17 m/s², |ω| Q7.24 rad/s,
+// |ω̇| Q13.18 rad/s². Loose, but no table made for these robots can leave them.
+struct ToolEnvelope {
+  std::int32_t reach = 0;
+  std::int32_t speed = 0, acceleration = 0;
+  std::int32_t angular_speed = 0, angular_acceleration = 0;
+};
+
 struct TableEnvelope {
   JointEnvelope joints[kMaxRobots][kJoints];
+  ToolEnvelope tools[kMaxRobots];
   std::int32_t normal_force_min = 0, normal_force_max = 0;
 };
 
@@ -36,7 +46,8 @@ struct TableFinding {
 class TableView;
 
 // Every knot of an open view against the envelope: joint positions inside their range, velocities
-// and accelerations inside their limits, the planned normal force inside its band, rotations of
+// and accelerations inside their limits, the tool's position and motion inside its bounds, the
+// planned normal force inside its band, rotations of
 // unit size, positive task inertias, and continuity: from one knot to the next a joint moves no
 // farther than its velocity limit allows over the knot interval (mean value theorem), and its
 // velocity changes no more than the acceleration limit allows. On a finding, `where` says where.

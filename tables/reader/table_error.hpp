@@ -32,6 +32,7 @@ enum class TableError : std::uint8_t {
   acceleration_over_limit,  // a joint acceleration beyond its limit
   discontinuous,            // a joint jumps between knots farther than its limits allow
   not_a_rotation,           // a tool rotation entry beyond 1
+  tool_beyond_reach,        // a tool position or motion no motion inside the joint limits makes
   force_outside_band,       // the planned normal force outside the grasp-force band
   not_positive,             // a task inertia signal (1/sqrt of a mass or inertia) not positive
 };
@@ -86,6 +87,8 @@ constexpr const char* describe(TableError e) {
       return "a joint acceleration beyond its limit";
     case TableError::discontinuous:
       return "a joint jumps between knots farther than its velocity or acceleration limit allows";
+    case TableError::tool_beyond_reach:
+      return "a tool position, velocity or acceleration beyond what the joint limits allow";
     case TableError::not_a_rotation:
       return "a tool rotation entry beyond 1";
     case TableError::force_outside_band:

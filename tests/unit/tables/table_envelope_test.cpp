@@ -67,6 +67,16 @@ Fixture make_fixture() {
         e.qdd_max = std::max(e.qdd_max, std::abs(v.raw(k, r, 0, 2, j)));
       }
     }
+  for (int r = 0; r < 2; ++r) {
+    std::int32_t* bounds[5] = {&f.envelope.tools[r].reach, &f.envelope.tools[r].speed,
+                               &f.envelope.tools[r].acceleration, &f.envelope.tools[r].angular_speed,
+                               &f.envelope.tools[r].angular_acceleration};
+    for (std::uint32_t k = 0; k < f.header.knot_count; ++k)
+      for (int c = 0; c < 3; ++c) {
+        for (int o = 0; o < 3; ++o) *bounds[o] = std::max(*bounds[o], std::abs(v.raw(k, r, 1, o, c)));
+        for (int o = 0; o < 2; ++o) *bounds[3 + o] = std::max(*bounds[3 + o], std::abs(v.raw(k, r, 3, o, c)));
+      }
+  }
   f.envelope.normal_force_min = 99 << 15;
   f.envelope.normal_force_max = 101 << 15;
   return f;
@@ -106,6 +116,16 @@ TEST(TableEnvelope, EachCheckCatchesItsOwnEditAndSaysWhere) {
        SignalKind::joint_position},
       {"q̈ one LSB beyond its limit", 1, 0, 2, 2, j3.qdd_max + 1, true, TableError::acceleration_over_limit,
        SignalKind::joint_position},
+      {"tool position beyond reach", 0, 1, 0, 1, f.envelope.tools[0].reach + 1, true, TableError::tool_beyond_reach,
+       SignalKind::tool_position},
+      {"tool speed", 1, 1, 1, 2, -f.envelope.tools[1].speed - 1, true, TableError::tool_beyond_reach,
+       SignalKind::tool_position},
+      {"tool acceleration", 1, 1, 2, 0, f.envelope.tools[1].acceleration + 1, true, TableError::tool_beyond_reach,
+       SignalKind::tool_position},
+      {"tool angular speed", 0, 3, 0, 2, f.envelope.tools[0].angular_speed + 1, true, TableError::tool_beyond_reach,
+       SignalKind::tool_angular_velocity},
+      {"tool angular acceleration", 1, 3, 1, 1, -f.envelope.tools[1].angular_acceleration - 1, true,
+       TableError::tool_beyond_reach, SignalKind::tool_angular_velocity},
       {"rotation entry 1.01", 0, 2, 0, 4, static_cast<std::int32_t>(1.01 * (1 << 30)), true, TableError::not_a_rotation,
        SignalKind::tool_rotation},
       {"planned force 200 N", 1, 4, 0, 0, 200 << 15, true, TableError::force_outside_band, SignalKind::normal_force},

@@ -21,6 +21,8 @@ BusConfig read_bus_config(const std::string& file) {
     b.expect_keys({"name", "kind", "bit_rate", "data_bit_rate", "drives", "ft_sensors"});
     hal::can::BusAssignment bus;
     bus.name = b["name"].as_string();
+    for (const hal::can::BusAssignment& earlier : c.buses)
+      if (earlier.name == bus.name) throw b["name"].error("bus '" + bus.name + "' is named twice");
     const std::string kind = b["kind"].as_string();
     if (kind != "classic" && kind != "fd") throw b["kind"].error("must be classic or fd, not '" + kind + "'");
     bus.spec.kind = kind == "fd" ? hal::can::BusKind::fd : hal::can::BusKind::classic;

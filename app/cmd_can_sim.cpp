@@ -40,6 +40,17 @@ std::vector<int> node_list(const std::string& option, const std::string& text) {
   return ids;
 }
 
+// One node per id on a bus: drives and sensors share the CANopen node-id space.
+void require_distinct_nodes(const std::vector<int>& drives, const std::vector<int>& sensors) {
+  bool seen[128] = {};
+  for (const auto& [option, ids] : {std::pair{"--drives", &drives}, std::pair{"--ft", &sensors}})
+    for (const int id : *ids) {
+      if (seen[id])
+        throw io::input_error(option, 0, "", "node id " + std::to_string(id) + " is given twice (one node per id)");
+      seen[id] = true;
+    }
+}
+
 }  // namespace
 
 void add_can_sim_command(CLI::App& app, Commands& commands) {
@@ -61,6 +72,7 @@ void add_can_sim_command(CLI::App& app, Commands& commands) {
     commands.action = [o] {
       const std::vector<int> drive_ids = node_list("--drives", o->drives), ft_ids = node_list("--ft", o->sensors);
       if (drive_ids.empty() && ft_ids.empty()) throw io::InputError("--drives, --ft: no node to simulate");
+      require_distinct_nodes(drive_ids, ft_ids);
       std::vector<std::unique_ptr<hal::can::SimDriveNode>> drives;
       std::vector<std::unique_ptr<hal::can::SimFtNode>> sensors;
       std::vector<std::unique_ptr<hal::can::SocketCanBus>> buses;  // one socket per node, as separate devices

@@ -20,12 +20,18 @@ void add_check_command(CLI::App& app, Commands& commands) {
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->callback([&commands, o] {
     commands.action = [o] {
+      const auto warn = [](const robot::RobotDescription& r) {
+        for (const std::string& w : r.warnings) std::cerr << "check: warning: " << w << '\n';
+      };
       if (scenario::scenario_mode(o->scenario) == "joint_space") {
-        const nlohmann::json report = planner::joint_check_report(scenario::load_joint_scenario(o->scenario));
+        const scenario::JointScenario js = scenario::load_joint_scenario(o->scenario);
+        warn(js.robot.robot);
+        const nlohmann::json report = planner::joint_check_report(js);
         std::cout << (o->json ? report.dump(2) + "\n" : planner::format_joint_check_report(report));
         return report["ok"].get<bool>() ? 0 : 1;
       }
       const scenario::Scenario s = scenario::load_scenario(o->scenario);
+      for (const scenario::RobotSetup& r : s.robots) warn(r.robot);
       const task::TaskModel model(s);
       const nlohmann::json report = task::check_report(model);
       std::cout << (o->json ? report.dump(2) + "\n" : task::format_check_report(report));

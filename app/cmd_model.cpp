@@ -27,6 +27,7 @@ void add_model_command(CLI::App& app, Commands& commands) {
   cmd->callback([&commands, o] {
     commands.action = [o] {
       const robot::RobotDescription r = robot::load_robot(o->urdf, o->base, o->tip, o->drives);
+      for (const std::string& w : r.warnings) std::cerr << "model: warning: " << w << '\n';
       o->query.drives = o->drives.empty() ? robot::DriveModel::rigid_bodies : robot::DriveModel::with_drives;
       std::cout << robot::model_report(r, o->query).dump(2) << '\n';
       return 0;

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <system_error>
 
@@ -10,8 +12,17 @@ void require_output_directory(const std::string& dir, const std::vector<std::str
                               const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
   std::error_code e;
+  if (dir.empty()) throw io::InputError("--out: an output directory must be named (it is empty)");
   if (fs::exists(dir, e) && !fs::is_directory(dir, e))
-    throw io::input_error(dir, 0, "", "exists and is not a directory (the output directory)");
+    throw io::input_error(dir, 0, "", "exists and is not a directory (the output directory, --out)");
+  // Before any work: the nearest existing ancestor must be a directory the outputs can be made in.
+  fs::path existing = fs::absolute(dir, e);
+  while (!existing.empty() && !fs::exists(existing, e) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, e))
+    throw io::input_error(dir, 0, "", "cannot be made: " + existing.string() + " is not a directory (--out)");
+  if (access(existing.c_str(), W_OK) != 0 && !fs::exists(dir, e))
+    throw io::input_error(dir, 0, "", "cannot be made: " + existing.string() + " is not writable (--out)");
   for (const std::string& in : inputs) {
     const fs::path input = fs::weakly_canonical(in, e);
     for (const std::string& out : outputs)

@@ -1,28 +1,20 @@
 #include "planner_host/io/yaml_reader.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <utility>
+
+#include "planner_host/io/files.hpp"
 
 namespace cograsp::io {
 
 YamlNode YamlNode::load_file(const std::string& file) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status)) throw input_error(file, 0, "", "cannot open file");
-  // A directory, a FIFO or a device is no input file (reading a FIFO would wait for ever).
-  if (!std::filesystem::is_regular_file(status)) throw input_error(file, 0, "", "is not a regular file");
-  std::ifstream probe(file);
-  if (!probe) throw input_error(file, 0, "", "cannot open file");
+  const std::string text = read_text(file);
   try {
-    YAML::Node root = YAML::LoadFile(file);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) throw input_error(file, 0, "", "is empty (expected a YAML map)");
     return YamlNode(root, file, "");
   } catch (const YAML::Exception& e) {
     throw input_error(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg);
-  } catch (const std::ios_base::failure& e) {
-    throw input_error(file, 0, "", std::string("cannot read: ") + e.what());
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/number_text.hpp"
+#include "planner_host/planner/plan_dir.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -137,13 +138,8 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
   std::ostringstream csv;
   // Every number in its shortest exact form (num below): verify differentiates q three times, and
   // ten digits left a rounding noise of several rad/s³ in its jerk at 400 µs.
-  csv << "t,s,sdot,sddot";
-  for (int rb = 1; rb <= R; ++rb)
-    for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
-      for (int j = 1; j <= 6; ++j) csv << ",r" << rb << "_" << q << j;
-  csv << ",power";
-  if (task.has_contacts())
-    for (int rb = 1; rb <= R; ++rb) csv << ",r" << rb << "_fN,r" << rb << "_fT";
+  const std::vector<std::string> header = trajectory_header(R, task.has_contacts());
+  for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
   csv << "\n";
   Closeness close;
   // Nothing non-finite is written: a value that is not stops the plan, naming it, s and t.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,15 +26,58 @@ std::vector<double> Trajectory::column(const std::string& name) const {
   return v;
 }
 
+std::vector<std::string> trajectory_header(int robots, bool contacts) {
+  std::vector<std::string> h{"t", "s", "sdot", "sddot"};
+  const auto column = [](int robot, const char* what, int joint) {
+    std::string c = "r";
+    c.append(std::to_string(robot)).append("_").append(what);
+    if (joint > 0) c.append(std::to_string(joint));
+    return c;
+  };
+  for (int r = 1; r <= robots; ++r)
+    for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
+      for (int j = 1; j <= 6; ++j) h.push_back(column(r, q, j));
+  h.push_back("power");
+  if (contacts)
+    for (int r = 1; r <= robots; ++r)
+      for (const char* f : {"fN", "fT"}) h.push_back(column(r, f, 0));
+  return h;
+}
+
+namespace {
+
+// The header against the writer's: the first column that differs is named.
+void require_known_header(const std::string& file, const std::vector<std::string>& header) {
+  const std::vector<std::string> expected =
+      header.size() > 35 ? trajectory_header(2, header.size() > 65) : trajectory_header(1, false);
+  for (std::size_t i = 0; i < std::max(header.size(), expected.size()); ++i) {
+    if (i < header.size() && i < expected.size() && header[i] == expected[i]) continue;
+    std::string m = "column " + std::to_string(i + 1) + " is ";
+    if (i < header.size())
+      m.append("'").append(header[i]).append("'");
+    else
+      m.append("nothing");
+    m.append(" where ");
+    if (i < expected.size())
+      m.append("'").append(expected[i]).append("'");
+    else
+      m.append("the end of the line");
+    m.append(" was expected (the header of cograsp plan)");
+    throw io::input_error(file, 1, "", m);
+  }
+}
+
+}  // namespace
+
 Trajectory read_trajectory(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw io::input_error(file, 0, "", "cannot open");
+  std::istringstream in(io::read_text(file));
   Trajectory c;
   c.file = file;
   std::string line;
   std::getline(in, line);
   std::stringstream hs(line);
   for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  require_known_header(file, c.header);
   c.rounding.assign(c.header.size(), 0.0);
   std::vector<int> digits(c.header.size(), 0);
   std::vector<double> largest(c.header.size(), 0.0);
@@ -101,20 +145,43 @@ std::uint64_t PlanScenario::model_hash() const {
   return robot::fixed_model_hash(placed);
 }
 
+namespace {
+
+// Row i is at t = i T: a row missing, repeated or moved shows here.
+void require_uniform_time(const Trajectory& c, double period_s) {
+  const int t = c.column_index("t");
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    const double expected = static_cast<double>(i) * period_s;
+    if (std::abs(c.rows[i][t] - expected) > 1e-9 * std::max(1.0, expected))
+    {
+      std::string m = io::shortest_text(c.rows[i][t]);
+      m.append(" s where sample ").append(std::to_string(i)).append(" belongs at ");
+      m.append(io::shortest_text(expected)).append(" s (period ").append(io::shortest_text(period_s));
+      m.append(" s; a row missing, repeated or out of order?)");
+      throw io::input_error(c.file, static_cast<int>(i) + 2, "t", m);
+    }
+  }
+}
+
+}  // namespace
+
 PlanDirectory read_plan_directory(const std::string& dir) {
   PlanDirectory d;
   d.dir = dir;
   const std::string plan_file = dir + "/plan.json";
-  std::ifstream pin(plan_file);
-  if (!pin) throw io::input_error(plan_file, 0, "", "cannot open (not a plan directory?)");
+  std::error_code absent;
+  if (!std::filesystem::exists(plan_file, absent))
+    throw io::input_error(plan_file, 0, "", "cannot open (not a plan directory?)");
+  const std::string plan_text = io::read_text(plan_file);
   try {
-    pin >> d.plan;
+    d.plan = nlohmann::json::parse(plan_text);
     d.period_s = d.plan.at("period_s").get<double>();
     (void)d.plan.at("scenario_file").get<std::string>();
   } catch (const std::exception& e) {
     throw io::input_error(plan_file, 0, "", std::string("not a plan.json of cograsp plan: ") + e.what());
   }
   d.trajectory = read_trajectory(dir + "/trajectory.csv");
+  require_uniform_time(d.trajectory, d.period_s);
   return d;
 }
 

@@ -27,6 +27,12 @@ struct Trajectory {
   std::size_t samples() const { return rows.size(); }
 };
 
+// The columns of trajectory.csv for `robots` robots, with or without contact forces: the writer's
+// header and what the reader requires.
+std::vector<std::string> trajectory_header(int robots, bool contacts);
+
+// Refused unless the header is one of trajectory_header's, every cell a finite decimal number and
+// the rows at least five.
 Trajectory read_trajectory(const std::string& file);
 
 // The scenario of a plan, of either mode, with the robots placed in the world.

@@ -66,6 +66,9 @@ void load_drive_file(const std::string& drive_file, RobotDescription& robot) {
   std::set<std::string> known;
   for (JointDescription& j : robot.joints) {
     known.insert(j.name);
+    if (!joints.has(j.name))
+      throw joints.error("no drive for joint '" + j.name + "' of " + robot.urdf_file + " (chain " + robot.base_link +
+                         " -> " + robot.tip_link + ")");
     j.drive = read_drive(joints[j.name]);
     j.has_drive = true;
   }

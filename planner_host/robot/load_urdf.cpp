@@ -10,8 +10,10 @@
 
 #include "firmware/model/kinematics.hpp"
 #include "firmware/num/scalar_double.hpp"
+#include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/robot/rigid_body.hpp"
+#include "planner_host/robot/urdf_syntax.hpp"
 
 namespace cograsp::robot {
 namespace {
@@ -30,11 +32,7 @@ class CollectingHandler : public console_bridge::OutputHandler {
 };
 
 std::string read_file(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw io::input_error(file, 0, "", "cannot open URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return io::read_text(file);
 }
 
 Mat3 rotation_of(const urdf::Rotation& r) {
@@ -81,6 +79,7 @@ const char* type_name(int type) {
 
 RobotDescription load_urdf(const std::string& urdf_file, const std::string& base_link, const std::string& tip_link) {
   const std::string xml = read_file(urdf_file);
+  const std::vector<std::string> warnings = check_urdf_syntax(urdf_file, xml);
   CollectingHandler handler;
   console_bridge::useOutputHandler(&handler);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
@@ -127,6 +126,7 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
   RobotDescription robot;
   robot.name = model->getName();
   robot.urdf_file = urdf_file;
+  robot.warnings = warnings;
   robot.base_link = base_link;
   robot.tip_link = tip_link;
 

@@ -55,6 +55,7 @@ struct RobotDescription {
   std::string tip_link;
   std::vector<JointDescription> joints;
   model::Pose<Q> tool;  // tip link frame in the frame of the last joint
+  std::vector<std::string> warnings;  // accepted, worth a word (file:line: what)
 };
 
 // The largest |Q| (joint side) the drive of joint j gives at joint speed |qd|: the motor

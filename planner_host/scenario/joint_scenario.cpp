@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planner_host/io/number_text.hpp"
 #include "planner_host/scenario/fields.hpp"
 
 namespace cograsp::scenario {
@@ -48,7 +49,9 @@ JointScenario load_joint_scenario(const std::string& file) {
       if (key == std::string("waypoints_deg")) q[j] *= M_PI / 180;
       const auto& l = s.robot.robot.joints[j].limits;
       if (q[j] < l.lower_rad || q[j] > l.upper_rad)
-        throw w.at(k).at(j).error("outside the range of " + s.robot.robot.joints[j].name);
+        throw w.at(k).at(j).error("outside the range of " + s.robot.robot.joints[j].name + ", " +
+                                  io::shortest_text(l.lower_rad) + " to " + io::shortest_text(l.upper_rad) + " rad in " +
+                                  s.robot.robot.urdf_file);
     }
     if (k > 0) {
       double d2 = 0;

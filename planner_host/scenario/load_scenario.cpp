@@ -5,6 +5,7 @@
 #include "planner_host/io/yaml_reader.hpp"
 #include "planner_host/math/so3.hpp"
 #include "planner_host/robot/load_urdf.hpp"
+#include "planner_host/robot/rigid_body.hpp"
 #include "planner_host/scenario/fields.hpp"
 #include "planner_host/scenario/scenario.hpp"
 
@@ -39,16 +40,10 @@ ObjectSpec read_object(const YamlNode& n) {
         if (std::abs(o.inertia_kg_m2.m[i][j] - o.inertia_kg_m2.m[j][i]) > 1e-12)
           throw in.error("the inertia tensor must be symmetric");
   }
-  // Physical: positive principal moments that satisfy the triangle inequality (checked on the
-  // diagonal of the principal frame; for a general tensor on its eigenvalues).
-  const auto& I = o.inertia_kg_m2.m;
-  const double a = I[0][0], b = I[1][1], c = I[2][2];
-  const bool diagonal = I[0][1] == 0 && I[0][2] == 0 && I[1][2] == 0;
-  if (diagonal && (!(a > 0) || !(b > 0) || !(c > 0) || a > b + c + 1e-12 || b > a + c + 1e-12 || c > a + b + 1e-12))
-    throw in.error(
-        "not a physical inertia: principal moments must be positive and each at most the sum of the other two");
-  if (!diagonal && (a <= 0 || b <= 0 || c <= 0))
-    throw in.error("not a physical inertia: diagonal entries must be positive");
+  // Physical: positive principal moments that satisfy the triangle inequality.
+  if (const std::string why = robot::why_not_physical(o.inertia_kg_m2); !why.empty()) throw in.error(why);
+  if (!(robot::principal_moments(o.inertia_kg_m2)[0] > 0))
+    throw in.error("not a physical inertia: principal moments must be positive (a rigid body, not a rod)");
   const YamlNode g = n["grasps"];
   g.expect_sequence(2);
   if (g.size() != 2) throw g.error("expected one grasp per robot (2)");

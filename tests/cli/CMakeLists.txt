@@ -29,7 +29,7 @@ cograsp_cli_test(model_wrong_q_length EXIT 2 OUTPUT "--q: expected 6 comma-separ
 cograsp_cli_test(model_bad_drive_file EXIT 2 OUTPUT "racer3.drives.yaml.*for robot 'racer3'"
                  ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn} --drives ${robots}/racer3.drives.yaml)
 set(data ${PROJECT_SOURCE_DIR}/tests/data)
-cograsp_cli_test(model_malformed_xml EXIT 2 OUTPUT "malformed.urdf: not a valid URDF"
+cograsp_cli_test(model_malformed_xml EXIT 2 OUTPUT "malformed.urdf:[0-9:]* not a valid URDF"
                  ARGS model ${data}/malformed.urdf --base a --tip a --q 0)
 cograsp_cli_test(model_not_one_chain EXIT 2 OUTPUT "tip link is not below base link 'link_3'"
                  ARGS model ${robots}/puma560.urdf --base link_3 --tip link_2 --q 0)
@@ -184,7 +184,7 @@ cograsp_cli_test(bad_duplicate_key EXIT 2 OUTPUT "duplicate_key.yaml:[0-9]+: pow
 cograsp_cli_test(bad_map_as_key EXIT 2 OUTPUT "map_as_key.yaml:[0-9]+: a key must be a plain name"
                  ARGS check ${bad}/map_as_key.yaml)
 cograsp_cli_test(bad_empty_drive_file EXIT 2 OUTPUT "empty.drives.yaml: is empty" ARGS check ${bad}/empty_drive_file.yaml)
-cograsp_cli_test(bad_directory_as_drive_file EXIT 2 OUTPUT "robustness/?: is not a regular file"
+cograsp_cli_test(bad_directory_as_drive_file EXIT 2 OUTPUT "robustness/?: is a directory, not a file"
                  ARGS check ${bad}/directory_as_drive_file.yaml)
 cograsp_cli_test(bad_negative_checkpoints EXIT 2 OUTPUT "--N_ch: Value -1 not in range 1 to 100"
                  ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_ch -1)

@@ -67,7 +67,7 @@ TEST(DriveFile, MissingFile) {
 
 TEST(DriveFile, MissingJoint) {
   expect_error("missing_joint.yaml", "robot: puma560\njoints:\n  joint_1: " + kGood + "\n",
-               {"joints.joint_2", "missing"});
+               {"joints", "no drive for joint 'joint_2' of", "puma560.urdf"});
 }
 
 TEST(DriveFile, MissingValue) {

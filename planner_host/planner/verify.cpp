@@ -202,6 +202,27 @@ std::array<double, 6> jerk_rounding(const Trajectory& csv, const JointSeries& x,
   return noise;
 }
 
+// The plan's own q̇, q̈, q⃛ columns, which the table compiler reads, against the same limits: an
+// edited or corrupted column is caught even where q itself is right.
+void check_written_columns(const PlanUnderCheck& c, const Trajectory& csv, int rb, const std::string& who,
+                           Uses& uses) {
+  for (int j = 0; j < 6; ++j) {
+    const auto& jl = c.joints[6 * rb + j];
+    const std::string name = who + " " + jl["joint"].get<std::string>();
+    const double limits[3] = {jl["velocity_rad_s"].get<double>(), jl["acceleration_rad_s2"].get<double>(),
+                              jl["jerk_rad_s3"].get<double>() / c.jerk_scale};
+    const char* columns[3] = {"_qd", "_qdd", "_qddd"};
+    const char* what[3] = {"velocity of ", "acceleration of ", "jerk of "};
+    for (int k = 0; k < 3; ++k) {
+      std::string column = "r";
+      column.append(std::to_string(rb + 1)).append(columns[k]).append(std::to_string(j + 1));
+      const std::vector<double> v = csv.column(column);
+      const std::string constraint = what[k] + name + " (as written, column " + column + ")";
+      for (std::size_t i = 0; i < c.n; ++i) uses.add(constraint, v[i], limits[k], c.t[i]);
+    }
+  }
+}
+
 // Robot rb at every sample: its contact, and per joint velocity, acceleration, jerk and the torque
 // (RNEA with the tool's wrench) under its speed-dependent limit; its power added to `power`.
 void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& uses, std::vector<double>& power,
@@ -215,6 +236,7 @@ void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& u
     report.jerk_rounding_rad_s3 = std::max(report.jerk_rounding_rad_s3, noise[j]);
     report.jerk_rounding_of_limit = std::max(report.jerk_rounding_of_limit, noise[j] / limit);
   }
+  check_written_columns(c, csv, rb, who, uses);
   const auto& base = rk.setup().base_in_world;
   const math::Vec3 g_base = num::transpose_times(base.rotation, c.gravity);
   for (std::size_t i = 0; i < c.n; ++i) {

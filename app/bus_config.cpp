@@ -43,7 +43,9 @@ BusConfig read_bus_config(const std::string& file) {
     bus.spec.drives = b.has("drives") ? b["drives"].as_int() : 0;
     bus.spec.ft_sensors = b.has("ft_sensors") ? b["ft_sensors"].as_int() : 0;
     if (bus.spec.drives < 0 || bus.spec.ft_sensors < 0) throw b.error("device counts cannot be negative");
-    if (bus.spec.drives + bus.spec.ft_sensors > 127) throw b.error("a CANopen bus has at most 127 nodes");
+    // Each count first: their sum of two large ints would overflow.
+    if (bus.spec.drives > 127 || bus.spec.ft_sensors > 127 || bus.spec.drives + bus.spec.ft_sensors > 127)
+      throw b.error("a CANopen bus has at most 127 nodes");
     c.buses.push_back(bus);
   }
   return c;

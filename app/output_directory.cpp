@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <filesystem>
 #include <system_error>
 
@@ -15,20 +13,16 @@ void require_output_directory(const std::string& dir, const std::vector<std::str
   if (dir.empty()) throw io::InputError("--out: an output directory must be named (it is empty)");
   if (fs::exists(dir, e) && !fs::is_directory(dir, e))
     throw io::input_error(dir, 0, "", "exists and is not a directory (the output directory, --out)");
-  // Before any work: the nearest existing ancestor must be a directory the outputs can be made in.
-  fs::path existing = fs::absolute(dir, e);
-  while (!existing.empty() && !fs::exists(existing, e) && existing.has_parent_path() && existing != existing.parent_path())
-    existing = existing.parent_path();
-  if (!fs::is_directory(existing, e))
-    throw io::input_error(dir, 0, "", "cannot be made: " + existing.string() + " is not a directory (--out)");
-  if (access(existing.c_str(), W_OK) != 0 && !fs::exists(dir, e))
-    throw io::input_error(dir, 0, "", "cannot be made: " + existing.string() + " is not writable (--out)");
   for (const std::string& in : inputs) {
     const fs::path input = fs::weakly_canonical(in, e);
     for (const std::string& out : outputs)
       if (!e && input == fs::weakly_canonical(fs::path(dir) / out, e))
         throw io::input_error(in, 0, "", "would be overwritten by the output " + out + " in " + dir);
   }
+  // Made before any work, so that a directory that cannot be made is known at once (an empty
+  // directory is all a refused run can leave).
+  fs::create_directories(dir, e);
+  if (e) throw io::input_error(dir, 0, "", "cannot be made: " + e.message() + " (--out)");
 }
 
 }  // namespace cograsp::cli

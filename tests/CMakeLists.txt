@@ -49,6 +49,18 @@ cograsp_test(robot_test
   LIBS cograsp_robot LABELS unit)
 
 add_subdirectory(cli)
+# The bad-input campaign (issue 22) against the sanitizer build: a few hundred mutated inputs and
+# arguments, each held to the contract (tests/robustness/campaign.py); its verdicts on both sides.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+if(COGRASP_SANITIZE)
+  add_test(NAME robustness.campaign
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/robustness/campaign.py --cograsp $<TARGET_FILE:cograsp>
+                   --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/robustness --jobs 2
+                   --report ${CMAKE_CURRENT_BINARY_DIR}/robustness/report.json)
+  set_tests_properties(robustness.campaign PROPERTIES LABELS robustness TIMEOUT 900 PROCESSORS 2)
+endif()
+add_test(NAME robustness.judge COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/robustness/judge_test.py)
+set_tests_properties(robustness.judge PROPERTIES LABELS robustness)
 add_subdirectory(compile)
 if(COGRASP_CROSS)
   add_subdirectory(firmware)

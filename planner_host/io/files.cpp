@@ -60,8 +60,9 @@ std::vector<std::uint8_t> read_bytes(const std::string& path, std::uint64_t max_
     throw input_error(path, 0, "", "is not a regular file (a FIFO or a device is no input)");
   const std::uintmax_t size = std::filesystem::file_size(path, e);
   if (!e && size > max_bytes)
-    throw input_error(path, 0, "", "is " + std::to_string(size) + " bytes, more than the " + std::to_string(max_bytes) +
-                                       " an input may have");
+    throw input_error(
+        path, 0, "",
+        "is " + std::to_string(size) + " bytes, more than the " + std::to_string(max_bytes) + " an input may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error(path, 0, "", "cannot open");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -74,7 +75,11 @@ int first_invalid_utf8_line(const std::string& text) {
   while (p < end) {
     const unsigned char c = *p;
     // The sequence length from the lead byte; overlong forms, surrogates and > U+10FFFF are invalid.
-    int n = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
+    int n = c < 0x80                   ? 1
+            : (c >= 0xC2 && c <= 0xDF) ? 2
+            : (c >= 0xE0 && c <= 0xEF) ? 3
+            : (c >= 0xF0 && c <= 0xF4) ? 4
+                                       : 0;
     if (n == 0 || end - p < n) return line;
     for (int k = 1; k < n; ++k)
       if ((p[k] & 0xC0) != 0x80) return line;

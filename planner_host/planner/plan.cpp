@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 
@@ -212,10 +213,12 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   const nlohmann::json segments = segments_json(p, r.profile);
   const double count = std::ceil(r.profile.duration_s / period);
   if (!(count <= kMaxTrajectorySamples)) {
-    char m[200];
-    std::snprintf(m, sizeof m, "the motion takes %.6g s: %.3g samples of %.6g s, more than %.0e", r.profile.duration_s,
-                  count, period, kMaxTrajectorySamples);
-    throw std::invalid_argument(m);
+    char m[240];
+    std::snprintf(m, sizeof m,
+                  "the motion would take %.6g s, %.3g samples of %.6g s, more than %.0e: a velocity, acceleration or "
+                  "jerk limit is far too small for this path",
+                  r.profile.duration_s, count, period, kMaxTrajectorySamples);
+    throw io::input_error(task.scenario_file(), 0, "", m);
   }
   const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
   const Closeness close = write_trajectory(dir, task, p, samples);

@@ -152,8 +152,7 @@ void require_uniform_time(const Trajectory& c, double period_s) {
   const int t = c.column_index("t");
   for (std::size_t i = 0; i < c.rows.size(); ++i) {
     const double expected = static_cast<double>(i) * period_s;
-    if (std::abs(c.rows[i][t] - expected) > 1e-9 * std::max(1.0, expected))
-    {
+    if (std::abs(c.rows[i][t] - expected) > 1e-9 * std::max(1.0, expected)) {
       std::string m = io::shortest_text(c.rows[i][t]);
       m.append(" s where sample ").append(std::to_string(i)).append(" belongs at ");
       m.append(io::shortest_text(expected)).append(" s (period ").append(io::shortest_text(period_s));
@@ -175,11 +174,19 @@ PlanDirectory read_plan_directory(const std::string& dir) {
   const std::string plan_text = io::read_text(plan_file);
   try {
     d.plan = nlohmann::json::parse(plan_text);
-    d.period_s = d.plan.at("period_s").get<double>();
-    (void)d.plan.at("scenario_file").get<std::string>();
-  } catch (const std::exception& e) {
-    throw io::input_error(plan_file, 0, "", std::string("not a plan.json of cograsp plan: ") + e.what());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw io::input_error(plan_file, 0, "", std::string("not valid JSON: ") + e.what());
   }
+  const auto field = [&](const char* key, bool (nlohmann::json::*is)() const noexcept, const char* kind) {
+    if (!d.plan.is_object() || !d.plan.contains(key))
+      throw io::input_error(plan_file, 0, key, "missing (not a plan.json of cograsp plan?)");
+    if (!(d.plan[key].*is)()) throw io::input_error(plan_file, 0, key, std::string("must be ") + kind);
+    return d.plan[key];
+  };
+  d.period_s = field("period_s", &nlohmann::json::is_number, "a number of seconds").get<double>();
+  if (!(d.period_s >= 1e-5 && d.period_s <= 1))
+    throw io::input_error(plan_file, 0, "period_s", "must be between 1e-5 and 1 s");
+  (void)field("scenario_file", &nlohmann::json::is_string, "the scenario's file name");
   d.trajectory = read_trajectory(dir + "/trajectory.csv");
   require_uniform_time(d.trajectory, d.period_s);
   return d;

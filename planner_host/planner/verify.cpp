@@ -204,8 +204,7 @@ std::array<double, 6> jerk_rounding(const Trajectory& csv, const JointSeries& x,
 
 // The plan's own q̇, q̈, q⃛ columns, which the table compiler reads, against the same limits: an
 // edited or corrupted column is caught even where q itself is right.
-void check_written_columns(const PlanUnderCheck& c, const Trajectory& csv, int rb, const std::string& who,
-                           Uses& uses) {
+void check_written_columns(const PlanUnderCheck& c, const Trajectory& csv, int rb, const std::string& who, Uses& uses) {
   for (int j = 0; j < 6; ++j) {
     const auto& jl = c.joints[6 * rb + j];
     const std::string name = who + " " + jl["joint"].get<std::string>();

@@ -46,7 +46,8 @@ std::array<double, 3> principal_moments(const num::Mat3<double>& I) {
   }
   // Smith's method: I = q 1 + p B with det B = 2 cos 3φ.
   const double q = (m[0][0] + m[1][1] + m[2][2]) / 3;
-  const double p2 = (m[0][0] - q) * (m[0][0] - q) + (m[1][1] - q) * (m[1][1] - q) + (m[2][2] - q) * (m[2][2] - q) + 2 * off;
+  const double p2 =
+      (m[0][0] - q) * (m[0][0] - q) + (m[1][1] - q) * (m[1][1] - q) + (m[2][2] - q) * (m[2][2] - q) + 2 * off;
   const double p = std::sqrt(p2 / 6);
   num::Mat3<double> B = I;
   for (int i = 0; i < 3; ++i) B.m[i][i] -= q;
@@ -72,7 +73,8 @@ std::string why_not_physical(const num::Mat3<double>& I, double tolerance) {
   const double tol = tolerance * std::max(1e-300, std::abs(e[2]));
   if (e[0] < -tol) return "not a physical inertia: a principal moment is negative (" + std::to_string(e[0]) + ")";
   if (e[2] > e[0] + e[1] + tol)
-    return "not a physical inertia: the largest principal moment exceeds the sum of the other two (triangle inequality)";
+    return "not a physical inertia: the largest principal moment exceeds the sum of the other two (triangle "
+           "inequality)";
   return "";
 }
 

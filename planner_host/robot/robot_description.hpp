@@ -54,7 +54,7 @@ struct RobotDescription {
   std::string base_link;
   std::string tip_link;
   std::vector<JointDescription> joints;
-  model::Pose<Q> tool;  // tip link frame in the frame of the last joint
+  model::Pose<Q> tool;                // tip link frame in the frame of the last joint
   std::vector<std::string> warnings;  // accepted, worth a word (file:line: what)
 };
 

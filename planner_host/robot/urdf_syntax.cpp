@@ -20,14 +20,14 @@ struct NumericAttribute {
   int count;
 };
 constexpr NumericAttribute kNumeric[] = {
-    {"origin", "xyz", 3},    {"origin", "rpy", 3},     {"axis", "xyz", 3},      {"limit", "lower", 1},
-    {"limit", "upper", 1},   {"limit", "effort", 1},   {"limit", "velocity", 1}, {"dynamics", "damping", 1},
-    {"dynamics", "friction", 1}, {"mass", "value", 1}, {"inertia", "ixx", 1},    {"inertia", "ixy", 1},
-    {"inertia", "ixz", 1},   {"inertia", "iyy", 1},    {"inertia", "iyz", 1},    {"inertia", "izz", 1},
+    {"origin", "xyz", 3},        {"origin", "rpy", 3},   {"axis", "xyz", 3},       {"limit", "lower", 1},
+    {"limit", "upper", 1},       {"limit", "effort", 1}, {"limit", "velocity", 1}, {"dynamics", "damping", 1},
+    {"dynamics", "friction", 1}, {"mass", "value", 1},   {"inertia", "ixx", 1},    {"inertia", "ixy", 1},
+    {"inertia", "ixz", 1},       {"inertia", "iyy", 1},  {"inertia", "iyz", 1},    {"inertia", "izz", 1},
 };
 // Children that may appear once in their parent.
-const std::set<std::string> kOnce = {"origin", "parent", "child", "axis", "limit", "dynamics", "inertial",
-                                     "mass",   "inertia"};
+const std::set<std::string> kOnce = {"origin",   "parent",   "child", "axis",   "limit",
+                                     "dynamics", "inertial", "mass",  "inertia"};
 
 // `<origin xyz="...">`, as the messages quote it (built by appending: GCC 12 warns falsely on + chains).
 std::string quoted(const TiXmlElement& e, const char* attribute, const char* text) {
@@ -127,8 +127,7 @@ class Checker {
 std::vector<std::string> check_urdf_syntax(const std::string& file, const std::string& xml) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
-  if (doc.Error())
-    throw io::input_error(file, doc.ErrorRow(), "", std::string("not a valid URDF: ") + doc.ErrorDesc());
+  if (doc.Error()) throw io::input_error(file, doc.ErrorRow(), "", std::string("not a valid URDF: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || robot->Value() != std::string("robot"))
     throw io::input_error(file, 0, "", "not a valid URDF: the root element is not <robot>");

@@ -50,8 +50,8 @@ JointScenario load_joint_scenario(const std::string& file) {
       const auto& l = s.robot.robot.joints[j].limits;
       if (q[j] < l.lower_rad || q[j] > l.upper_rad)
         throw w.at(k).at(j).error("outside the range of " + s.robot.robot.joints[j].name + ", " +
-                                  io::shortest_text(l.lower_rad) + " to " + io::shortest_text(l.upper_rad) + " rad in " +
-                                  s.robot.robot.urdf_file);
+                                  io::shortest_text(l.lower_rad) + " to " + io::shortest_text(l.upper_rad) +
+                                  " rad in " + s.robot.robot.urdf_file);
     }
     if (k > 0) {
       double d2 = 0;

@@ -225,3 +225,93 @@ cograsp_cli_test(sil_stale_table EXIT 2 OUTPUT "plan_stale/table.bin: is older t
 set_tests_properties(cli.sil_stale_table PROPERTIES FIXTURES_REQUIRED plan_stale)
 cograsp_cli_test(bad_friction_twice EXIT 2 OUTPUT "friction_twice.yaml:[0-9]+: contact.friction: give exactly one of coefficient or"
                  ARGS check ${bad}/friction_twice.yaml)
+
+# More of issue 22's examples, each on a variant of a shipped input made at configure time: the
+# example's text replaced in a copy beside a copy of the robots (so relative paths still hold).
+set(variants ${CMAKE_CURRENT_BINARY_DIR}/variants)
+file(COPY ${PROJECT_SOURCE_DIR}/examples/robots DESTINATION ${variants})
+function(cograsp_variant name source from to)
+  file(READ ${source} text)
+  string(FIND "${text}" "${from}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "variant ${name}: '${from}' not found in ${source}")
+  endif()
+  string(REPLACE "${from}" "${to}" text "${text}")
+  file(WRITE ${variants}/${name} "${text}")
+endfunction()
+set(joint ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml)
+set(urdf ${PROJECT_SOURCE_DIR}/examples/robots/racer3.urdf)
+cograsp_variant(joint_repeated.yaml ${joint} "- [60, 35, -40, 90, -30, 120]" "- [-60, 10, -70, 0, 40, 0]")
+cograsp_variant(far_waypoint.yaml ${moderate} "- {xyz_m: [0.0, 0.10, 0.62]" "- {xyz_m: [0.0, 1e308, 0.62]")
+cograsp_variant(tiny_period.yaml ${joint} "N_ch: 10}" "N_ch: 10, period_s: 1e-9}")
+cograsp_variant(slow_joint.yaml ${joint} "velocity_deg_s: [396," "velocity_deg_s: [1e-9,")
+cograsp_variant(jerk_scale_zero.yaml ${joint} "N_ch: 10}" "N_ch: 10, jerk_scale: 0}")
+cograsp_variant(huge_bus.yaml ${PROJECT_SOURCE_DIR}/examples/bus/one_classic_bus.yaml "drives: 12" "drives: 2147483647")
+cograsp_variant(bus_key_twice.yaml ${PROJECT_SOURCE_DIR}/examples/bus/one_classic_bus.yaml "margin: 0.2" "margin: 0.2\nmargin: 0.5")
+cograsp_variant(robots/mass_abc.urdf ${urdf} "<mass value=\"6.612\"/>" "<mass value=\"6.612abc\"/>")
+cograsp_variant(robots/mass_negative.urdf ${urdf} "<mass value=\"6.612\"/>" "<mass value=\"-6.612\"/>")
+cograsp_variant(robots/origin_twice.urdf ${urdf} "<parent link=\"link_1\"/>" "<parent link=\"link_1\"/><parent link=\"link_1\"/>")
+cograsp_variant(negative_inertia.yaml ${moderate} "inertia_kg_m2: [0.006, 0.002, 0.004]"
+                "inertia_kg_m2: [[0.1, 0.2, 0], [0.2, 0.1, 0], [0, 0, 0.1]]")
+set(v ${variants})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
+set(bad_variants
+    joint_repeated "plan|${v}/joint_repeated.yaml|--out|${out}|--no-plots" "joint_repeated.yaml:[0-9]+: path.waypoints_deg\\[1\\]"
+    far_waypoint "check|${v}/far_waypoint.yaml" "far_waypoint.yaml:[0-9]+: path.waypoints\\[[0-9]\\]"
+    tiny_period "plan|${v}/tiny_period.yaml|--out|${out}|--no-plots" "tiny_period.yaml:[0-9]+: planner.period_s"
+    slow_joint "plan|${v}/slow_joint.yaml|--out|${out}|--no-plots" "slow_joint.yaml: the motion would take .* a velocity, acceleration or jerk limit is far too small"
+    jerk_scale_zero "plan|${v}/jerk_scale_zero.yaml|--out|${out}|--no-plots" "jerk_scale_zero.yaml:[0-9]+: planner"
+    huge_bus "bus-budget|${v}/huge_bus.yaml" "huge_bus.yaml:[0-9]+: buses\\[0\\]: a CANopen bus has at most 127 nodes"
+    bus_key_twice "bus-budget|${v}/bus_key_twice.yaml" "bus_key_twice.yaml:[0-9]+: margin: given twice"
+    mass_abc "model|${v}/robots/mass_abc.urdf|--base|base_link|--tip|flange|--q|0,0,0,0,0,0" "mass_abc.urdf:[0-9]+: <link name=\"link_1\">: <mass value=\"6.612abc\">: '6.612abc' is not a finite decimal number"
+    mass_negative "model|${v}/robots/mass_negative.urdf|--base|base_link|--tip|flange|--q|0,0,0,0,0,0" "mass_negative.urdf:[0-9]+: <link name=\"link_1\">: <mass value>: must be a number of kg >= 0"
+    element_twice "model|${v}/robots/origin_twice.urdf|--base|base_link|--tip|flange|--q|0,0,0,0,0,0" "origin_twice.urdf:[0-9]+: <joint name=\"joint_2\">: <parent> is given twice"
+    negative_inertia "check|${v}/negative_inertia.yaml" "negative_inertia.yaml:[0-9]+: object.inertia_kg_m2: not a physical inertia: a principal moment is negative"
+    model_nan_q "model|${robots}/racer3.urdf|--base|base_link|--tip|flange|--q|-nan,0,0,0,0,0" "--q: -nan"
+    table_inspect_dev_zero "table|inspect|/dev/zero" "/dev/zero: is not a regular file"
+    plan_n_s_huge "plan|${joint}|--out|${out}|--N_s|100000" "--N_s: Value 100000 not in range"
+    plan_n_s_one "plan|${joint}|--out|${out}|--N_s|1" "--N_s: Value 1 not in range"
+    plan_n_z_one "plan|${joint}|--out|${out}|--N_z|1" "--N_z: Value 1 not in range"
+    plan_jerk_scale_zero "plan|${joint}|--out|${out}|--jerk-scale|0" "--jerk-scale: 0: must be a finite number > 0"
+    sil_missing_scenario "sil|/nonexistent.yaml|--plan|${CMAKE_CURRENT_BINARY_DIR}/plan_joint|--out|${out}" "/nonexistent.yaml: cannot open file"
+    plan_out_unmakeable "plan|${joint}|--out|/proc/nonexistent/out" "/proc/nonexistent/out: cannot be made"
+    can_sim_same_node "can-sim|--interface|vcan0|--drives|1,2|--ft|2" "--ft: node id 2 is given twice"
+)
+while(bad_variants)
+  list(POP_FRONT bad_variants name args expected)
+  string(REPLACE "|" ";" arglist "${args}")
+  cograsp_cli_test(bad_${name} EXIT 2 OUTPUT "${expected}" ARGS ${arglist})
+endwhile()
+# The published Puma 560 set breaks the triangle inequality on links 1 and 3: a warning, not a refusal.
+cograsp_cli_test(model_warns_of_the_triangle_inequality EXIT 0 OUTPUT "warning: .*puma560.urdf:40: <link name=\"link_3\">: <inertia>: .*triangle inequality\\); used as given"
+                 ARGS model ${robots}/puma560.urdf --base base_link --tip flange --q ${qn})
+# A name that is not UTF-8 (it reached the JSON writer and aborted there) is refused where it is read.
+add_test(NAME cli.bad_non_utf8_name
+         COMMAND sh -c "sed 's/scenario: joint_line/scenario: joint\\xff_line/' '${joint}' > '${v}/non_utf8_name.yaml' && '$<TARGET_FILE:cograsp>' check '${v}/non_utf8_name.yaml' 2>&1 | grep 'non_utf8_name.yaml:4: is not valid UTF-8'")
+set_tests_properties(cli.bad_non_utf8_name PROPERTIES LABELS integration)
+# check on a FIFO refuses at once (it waited for ever).
+add_test(NAME cli.bad_check_fifo
+         COMMAND sh -c "rm -f '${CMAKE_CURRENT_BINARY_DIR}/fifo' && mkfifo '${CMAKE_CURRENT_BINARY_DIR}/fifo' && '$<TARGET_FILE:cograsp>' check '${CMAKE_CURRENT_BINARY_DIR}/fifo' 2>&1 | grep 'fifo: is not a regular file'")
+set_tests_properties(cli.bad_check_fifo PROPERTIES LABELS integration TIMEOUT 20)
+# plan refuses to overwrite its own input; --hold 0 ends at the table's end with the grasp held.
+cograsp_cli_test(bad_plan_over_its_input EXIT 2 OUTPUT "would be overwritten by the output"
+                 ARGS plan ${CMAKE_CURRENT_BINARY_DIR}/plan_joint/plan.json --out ${CMAKE_CURRENT_BINARY_DIR}/plan_joint)
+set_tests_properties(cli.bad_plan_over_its_input PROPERTIES FIXTURES_REQUIRED plan_joint)
+cograsp_cli_test(sil_hold_zero EXIT 0 OUTPUT "\"grasp_held\": true"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --out ${CMAKE_CURRENT_BINARY_DIR}/sil_hold_zero
+                      --hold 0 --no-plots)
+set_tests_properties(cli.sil_hold_zero PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
+# trajectory.csv edited in a copy of the joint plan: verify and table compile refuse it, exit 2, naming
+# line and column (they took -inf, hex floats, "1.5abc", swapped headers and missing rows).
+function(cograsp_csv_test name command sed_script expected)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/csv_${name})
+  add_test(NAME cli.bad_csv_${name}
+           COMMAND sh -c "rm -rf '${dir}' && cp -r '${CMAKE_CURRENT_BINARY_DIR}/plan_joint' '${dir}' && rm -f '${dir}/table.bin' && sed -i '${sed_script}' '${dir}/trajectory.csv' && '${CMAKE_COMMAND}' -DPROGRAM=$<TARGET_FILE:cograsp> '-DARGS=${command}|${dir}' -DEXPECT_EXIT=2 '-DEXPECT_OUTPUT=${expected}' -P '${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake' && test ! -e '${dir}/table.bin'")
+  set_tests_properties(cli.bad_csv_${name} PROPERTIES LABELS integration FIXTURES_REQUIRED plan_joint)
+endfunction()
+cograsp_csv_test(minus_inf_time "table|compile" "5s/^[^,]*,/-inf,/" "trajectory.csv:5: t: not a finite decimal number: .-inf.")
+cograsp_csv_test(hex_time "table|compile" "7s/^[^,]*,/0x1p-11,/" "trajectory.csv:7: t: not a finite decimal number: .0x1p-11.")
+cograsp_csv_test(trailing_letters "verify" "9s/,[^,]*,/,1.5abc,/" "trajectory.csv:9: s: not a finite decimal number: .1.5abc.")
+cograsp_csv_test(nan_cell "verify" "11s/,[^,]*$/,nan/" "trajectory.csv:11: power: not a finite decimal number: .nan.")
+cograsp_csv_test(swapped_header "verify" "1s/^t,s,/s,t,/" "trajectory.csv:1: column 1 is .s. where .t. was expected")
+cograsp_csv_test(missing_row "table|compile" "20d" "trajectory.csv:20: t: [0-9.e-]+ s where sample 18 belongs at")

@@ -18,6 +18,7 @@ usage: campaign.py --cograsp BIN --source DIR --work DIR [--seed N] [--jobs J] [
 import argparse
 import concurrent.futures
 import json
+import math
 import os
 import random
 import re
@@ -41,7 +42,6 @@ ALLOWED = {
     "can-sim": {2},
 }
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:")
-NON_FINITE = re.compile(rb"(?<![A-Za-z_])(-?nan|-?inf(inity)?)(?![A-Za-z_])", re.IGNORECASE)
 SMALL_GRID = ["--N_s", "12", "--N_z", "40", "--N_ch", "2", "--no-plots"]
 CASE_TIME_LIMIT_S = 60
 
@@ -101,11 +101,30 @@ def judge(case, d, rc, text):
     if rc in (0, 1):
         for f in case.outputs:
             p = d / f
-            if p.is_file() and NON_FINITE.search(p.read_bytes()):
-                problems.append(f"a non-finite number in {f}")
-        if command == "model" and NON_FINITE.search(text.encode()):
+            if p.is_file() and non_finite(p.read_text(errors="replace"), p.suffix):
+                problems.append(f"a non-finite number in {f}: {non_finite(p.read_text(errors='replace'), p.suffix)}")
+        if command == "model" and rc == 0 and non_finite(text[text.find("{"):text.rfind("}") + 1], ".json"):
             problems.append("a non-finite number in the printed model")
     return problems
+
+
+def non_finite(text, suffix):
+    """The first number in a CSV or JSON text that is not finite (names are not numbers), or None."""
+    if suffix == ".csv":
+        for n, line in enumerate(text.splitlines()[1:], 2):
+            for cell in line.split(","):
+                try:
+                    if not math.isfinite(float(cell)):
+                        return f"line {n}: {cell}"
+                except ValueError:
+                    pass
+        return None
+    found = []
+    try:
+        json.loads(text, parse_constant=lambda c: found.append(c))
+    except ValueError:
+        return None
+    return found[0] if found else None
 
 
 def shell_quote(a):

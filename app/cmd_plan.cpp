@@ -30,6 +30,9 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")
       ->capture_default_str()
       ->check(positive());
+  cmd->add_option("--time-limit", o->plan.time_limit_s, "Seconds DP3 may take before it gives up (exit 2)")
+      ->capture_default_str()
+      ->check(positive());
   cmd->add_flag("!--no-plots", o->plots, "Skip the PNG plots");
   cmd->callback([&commands, o] {
     commands.action = [o] {

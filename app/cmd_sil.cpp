@@ -14,6 +14,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   struct Options {
     std::string scenario, plan, out;
     double hold = 0.3;
+    double time_limit = 3600;
     double geometric_error = -1;
     bool plots = true;
     bool record = false;
@@ -42,6 +43,9 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--drive-fault", o->drive_fault,
                   "What if: drive ROBOT JOINT (1-based) reports a fault from T seconds of simulated time on")
       ->expected(3);
+  cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
+      ->capture_default_str()
+      ->check(positive());
   cmd->add_flag("!--no-plots", o->plots, "Skip sil.png");
   cmd->add_flag("--record", o->record,
                 "Also write replay.bin: the controller's configuration, inputs and outputs of every cycle "
@@ -51,6 +55,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       const planner::PlanDirectory plan = planner::read_plan_directory(o->plan);
       sim::SilOptions opt;
       opt.hold_s = o->hold;
+      opt.wall_time_limit_s = o->time_limit;
       opt.geometric_error_m = o->geometric_error;
       opt.record_replay = o->record;
       if (o->friction >= 0) opt.friction_coefficient = o->friction;

@@ -48,10 +48,10 @@ cograsp_test(robot_test
           unit/robot/fixed_model_hash_test.cpp
   LIBS cograsp_robot LABELS unit)
 
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_subdirectory(cli)
 # The bad-input campaign (issue 22) against the sanitizer build: a few hundred mutated inputs and
 # arguments, each held to the contract (tests/robustness/campaign.py); its verdicts on both sides.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 if(COGRASP_SANITIZE)
   add_test(NAME robustness.campaign
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/robustness/campaign.py --cograsp $<TARGET_FILE:cograsp>
@@ -76,7 +76,6 @@ if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
   add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
   set_tests_properties(format.clang_format PROPERTIES LABELS unit)
   # The folder layering of README.md's Layers table, and the check's refusals on two small trees.
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(layering ${PROJECT_SOURCE_DIR}/scripts/check_layering.py)
   add_test(NAME layering.includes COMMAND Python3::Interpreter ${layering} ${PROJECT_SOURCE_DIR})
   foreach(tree upward_include cyclic_table)

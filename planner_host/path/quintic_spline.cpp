@@ -1,6 +1,7 @@
 #include "planner_host/path/quintic_spline.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <stdexcept>
 
@@ -25,14 +26,17 @@ QuinticSpline::QuinticSpline(std::vector<double> knots, const std::vector<num::V
   for (int k = 0; k < m; ++k)
     if (!(knots_[k + 1] > knots_[k])) throw std::invalid_argument("QuinticSpline: knots must increase");
   const int n = 6 * m;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  // The system is banded (each row touches one or two segments): sparse LU solves it in O(m); a
+  // dense one took minutes for a thousand waypoints.
+  std::vector<Eigen::Triplet<double>> A;
+  A.reserve(static_cast<std::size_t>(12 * n));
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);
   int row = 0;
   auto h = [&](int k) { return knots_[k + 1] - knots_[k]; };
   // Interpolation at both ends of every segment.
   for (int k = 0; k < m; ++k) {
     for (int end = 0; end < 2; ++end, ++row) {
-      for (int j = 0; j < 6; ++j) A(row, 6 * k + j) = power_derivative(j, 0, end);
+      for (int j = 0; j < 6; ++j) A.emplace_back(row, 6 * k + j, power_derivative(j, 0, end));
       for (int d = 0; d < 3; ++d) b(row, d) = values[k + end][d];
     }
   }
@@ -40,18 +44,25 @@ QuinticSpline::QuinticSpline(std::vector<double> knots, const std::vector<num::V
   for (int k = 0; k + 1 < m; ++k)
     for (int r = 1; r <= 4; ++r, ++row) {
       for (int j = 0; j < 6; ++j) {
-        A(row, 6 * k + j) = power_derivative(j, r, 1.0) / std::pow(h(k), r);
-        A(row, 6 * (k + 1) + j) = -power_derivative(j, r, 0.0) / std::pow(h(k + 1), r);
+        A.emplace_back(row, 6 * k + j, power_derivative(j, r, 1.0) / std::pow(h(k), r));
+        A.emplace_back(row, 6 * (k + 1) + j, -power_derivative(j, r, 0.0) / std::pow(h(k + 1), r));
       }
     }
   // Ends: second and third derivatives zero.
   for (int r = 2; r <= 3; ++r) {
-    for (int j = 0; j < 6; ++j) A(row, j) = power_derivative(j, r, 0.0);
+    for (int j = 0; j < 6; ++j) A.emplace_back(row, j, power_derivative(j, r, 0.0));
     ++row;
-    for (int j = 0; j < 6; ++j) A(row, 6 * (m - 1) + j) = power_derivative(j, r, 1.0);
+    for (int j = 0; j < 6; ++j) A.emplace_back(row, 6 * (m - 1) + j, power_derivative(j, r, 1.0));
     ++row;
   }
-  const Eigen::MatrixXd x = A.fullPivLu().solve(b);
+  Eigen::SparseMatrix<double> S(n, n);
+  S.setFromTriplets(A.begin(), A.end());  // zero entries are kept, so the pattern is the same for any knots
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(S);
+  if (lu.info() != Eigen::Success) throw std::invalid_argument("QuinticSpline: the knots give no unique spline");
+  const Eigen::MatrixXd x = lu.solve(b);
+  if (lu.info() != Eigen::Success || !x.allFinite())
+    throw std::invalid_argument("QuinticSpline: the knots give no unique spline");
   coefficients_.resize(m);
   for (int k = 0; k < m; ++k)
     for (int d = 0; d < 3; ++d)

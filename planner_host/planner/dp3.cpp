@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <tuple>
 
@@ -485,7 +486,19 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
     const Ratio r = p.worst(x, z_max * i / 200, 0, 0, false);
     if (r.value < best.value) best = r;
   }
-  return p.describe(best) + " (at best " + std::to_string(best.value) + " times its limit)";
+  // Above 1 the limit is broken even at the least demanding constant speed; at or below 1 every
+  // limit holds at some constant speed, and what fails is the change of speed the grid allows.
+  char ratio[48];
+  if (best.value > 1e6)
+    std::snprintf(ratio, sizeof ratio, "more than a million times its limit");
+  else
+    std::snprintf(ratio, sizeof ratio, "%.3g times its limit", best.value);
+  if (best.value > 1) return p.describe(best) + " (" + ratio + " even at the least demanding speed)";
+  std::string m = "every limit holds at a constant speed here (the nearest, ";
+  m.append(p.describe(best)).append(", at ").append(ratio);
+  m.append("), but no change of speed the grid and the jerk limits allow gets through: a finer grid (N_s, N_z) or ");
+  m.append("larger jerk limits may find one");
+  return m;
 }
 
 Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options) {

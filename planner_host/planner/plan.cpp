@@ -53,7 +53,13 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
 
   t0 = std::chrono::steady_clock::now();
   int last = -1;
-  d.progress = [&](int stage, int stages) {
+  d.progress = [&, t0](int stage, int stages) {
+    if (seconds_since(t0) > o.time_limit_s) {
+      char m[160];
+      std::snprintf(m, sizeof m, "--time-limit: %.6g s reached at DP3 stage %d/%d (a smaller grid, or more time)",
+                    o.time_limit_s, stage, stages);
+      throw io::InputError(m);
+    }
     const int pct = 100 * stage / stages;
     if (o.progress && pct / 10 != last / 10)
       o.progress("DP3: stage " + std::to_string(stage) + "/" + std::to_string(stages));

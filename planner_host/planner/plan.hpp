@@ -32,7 +32,8 @@ struct PlanResult {
 struct PlanOptions {
   int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's
   int threads = 2;
-  double jerk_scale = 1;  // multiplies every jerk limit (1e3: effectively none)
+  double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
+  double time_limit_s = 3600;  // wall clock for DP3: beyond it io::InputError names --time-limit
   std::function<void(const std::string&)> progress;
 };
 

@@ -16,6 +16,7 @@
 #include "planner_host/control/table_refusal.hpp"
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/io/number_text.hpp"
 #include "sim/bench/initial_state.hpp"
 #include "sim/bench/sil_summary.hpp"
 #include "sim/plant/integrator.hpp"
@@ -215,6 +216,13 @@ bool finished(control::Mode mode) {
   return mode == control::Mode::fault_hold || mode == control::Mode::quick_stop || mode == control::Mode::refused;
 }
 
+// --time-limit, on the wall clock: a run that would take longer stops with a refusal naming it.
+void require_within_time_limit(std::chrono::steady_clock::time_point wall0, double limit_s, double t_s) {
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() > limit_s)
+    throw io::InputError("--time-limit: " + io::shortest_text(limit_s) + " s reached at t = " + io::shortest_text(t_s) +
+                         " s of simulated time");
+}
+
 }  // namespace
 
 // Lockstep: at every 400 µs tick the sensors sampled, one controller cycle through the hal devices,
@@ -286,6 +294,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
       hold_left -= run.period_s;
     }
     if (finished(mode)) break;
+    if (n % 250 == 0) require_within_time_limit(wall0, opt.wall_time_limit_s, integ.time());
     integ.advance_to((n + 1) * run.period_s, events);
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

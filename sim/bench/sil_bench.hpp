@@ -20,8 +20,9 @@
 namespace cograsp::sim {
 
 struct SilOptions {
-  double hold_s = 0.3;       // simulated after the table's end
-  double time_limit_s = 10;  // the whole run at most
+  double hold_s = 0.3;              // simulated after the table's end
+  double time_limit_s = 10;         // the whole run at most
+  double wall_time_limit_s = 3600;  // wall clock: beyond it io::InputError names --time-limit
   // Geometric errors of the plant's robots against the controller's model (initial_state.hpp:
   // perturb); negative: the scenario's sil.geometric_error_m. The paper's robots were off by up
   // to 10 mm.

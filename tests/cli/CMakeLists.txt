@@ -50,7 +50,7 @@ cograsp_cli_test(plan_paper_fast EXIT 0 OUTPUT "paper_fast: t_e = [0-9.]+ s \\(D
                  ARGS plan ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_fast --no-plots)
 cograsp_cli_test(plan_missing_scenario EXIT 2 OUTPUT "nothere.yaml: cannot open file"
                  ARGS plan nothere.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_none)
-cograsp_cli_test(plan_infeasible EXIT 3 OUTPUT "infeasible: .*at s = 0, cannot leave rest: friction cone"
+cograsp_cli_test(plan_infeasible EXIT 3 OUTPUT "infeasible: .*at s = 0, cannot leave rest: friction cone at the contact of robot .[a-z]+. \\([0-9.]+ times its limit even at the least demanding speed\\)"
                  ARGS plan ${data}/slippery.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_slippery --no-plots)
 # verify re-checks the plan written by plan_paper_fast (ctest runs them in order: FIXTURES).
 cograsp_cli_test(verify_paper_fast EXIT 0 OUTPUT "worst use of a limit: [0-9.]+ -> PASS"
@@ -315,3 +315,21 @@ cograsp_csv_test(trailing_letters "verify" "9s/,[^,]*,/,1.5abc,/" "trajectory.cs
 cograsp_csv_test(nan_cell "verify" "11s/,[^,]*$/,nan/" "trajectory.csv:11: power: not a finite decimal number: .nan.")
 cograsp_csv_test(swapped_header "verify" "1s/^t,s,/s,t,/" "trajectory.csv:1: column 1 is .s. where .t. was expected")
 cograsp_csv_test(missing_row "table|compile" "20d" "trajectory.csv:20: t: [0-9.e-]+ s where sample 18 belongs at")
+# A path of a thousand zig-zag waypoints is checked in well under a second (the spline's dense solve
+# took minutes, without a word).
+add_test(NAME cli.check_thousand_waypoints
+         COMMAND sh -c "'${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/tests/robustness/zigzag_scenario.py' '${PROJECT_SOURCE_DIR}' 1000 '${variants}/zigzag.yaml' && '$<TARGET_FILE:cograsp>' check '${variants}/zigzag.yaml' | grep 'scenario paper_moderate .*: OK'")
+set_tests_properties(cli.check_thousand_waypoints PROPERTIES LABELS integration TIMEOUT 60)
+# Infeasibility says which of its two cases it is, never "at best 0.2 times its limit": a limit broken
+# even at the least demanding speed (the slippery contact above), or every limit holding at a
+# constant speed while no change of speed gets through (a thousand wiggles on 102 grid points).
+add_test(NAME cli.plan_infeasible_between_speeds
+         COMMAND sh -c "'${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/tests/robustness/zigzag_scenario.py' '${PROJECT_SOURCE_DIR}' 1000 '${variants}/zigzag_plan.yaml' && '${CMAKE_COMMAND}' -DPROGRAM=$<TARGET_FILE:cograsp> '-DARGS=plan|${variants}/zigzag_plan.yaml|--out|${out}_zigzag|--no-plots' -DEXPECT_EXIT=3 '-DEXPECT_OUTPUT=every limit holds at a constant speed here \\(the nearest, [^)]* at 0\\.[0-9]+ times its limit\\), but no change of speed' -P '${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake'")
+set_tests_properties(cli.plan_infeasible_between_speeds PROPERTIES LABELS integration TIMEOUT 120)
+# --time-limit: DP3 gives up when it is reached, exit 2 naming the option; the sil run too.
+cograsp_cli_test(bad_plan_time_limit EXIT 2 OUTPUT "--time-limit: 1e-06 s reached at DP3 stage [0-9]+/101"
+                 ARGS plan ${joint} --out ${out} --no-plots --time-limit 1e-6)
+cograsp_cli_test(bad_sil_time_limit EXIT 2 OUTPUT "--time-limit: 1e-06 s reached at t = "
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --out ${out}_sil --no-plots
+                      --time-limit 1e-6)
+set_tests_properties(cli.bad_sil_time_limit PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")

@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "hal/can/bus_budget.hpp"
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/finite_json.hpp"
 
 namespace cograsp::cli {
 namespace {
@@ -83,7 +84,7 @@ void add_bus_budget_command(CLI::App& app, Commands& commands) {
       const hal::can::BusBudget b = hal::can::bus_budget(c.buses, c.cycle_s, c.margin);
       print(b);
       if (o->explore) explore(c.cycle_s, c.margin);
-      if (!o->json.empty()) io::write_file_atomically(o->json, to_json(b).dump(2) + "\n");
+      if (!o->json.empty()) io::write_file_atomically(o->json, io::finite_dump(to_json(b), o->json));
       return b.fits ? 0 : 1;
     };
   });

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "planner_host/io/finite_json.hpp"
 #include "planner_host/planner/joint_check_report.hpp"
 #include "planner_host/scenario/joint_scenario.hpp"
 #include "planner_host/scenario/scenario.hpp"
@@ -27,14 +28,15 @@ void add_check_command(CLI::App& app, Commands& commands) {
         const scenario::JointScenario js = scenario::load_joint_scenario(o->scenario);
         warn(js.robot.robot);
         const nlohmann::json report = planner::joint_check_report(js);
-        std::cout << (o->json ? report.dump(2) + "\n" : planner::format_joint_check_report(report));
+        std::cout << (o->json ? io::finite_dump(report, "the check report")
+                              : planner::format_joint_check_report(report));
         return report["ok"].get<bool>() ? 0 : 1;
       }
       const scenario::Scenario s = scenario::load_scenario(o->scenario);
       for (const scenario::RobotSetup& r : s.robots) warn(r.robot);
       const task::TaskModel model(s);
       const nlohmann::json report = task::check_report(model);
-      std::cout << (o->json ? report.dump(2) + "\n" : task::format_check_report(report));
+      std::cout << (o->json ? io::finite_dump(report, "the check report") : task::format_check_report(report));
       return 0;
     };
   });

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "planner_host/io/finite_json.hpp"
 #include "planner_host/robot/load_urdf.hpp"
 #include "planner_host/robot/model_report.hpp"
 
@@ -29,7 +30,7 @@ void add_model_command(CLI::App& app, Commands& commands) {
       const robot::RobotDescription r = robot::load_robot(o->urdf, o->base, o->tip, o->drives);
       for (const std::string& w : r.warnings) std::cerr << "model: warning: " << w << '\n';
       o->query.drives = o->drives.empty() ? robot::DriveModel::rigid_bodies : robot::DriveModel::with_drives;
-      std::cout << robot::model_report(r, o->query).dump(2) << '\n';
+      std::cout << io::finite_dump(robot::model_report(r, o->query), "the model");
       return 0;
     };
   });

@@ -11,6 +11,7 @@
 #include "app/replay_check.hpp"
 #include "planner_host/control/table_refusal.hpp"
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/finite_json.hpp"
 
 namespace cograsp::cli {
 
@@ -54,7 +55,7 @@ void add_replay_command(CLI::App& app, Commands& commands) {
                      o->timing_cycles, t.median_us, t.max_us);
         if (!o->timing_json.empty()) {
           const nlohmann::json j{{"cycles", o->timing_cycles}, {"median_us", t.median_us}, {"max_us", t.max_us}};
-          io::write_file_atomically(o->timing_json, j.dump(2) + "\n");
+          io::write_file_atomically(o->timing_json, io::finite_dump(j, o->timing_json));
         }
       }
       return c.differing == 0 ? 0 : 1;

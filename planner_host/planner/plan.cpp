@@ -1,4 +1,5 @@
 #include "planner_host/planner/plan.hpp"
+#include "planner_host/io/finite_json.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -247,7 +248,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
       {"fraction_of_time_above_0.9", samples.size() > 1 ? close.above_90 / (samples.size() - 2) : 0.0}};
   plan["limits"] = limits_json(p);
   plan["segments"] = segments;
-  io::write_file_atomically(dir + "/plan.json", plan.dump(2) + "\n");
+  io::write_file_atomically(dir + "/plan.json", io::finite_dump(plan, dir + "/plan.json"));
   return plan;
 }
 

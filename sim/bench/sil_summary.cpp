@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner_host/io/files.hpp"
+#include "planner_host/io/finite_json.hpp"
 
 namespace cograsp::sim {
 namespace {
@@ -30,7 +31,10 @@ ContactForces contact_forces(const std::vector<SilSample>& samples, double lo, d
       c.slip_max_m = std::max(c.slip_max_m, x.slip[i]);
     }
     c.out_of_band_s = std::max(c.out_of_band_s, outside);
-    c.contacts.push_back({{"robot", i + 1}, {"fN_min", fmin}, {"fN_max", fmax}, {"fN_out_of_bounds_s", outside}});
+    // No carried part (the object was never released): no range, said as null rather than ±inf.
+    const nlohmann::json lowest = std::isfinite(fmin) ? nlohmann::json(fmin) : nlohmann::json(nullptr);
+    const nlohmann::json highest = std::isfinite(fmax) ? nlohmann::json(fmax) : nlohmann::json(nullptr);
+    c.contacts.push_back({{"robot", i + 1}, {"fN_min", lowest}, {"fN_max", highest}, {"fN_out_of_bounds_s", outside}});
   }
   return c;
 }
@@ -104,7 +108,7 @@ void write_sil(const std::string& dir, const SilResult& r) {
   }
   io::write_file_atomically(dir + "/sil.csv", csv.str());
   if (!r.replay.empty()) io::write_file_atomically(dir + "/replay.bin", std::string(r.replay.begin(), r.replay.end()));
-  io::write_file_atomically(dir + "/summary.json", r.summary.dump(2) + "\n");
+  io::write_file_atomically(dir + "/summary.json", io::finite_dump(r.summary, dir + "/summary.json"));
 }
 
 }  // namespace cograsp::sim

@@ -18,7 +18,7 @@ cograsp_test(model_test
   SOURCES unit/model/kinematics_test.cpp unit/model/dynamics_test.cpp unit/model/lu_solve_test.cpp
           unit/model/fixed_model_test.cpp unit/model/scaling_plan_test.cpp
   LIBS cograsp_robot cograsp_firmware_model Eigen3::Eigen LABELS unit)
-cograsp_test(io_test SOURCES unit/io/files_test.cpp LIBS cograsp_io LABELS unit)
+cograsp_test(io_test SOURCES unit/io/files_test.cpp unit/io/number_text_test.cpp LIBS cograsp_io LABELS unit)
 cograsp_test(num_test
   SOURCES unit/num/fixed_arith_test.cpp unit/num/fixed_math_test.cpp unit/num/proven_intervals_test.cpp
   LIBS cograsp_firmware_headers LABELS unit)

@@ -48,7 +48,17 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
     for (std::size_t k = 0; k < written; ++k) std::filesystem::remove(files[k].first + ".tmp", e);
     throw;
   }
-  for (const auto& [path, bytes] : files) rename_temporary(path);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    try {
+      rename_temporary(files[k].first);
+    } catch (...) {
+      // A new file beside a stale partner would be read as a pair: neither is left.
+      std::error_code e;
+      for (std::size_t i = 0; i < k; ++i) std::filesystem::remove(files[i].first, e);
+      for (std::size_t i = k + 1; i < files.size(); ++i) std::filesystem::remove(files[i].first + ".tmp", e);
+      throw;
+    }
+  }
 }
 
 std::vector<std::uint8_t> read_bytes(const std::string& path, std::uint64_t max_bytes) {

@@ -13,7 +13,8 @@ namespace cograsp::io {
 void write_file_atomically(const std::string& path, const std::string& bytes);
 
 // Files that belong together (a table and its source): every one written to its temporary name
-// first, then all renamed in order; when a write fails none is replaced.
+// first, then all renamed in order; when a write fails none is replaced, and when a rename fails
+// none of them is left (rather than a new file beside a stale partner).
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Inputs larger than this are refused before they are read (a table of 2^20 knots is below 1 GB).

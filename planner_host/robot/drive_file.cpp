@@ -64,17 +64,17 @@ void load_drive_file(const std::string& drive_file, RobotDescription& robot) {
   }
   const io::YamlNode joints = root["joints"];
   std::set<std::string> known;
+  for (const JointDescription& j : robot.joints) known.insert(j.name);
+  for (const std::string& key : joints.keys())  // first: a key that is no joint name (or no name)
+    if (!known.count(key))
+      throw joints[key].error("no such joint on the chain " + robot.base_link + " -> " + robot.tip_link);
   for (JointDescription& j : robot.joints) {
-    known.insert(j.name);
     if (!joints.has(j.name))
       throw joints.error("no drive for joint '" + j.name + "' of " + robot.urdf_file + " (chain " + robot.base_link +
                          " -> " + robot.tip_link + ")");
     j.drive = read_drive(joints[j.name]);
     j.has_drive = true;
   }
-  for (const std::string& key : joints.keys())
-    if (!known.count(key))
-      throw joints[key].error("no such joint on the chain " + robot.base_link + " -> " + robot.tip_link);
   robot.drive_file = drive_file;
 }
 

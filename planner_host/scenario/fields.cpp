@@ -24,6 +24,8 @@ const char* pick(const YamlNode& parent, const char* rad_key, const char* deg_ke
 }
 
 Mat3 read_rotation(const YamlNode& parent) {
+  if (parent.has("quaternion_xyzw") && (parent.has("rpy_rad") || parent.has("rpy_deg")))
+    throw parent.error("give one rotation: quaternion_xyzw or rpy_rad or rpy_deg, not two");
   if (parent.has("quaternion_xyzw")) {
     const YamlNode qn = parent["quaternion_xyzw"];
     auto q = qn.as_doubles(4);

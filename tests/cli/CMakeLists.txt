@@ -333,3 +333,18 @@ cograsp_cli_test(bad_sil_time_limit EXIT 2 OUTPUT "--time-limit: 1e-06 s reached
                  ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate --out ${out}_sil --no-plots
                       --time-limit 1e-6)
 set_tests_properties(cli.bad_sil_time_limit PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
+# A negative normal-force band, a pose given twice (quaternion and rpy), a map as a key in a drive
+# file, and a corrupted table given to sil: each refused, exit 2.
+cograsp_variant(negative_force.yaml ${moderate} "normal_force_N: {min: 80, max: 120}" "normal_force_N: {min: -50, max: 120}")
+cograsp_variant(pose_twice.yaml ${moderate} "base_pose: {xyz_m: [-0.55, 0.0, 0.0], rpy_deg: [0, 0, 0]}"
+                "base_pose: {xyz_m: [-0.55, 0.0, 0.0], rpy_deg: [0, 0, 0], quaternion_xyzw: [0, 0, 0, 1]}")
+cograsp_variant(robots/map_key.drives.yaml ${robots}/racer3.drives.yaml "  joint_1:\n" "  {a: 1}:\n")
+cograsp_cli_test(bad_negative_force EXIT 2 OUTPUT "negative_force.yaml:[0-9]+: contact.normal_force_N.min: must be > 0"
+                 ARGS check ${v}/negative_force.yaml)
+cograsp_cli_test(bad_pose_twice EXIT 2 OUTPUT "pose_twice.yaml:[0-9]+: robots\\[0\\].base_pose: give one rotation"
+                 ARGS check ${v}/pose_twice.yaml)
+cograsp_cli_test(bad_map_key_in_drive_file EXIT 2 OUTPUT "map_key.drives.yaml:[0-9]+: joints: a key must be a plain name"
+                 ARGS model ${robots}/racer3.urdf --base base_link --tip flange --q 0,0,0,0,0,0 --drives ${v}/robots/map_key.drives.yaml)
+add_test(NAME cli.bad_sil_corrupt_table
+         COMMAND sh -c "rm -rf '${out}_corrupt' && cp -r '${CMAKE_CURRENT_BINARY_DIR}/plan_moderate' '${out}_corrupt' && printf 'X' | dd of='${out}_corrupt/table.bin' bs=1 seek=100 conv=notrunc 2>/dev/null && '${CMAKE_COMMAND}' -DPROGRAM=$<TARGET_FILE:cograsp> '-DARGS=sil|${moderate}|--plan|${out}_corrupt|--out|${out}_corrupt_sil|--no-plots' -DEXPECT_EXIT=2 '-DEXPECT_OUTPUT=table.bin: the controller refuses the table: CRC-32 mismatch' -P '${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake'")
+set_tests_properties(cli.bad_sil_corrupt_table PROPERTIES LABELS integration FIXTURES_REQUIRED "plan_moderate;table_moderate")

@@ -92,6 +92,23 @@ TEST(Utf8, FindsTheLineOfTheFirstInvalidByte) {
   EXPECT_EQ(first_invalid_utf8_line("\xf4\x90\x80\x80"), 1);  // beyond U+10FFFF
 }
 
+// A pair whose second rename fails leaves neither (not a new table.bin beside a stale table.cpp);
+// a pair that can be renamed is written whole.
+TEST(Files, APairIsWrittenWholeOrNotAtAll) {
+  const auto first = scratch("pair.bin"), second = scratch("pair.cpp");
+  std::filesystem::remove_all(second);
+  write_file_atomically(first.string(), "old");
+  std::filesystem::create_directories(second / "in_the_way");  // a rename over it fails
+  EXPECT_THROW(write_files_atomically({{first.string(), "new"}, {second.string(), "new source"}}), InputError);
+  EXPECT_FALSE(std::filesystem::exists(first));
+  EXPECT_FALSE(std::filesystem::exists(first.string() + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(second.string() + ".tmp"));
+  std::filesystem::remove_all(second);
+  write_files_atomically({{first.string(), "new"}, {second.string(), "new source"}});
+  EXPECT_EQ(read_bytes(first.string()).size(), 3u);
+  EXPECT_EQ(read_bytes(second.string()).size(), 10u);
+}
+
 // A device or a FIFO is no input (reading /dev/zero or a FIFO would not end); a regular file is.
 TEST(Files, RefusesDevicesAndFifos) {
   const auto fifo = scratch("fifo");

@@ -33,6 +33,7 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--time-limit", o->plan.time_limit_s, "Seconds DP3 may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
+  cmd->add_flag("!--no-refine", o->plan.refine, "Keep DP3's own profile (no refinement after it)");
   cmd->add_flag("!--no-plots", o->plots, "Skip the PNG plots");
   cmd->callback([&commands, o] {
     commands.action = [o] {
@@ -44,10 +45,11 @@ void add_plan_command(CLI::App& app, Commands& commands) {
         const auto plan = planner::write_plan(o->out, *task, r, o->plan);
         if (o->plots && !write_plan_plots(o->out)) std::cerr << "plan: warning: plots not written\n";
         std::printf(
-            "%s: t_e = %.4f s (DP3), second-order bound %.4f s, jerk limits cost %.1f %%; DP3 %.3f s, %ld transitions "
-            "-> %s\n",
-            task->name().c_str(), r.profile.duration_s, r.bound.duration_s, plan["jerk_price_percent"].get<double>(),
-            r.solve_time_s, r.transitions, o->out.c_str());
+            "%s: t_e = %.4f s (DP3 %.4f s), second-order bound %.4f s, jerk limits cost %.1f %%; solve %.3f s "
+            "(refinement %.3f s, %d steps), %ld transitions -> %s\n",
+            task->name().c_str(), r.profile.duration_s, r.refine.dp3_duration_s, r.bound.duration_s,
+            plan["jerk_price_percent"].get<double>(), r.solve_time_s, r.refine.time_s, r.refine.steps_taken,
+            r.transitions, o->out.c_str());
         return 0;
       } catch (const planner::Infeasibility& e) {
         std::cerr << "cograsp: infeasible: " << o->scenario << ": " << e.what() << '\n';

@@ -15,8 +15,9 @@ add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp plann
                                    planner/safety_ranking.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/plan_task.cpp
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp
-                                   planner/joint_check_report.cpp)
-target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE cograsp_warnings)
+                                   planner/joint_check_report.cpp planner/refine.cpp
+                                   planner/refine_step.cpp planner/smoothness.cpp)
+target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE PkgConfig::CLP cograsp_warnings)
 
 # The controller's configuration from a scenario (host): for tests, the SIL bench and the image.
 add_library(cograsp_controller_setup STATIC control/controller_setup.cpp control/table_refusal.cpp)

@@ -56,7 +56,7 @@ def main(d):
             ax[3][r].legend(fontsize=7)
             ax[3][r].grid(alpha=0.3)
         ax[-1][r].set_xlabel("t [s]")
-    fig.suptitle(f"{plan['scenario']}: t_e = {plan['duration_s']:.4f} s (DP3), bound {plan['lower_bound_s']:.4f} s")
+    fig.suptitle(f"{plan['scenario']}: t_e = {plan['duration_s']:.4f} s (DP3 {plan.get('dp3_duration_s', plan['duration_s']):.4f} s), bound {plan['lower_bound_s']:.4f} s")
     fig.tight_layout()
     fig.savefig(os.path.join(d, "plan.png.tmp.png"), dpi=110)
     os.replace(os.path.join(d, "plan.png.tmp.png"), os.path.join(d, "plan.png"))

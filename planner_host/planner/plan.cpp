@@ -67,14 +67,19 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
     last = pct;
   };
   const Dp3Result dp = solve_dp3(r.problem, d);
-  r.solve_time_s = seconds_since(t0);
   r.transitions = dp.transitions_checked;
   if (!dp.profile) {
     char s[32];
     std::snprintf(s, sizeof s, "%.4g", dp.infeasible.s);
     throw Infeasibility("no feasible motion: at s = " + std::string(s) + ", " + dp.infeasible.reason);
   }
-  r.profile = *dp.profile;
+  r.profile = r.dp3_profile = *dp.profile;
+  r.refine.dp3_duration_s = r.refine.duration_s = r.profile.duration_s;
+  if (o.refine) {
+    if (o.progress) o.progress("refining DP3's profile");
+    r.profile = refine_profile(r.problem, *dp.profile, RefineOptions{}, &r.refine);
+  }
+  r.solve_time_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
   if (o.progress) o.progress("second-order bound (no jerk limits)");
@@ -169,9 +174,7 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
       for (int j = 0; j < 6; ++j) csv << "," << num(jp.q[j], "q", x);
       for (int j = 0; j < 6; ++j) csv << "," << num(jp.dq[j] * rz, "qd", x);
       for (int j = 0; j < 6; ++j) csv << "," << num(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz, "qdd", x);
-      // The joint jerk (eq. 2) as q3 sdot^3 + 3 q2 sdot sddot + q1 sdddot: exact also at rest.
-      for (int j = 0; j < 6; ++j)
-        csv << "," << num(jp.dddq[j] * z * rz + 3 * jp.ddq[j] * rz * x.sddot + jp.dq[j] * x.sdddot, "qddd", x);
+      for (int j = 0; j < 6; ++j) csv << "," << num(joint_jerk(jp, j, x), "qddd", x);
       for (int j = 0; j < 6; ++j) {
         const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
         csv << "," << num(c.torque(z, dz, rz), "tau", x);
@@ -233,6 +236,13 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   plan["scenario"] = task.name();
   plan["scenario_file"] = std::filesystem::absolute(task.scenario_file()).string();
   plan["duration_s"] = r.profile.duration_s;
+  plan["dp3_duration_s"] = r.refine.dp3_duration_s;
+  plan["refinement"] = {{"iterations", r.refine.iterations},
+                        {"steps_taken", r.refine.steps_taken},
+                        {"largest_lp_rows", r.refine.lp_rows_max},
+                        {"time_s", r.refine.time_s},
+                        {"dp3_ddz_variation", r.refine.dp3_ddz_variation},
+                        {"ddz_variation", r.refine.ddz_variation}};
   plan["lower_bound_s"] = r.bound.feasible ? nlohmann::json(r.bound.duration_s) : nlohmann::json(nullptr);
   plan["jerk_price_percent"] = r.bound.feasible ? 100 * (r.profile.duration_s / r.bound.duration_s - 1) : 0.0;
   plan["grid"] = {{"N_s", p.N_s}, {"N_z", o.N_z ? o.N_z : task.settings().N_z}, {"N_ch", p.N_ch}};
@@ -246,6 +256,13 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   plan["closest_to_limits"] = {
       {"min_over_time_of_largest_ratio", close.min_active},
       {"fraction_of_time_above_0.9", samples.size() > 1 ? close.above_90 / (samples.size() - 2) : 0.0}};
+  const auto smoothness = [&](const SpeedProfile& prof) {
+    const Smoothness m = measure_smoothness(task, p, sample_profile(prof, period));
+    return nlohmann::json{{"jerk_variation_rad_s3", m.jerk_variation_rad_s3},
+                          {"jerk_variation_in_limits", m.jerk_variation_in_limits},
+                          {"path_jerk_sign_changes", m.path_jerk_sign_changes}};
+  };
+  plan["smoothness"] = {{"dp3", smoothness(r.dp3_profile)}, {"plan", smoothness(r.profile)}};
   plan["limits"] = limits_json(p);
   plan["segments"] = segments;
   io::write_file_atomically(dir + "/plan.json", io::finite_dump(plan, dir + "/plan.json"));

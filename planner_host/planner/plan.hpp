@@ -10,6 +10,8 @@
 #include "planner_host/planner/dp3.hpp"
 #include "planner_host/planner/plan_task.hpp"
 #include "planner_host/planner/reachability.hpp"
+#include "planner_host/planner/refine.hpp"
+#include "planner_host/planner/smoothness.hpp"
 
 namespace cograsp::planner {
 
@@ -21,10 +23,12 @@ class Infeasibility : public std::runtime_error {
 
 struct PlanResult {
   Problem problem;
-  SpeedProfile profile;
+  SpeedProfile profile;  // refined (or DP3's own with PlanOptions::refine off)
+  SpeedProfile dp3_profile;
+  RefineReport refine;
   SecondOrderResult bound;
   double sample_time_s = 0;  // building the problem (coefficients at every checkpoint)
-  double solve_time_s = 0;   // DP3
+  double solve_time_s = 0;   // DP3 and the refinement
   double bound_time_s = 0;
   long transitions = 0;
 };
@@ -33,16 +37,14 @@ struct PlanOptions {
   int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's
   int threads = 2;
   double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
+  bool refine = true;          // the refinement after DP3 (refine.hpp)
   double time_limit_s = 3600;  // wall clock for DP3: beyond it io::InputError names --time-limit
   std::function<void(const std::string&)> progress;
 };
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 
-// One trajectory sample at time t of a profile.
-struct ProfileSample {
-  double t, s, sdot, sddot, sdddot, z, dz, ddz;
-};
+// The profile at the controller period, from rest to rest.
 std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double period);
 
 // plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.

@@ -114,6 +114,23 @@ Ratio Problem::worst(const Sample& x, double z, double dz, double ddz, bool with
   return w;
 }
 
+int Problem::constraint_count(bool with_jerk) const {
+  int n = 0;
+  const Sample x{};
+  each_constraint(*this, x, 1, 0, 0, with_jerk, [&](Kind, int, double, double) { return ++n > 0; });
+  return n;
+}
+
+void Problem::constraint_values(const Sample& x, double z, double dz, double ddz, bool with_jerk, double* value,
+                                double* limit) const {
+  int n = 0;
+  each_constraint(*this, x, z, dz, ddz, with_jerk, [&](Kind, int, double v, double l) {
+    value[n] = v;
+    limit[n++] = l;
+    return true;
+  });
+}
+
 std::string Problem::describe(const Ratio& r) const {
   const std::string what = kind_name(r.kind);
   if (r.kind == Kind::power) return "power of both robots";

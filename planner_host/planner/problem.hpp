@@ -111,6 +111,11 @@ struct Problem {
   bool feasible(const Sample& x, double z, double dz, double ddz, bool check_jerk = true) const;
   // The largest use of a limit and which constraint it is.
   Ratio worst(const Sample& x, double z, double dz, double ddz, bool with_jerk = true) const;
+  // Every constraint's value and limit at (z, z', z'') in a fixed order, constraint_count() of them
+  // (value <= limit: satisfied): what the refinement linearises, one constraint at a time.
+  int constraint_count(bool with_jerk = true) const;
+  void constraint_values(const Sample& x, double z, double dz, double ddz, bool with_jerk, double* value,
+                         double* limit) const;
   // Describes a constraint for messages: "torque of robot 'left' joint_3".
   std::string describe(const Ratio& r) const;
 };

@@ -46,7 +46,7 @@ cograsp_cli_test(check_paper_fast_json EXIT 0 OUTPUT "\"max_condition_number\""
 cograsp_cli_test(check_missing_file EXIT 2 OUTPUT "nothere.yaml: cannot open file" ARGS check nothere.yaml)
 cograsp_cli_test(check_not_a_scenario EXIT 2 OUTPUT "racer3.drives.yaml:[0-9]+: robot: unknown key"
                  ARGS check ${robots}/racer3.drives.yaml)
-cograsp_cli_test(plan_paper_fast EXIT 0 OUTPUT "paper_fast: t_e = [0-9.]+ s \\(DP3\\), second-order bound"
+cograsp_cli_test(plan_paper_fast EXIT 0 OUTPUT "paper_fast: t_e = [0-9.]+ s \\(DP3 [0-9.]+ s\\), second-order bound"
                  ARGS plan ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_fast --no-plots)
 cograsp_cli_test(plan_missing_scenario EXIT 2 OUTPUT "nothere.yaml: cannot open file"
                  ARGS plan nothere.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_none)

@@ -1,0 +1,83 @@
+// One step of the refinement (refine.hpp): the cubic chain between DP3's start and stop, every
+// constraint linearised around it, and the linear programme (COIN-OR CLP) whose solution is the
+// step. Internal to refine.cpp; a header so that each idea has its file.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <vector>
+
+#include "planner_host/planner/problem.hpp"
+#include "planner_host/planner/segment.hpp"
+
+namespace cograsp::planner::refinement {
+
+// The cubics between the start and the stop: from the start's end state, each grid interval with
+// its constant z''' (d), ending at the state the stop continues.
+struct Chain {
+  int first_knot = 0;  // grid index of the chain's first knot
+  double h = 0;
+  ZState entry, exit;  // fixed: the start's end, the stop's entry
+  std::vector<double> d;
+  std::vector<ZState> knot;  // m + 1, from entry and d (rebuild)
+  std::vector<Segment> cubic;
+  int m() const { return static_cast<int>(d.size()); }
+  double zs() const;  // the largest z at a knot: the LP's scale
+};
+
+// Knots and cubics from entry and d; the last three d are solved for so that the chain ends exactly
+// at `exit` (z, z', z'' at the end are affine in them).
+void rebuild(Chain& c);
+double duration(const Chain& c);
+double ddz_variation(const Chain& c);  // Σ |d| h
+
+// Every constraint at checkpoints 1..N_ch of every interval: value - limit, the limit it is
+// measured against (the row's scale) and its gradient in (z, z', z'') by forward differences.
+struct Linearisation {
+  int n_con = 0, n_ch = 0;
+  std::vector<double> g, scale;
+  std::vector<std::array<double, 3>> grad;
+  std::size_t at(int k, int c, int i) const { return (static_cast<std::size_t>(k) * n_ch + (c - 1)) * n_con + i; }
+  int interval(std::size_t row) const { return static_cast<int>(row / (static_cast<std::size_t>(n_ch) * n_con)); }
+  int checkpoint(std::size_t row) const { return static_cast<int>(row / n_con % n_ch) + 1; }
+};
+
+// Evaluates every constraint of the problem at a sample (Problem::constraint_values).
+struct Evaluator {
+  Evaluator(const Problem& problem, bool with_jerk);
+  void at(const Sample& x, const ZState& s);
+  const Problem& p;
+  bool jerk;
+  int n_con;
+  std::vector<double> value, limit;
+};
+
+Linearisation linearise(const Chain& c, Evaluator& e);
+// The constraints a chain violates (z <= 0 counts as the first one), as (row, excess in its scale).
+std::vector<std::pair<std::size_t, double>> violations(const Chain& c, Evaluator& e, const Linearisation& L);
+
+// The simplex basis of the last step, by row: the next LP differs little and starts from it.
+struct WarmStart {
+  std::vector<unsigned char> columns;
+  std::map<std::size_t, unsigned char> rows;
+};
+
+struct StepRequest {
+  std::vector<std::size_t> rows;        // the constraints the LP holds
+  std::map<std::size_t, double> backoff;  // tightened by this (in the row's scale): they failed before
+  double rho = 0;                       // trust region: |Δz| <= rho z at every knot
+  double time_weight = 0;               // merit = time_weight t + variation_weight Σ |d| h
+  double variation_weight = 0;
+};
+
+struct Step {
+  bool solved = false;
+  std::vector<double> delta_d;
+  double predicted_gain = 0;  // the decrease of the linearised merit
+  int rows = 0;
+};
+
+Step solve_step(const Chain& c, const Linearisation& L, const StepRequest& request, WarmStart& warm);
+
+}  // namespace cograsp::planner::refinement

@@ -41,6 +41,12 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
   return c;
 }
 
+bool holds_but_for_rounding(const Chain& c, refinement::Evaluator& e) {
+  for (const auto& [row, excess] : violations(c, e, linearise(c, e)))
+    if (!(excess <= 1e-9)) return false;
+  return true;
+}
+
 // The state of the sequential LP: the current chain, its merit, the trust region and the rows that
 // once failed (kept in every later LP).
 struct Search {
@@ -107,8 +113,8 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   Search s;
   s.chain = chain_of(p, dp3, first, last);
   refinement::Evaluator e(p, o.check_jerk);
-  // DP3's cubics as rebuilt must hold (they do up to rounding), or nothing is refined.
-  if (s.chain.m() >= 4 && violations(s.chain, e, linearise(s.chain, e)).empty()) {
+  // DP3's cubics as rebuilt must hold up to rounding (DP3 rides limits exactly), or nothing is refined.
+  if (s.chain.m() >= 4 && holds_but_for_rounding(s.chain, e)) {
     s.t_dp3 = duration(s.chain);
     s.variation_dp3 = std::max(ddz_variation(s.chain), 1e-300);
     rep.dp3_ddz_variation = rep.ddz_variation = ddz_variation(s.chain);

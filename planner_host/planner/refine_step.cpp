@@ -147,7 +147,8 @@ class StepLp {
   int abs_col(int k) const { return 4 * m_ + k; }
   int cols() const { return 5 * m_; }
   // Adds the coefficients of a checkpoint's (Δz, Δz', Δz'') at τ = σ/h in interval k.
-  void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad, std::vector<std::pair<int, double>>& out) const;
+  void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
+                        std::vector<std::pair<int, double>>& out) const;
   void add_row(const std::vector<std::pair<int, double>>& terms, double lo, double hi, std::size_t key);
 
   const Chain& c_;

@@ -25,12 +25,12 @@ std::string list(const std::array<double, 6>& x) {
 std::string scenario(const std::string& name, const std::vector<std::array<double, 6>>& waypoints,
                      const std::array<double, 6>& v, const std::array<double, 6>& a, const std::array<double, 6>& j) {
   const std::string robots = test::source_path("examples/robots/");
-  std::string y = "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots +
-                  "racer3.urdf\n  drives: " + robots +
-                  "racer3.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n    velocity_rad_s: " +
-                  list(v) + "\n    acceleration_rad_s2: " + list(a) + "\n    jerk_rad_s3: " + list(j) +
-                  "\npath:\n  interpolation: " + (waypoints.size() > 2 ? "quintic_spline" : "linear") +
-                  "\n  waypoints_rad:\n";
+  std::string y =
+      "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots +
+      "racer3.urdf\n  drives: " + robots +
+      "racer3.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n    velocity_rad_s: " + list(v) +
+      "\n    acceleration_rad_s2: " + list(a) + "\n    jerk_rad_s3: " + list(j) +
+      "\npath:\n  interpolation: " + (waypoints.size() > 2 ? "quintic_spline" : "linear") + "\n  waypoints_rad:\n";
   for (const auto& w : waypoints) y.append("    - ").append(list(w)).append("\n");
   y += "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
   const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_refine_" + name + ".yaml")).string();

@@ -122,11 +122,15 @@ int Problem::constraint_count(bool with_jerk) const {
 }
 
 void Problem::constraint_values(const Sample& x, double z, double dz, double ddz, bool with_jerk, double* value,
-                                double* limit) const {
+                                double* limit, double* other_limit) const {
   int n = 0;
-  each_constraint(*this, x, z, dz, ddz, with_jerk, [&](Kind, int, double v, double l) {
+  each_constraint(*this, x, z, dz, ddz, with_jerk, [&](Kind k, int, double v, double l) {
     value[n] = v;
-    limit[n++] = l;
+    limit[n] = l;
+    // The power's two limits differ (its value is |P| against the one on P's side); every other
+    // two-sided constraint has one limit for both signs.
+    if (other_limit) other_limit[n] = k != Kind::power ? l : (l == power_max ? -power_min : power_max);
+    ++n;
     return true;
   });
 }

@@ -112,10 +112,13 @@ struct Problem {
   // The largest use of a limit and which constraint it is.
   Ratio worst(const Sample& x, double z, double dz, double ddz, bool with_jerk = true) const;
   // Every constraint's value and limit at (z, z', z'') in a fixed order, constraint_count() of them
-  // (value <= limit: satisfied): what the refinement linearises, one constraint at a time.
+  // (value <= limit: satisfied): what the refinement linearises, one constraint at a time. A value
+  // is the magnitude of a signed quantity (|q̈|, |τ|, |P|, |f_N - mid|, ...) or a norm;
+  // `other_limit` receives the limit of the other sign (-value >= -other_limit never binds for a
+  // norm), which a linearisation needs where the quantity may change its sign.
   int constraint_count(bool with_jerk = true) const;
-  void constraint_values(const Sample& x, double z, double dz, double ddz, bool with_jerk, double* value,
-                         double* limit) const;
+  void constraint_values(const Sample& x, double z, double dz, double ddz, bool with_jerk, double* value, double* limit,
+                         double* other_limit = nullptr) const;
   // Describes a constraint for messages: "torque of robot 'left' joint_3".
   std::string describe(const Ratio& r) const;
 };

@@ -20,7 +20,7 @@ constexpr double kConverged = 1e-7;
 constexpr int kTries = 6;
 
 // The cubics of the DP3 profile between its start and its stop, as a chain; empty when there are
-// fewer than four (three are solved for the end state).
+// fewer than four.
 Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, std::size_t& last) {
   const std::size_t n = dp3.segments.size();
   first = 0;
@@ -33,18 +33,13 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
   for (std::size_t k = first; k < last; ++k) {
     const Segment& s = dp3.segments[k];
     c.d.push_back((s.at(c.h).ddz - s.at(0).ddz) / c.h);
+    c.ddz.push_back(s.at(0).ddz);
   }
   c.first_knot = static_cast<int>(std::lround(dp3.segment_start[first] / c.h));
   c.entry = dp3.segments[first].at(0);
   c.exit = dp3.segments[last - 1].end();
   rebuild(c);
   return c;
-}
-
-bool holds_but_for_rounding(const Chain& c, refinement::Evaluator& e) {
-  for (const auto& [row, excess] : violations(c, e, linearise(c, e)))
-    if (!(excess <= 1e-9)) return false;
-  return true;
 }
 
 // The state of the sequential LP: the current chain, its merit, the trust region and the rows that
@@ -84,7 +79,7 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
       return false;
     }
     Chain cand = s.chain;
-    for (int k = 0; k < cand.m(); ++k) cand.d[k] += step.delta_d[k];
+    for (int k = 0; k < cand.m(); ++k) cand.d[k] += step.delta_d[k], cand.ddz[k] += step.delta_ddz[k];
     rebuild(cand);
     const auto bad = violations(cand, e, L);
     if (bad.empty()) {
@@ -113,8 +108,8 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   Search s;
   s.chain = chain_of(p, dp3, first, last);
   refinement::Evaluator e(p, o.check_jerk);
-  // DP3's cubics as rebuilt must hold up to rounding (DP3 rides limits exactly), or nothing is refined.
-  if (s.chain.m() >= 4 && holds_but_for_rounding(s.chain, e)) {
+  // DP3's cubics as rebuilt must hold (up to rounding), or nothing is refined.
+  if (s.chain.m() >= 4 && violations(s.chain, e, linearise(s.chain, e)).empty()) {
     s.t_dp3 = duration(s.chain);
     s.variation_dp3 = std::max(ddz_variation(s.chain), 1e-300);
     rep.dp3_ddz_variation = rep.ddz_variation = ddz_variation(s.chain);

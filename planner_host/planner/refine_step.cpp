@@ -31,27 +31,32 @@ double Chain::zs() const {
 void rebuild(Chain& c) {
   const int m = c.m();
   c.knot.assign(m + 1, {});
-  c.knot[0] = c.entry;
-  for (int k = 0; k < m - 3; ++k) c.knot[k + 1] = advance(c.knot[k], c.d[k], c.h);
-  auto run = [&](const double* d, ZState x) {
-    for (int k = 0; k < 3; ++k) x = advance(x, d[k], c.h);
-    return x;
+  c.arrival.assign(m + 1, {});
+  c.arrival[0] = c.entry;
+  c.knot[0] = {c.entry.z, c.entry.dz, c.ddz[0]};
+  auto step = [&](int k) {
+    c.arrival[k + 1] = advance(c.knot[k], c.d[k], c.h);
+    if (k + 1 < m) c.knot[k + 1] = {c.arrival[k + 1].z, c.arrival[k + 1].dz, c.ddz[k + 1]};
   };
-  const double none[3] = {0, 0, 0};
-  const ZState base = run(none, c.knot[m - 3]);
-  Eigen::Matrix3d G;
-  for (int i = 0; i < 3; ++i) {
-    double unit[3] = {0, 0, 0};
-    unit[i] = 1;
-    const ZState r = run(unit, ZState{});
-    G.col(i) << r.z, r.dz, r.ddz;
-  }
-  const Eigen::Vector3d x =
-      G.partialPivLu().solve(Eigen::Vector3d(c.exit.z - base.z, c.exit.dz - base.dz, c.exit.ddz - base.ddz));
-  for (int i = 0; i < 3; ++i) c.d[m - 3 + i] = x[i];
-  for (int k = m - 3; k < m; ++k) c.knot[k + 1] = advance(c.knot[k], c.d[k], c.h);
+  for (int k = 0; k < m - 2; ++k) step(k);
+  // The arrival's z, z' at knot m are affine in the last two d: responses to a unit of the size
+  // Zs / h³ (a unit of 1 would vanish in the rounding of z).
+  const double unit = std::max(c.knot[m - 2].z, 1e-300) / (c.h * c.h * c.h);
+  auto arrive = [&](double d1, double d2) {
+    c.d[m - 2] = d1, c.d[m - 1] = d2;
+    step(m - 2);
+    step(m - 1);
+    return Eigen::Vector2d(c.arrival[m].z, c.arrival[m].dz);
+  };
+  const Eigen::Vector2d base = arrive(0, 0);
+  Eigen::Matrix2d G;
+  G.col(0) = (arrive(unit, 0) - base) / unit;
+  G.col(1) = (arrive(0, unit) - base) / unit;
+  const Eigen::Vector2d x = G.partialPivLu().solve(Eigen::Vector2d(c.exit.z, c.exit.dz) - base);
+  arrive(x[0], x[1]);
+  c.knot[m] = c.exit;
   c.cubic.clear();
-  for (int k = 0; k < m; ++k) c.cubic.push_back(Segment::cubic(c.knot[k], c.knot[k + 1].z, c.h));
+  for (int k = 0; k < m; ++k) c.cubic.push_back(Segment::cubic(c.knot[k], c.arrival[k + 1].z, c.h));
 }
 
 double duration(const Chain& c) {
@@ -63,14 +68,20 @@ double duration(const Chain& c) {
 double ddz_variation(const Chain& c) {
   double v = 0;
   for (double d : c.d) v += std::abs(d) * c.h;
+  for (int k = 0; k <= c.m(); ++k) v += std::abs(c.jump(k));
   return v;
 }
 
 Evaluator::Evaluator(const Problem& problem, bool with_jerk)
-    : p(problem), jerk(with_jerk), n_con(problem.constraint_count(with_jerk)), value(n_con), limit(n_con) {}
+    : p(problem),
+      jerk(with_jerk),
+      n_con(problem.constraint_count(with_jerk)),
+      value(n_con),
+      limit(n_con),
+      other(n_con) {}
 
 void Evaluator::at(const Sample& x, const ZState& s) {
-  p.constraint_values(x, s.z, s.dz, s.ddz, jerk, value.data(), limit.data());
+  p.constraint_values(x, s.z, s.dz, s.ddz, jerk, value.data(), limit.data(), other.data());
 }
 
 Linearisation linearise(const Chain& c, Evaluator& e) {
@@ -78,17 +89,20 @@ Linearisation linearise(const Chain& c, Evaluator& e) {
   Linearisation L;
   L.n_con = e.n_con;
   L.n_ch = N;
-  const std::size_t n = static_cast<std::size_t>(c.m()) * N * e.n_con;
+  const std::size_t n = static_cast<std::size_t>(c.m()) * (N + 1) * e.n_con;
   L.g.resize(n);
   L.scale.resize(n);
+  L.other_room.resize(n);
   L.grad.resize(n);
+  L.grad_other.resize(n);
   for (int k = 0; k < c.m(); ++k)
-    for (int cc = 1; cc <= N; ++cc) {
+    for (int cc = 0; cc <= N; ++cc) {
       const Sample& x = e.p.sample(c.first_knot + k, cc);
       const ZState s = c.cubic[k].at(cc * c.h / N);
       e.at(x, s);
       for (int i = 0; i < e.n_con; ++i) {
         L.g[L.at(k, cc, i)] = e.value[i] - e.limit[i];
+        L.other_room[L.at(k, cc, i)] = e.value[i] + e.other[i];
         L.scale[L.at(k, cc, i)] = std::max(std::abs(e.limit[i]), 1e-9);
       }
       // Steps of 1e-7 of each quantity's own scale: the constraints are smooth near their limits.
@@ -101,6 +115,7 @@ Linearisation linearise(const Chain& c, Evaluator& e) {
         for (int i = 0; i < e.n_con; ++i) {
           const std::size_t r = L.at(k, cc, i);
           L.grad[r][j] = ((e.value[i] - e.limit[i]) - L.g[r]) / step[j];
+          L.grad_other[r][j] = (L.other_room[r] - (e.value[i] + e.other[i])) / step[j];
         }
       }
     }
@@ -110,24 +125,26 @@ Linearisation linearise(const Chain& c, Evaluator& e) {
 std::vector<std::pair<std::size_t, double>> violations(const Chain& c, Evaluator& e, const Linearisation& L) {
   std::vector<std::pair<std::size_t, double>> out;
   for (int k = 0; k < c.m(); ++k)
-    for (int cc = 1; cc <= e.p.N_ch; ++cc) {
+    for (int cc = 0; cc <= e.p.N_ch; ++cc) {
       const ZState s = c.cubic[k].at(cc * c.h / e.p.N_ch);
       if (!(s.z > 0)) {
         out.push_back({L.at(k, cc, 0), INFINITY});
         continue;
       }
       e.at(e.p.sample(c.first_knot + k, cc), s);
-      for (int i = 0; i < e.n_con; ++i)
-        if (!(e.value[i] <= e.limit[i]))
-          out.push_back({L.at(k, cc, i), (e.value[i] - e.limit[i]) / L.scale[L.at(k, cc, i)]});
+      for (int i = 0; i < e.n_con; ++i) {
+        const double excess = (e.value[i] - e.limit[i]) / L.scale[L.at(k, cc, i)];
+        if (!(excess <= kRounding)) out.push_back({L.at(k, cc, i), excess});
+      }
     }
   return out;
 }
 
 namespace {
 
-// The step's LP. Columns, scaled by Zs: per knot 1..m the changes of z, z' h, z'' h² (knot m
-// fixed: the stop continues it), per interval the change of d h³ and a bound on |d h³|.
+// The step's LP. Columns, scaled by Zs: per knot 1..m-1 the changes of z and z' h, per knot
+// 0..m-1 of the z'' h² leaving it, per interval of d h³ and a bound on |d h³|, per knot 0..m a
+// bound on its jump of z'' h². Knot 0's z, z' and knot m's whole state are fixed.
 class StepLp {
  public:
   StepLp(const Chain& c) : c_(c), m_(c.m()), Zs_(c.zs()) {
@@ -142,14 +159,19 @@ class StepLp {
   Step solve(WarmStart& warm);
 
  private:
-  int knot_col(int k, int j) const { return k == 0 ? -1 : 3 * (k - 1) + j; }
-  int d_col(int k) const { return 3 * m_ + k; }
-  int abs_col(int k) const { return 4 * m_ + k; }
-  int cols() const { return 5 * m_; }
+  int knot_col(int k, int j) const {
+    if (j == 2) return k < m_ ? 2 * (m_ - 1) + k : -1;
+    return k >= 1 && k < m_ ? 2 * (k - 1) + j : -1;
+  }
+  int d_col(int k) const { return 3 * m_ - 2 + k; }
+  int abs_d_col(int k) const { return 4 * m_ - 2 + k; }
+  int abs_jump_col(int k) const { return 5 * m_ - 2 + k; }
+  int cols() const { return 6 * m_ - 1; }
   // Adds the coefficients of a checkpoint's (Δz, Δz', Δz'') at τ = σ/h in interval k.
   void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
                         std::vector<std::pair<int, double>>& out) const;
   void add_row(const std::vector<std::pair<int, double>>& terms, double lo, double hi, std::size_t key);
+  void add_abs_rows(int abs_col, const std::vector<std::pair<int, double>>& delta, double now, std::size_t key);
 
   const Chain& c_;
   int m_;
@@ -182,62 +204,82 @@ void StepLp::add_row(const std::vector<std::pair<int, double>>& terms, double lo
 }
 
 void StepLp::trust_region(double rho) {
-  for (int k = 1; k <= m_; ++k) {
-    const double r = k == m_ ? 0 : rho * c_.knot[k].z / Zs_;
-    for (int j = 0; j < 3; ++j)
-      if (j == 0 || k == m_) {
-        col_lo_[knot_col(k, j)] = -r;
-        col_hi_[knot_col(k, j)] = r;
-      }
+  for (int k = 1; k < m_; ++k) {
+    col_lo_[knot_col(k, 0)] = -rho * c_.knot[k].z / Zs_;
+    col_hi_[knot_col(k, 0)] = rho * c_.knot[k].z / Zs_;
   }
-  for (int k = 0; k < m_; ++k) col_lo_[abs_col(k)] = 0;
+  std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.end(), 0.0);  // the bounds on |d| and the jumps
 }
 
-// The linearised time (trapezoid weights at the checkpoints, d(1/√z)/dz = -1/(2 z^1.5)) and the
-// price of the variation of z''.
+// The linearised time (trapezoid weights at each interval's checkpoints, d(1/√z)/dz =
+// -1/(2 z^1.5)) and the price of the variation of z''.
 void StepLp::objective(const StepRequest& q, int N) {
   std::vector<std::pair<int, double>> terms;
   for (int k = 0; k < m_; ++k)
-    for (int cc = 1; cc <= N; ++cc) {
-      const double z = c_.cubic[k].at(cc * c_.h / N).z, w = (cc == N && k == m_ - 1 ? 0.5 : 1.0) * c_.h / N;
+    for (int cc = 0; cc <= N; ++cc) {
+      const double z = c_.cubic[k].at(cc * c_.h / N).z, w = (cc == 0 || cc == N ? 0.5 : 1.0) * c_.h / N;
       terms.clear();
       checkpoint_terms(k, static_cast<double>(cc) / N, {-w / (2 * z * std::sqrt(z)) * q.time_weight, 0, 0}, terms);
       for (const auto& [col, v] : terms) obj_[col] += v;
     }
-  for (int k = 0; k < m_; ++k) {
-    obj_[abs_col(k)] = q.variation_weight * Zs_ / (c_.h * c_.h);  // |d| h = |d h³| Zs / h² per unit
-    objective_at_zero_ += q.variation_weight * std::abs(c_.d[k]) * c_.h;
-  }
+  const double price = q.variation_weight * Zs_ / (c_.h * c_.h);  // per unit of a scaled z'' change
+  for (int k = 0; k < m_; ++k) obj_[abs_d_col(k)] = price;
+  for (int k = 0; k <= m_; ++k) obj_[abs_jump_col(k)] = price;
+  objective_at_zero_ = q.variation_weight * ddz_variation(c_);
 }
 
-// Knot k+1 follows from knot k and d_k; |d_k| below its bound column.
+void StepLp::add_abs_rows(int abs_col, const std::vector<std::pair<int, double>>& delta, double now, std::size_t key) {
+  std::vector<std::pair<int, double>> t{{abs_col, 1.0}};
+  for (const auto& [col, v] : delta) t.push_back({col, -v});
+  add_row(t, now, COIN_DBL_MAX, key);  // abs >= now + Δ
+  for (std::size_t i = 1; i < t.size(); ++i) t[i].second = -t[i].second;
+  add_row(t, -now, COIN_DBL_MAX, key - 1);  // abs >= -(now + Δ)
+}
+
+// Knot k+1's z and z' follow from knot k and d_k; the bounds on |d| and on the jumps of z''.
 void StepLp::chain_rows() {
-  const double rec[3][4] = {{1, 1, 0.5, 1.0 / 6}, {0, 1, 1, 0.5}, {0, 0, 1, 1}};
+  const double s3 = c_.h * c_.h * c_.h / Zs_, s2 = c_.h * c_.h / Zs_;
   for (int k = 0; k < m_; ++k) {
-    for (int j = 0; j < 3; ++j) {
-      std::vector<std::pair<int, double>> t{{knot_col(k + 1, j), 1.0}};
+    const double rec[2][4] = {{1, 1, 0.5, 1.0 / 6}, {0, 1, 1, 0.5}};
+    for (int j = 0; j < 2; ++j) {
+      std::vector<std::pair<int, double>> t;
+      if (knot_col(k + 1, j) >= 0) t.push_back({knot_col(k + 1, j), 1.0});
       for (int i = 0; i < 3; ++i)
         if (knot_col(k, i) >= 0 && rec[j][i] != 0) t.push_back({knot_col(k, i), -rec[j][i]});
       t.push_back({d_col(k), -rec[j][3]});
-      add_row(t, 0, 0, SIZE_MAX - (5 * k + j));
+      add_row(t, 0, 0, SIZE_MAX - 8 * static_cast<std::size_t>(k) - j);
     }
-    const double d0 = c_.d[k] * c_.h * c_.h * c_.h / Zs_;
-    add_row({{abs_col(k), 1.0}, {d_col(k), -1.0}}, d0, COIN_DBL_MAX, SIZE_MAX - (5 * k + 3));
-    add_row({{abs_col(k), 1.0}, {d_col(k), 1.0}}, -d0, COIN_DBL_MAX, SIZE_MAX - (5 * k + 4));
+    add_abs_rows(abs_d_col(k), {{d_col(k), 1.0}}, c_.d[k] * s3, SIZE_MAX - 8 * static_cast<std::size_t>(k) - 2);
+  }
+  // The jump at knot k: the z'' leaving it less the one arriving (that of knot k-1 plus d_{k-1} h).
+  for (int k = 0; k <= m_; ++k) {
+    std::vector<std::pair<int, double>> delta;
+    if (knot_col(k, 2) >= 0) delta.push_back({knot_col(k, 2), 1.0});
+    if (k > 0) {
+      delta.push_back({knot_col(k - 1, 2), -1.0});
+      delta.push_back({d_col(k - 1), -1.0});
+    }
+    add_abs_rows(abs_jump_col(k), delta, c_.jump(k) * s2, SIZE_MAX - 8 * static_cast<std::size_t>(k) - 4);
   }
 }
 
+// Both signs of each constraint held, each kept kMargin inside its limit where it has the room and
+// tightened by the backoff of a row that failed before.
 void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   std::vector<std::pair<int, double>> terms;
+  const auto inside = [](double room) { return room > 2 * kMargin ? room - kMargin : 0.5 * room; };
   for (std::size_t row : q.rows) {
-    std::array<double, 3> grad = L.grad[row];
-    for (double& g : grad) g /= L.scale[row];
-    terms.clear();
-    checkpoint_terms(L.interval(row), static_cast<double>(L.checkpoint(row)) / L.n_ch, grad, terms);
     const auto b = q.backoff.find(row);
-    const double room = -L.g[row] / L.scale[row];  // >= 0: the current chain holds
-    add_row(terms, -COIN_DBL_MAX,
-            (room > 2 * kMargin ? room - kMargin : 0.5 * room) - (b == q.backoff.end() ? 0.0 : b->second), row);
+    const double backoff = b == q.backoff.end() ? 0.0 : b->second, scale = L.scale[row];
+    for (int side = 0; side < 2; ++side) {
+      std::array<double, 3> grad = side ? L.grad_other[row] : L.grad[row];
+      for (double& g : grad) g /= scale;
+      terms.clear();
+      checkpoint_terms(L.interval(row), static_cast<double>(L.checkpoint(row)) / L.n_ch, grad, terms);
+      // The current chain holds but for rounding: its room is >= 0.
+      const double room = std::max(side ? L.other_room[row] / scale : -L.g[row] / scale, 0.0);
+      add_row(terms, -COIN_DBL_MAX, inside(room) - backoff, 2 * row + side);
+    }
   }
 }
 
@@ -268,6 +310,7 @@ Step StepLp::solve(WarmStart& warm) {
   step.predicted_gain = objective_at_zero_ - lp.objectiveValue();
   const double* x = lp.getColSolution();
   for (int k = 0; k < m_; ++k) step.delta_d.push_back(x[d_col(k)] * Zs_ / (c_.h * c_.h * c_.h));
+  for (int k = 0; k < m_; ++k) step.delta_ddz.push_back(x[knot_col(k, 2)] * Zs_ / (c_.h * c_.h));
   return step;
 }
 

@@ -14,33 +14,41 @@
 namespace cograsp::planner::refinement {
 
 // The cubics between the start and the stop: from the start's end state, each grid interval with
-// its constant z''' (d), ending at the state the stop continues.
+// its constant z''' (d) and its own z'' at its beginning, so that z'' (the path jerk) may jump at a
+// knot, as a time-optimal jerk-limited motion's jerk does where it switches; z and z' continue.
+// The chain ends at the state the stop continues (z'' may jump there too).
 struct Chain {
   int first_knot = 0;  // grid index of the chain's first knot
   double h = 0;
-  ZState entry, exit;  // fixed: the start's end, the stop's entry
-  std::vector<double> d;
-  std::vector<ZState> knot;  // m + 1, from entry and d (rebuild)
+  ZState entry, exit;           // fixed: the start's end, the stop's entry
+  std::vector<double> d;        // m
+  std::vector<double> ddz;      // m: z'' leaving each knot 0..m-1
+  std::vector<ZState> knot;     // m + 1: the state leaving each knot (knot m: exit), from rebuild
+  std::vector<ZState> arrival;  // m + 1: the state arriving at each knot (arrival 0: entry)
   std::vector<Segment> cubic;
   int m() const { return static_cast<int>(d.size()); }
   double zs() const;  // the largest z at a knot: the LP's scale
+  double jump(int k) const { return knot[k].ddz - arrival[k].ddz; }
 };
 
-// Knots and cubics from entry and d; the last three d are solved for so that the chain ends exactly
-// at `exit` (z, z', z'' at the end are affine in them).
+// Knots and cubics from entry, d and ddz; the last two d are solved for so that the chain arrives
+// exactly at exit's z and z' (affine in them).
 void rebuild(Chain& c);
 double duration(const Chain& c);
-double ddz_variation(const Chain& c);  // Σ |d| h
+double ddz_variation(const Chain& c);  // Σ |d| h + Σ |jumps|
 
-// Every constraint at checkpoints 1..N_ch of every interval: value - limit, the limit it is
-// measured against (the row's scale) and its gradient in (z, z', z'') by forward differences.
+// Every constraint at checkpoints 0..N_ch of every interval (both sides of a knot, z'' may jump
+// there): value - limit, the limit it is measured against (the row's scale), the room to the other
+// sign's limit, and the gradients in (z, z', z'') by forward differences.
+// A constraint on a signed quantity gets a second row for the other sign (its value is |u|; a step
+// may take u through zero, where |u| is not linear).
 struct Linearisation {
   int n_con = 0, n_ch = 0;
-  std::vector<double> g, scale;
-  std::vector<std::array<double, 3>> grad;
-  std::size_t at(int k, int c, int i) const { return (static_cast<std::size_t>(k) * n_ch + (c - 1)) * n_con + i; }
-  int interval(std::size_t row) const { return static_cast<int>(row / (static_cast<std::size_t>(n_ch) * n_con)); }
-  int checkpoint(std::size_t row) const { return static_cast<int>(row / n_con % n_ch) + 1; }
+  std::vector<double> g, scale, other_room;             // value - limit, the row's scale, value + other limit
+  std::vector<std::array<double, 3>> grad, grad_other;  // of value - limit, of -value - other limit
+  std::size_t at(int k, int c, int i) const { return (static_cast<std::size_t>(k) * (n_ch + 1) + c) * n_con + i; }
+  int interval(std::size_t row) const { return static_cast<int>(row / (static_cast<std::size_t>(n_ch + 1) * n_con)); }
+  int checkpoint(std::size_t row) const { return static_cast<int>(row / n_con % (n_ch + 1)); }
 };
 
 // Evaluates every constraint of the problem at a sample (Problem::constraint_values).
@@ -50,10 +58,14 @@ struct Evaluator {
   const Problem& p;
   bool jerk;
   int n_con;
-  std::vector<double> value, limit;
+  std::vector<double> value, limit, other;
 };
 
 Linearisation linearise(const Chain& c, Evaluator& e);
+// A constraint exceeded by up to this much of its limit holds: rounding (DP3 rides limits exactly,
+// and the chain rebuilt from its cubics differs from them in the last bits).
+constexpr double kRounding = 1e-9;
+
 // The constraints a chain violates (z <= 0 counts as the first one), as (row, excess in its scale).
 std::vector<std::pair<std::size_t, double>> violations(const Chain& c, Evaluator& e, const Linearisation& L);
 
@@ -67,13 +79,13 @@ struct StepRequest {
   std::vector<std::size_t> rows;          // the constraints the LP holds
   std::map<std::size_t, double> backoff;  // tightened by this (in the row's scale): they failed before
   double rho = 0;                         // trust region: |Δz| <= rho z at every knot
-  double time_weight = 0;                 // merit = time_weight t + variation_weight Σ |d| h
+  double time_weight = 0;                 // merit = time_weight t + variation_weight ddz_variation
   double variation_weight = 0;
 };
 
 struct Step {
   bool solved = false;
-  std::vector<double> delta_d;
+  std::vector<double> delta_d, delta_ddz;
   double predicted_gain = 0;  // the decrease of the linearised merit
   int rows = 0;
 };

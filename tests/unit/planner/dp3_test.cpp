@@ -202,7 +202,9 @@ TEST(Dp3, ProfileIsContinuousInZAndItsFirstTwoDerivatives) {
   std::mt19937 rng(3);
   const Line l = random_line(rng);
   auto task = load_plan_task(joint_scenario("continuity", l, 60, 600));
-  const PlanResult r = make_plan(*task, PlanOptions{});
+  PlanOptions dp3_only;  // the refinement lets z'' jump at knots (refine_test.cpp)
+  dp3_only.refine = false;
+  const PlanResult r = make_plan(*task, dp3_only);
   const auto& seg = r.profile.segments;
   ASSERT_GE(seg.size(), 3u);
   for (std::size_t k = 1; k + 1 < seg.size(); ++k) {

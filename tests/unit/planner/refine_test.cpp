@@ -49,12 +49,22 @@ std::string random_case(std::mt19937& rng, int n, int waypoints) {
   return scenario("case" + std::to_string(n), w, V, A, J);
 }
 
-// Every segment of a profile against every constraint, at the checkpoints of its grid intervals.
+// Every segment of a profile against every constraint: DP3's start and stop by DP3's own check,
+// the cubics at every checkpoint including both ends (z'' may jump at a knot), where a use of a
+// limit up to 1 + 1e-9 is rounding (DP3 rides its limits exactly).
 bool holds(const Problem& p, const SpeedProfile& prof) {
   for (std::size_t k = 0; k < prof.segments.size(); ++k) {
+    const Segment& seg = prof.segments[k];
     const int first = static_cast<int>(std::lround(prof.segment_start[k] / p.h()));
-    const int n = static_cast<int>(std::lround(prof.segments[k].length() / p.h()));
-    if (!segment_feasible(p, first, n, prof.segments[k], true)) return false;
+    const int n = static_cast<int>(std::lround(seg.length() / p.h()));
+    if (seg.shape() != Segment::Shape::polynomial) {
+      if (!segment_feasible(p, first, n, seg, true)) return false;
+      continue;
+    }
+    for (int c = 0; c <= p.N_ch; ++c) {
+      const ZState z = seg.at(c * p.h() / p.N_ch);
+      if (!(p.worst(p.sample(first, c), z.z, z.dz, z.ddz).value <= 1 + 1e-9)) return false;
+    }
   }
   return true;
 }
@@ -79,15 +89,13 @@ TEST(Refine, NeverSlowerThanDp3AndHoldsAtEveryCheckpoint) {
     EXPECT_NEAR(r.refine.dp3_duration_s, dp3.profile.duration_s, 1e-12);
     EXPECT_TRUE(holds(r.problem, r.profile));
     faster += r.profile.duration_s < dp3.profile.duration_s;
-    // The refined cubics continue DP3's start and end where its stop begins.
+    // The refined cubics continue DP3's start and end where its stop begins, in z and z' (z'', the
+    // path jerk, may jump at a knot).
     const auto& seg = r.profile.segments;
     for (std::size_t k = 1; k < seg.size(); ++k) {
       const ZState a = seg[k - 1].end(), b = seg[k].at(0);
       EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z));
       EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz)));
-      if (std::isfinite(a.ddz) && std::isfinite(b.ddz)) {
-        EXPECT_NEAR(a.ddz, b.ddz, 1e-5 * (1 + std::abs(b.ddz)));
-      }
     }
   }
   EXPECT_GT(faster, 0);  // the refinement does something

@@ -107,15 +107,21 @@ TEST_F(VerifyLimits, UsesAgreeWithThePlannersOwnColumns) {
   const std::vector<double> qd_r2_2 = csv.column("r2_qd2"), fN = csv.column("r1_fN");
   const double mu = 0.9 * std::tan(28 * M_PI / 180);
   auto ratio = [](double limit) { return [limit](std::size_t, double x) { return std::abs(x) / limit; }; };
-  // Tolerances: ten times the differences measured (1e-5 velocity, 1.6e-4 acceleration, 7.7e-4
-  // jerk, where the differences smooth its jumps; 2e-5 to 7e-5 for the others).
+  // Tolerances: ten times the differences measured (1e-5 velocity, 7.7e-4 jerk, where the
+  // differences smooth its jumps; 2e-5 to 7e-5 for the others); for the acceleration (and the power,
+  // whose inertial part follows it) the bound of verify's twice-applied central difference where
+  // the jerk jumps, 2 J Δt / 3 (the plan's jerk switches sign at knots: 1.3e-3 of the limit, the
+  // power 8.9e-4, measured).
+  const double jerk_smear = 2 * joints[9]["jerk_rad_s3"].get<double>() * plan["period_s"].get<double>() / 3 /
+                            joints[9]["acceleration_rad_s2"].get<double>();
   struct Expected {
     std::string constraint;
     double from_columns, tolerance;
   };
   const std::vector<Expected> expected = {
       {"velocity of robot 'right' joint_4", largest("r2_qd4", ratio(joints[9]["velocity_rad_s"])), 1e-4},
-      {"acceleration of robot 'right' joint_4", largest("r2_qdd4", ratio(joints[9]["acceleration_rad_s2"])), 1e-3},
+      {"acceleration of robot 'right' joint_4", largest("r2_qdd4", ratio(joints[9]["acceleration_rad_s2"])),
+       jerk_smear},
       {"jerk of robot 'left' joint_6", largest("r1_qddd6", ratio(joints[5]["jerk_rad_s3"])), 5e-3},
       {"torque of robot 'right' joint_2",
        largest("r2_tau2", [&](std::size_t i, double x) { return std::abs(x) / torque_limit(joints[7], qd_r2_2[i]); }),
@@ -126,7 +132,7 @@ TEST_F(VerifyLimits, UsesAgreeWithThePlannersOwnColumns) {
                  const auto& w = plan["limits"]["power_W"];
                  return x >= 0 ? x / w[1].get<double>() : x / w[0].get<double>();
                }),
-       5e-4},
+       jerk_smear},
       {"normal force at the contact of robot 'left'",
        largest("r1_fN", [](std::size_t, double x) { return std::abs(x - 100) / 20; }), 2e-4},
       {"friction cone at the contact of robot 'left'",

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/segment_check.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/unit/planner/double_s.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -23,12 +25,13 @@ std::string list(const std::array<double, 6>& x) {
 
 // A joint-space scenario through `waypoints` (linear, or a quintic spline through more than two).
 std::string scenario(const std::string& name, const std::vector<std::array<double, 6>>& waypoints,
-                     const std::array<double, 6>& v, const std::array<double, 6>& a, const std::array<double, 6>& j) {
+                     const std::array<double, 6>& v, const std::array<double, 6>& a, const std::array<double, 6>& j,
+                     const std::string& robot = "racer3") {
   const std::string robots = test::source_path("examples/robots/");
   std::string y =
-      "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots +
-      "racer3.urdf\n  drives: " + robots +
-      "racer3.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n    velocity_rad_s: " + list(v) +
+      "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots + robot +
+      ".urdf\n  drives: " + robots + robot +
+      ".drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n    velocity_rad_s: " + list(v) +
       "\n    acceleration_rad_s2: " + list(a) + "\n    jerk_rad_s3: " + list(j) +
       "\npath:\n  interpolation: " + (waypoints.size() > 2 ? "quintic_spline" : "linear") + "\n  waypoints_rad:\n";
   for (const auto& w : waypoints) y.append("    - ").append(list(w)).append("\n");
@@ -118,6 +121,81 @@ TEST(Refine, LeavesAProfileThatDoesNotHoldAlone) {
   const SpeedProfile out = refine_profile(right.problem, too_fast.profile, RefineOptions{}, &rep);
   EXPECT_EQ(rep.steps_taken, 0);
   EXPECT_EQ(out.duration_s, too_fast.profile.duration_s);
+}
+
+// Straight lines whose double-S never reaches the acceleration limit, just reaches it, reaches it,
+// cruises at the velocity limit, and mixes where different joints bind v, a and j, on both shipped
+// robots: the refined plan against the closed-form double-S (seed 505, never used to tune).
+enum class LineClass { jerk, just, acceleration, cruise, mixed };
+
+struct LineCase {
+  std::array<double, 6> q0, q1, v, a, j;
+  double V = INFINITY, A = INFINITY, J = INFINITY;  // the path's limits (s moves by 1)
+  std::array<int, 3> binding{};                     // the joint that sets each
+};
+
+LineCase draw_line(std::mt19937& rng) {
+  std::uniform_real_distribution<double> q(-0.7, 0.7), u(-1, 1), v(1, 8), a(5, 60), lj(1.5, 3.7);
+  const double spans[3] = {0.1, 0.5, 1.0};
+  LineCase c;
+  for (int i = 0; i < 6; ++i) {
+    c.q0[i] = q(rng);
+    c.q1[i] = std::clamp(c.q0[i] + u(rng) * spans[rng() % 3], -0.75, 0.75);
+    c.v[i] = v(rng), c.a[i] = a(rng), c.j[i] = std::pow(10.0, lj(rng));
+    const double d = std::abs(c.q1[i] - c.q0[i]);
+    if (d < 1e-9) continue;
+    const double lim[3] = {c.v[i] / d, c.a[i] / d, c.j[i] / d};
+    double* path[3] = {&c.V, &c.A, &c.J};
+    for (int k = 0; k < 3; ++k)
+      if (lim[k] < *path[k]) *path[k] = lim[k], c.binding[k] = i;
+  }
+  return c;
+}
+
+LineClass class_of(const LineCase& c, bool& just) {
+  const double Tj = c.A / c.J, Ta_full = c.V * c.J >= c.A * c.A ? Tj + c.V / c.A : 2 * std::sqrt(c.V / c.J);
+  just = false;
+  if (1 / c.V >= Ta_full) return LineClass::cruise;
+  const double Ta = (c.A * c.A / c.J + std::sqrt(std::pow(c.A, 4) / (c.J * c.J) + 4 * c.A)) / (2 * c.A);
+  if (Ta < 2 * Tj) return LineClass::jerk;
+  just = Ta < 2.3 * Tj;
+  return LineClass::acceleration;
+}
+
+LineCase line_of_class(std::mt19937& rng, LineClass want) {
+  for (;;) {
+    const LineCase c = draw_line(rng);
+    bool just = false;
+    const LineClass k = class_of(c, just);
+    const std::set<int> joints(c.binding.begin(), c.binding.end());
+    if (want == LineClass::mixed
+            ? joints.size() == 3
+            : (want == LineClass::just ? just : k == want && !(k == LineClass::acceleration && just)))
+      return c;
+  }
+}
+
+TEST(Refine, RandomLinesOfEveryClassOnBothRobotsComeWithinTwoPercent) {
+  std::mt19937 rng(505);
+  double sum = 0, worst = -INFINITY;
+  int n = 0;
+  for (const char* robot : {"racer3", "puma560"})
+    for (LineClass k : {LineClass::jerk, LineClass::just, LineClass::acceleration, LineClass::cruise, LineClass::mixed})
+      for (int i = 0; i < 2; ++i) {
+        const LineCase c = line_of_class(rng, k);
+        const std::string file =
+            scenario(std::string(robot) + "_line" + std::to_string(n), {c.q0, c.q1}, c.v, c.a, c.j, robot);
+        const PlanResult r = plan(file, true);
+        const double T = test::double_s_duration(1.0, c.V, c.A, c.J), gap = r.profile.duration_s / T - 1;
+        std::printf("%s class %d: refined %.5f s, DP3 %.5f s, double-S %.5f s: %+.2f %% (DP3 %+.2f %%)\n", robot,
+                    static_cast<int>(k), r.profile.duration_s, r.refine.dp3_duration_s, T, 100 * gap,
+                    100 * (r.refine.dp3_duration_s / T - 1));
+        EXPECT_GE(gap, -0.005);  // below it only by checking the limits at checkpoints
+        EXPECT_LE(gap, 0.02);
+        EXPECT_TRUE(holds(r.problem, r.profile));
+        sum += gap, worst = std::max(worst, gap), ++n;
+      }
+  std::printf("%d lines: mean %+.2f %%, worst %+.2f %%\n", n, 100 * sum / n, 100 * worst);
 }
 
 }  // namespace

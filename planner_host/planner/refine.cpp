@@ -69,7 +69,8 @@ std::vector<std::size_t> rows_to_hold(const refinement::Linearisation& L, const 
 // tightens it and the LP is solved again. True when a step was taken.
 bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, RefineReport& rep) {
   const refinement::Linearisation L = linearise(s.chain, e);
-  refinement::StepRequest q{rows_to_hold(L, s.forced), {}, s.rho, 1.0 / s.t_dp3, o.smoothness_weight / s.variation_dp3};
+  refinement::StepRequest q{
+      rows_to_hold(L, s.forced), {}, &s.forced, s.rho, 1.0 / s.t_dp3, o.smoothness_weight / s.variation_dp3};
   for (int attempt = 0; attempt < kTries; ++attempt) {
     const refinement::Step step = solve_step(s.chain, L, q, s.warm);
     if (!step.solved) return false;

@@ -271,7 +271,10 @@ void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   for (std::size_t row : q.rows) {
     const auto b = q.backoff.find(row);
     const double backoff = b == q.backoff.end() ? 0.0 : b->second, scale = L.scale[row];
-    for (int side = 0; side < 2; ++side) {
+    // A held row is near its limit, so the other sign's is more than 1.5 limits away: held where the
+    // row once failed (a step that took a joint jerk through zero overshot the other limit).
+    const int sides = q.failed && q.failed->count(row) ? 2 : 1;
+    for (int side = 0; side < sides; ++side) {
       std::array<double, 3> grad = side ? L.grad_other[row] : L.grad[row];
       for (double& g : grad) g /= scale;
       terms.clear();

@@ -76,10 +76,11 @@ struct WarmStart {
 };
 
 struct StepRequest {
-  std::vector<std::size_t> rows;          // the constraints the LP holds
-  std::map<std::size_t, double> backoff;  // tightened by this (in the row's scale): they failed before
-  double rho = 0;                         // trust region: |Δz| <= rho z at every knot
-  double time_weight = 0;                 // merit = time_weight t + variation_weight ddz_variation
+  std::vector<std::size_t> rows;                          // the constraints the LP holds
+  std::map<std::size_t, double> backoff;                  // tightened by this (in the row's scale): they failed before
+  const std::map<std::size_t, double>* failed = nullptr;  // rows that once failed: held for both signs
+  double rho = 0;                                         // trust region: |Δz| <= rho z at every knot
+  double time_weight = 0;                                 // merit = time_weight t + variation_weight ddz_variation
   double variation_weight = 0;
 };
 

@@ -67,7 +67,12 @@ void load_drive_file(const std::string& drive_file, RobotDescription& robot) {
   for (const JointDescription& j : robot.joints) known.insert(j.name);
   for (const std::string& key : joints.keys())  // first: a key that is no joint name (or no name)
     if (!known.count(key))
-      throw joints[key].error("no such joint on the chain " + robot.base_link + " -> " + robot.tip_link);
+      throw joints[key].error(std::string("no such joint on the chain ")
+                                  .append(robot.base_link)
+                                  .append(" -> ")
+                                  .append(robot.tip_link)
+                                  .append(" of ")
+                                  .append(robot.urdf_file));
   for (JointDescription& j : robot.joints) {
     if (!joints.has(j.name))
       throw joints.error("no drive for joint '" + j.name + "' of " + robot.urdf_file + " (chain " + robot.base_link +

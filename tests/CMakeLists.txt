@@ -97,14 +97,16 @@ if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
                        layering.function_length layering.refuses_a_long_function PROPERTIES LABELS unit)
 endif()
 
-# The controller on a whole paper plan and its table (made by the CLI tests' fixtures).
+# The controller on a whole paper plan and its table (made by the CLI tests' fixtures). One fixture
+# only: gtest_discover_tests splits a list value of PROPERTIES, and table_moderate requires
+# plan_moderate itself.
 add_executable(control_replay_test unit/control/fixed_vs_double_test.cpp unit/control/supervisor_test.cpp
                                    unit/control/control_over_can_test.cpp unit/sim/sil_test.cpp)
 target_link_libraries(control_replay_test PRIVATE cograsp_controller_setup cograsp_table_compiler cograsp_sil cograsp_can_sim cograsp_test_support
                       GTest::gtest_main cograsp_warnings)
 gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
-             FIXTURES_REQUIRED "plan_moderate;table_moderate")
+             FIXTURES_REQUIRED table_moderate)
 
 # verify held against the moderate plan with one limit tightened at a time, and the model hash
 # against edited scenarios (the plan and its table made by the CLI tests' fixtures).
@@ -113,7 +115,7 @@ target_link_libraries(plan_checks_test PRIVATE cograsp_planner cograsp_table_com
                       cograsp_test_support GTest::gtest_main cograsp_warnings)
 gtest_discover_tests(plan_checks_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
   PROPERTIES LABELS integration ENVIRONMENT COGRASP_PLAN_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/plan_moderate
-             FIXTURES_REQUIRED "plan_moderate;table_moderate")
+             FIXTURES_REQUIRED table_moderate)
 
 # The CAN HAL end to end on a real Linux CAN stack: a qemu-x86_64 guest with Debian's kernel (this
 # machine's own kernel has no CAN). In the release tree only: once is enough.

@@ -47,9 +47,31 @@ TEST(PaperPlan, BothScenariosPlanWithinTheLimitsAndFastIsFaster) {
   EXPECT_LT(fast.result.profile.duration_s, moderate.result.profile.duration_s);
   EXPECT_GE(moderate.result.profile.duration_s, moderate.result.bound.duration_s);
   EXPECT_GE(fast.result.profile.duration_s, fast.result.bound.duration_s);
-  // Regression bounds: 0.1 % above the t_e measured (0.34303 s, 0.25827 s; docs/planner.md).
-  EXPECT_LE(moderate.result.profile.duration_s, 0.34303 * 1.001);
-  EXPECT_LE(fast.result.profile.duration_s, 0.25827 * 1.001);
+  // Regression bounds: 0.1 % above the t_e measured (0.33312 s, 0.25686 s; docs/planner.md).
+  EXPECT_LE(moderate.result.profile.duration_s, 0.33312 * 1.001);
+  EXPECT_LE(fast.result.profile.duration_s, 0.25686 * 1.001);
+}
+
+double t_e(const std::string& file, int N_s, bool refine) {
+  auto task = load_plan_task(file);
+  PlanOptions o;
+  o.N_s = N_s;
+  o.refine = refine;
+  return make_plan(*task, o).profile.duration_s;
+}
+
+// A finer grid gives a plan at least as good (issue 21: never more than 0.2 % slower): the refined
+// moderate plan at N_s 52 and 102. DP3 alone did not have that property: at N_s 202 its t_e was
+// 8 % above the one at 102 (0.3717 against 0.3430 s), the z range one interval reaches under the
+// jerk limit shrinking with h² while its buckets stay as wide.
+TEST(PaperPlan, AFinerGridGivesAPlanAtLeastAsGood) {
+  const std::string moderate = test::source_path("examples/paper_moderate.yaml");
+  const double coarse = t_e(moderate, 52, true), fine = t_e(moderate, 102, true);
+  std::printf("refined: N_s 52 %.5f s, 102 %.5f s\n", coarse, fine);
+  EXPECT_LE(fine, coarse * 1.002);
+  const double dp3 = t_e(moderate, 102, false), dp3_fine = t_e(moderate, 202, false);
+  std::printf("DP3 alone: N_s 102 %.5f s, 202 %.5f s\n", dp3, dp3_fine);
+  EXPECT_GT(dp3_fine, dp3 * 1.002);
 }
 
 TEST(PaperPlan, AGraspFrictionCannotHoldIsInfeasibleAtRest) {

@@ -1,5 +1,6 @@
 // DP3 solve time on the paper's scenario and how it grows with N_s and N_z (the problem, i.e. the
-// coefficients at every checkpoint, is built once per N_s outside the timing).
+// coefficients at every checkpoint, is built once per N_s outside the timing), alone and with the
+// refinement after it.
 // Target (issue 5): N_s = 102, N_z = 1020, N_ch = 10 with every constraint of both robots in <= 1 s.
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 #include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/dp3.hpp"
 #include "planner_host/planner/plan_task.hpp"
+#include "planner_host/planner/refine.hpp"
 #include "tests/support/robots.hpp"
 
 namespace cograsp::planner {
@@ -34,6 +36,24 @@ void BM_Dp3(benchmark::State& state, const std::string& name) {
     state.counters["transitions"] = static_cast<double>(r.transitions_checked);
   }
   state.counters["t_e_s"] = te;
+}
+
+// DP3 and the refinement after it (planner/refine.hpp), as `cograsp plan` runs them.
+void BM_Dp3AndRefine(benchmark::State& state, const std::string& name) {
+  const Problem& p = problem(name, static_cast<int>(state.range(0)));
+  Dp3Options o;
+  o.N_z = static_cast<int>(state.range(1));
+  double te = 0, te_dp3 = 0, refine_s = 0;
+  for (auto _ : state) {
+    const Dp3Result r = solve_dp3(p, o);
+    if (!r.profile) continue;
+    RefineReport rep;
+    te = refine_profile(p, *r.profile, RefineOptions{}, &rep).duration_s;
+    te_dp3 = r.profile->duration_s, refine_s = rep.time_s;
+  }
+  state.counters["t_e_s"] = te;
+  state.counters["dp3_t_e_s"] = te_dp3;
+  state.counters["refine_s"] = refine_s;
 }
 
 void grid(benchmark::internal::Benchmark* b) {
@@ -92,6 +112,8 @@ BENCHMARK(BM_CubicFanAim);
 
 BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
 BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);
+BENCHMARK_CAPTURE(BM_Dp3AndRefine, paper_moderate, std::string("paper_moderate"))->Apply(grid);
+BENCHMARK_CAPTURE(BM_Dp3AndRefine, paper_fast, std::string("paper_fast"))->Apply(grid);
 
 }  // namespace
 }  // namespace cograsp::planner

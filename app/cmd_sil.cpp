@@ -16,6 +16,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     double hold = 0.3;
     double time_limit = 3600;
     double geometric_error = -1;
+    std::int64_t error_seed = static_cast<std::int64_t>(sim::kDefaultErrorSeed);
     bool plots = true;
     bool record = false;
     double friction = -1, mass = -1;
@@ -33,6 +34,10 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--geometric-error", o->geometric_error,
                   "Metres the simulated robots are off their model (bases; joints by a tenth); "
                   "default: the scenario's sil.geometric_error_m")
+      ->check(non_negative());
+  cmd->add_option("--error-seed", o->error_seed,
+                  "Seed that draws the geometric errors' directions (the same seed, the same robots)")
+      ->capture_default_str()
       ->check(non_negative());
   cmd->add_option("--friction", o->friction,
                   "What if: the contacts' own friction coefficient (default: the scenario's, without the "
@@ -57,6 +62,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       opt.hold_s = o->hold;
       opt.wall_time_limit_s = o->time_limit;
       opt.geometric_error_m = o->geometric_error;
+      opt.error_seed = static_cast<std::uint64_t>(o->error_seed);
       opt.record_replay = o->record;
       if (o->friction >= 0) opt.friction_coefficient = o->friction;
       if (o->mass > 0) opt.object_mass_kg = o->mass;

@@ -50,9 +50,9 @@ std::array<double, 4> quaternion(const Mat3& R) {
 
 }  // namespace
 
-void perturb(PlantSetup& p, double e) {
+void perturb(PlantSetup& p, double e, std::uint64_t seed) {
   if (e <= 0) return;
-  std::mt19937_64 rng(20261214);
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto direction = [&] {
     Vec3 d{u(rng), u(rng), u(rng)};

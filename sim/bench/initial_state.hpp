@@ -2,6 +2,7 @@
 // and a state with the object at the path's start and each pad touching its face.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "planner_host/planner/plan_dir.hpp"
@@ -10,9 +11,10 @@
 
 namespace cograsp::sim {
 
-// The plant's robots off the model: each base offset by `error_m` in a pseudo-random direction and
-// each joint origin by up to a tenth of it, from a fixed seed so that runs repeat (0: none).
-void perturb(PlantSetup& setup, double error_m);
+// The plant's robots off the model: each base offset by exactly `error_m` in a direction and each
+// joint origin by up to a tenth of it in its own, all drawn from `seed` (the same seed, the same
+// robots: runs repeat bit for bit; error 0: none).
+void perturb(PlantSetup& setup, double error_m, std::uint64_t seed);
 
 // The plant state at the path's start: each robot, from the table's first q_d, moved by Newton's
 // method on its own (true) kinematics until its pad touches the object's face; the object at rest.

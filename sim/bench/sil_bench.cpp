@@ -242,7 +242,8 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   run.geometric_error_m = opt.geometric_error_m >= 0 ? opt.geometric_error_m : grasp.sil.geometric_error_m;
   run.period_s = cut.config().period_us * 1e-6;
   PlantSetup setup = plant_setup(scenario);
-  perturb(setup, run.geometric_error_m);
+  run.error_seed = opt.error_seed;
+  perturb(setup, run.geometric_error_m, opt.error_seed);
   vary(setup, opt);
   run.friction_coefficient = setup.contact.friction.mu, run.object_mass_kg = setup.object.mass_kg;
   const SilOptions::DriveFault& fault = opt.drive_fault;

@@ -19,6 +19,9 @@
 
 namespace cograsp::sim {
 
+// The seed of the geometric errors when none is given: that of every run before seeds could be.
+constexpr std::uint64_t kDefaultErrorSeed = 20261214;
+
 struct SilOptions {
   double hold_s = 0.3;              // simulated after the table's end
   double time_limit_s = 10;         // the whole run at most
@@ -27,7 +30,8 @@ struct SilOptions {
   // perturb); negative: the scenario's sil.geometric_error_m. The paper's robots were off by up
   // to 10 mm.
   double geometric_error_m = -1;
-  SensorSettings sensors;  // the F/T noise comes from the scenario's sil section
+  std::uint64_t error_seed = kDefaultErrorSeed;  // draws the errors' directions (perturb)
+  SensorSettings sensors;                        // the F/T noise comes from the scenario's sil section
   // What-if variations of the plant against the plan's scenario (none when unset).
   std::optional<double> friction_coefficient;  // the contacts' own μ
   std::optional<double> object_mass_kg;        // the inertia scales with it (the same box, denser)

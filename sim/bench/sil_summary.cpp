@@ -56,6 +56,7 @@ nlohmann::json summarize(const std::vector<SilSample>& samples, const scenario::
   const control::FaultRecord& f = controller.fault();
   nlohmann::json summary = {{"scenario", grasp.name},
                             {"geometric_error_m", run.geometric_error_m},
+                            {"error_seed", run.error_seed},
                             {"plan", plan_dir},
                             {"contacts", forces.contacts},
                             {"fN_band_N", {lo, hi}},

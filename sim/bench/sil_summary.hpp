@@ -17,6 +17,7 @@ struct RunFacts {
   double t_release = 0;
   double period_s = 0;
   double geometric_error_m = 0;
+  std::uint64_t error_seed = 0;
   double wall_s = 0;
   double friction_coefficient = 0, object_mass_kg = 0;  // the plant's
   std::string injected_drive_fault;                     // empty: none

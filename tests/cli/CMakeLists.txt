@@ -142,6 +142,16 @@ cograsp_cli_test(sil_paper_fast_geometric_error EXIT 0
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_fast_error --geometric-error 0.01 --no-plots)
 set_tests_properties(cli.sil_paper_fast_geometric_error PROPERTIES FIXTURES_REQUIRED "plan_fast;table_fast")
+# --error-seed draws the errors' directions: the same seed gives the same run bit for bit (sil.csv
+# byte for byte), another seed other robots (another sil.csv); the summary records the seed.
+set(seed_run "'$<TARGET_FILE:cograsp>' sil '${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml' --plan '${CMAKE_CURRENT_BINARY_DIR}/plan_fast' --geometric-error 0.01 --no-plots")
+add_test(NAME cli.sil_error_seed_repeats
+         COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/sil_seed' && rm -rf \"$d\"* && ${seed_run} --error-seed 7 --out \"$d\"_a >/dev/null && ${seed_run} --error-seed 7 --out \"$d\"_b >/dev/null && ${seed_run} --error-seed 8 --out \"$d\"_c >/dev/null && cmp \"$d\"_a/sil.csv \"$d\"_b/sil.csv && ! cmp -s \"$d\"_a/sil.csv \"$d\"_c/sil.csv && grep -q '\"error_seed\": 7' \"$d\"_a/summary.json")
+set_tests_properties(cli.sil_error_seed_repeats PROPERTIES LABELS integration FIXTURES_REQUIRED table_fast)
+cograsp_cli_test(bad_sil_error_seed EXIT 2 OUTPUT "--error-seed: -1: must be a finite number >= 0"
+                 ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_seed --error-seed -1 --no-plots)
+set_tests_properties(cli.bad_sil_error_seed PROPERTIES FIXTURES_REQUIRED table_fast)
 
 # The CAN bus budget: the examples (one that does not fit, one that does) and bad configurations.
 set(bus ${PROJECT_SOURCE_DIR}/examples/bus)

@@ -30,7 +30,8 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")
       ->capture_default_str()
       ->check(positive());
-  cmd->add_option("--time-limit", o->plan.time_limit_s, "Seconds DP3 may take before it gives up (exit 2)")
+  cmd->add_option("--time-limit", o->plan.time_limit_s,
+                  "Seconds DP3 and its refinement may take before they give up (exit 2)")
       ->capture_default_str()
       ->check(positive());
   cmd->add_flag("!--no-refine", o->plan.refine, "Keep DP3's own profile (no refinement after it)");

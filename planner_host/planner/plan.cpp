@@ -77,7 +77,23 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   r.refine.dp3_duration_s = r.refine.duration_s = r.profile.duration_s;
   if (o.refine) {
     if (o.progress) o.progress("refining DP3's profile");
-    r.profile = refine_profile(r.problem, *dp.profile, RefineOptions{}, &r.refine);
+    RefineOptions ro;
+    ro.progress = [&, t0](int iteration, double duration_s) {
+      if (seconds_since(t0) > o.time_limit_s) {
+        char m[200];
+        std::snprintf(m, sizeof m,
+                      "--time-limit: %.6g s reached in the refinement after DP3, iteration %d (a smaller grid, "
+                      "--no-refine, or more time)",
+                      o.time_limit_s, iteration);
+        throw io::InputError(m);
+      }
+      if (o.progress) {
+        char m[80];
+        std::snprintf(m, sizeof m, "refinement: iteration %d, t_e %.4f s", iteration, duration_s);
+        o.progress(m);
+      }
+    };
+    r.profile = refine_profile(r.problem, *dp.profile, ro, &r.refine);
   }
   r.solve_time_s = seconds_since(t0);
 

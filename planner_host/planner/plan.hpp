@@ -38,7 +38,7 @@ struct PlanOptions {
   int threads = 2;
   double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
   bool refine = true;          // the refinement after DP3 (refine.hpp)
-  double time_limit_s = 3600;  // wall clock for DP3: beyond it io::InputError names --time-limit
+  double time_limit_s = 3600;  // wall clock for DP3 and the refinement: beyond it io::InputError names --time-limit
   std::function<void(const std::string&)> progress;
 };
 

@@ -123,6 +123,7 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
       ++rep.iterations;
       const bool taken = iterate(s, e, o, rep);
       rep.steps_taken += taken;
+      if (o.progress) o.progress(rep.iterations, duration(s.chain) - s.t_dp3 + dp3.duration_s);
       s.rho = taken ? std::min(2 * s.rho, 0.5) : 0.5 * s.rho;
     }
   }

@@ -8,6 +8,8 @@
 // so every iterate is feasible and the result is never slower than DP3's.
 #pragma once
 
+#include <functional>
+
 #include "planner_host/planner/dp3.hpp"
 #include "planner_host/planner/problem.hpp"
 
@@ -19,6 +21,9 @@ struct RefineOptions {
   // What removing all of DP3's variation of z'' may cost, as a fraction of t_e: a tie-breaker
   // between equally fast profiles, never a reason to be slower than DP3.
   double smoothness_weight = 1e-3;
+  // Called after every iteration with its number and the t_e then; may throw to stop the
+  // refinement (the plan's --time-limit does).
+  std::function<void(int iteration, double duration_s)> progress;
 };
 
 struct RefineReport {

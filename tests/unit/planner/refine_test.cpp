@@ -198,5 +198,27 @@ TEST(Refine, RandomLinesOfEveryClassOnBothRobotsComeWithinTwoPercent) {
   std::printf("%d lines: mean %+.2f %%, worst %+.2f %%\n", n, 100 * sum / n, 100 * worst);
 }
 
+// The progress hook sees every iteration and a t_e that never grows; one that throws stops the
+// refinement (how the plan's --time-limit ends it).
+TEST(Refine, ReportsEveryIterationAndStopsWhenItsHookThrows) {
+  std::mt19937 rng(11);
+  const PlanResult dp3 = plan(random_case(rng, 200, 2), false);
+  RefineOptions o;
+  std::vector<double> seen;
+  o.progress = [&](int iteration, double duration_s) {
+    EXPECT_EQ(iteration, static_cast<int>(seen.size()) + 1);
+    seen.push_back(duration_s);
+  };
+  RefineReport rep;
+  const SpeedProfile out = refine_profile(dp3.problem, dp3.profile, o, &rep);
+  ASSERT_EQ(static_cast<int>(seen.size()), rep.iterations);
+  ASSERT_GE(rep.iterations, 2);
+  EXPECT_LE(seen.front(), dp3.profile.duration_s * (1 + 1e-12));
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_LE(seen[i], seen[i - 1] * (1 + 1e-12));
+  EXPECT_NEAR(seen.back(), out.duration_s, 1e-9 * out.duration_s);
+  o.progress = [](int, double) { throw std::runtime_error("stop"); };
+  EXPECT_THROW(refine_profile(dp3.problem, dp3.profile, o), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace cograsp::planner

@@ -12,6 +12,7 @@
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/plan_dir.hpp"
+#include "planner_host/planner/smoothness.hpp"
 
 namespace cograsp::planner {
 namespace {

@@ -11,7 +11,6 @@
 #include "planner_host/planner/plan_task.hpp"
 #include "planner_host/planner/reachability.hpp"
 #include "planner_host/planner/refine.hpp"
-#include "planner_host/planner/smoothness.hpp"
 
 namespace cograsp::planner {
 
@@ -44,6 +43,10 @@ struct PlanOptions {
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 
+// One trajectory sample at time t of a profile.
+struct ProfileSample {
+  double t, s, sdot, sddot, sdddot, z, dz, ddz;
+};
 // The profile at the controller period, from rest to rest.
 std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double period);
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -47,7 +47,7 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
 struct Search {
   Chain chain;
   double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;
-  std::map<std::size_t, double> forced;
+  std::set<std::size_t> forced;
   refinement::WarmStart warm;
   bool converged = false;
 };
@@ -60,7 +60,7 @@ double merit_of(const Search& s, const Chain& c, const RefineOptions& o) {
 // knots and an interval's middle at the usual N_ch = 10), and those that once failed. Every
 // checkpoint is checked on every candidate, and a constraint that fails there joins the LP: a
 // third of the rows halves the simplex's work with the same plans.
-std::vector<std::size_t> rows_to_hold(const refinement::Linearisation& L, const std::map<std::size_t, double>& forced) {
+std::vector<std::size_t> rows_to_hold(const refinement::Linearisation& L, const std::set<std::size_t>& forced) {
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < L.g.size(); ++i)
     if ((L.g[i] / L.scale[i] > -0.5 && (L.checkpoint(i) % 5 == 0 || L.checkpoint(i) == L.n_ch)) || forced.count(i))
@@ -95,7 +95,7 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
       return true;
     }
     for (const auto& [row, excess] : bad) {
-      s.forced[row] = 0;
+      s.forced.insert(row);
       q.backoff[row] += std::isfinite(excess) ? std::max(2 * excess, 1e-5) : 0.1;
       if (!std::count(q.rows.begin(), q.rows.end(), row)) q.rows.push_back(row);
     }
@@ -123,6 +123,7 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
       ++rep.iterations;
       const bool taken = iterate(s, e, o, rep);
       rep.steps_taken += taken;
+      // t_e: the chain's time and that of DP3's start and stop, which it keeps.
       if (o.progress) o.progress(rep.iterations, duration(s.chain) - s.t_dp3 + dp3.duration_s);
       s.rho = taken ? std::min(2 * s.rho, 0.5) : 0.5 * s.rho;
     }

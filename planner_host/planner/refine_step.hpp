@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "planner_host/planner/problem.hpp"
@@ -40,8 +41,8 @@ double ddz_variation(const Chain& c);  // Σ |d| h + Σ |jumps|
 // Every constraint at checkpoints 0..N_ch of every interval (both sides of a knot, z'' may jump
 // there): value - limit, the limit it is measured against (the row's scale), the room to the other
 // sign's limit, and the gradients in (z, z', z'') by forward differences.
-// A constraint on a signed quantity gets a second row for the other sign (its value is |u|; a step
-// may take u through zero, where |u| is not linear).
+// The other sign's room and gradient give a constraint on a signed quantity a second row where it
+// once failed (its value is |u|; a step may take u through zero, where |u| is not linear).
 struct Linearisation {
   int n_con = 0, n_ch = 0;
   std::vector<double> g, scale, other_room;             // value - limit, the row's scale, value + other limit
@@ -76,11 +77,11 @@ struct WarmStart {
 };
 
 struct StepRequest {
-  std::vector<std::size_t> rows;                          // the constraints the LP holds
-  std::map<std::size_t, double> backoff;                  // tightened by this (in the row's scale): they failed before
-  const std::map<std::size_t, double>* failed = nullptr;  // rows that once failed: held for both signs
-  double rho = 0;                                         // trust region: |Δz| <= rho z at every knot
-  double time_weight = 0;                                 // merit = time_weight t + variation_weight ddz_variation
+  std::vector<std::size_t> rows;                  // the constraints the LP holds
+  std::map<std::size_t, double> backoff;          // tightened by this (in the row's scale): they failed before
+  const std::set<std::size_t>* failed = nullptr;  // rows that once failed: held for both signs
+  double rho = 0;                                 // trust region: |Δz| <= rho z at every knot
+  double time_weight = 0;                         // merit = time_weight t + variation_weight ddz_variation
   double variation_weight = 0;
 };
 

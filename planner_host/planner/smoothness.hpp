@@ -4,15 +4,9 @@
 
 #include <vector>
 
-#include "planner_host/planner/plan_task.hpp"
-#include "planner_host/planner/problem.hpp"
+#include "planner_host/planner/plan.hpp"
 
 namespace cograsp::planner {
-
-// One trajectory sample at time t of a profile.
-struct ProfileSample {
-  double t, s, sdot, sddot, sdddot, z, dz, ddz;
-};
 
 // The joint jerk (eq. 2) as q''' ṡ³ + 3 q'' ṡ s̈ + q' s⃛: exact also at rest.
 inline double joint_jerk(const task::JointPathPoint& p, int j, const ProfileSample& x) {

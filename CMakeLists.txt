@@ -9,6 +9,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/warnings.cmake)
 
+if(NOT CMAKE_CROSSCOMPILING)
+  # The host libraries also go into the Python module (a shared object); without interposition the
+  # code is what the executables had as position-independent executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # The firmware's generic code is header-only and included as "firmware/...", "hal/...", etc.
 add_library(cograsp_firmware_headers INTERFACE)
 target_include_directories(cograsp_firmware_headers INTERFACE ${PROJECT_SOURCE_DIR})
@@ -54,6 +61,16 @@ add_subdirectory(planner_host)
 add_subdirectory(tables/compiler)
 add_subdirectory(sim)
 add_subdirectory(app)
+# The Python module needs an uninstrumented interpreter to load it, so the sanitizer tree has none.
+if(COGRASP_SANITIZE)
+  set(COGRASP_PYTHON_DEFAULT OFF)
+else()
+  set(COGRASP_PYTHON_DEFAULT ON)
+endif()
+option(COGRASP_PYTHON "Build the Python module (pybind11) into <build>/python" ${COGRASP_PYTHON_DEFAULT})
+if(COGRASP_PYTHON)
+  add_subdirectory(python)
+endif()
 option(COGRASP_CROSS "Also build the Cortex-M firmware trees (symbol checks, qemu tests)" ON)
 if(COGRASP_CROSS)
   include(cmake/firmware_cross_builds.cmake)

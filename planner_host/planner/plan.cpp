@@ -105,30 +105,7 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   return r;
 }
 
-std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double period) {
-  std::vector<ProfileSample> out;
-  const int n = static_cast<int>(std::ceil(prof.duration_s / period - 1e-9));
-  std::size_t k = 0;
-  double t_seg = 0;  // time at the beginning of segment k
-  for (int i = 0; i <= n; ++i) {
-    const double t = std::min(i * period, prof.duration_s);
-    while (k + 1 < prof.segments.size() && t > t_seg + prof.segments[k].duration())
-      t_seg += prof.segments[k++].duration();
-    const Segment& seg = prof.segments[k];
-    const double sigma = std::clamp(seg.sigma_at_time(t - t_seg), 0.0, seg.length());
-    ZState z = seg.at(sigma);
-    if (i == n) z = {0, 0, 0};  // at rest at the end
-    const double s = std::min(1.0, prof.segment_start[k] + sigma);
-    const double jerk = i == n ? seg.path_jerk(seg.length()) : seg.path_jerk(sigma);
-    out.push_back({i * period, i == n ? 1.0 : s, std::sqrt(std::max(z.z, 0.0)), 0.5 * z.dz, jerk, z.z, z.dz, z.ddz});
-  }
-  return out;
-}
-
-namespace {
-
-// The active constraint of every segment: the largest use of a limit at its checkpoints.
-nlohmann::json segments_json(const Problem& p, const SpeedProfile& profile) {
+nlohmann::json plan_segments(const Problem& p, const SpeedProfile& profile) {
   const double h = p.h();
   nlohmann::json segments = nlohmann::json::array();
   for (std::size_t k = 0; k < profile.segments.size(); ++k) {
@@ -154,6 +131,8 @@ nlohmann::json segments_json(const Problem& p, const SpeedProfile& profile) {
   return segments;
 }
 
+namespace {
+
 // How close the motion runs to its limits, over the samples where it moves (rest is at the grasp's
 // own limits): the smallest largest use of a limit, and the share of samples above 0.9.
 struct Closeness {
@@ -164,54 +143,15 @@ struct Closeness {
 // contact forces; written atomically.
 Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem& p,
                            const std::vector<ProfileSample>& samples) {
-  const int R = task.robots();
-  std::ostringstream csv;
-  // Every number in its shortest exact form (num below): verify differentiates q three times, and
-  // ten digits left a rounding noise of several rad/s³ in its jerk at 400 µs.
-  const std::vector<std::string> header = trajectory_header(R, task.has_contacts());
-  for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
-  csv << "\n";
   Closeness close;
-  // Nothing non-finite is written: a value that is not stops the plan, naming it, s and t.
-  const auto num = [&](double v, const char* what, const ProfileSample& at) {
-    if (!std::isfinite(v)) {
-      char m[160];
-      std::snprintf(m, sizeof m, "trajectory.csv: %s is %g at s = %.6g, t = %.6g s", what, v, at.s, at.t);
-      throw std::runtime_error(m);
-    }
-    return io::shortest_text(v);
-  };
-  for (const ProfileSample& x : samples) {
-    const PathState st = task.at(x.s);
-    const double z = x.z, dz = x.dz, rz = std::sqrt(z);
-    csv << num(x.t, "t", x) << "," << num(x.s, "s", x) << "," << num(x.sdot, "sdot", x) << ","
-        << num(x.sddot, "sddot", x);
-    for (int rb = 0; rb < R; ++rb) {
-      const task::JointPathPoint& jp = st.robots[rb];
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.q[j], "q", x);
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.dq[j] * rz, "qd", x);
-      for (int j = 0; j < 6; ++j) csv << "," << num(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz, "qdd", x);
-      for (int j = 0; j < 6; ++j) csv << "," << num(joint_jerk(jp, j, x), "qddd", x);
-      for (int j = 0; j < 6; ++j) {
-        const JointCoefficients& c = st.coefficients.joints[6 * rb + j];
-        csv << "," << num(c.torque(z, dz, rz), "tau", x);
-      }
-    }
-    const Sample& c = st.coefficients;
-    csv << "," << num(c.power(z, dz, rz), "power", x);
-    if (task.has_contacts())
-      for (int rb = 0; rb < R; ++rb) {
-        const ContactCoefficients& f = c.contacts[rb];
-        csv << "," << num(f.normal(z, dz), "fN", x) << "," << num(f.tangential(z, dz), "fT", x);
-      }
-    csv << "\n";
-    if (x.z > 0) {
-      const double w = p.worst(c, z, dz, 2 * x.sdddot / rz, true).value;
-      close.min_active = std::min(close.min_active, w);
-      close.above_90 += (w >= 0.9);
-    }
-  }
-  io::write_file_atomically(dir + "/trajectory.csv", csv.str());
+  const TrajectoryTable table = sample_trajectory(task, samples, [&](const Sample& c, const ProfileSample& x) {
+    if (x.z <= 0) return;
+    const double rz = std::sqrt(x.z);
+    const double w = p.worst(c, x.z, x.dz, 2 * x.sdddot / rz, true).value;
+    close.min_active = std::min(close.min_active, w);
+    close.above_90 += (w >= 0.9);
+  });
+  io::write_file_atomically(dir + "/trajectory.csv", trajectory_csv(table));
   return close;
 }
 
@@ -233,11 +173,12 @@ nlohmann::json limits_json(const Problem& p) {
 
 }  // namespace
 
-nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o) {
+nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o,
+                          const std::string& scenario_file) {
   std::filesystem::create_directories(dir);
   const Problem& p = r.problem;
   const double period = task.settings().period_s;
-  const nlohmann::json segments = segments_json(p, r.profile);
+  const nlohmann::json segments = plan_segments(p, r.profile);
   const double count = std::ceil(r.profile.duration_s / period);
   if (!(count <= kMaxTrajectorySamples)) {
     char m[240];
@@ -251,7 +192,8 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   const Closeness close = write_trajectory(dir, task, p, samples);
   nlohmann::json plan;
   plan["scenario"] = task.name();
-  plan["scenario_file"] = std::filesystem::absolute(task.scenario_file()).string();
+  plan["scenario_file"] =
+      std::filesystem::absolute(scenario_file.empty() ? task.scenario_file() : scenario_file).string();
   plan["duration_s"] = r.profile.duration_s;
   plan["dp3_duration_s"] = r.refine.dp3_duration_s;
   plan["refinement"] = {{"iterations", r.refine.iterations},

@@ -11,6 +11,7 @@
 #include "planner_host/planner/plan_task.hpp"
 #include "planner_host/planner/reachability.hpp"
 #include "planner_host/planner/refine.hpp"
+#include "planner_host/planner/sampled_trajectory.hpp"
 
 namespace cograsp::planner {
 
@@ -43,14 +44,13 @@ struct PlanOptions {
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 
-// One trajectory sample at time t of a profile.
-struct ProfileSample {
-  double t, s, sdot, sddot, sdddot, z, dz, ddz;
-};
-// The profile at the controller period, from rest to rest.
-std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double period);
+// The active constraint of every segment: its s and z range, shape, duration, the largest use of a
+// limit at its checkpoints and which limit that is (plan.json's "segments").
+nlohmann::json plan_segments(const Problem& problem, const SpeedProfile& profile);
 
 // plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.
-nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options);
+// `scenario_file` is where the tools that read the plan find its scenario (default: the task's).
+nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options,
+                          const std::string& scenario_file = {});
 
 }  // namespace cograsp::planner

@@ -10,8 +10,8 @@ namespace {
 
 class GraspTask : public PlanTask {
  public:
-  explicit GraspTask(const std::string& file)
-      : scenario_(scenario::load_scenario(file)), model_(scenario_), near_(model_.configuration(0.0)) {}
+  explicit GraspTask(const io::YamlNode& root)
+      : scenario_(scenario::load_scenario(root)), model_(scenario_), near_(model_.configuration(0.0)) {}
   const std::string& scenario_file() const override { return scenario_.file; }
   const std::string& name() const override { return scenario_.name; }
   const scenario::PlannerSettings& settings() const override { return scenario_.planner; }
@@ -20,16 +20,19 @@ class GraspTask : public PlanTask {
   Problem problem(int N_s, int N_ch) const override { return build_task_problem(model_, N_s, N_ch); }
   PathState at(double s) override {
     const task::PathPoint p = model_.at(s, near_);
+    for (int r = 0; r < 2; ++r) near_[r] = p.robots[r].joint.q;
+    return state(p);
+  }
+  PathState state_at(double s) const override { return state(model_.at(s)); }
+  void restart() override { near_ = model_.configuration(0.0); }
+
+ private:
+  PathState state(const task::PathPoint& p) const {
     PathState st;
-    for (int r = 0; r < 2; ++r) {
-      st.robots.push_back(p.robots[r].joint);
-      near_[r] = p.robots[r].joint.q;
-    }
+    for (int r = 0; r < 2; ++r) st.robots.push_back(p.robots[r].joint);
     st.coefficients = task_sample(p, scenario_.contact.friction_coefficient);
     return st;
   }
-
- private:
   scenario::Scenario scenario_;
   task::TaskModel model_;
   task::Configuration near_;
@@ -37,15 +40,16 @@ class GraspTask : public PlanTask {
 
 class JointTask : public PlanTask {
  public:
-  explicit JointTask(const std::string& file)
-      : scenario_(scenario::load_joint_scenario(file)), path_(scenario_), kinematics_(scenario_.robot) {}
+  explicit JointTask(const io::YamlNode& root)
+      : scenario_(scenario::load_joint_scenario(root)), path_(scenario_), kinematics_(scenario_.robot) {}
   const std::string& scenario_file() const override { return scenario_.file; }
   const std::string& name() const override { return scenario_.name; }
   const scenario::PlannerSettings& settings() const override { return scenario_.planner; }
   int robots() const override { return 1; }
   bool has_contacts() const override { return false; }
   Problem problem(int N_s, int N_ch) const override { return build_joint_problem(scenario_, path_, N_s, N_ch); }
-  PathState at(double s) override {
+  PathState at(double s) override { return state_at(s); }
+  PathState state_at(double s) const override {
     PathState st;
     st.robots.push_back(path_.at(s));
     st.coefficients = joint_sample(scenario_, kinematics_.chain(), st.robots[0]);
@@ -62,8 +66,12 @@ class JointTask : public PlanTask {
 }  // namespace
 
 std::unique_ptr<PlanTask> load_plan_task(const std::string& file) {
-  if (scenario::scenario_mode(file) == "joint_space") return std::make_unique<JointTask>(file);
-  return std::make_unique<GraspTask>(file);
+  return load_plan_task(io::YamlNode::load_file(file));
+}
+
+std::unique_ptr<PlanTask> load_plan_task(const io::YamlNode& root) {
+  if (scenario::scenario_mode(root) == "joint_space") return std::make_unique<JointTask>(root);
+  return std::make_unique<GraspTask>(root);
 }
 
 }  // namespace cograsp::planner

@@ -29,9 +29,15 @@ class PlanTask {
   virtual Problem problem(int N_s, int N_ch) const = 0;
   // Non-const: the inverse kinematics continues from the previous call (call with increasing s).
   virtual PathState at(double s) = 0;
+  // The same at any s, independently of earlier calls (the inverse kinematics starts from the
+  // path's own walk): for sampling a plan at arbitrary times.
+  virtual PathState state_at(double s) const = 0;
+  // at() starts over from s = 0, as on a task just loaded.
+  virtual void restart() {}
 };
 
 // Loads a scenario file of either mode; throws io::InputError.
 std::unique_ptr<PlanTask> load_plan_task(const std::string& scenario_file);
+std::unique_ptr<PlanTask> load_plan_task(const io::YamlNode& scenario);  // a document already read
 
 }  // namespace cograsp::planner

@@ -12,7 +12,7 @@ namespace cograsp::robot {
 namespace {
 
 template <int N>
-nlohmann::json report(const RobotDescription& robot, const ModelQuery& query) {
+ModelState evaluate(const RobotDescription& robot, const ModelQuery& query) {
   const model::Chain<Q, N> chain = make_chain<N>(robot, query.drives);
   model::RneaInput<Q, N> in{};
   for (int i = 0; i < N; ++i) {
@@ -20,7 +20,7 @@ nlohmann::json report(const RobotDescription& robot, const ModelQuery& query) {
     in.qd[i] = query.qd.empty() ? 0.0 : query.qd[i];
     in.qdd[i] = query.qdd.empty() ? 0.0 : query.qdd[i];
   }
-  in.gravity = {0.0, 0.0, -9.81};
+  in.gravity = {query.gravity_m_s2[0], query.gravity_m_s2[1], query.gravity_m_s2[2]};
   in.tool_wrench = {num::Vec3<double>::zero(), num::Vec3<double>::zero()};
 
   model::ChainKinematics<Q, N> k{};
@@ -36,35 +36,26 @@ nlohmann::json report(const RobotDescription& robot, const ModelQuery& query) {
   still.qdd.fill(0.0);
   model::rnea(chain, k.local, still, gravity);
 
-  nlohmann::json fk = nlohmann::json::array();
+  ModelState out;
+  out.joints = N;
   for (int r = 0; r < 3; ++r)
-    fk.push_back({k.tool.rotation.m[r][0], k.tool.rotation.m[r][1], k.tool.rotation.m[r][2], k.tool.origin[r]});
-  fk.push_back({0.0, 0.0, 0.0, 1.0});
-  nlohmann::json jac = nlohmann::json::array();
-  for (int r = 0; r < 6; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < N; ++c) row.push_back(r < 3 ? J.linear[c][r] : J.angular[c][r - 3]);
-    jac.push_back(row);
-  }
-  nlohmann::json out;
-  out["robot"] = robot.name;
-  out["base_link"] = robot.base_link;
-  out["tip_link"] = robot.tip_link;
-  out["joints"] = N;
-  out["drives"] = query.drives == DriveModel::with_drives;
-  out["fk"] = fk;
-  out["jacobian"] = jac;
-  out["mass_matrix"] = M;
-  out["gravity"] = gravity;
-  out["tau"] = tau;
+    out.fk.insert(out.fk.end(),
+                  {k.tool.rotation.m[r][0], k.tool.rotation.m[r][1], k.tool.rotation.m[r][2], k.tool.origin[r]});
+  out.fk.insert(out.fk.end(), {0.0, 0.0, 0.0, 1.0});
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < N; ++c) out.jacobian.push_back(r < 3 ? J.linear[c][r] : J.angular[c][r - 3]);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) out.mass_matrix.push_back(M[r][c]);
+  out.gravity.assign(gravity.begin(), gravity.end());
+  out.tau.assign(tau.begin(), tau.end());
   return out;
 }
 
 template <int... Ns>
-nlohmann::json dispatch(const RobotDescription& robot, const ModelQuery& query, std::integer_sequence<int, Ns...>) {
-  nlohmann::json out;
+ModelState dispatch(const RobotDescription& robot, const ModelQuery& query, std::integer_sequence<int, Ns...>) {
+  ModelState out;
   const int n = static_cast<int>(robot.joints.size());
-  ((n == Ns + 1 ? (out = report<Ns + 1>(robot, query), true) : false) || ...);
+  ((n == Ns + 1 ? (out = evaluate<Ns + 1>(robot, query), true) : false) || ...);
   return out;
 }
 
@@ -75,9 +66,16 @@ void check_length(const std::vector<double>& v, std::size_t n, const char* optio
       "expected " + std::to_string(n) + " comma-separated values (one per joint), got " + std::to_string(v.size()));
 }
 
+// A row-major rows x cols block as nested JSON arrays.
+nlohmann::json matrix(const std::vector<double>& m, int rows, int cols) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < rows; ++r) out.push_back(std::vector<double>(m.begin() + r * cols, m.begin() + (r + 1) * cols));
+  return out;
+}
+
 }  // namespace
 
-nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& query) {
+ModelState evaluate_model(const RobotDescription& robot, const ModelQuery& query) {
   const std::size_t n = robot.joints.size();
   if (n > 7)
     throw io::input_error(robot.urdf_file, 0, "",
@@ -86,6 +84,23 @@ nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& que
   check_length(query.qd, n, "--qd", true);
   check_length(query.qdd, n, "--qdd", true);
   return dispatch(robot, query, std::make_integer_sequence<int, 7>{});
+}
+
+nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& query) {
+  const ModelState m = evaluate_model(robot, query);
+  const int n = m.joints;
+  nlohmann::json out;
+  out["robot"] = robot.name;
+  out["base_link"] = robot.base_link;
+  out["tip_link"] = robot.tip_link;
+  out["joints"] = n;
+  out["drives"] = query.drives == DriveModel::with_drives;
+  out["fk"] = matrix(m.fk, 4, 4);
+  out["jacobian"] = matrix(m.jacobian, 6, n);
+  out["mass_matrix"] = matrix(m.mass_matrix, n, n);
+  out["gravity"] = m.gravity;
+  out["tau"] = m.tau;
+  return out;
 }
 
 }  // namespace cograsp::robot

@@ -106,6 +106,8 @@ void read_limits(const YamlNode& n, RobotSetup& r, bool torque_required) {
     const std::string mode = ts.as_string();
     if (mode != "drives" && mode != "constant") throw ts.error("expected 'drives' or 'constant', got '" + mode + "'");
     r.limits.torque_from_drives = mode == "drives";
+    if (r.limits.torque_from_drives && r.robot.drive_file.empty())
+      throw ts.error("'drives' needs the robot's drive file (key drives), which this robot has not");
     if (r.limits.torque_from_drives)
       for (const auto& j : r.robot.joints)
         if (j.drive.torque_speed.empty())
@@ -123,7 +125,8 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   RobotSetup r;
   r.name = n["name"].as_string();
   const std::string urdf = path_beside(n["urdf"], file);
-  const std::string drives = path_beside(n["drives"], file);
+  // Without a drive file (joint space only) the joints are rigid bodies with the URDF's <dynamics>.
+  const std::string drives = grasping || n.has("drives") ? path_beside(n["drives"], file) : "";
   r.robot = robot::load_robot(urdf, n["base_link"].as_string(), n["tip_link"].as_string(), drives);
   if (r.robot.joints.size() != 6)
     throw n["tip_link"].error("the chain has " + std::to_string(r.robot.joints.size()) + " joints; 6 are needed");

@@ -10,7 +10,10 @@ namespace cograsp::scenario {
 using io::YamlNode;
 
 std::string scenario_mode(const std::string& file) {
-  const YamlNode root = YamlNode::load_file(file);
+  return scenario_mode(YamlNode::load_file(file));
+}
+
+std::string scenario_mode(const YamlNode& root) {
   root.expect_map();
   if (!root.has("mode")) return "cooperative_grasp";
   const YamlNode m = root["mode"];
@@ -21,7 +24,11 @@ std::string scenario_mode(const std::string& file) {
 }
 
 JointScenario load_joint_scenario(const std::string& file) {
-  const YamlNode root = YamlNode::load_file(file);
+  return load_joint_scenario(YamlNode::load_file(file));
+}
+
+JointScenario load_joint_scenario(const YamlNode& root) {
+  const std::string& file = root.file();
   root.expect_keys({"scenario", "mode", "description", "gravity_m_s2", "robot", "path", "power_W", "planner"});
   JointScenario s;
   s.file = file;

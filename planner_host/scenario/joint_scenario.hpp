@@ -23,6 +23,8 @@ struct JointScenario {
 
 // The `mode` key of a scenario file: cooperative_grasp (default) or joint_space.
 std::string scenario_mode(const std::string& file);
+std::string scenario_mode(const io::YamlNode& root);
 JointScenario load_joint_scenario(const std::string& file);
+JointScenario load_joint_scenario(const io::YamlNode& root);  // as load_scenario(root)
 
 }  // namespace cograsp::scenario

@@ -126,7 +126,11 @@ PathSpec read_path(const YamlNode& n) {
 }  // namespace
 
 Scenario load_scenario(const std::string& file) {
-  const YamlNode root = YamlNode::load_file(file);
+  return load_scenario(YamlNode::load_file(file));
+}
+
+Scenario load_scenario(const YamlNode& root) {
+  const std::string& file = root.file();
   root.expect_keys({"scenario", "mode", "description", "gravity_m_s2", "robots", "object", "contact", "path", "power_W",
                     "planner", "admittance", "sil"});
   Scenario s;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "firmware/model/chain.hpp"
+#include "planner_host/io/yaml_reader.hpp"
 #include "planner_host/robot/robot_description.hpp"
 
 namespace cograsp::scenario {
@@ -121,5 +122,8 @@ struct Scenario {
 // Reads and validates a scenario; file names inside are relative to the scenario's folder.
 // Throws io::InputError naming the file, line and key.
 Scenario load_scenario(const std::string& file);
+// The same from a document already read (a file, or a map built in memory, as the Python module
+// does): errors name root.file(), and file names inside are relative to its folder.
+Scenario load_scenario(const io::YamlNode& root);
 
 }  // namespace cograsp::scenario

@@ -1,0 +1,69 @@
+"""cograsp: time-optimal jerk-limited path following (DP3) and cooperative grasping.
+
+Plan a joint path of one robot::
+
+    import cograsp
+    robot = cograsp.Robot.from_urdf("examples/robots/racer3.urdf", "base_link", "flange")
+    plan = cograsp.plan_joint_path(robot, [q0, q1], v_max=2.0, a_max=10.0, j_max=200.0)
+    plan.duration, plan.t, plan.q, plan.qd, plan.qdd, plan.qddd, plan.tau
+
+or a scenario file (docs/scenario.md) as ``cograsp plan`` does: ``cograsp.plan(cograsp.load_scenario(f))``.
+Units are SI throughout (rad, m, s, N, N m, W).
+"""
+
+import os as _os
+import subprocess as _subprocess
+import sys as _sys
+
+from ._cograsp import (  # noqa: F401
+    CheckFailed,
+    Plan,
+    PlanInfeasible,
+    Robot,
+    Scenario,
+    __version__,
+    compile_table,
+    load_scenario,
+    plan,
+    plan_joint_path,
+    verify,
+)
+from ._cograsp import sil as _sil
+
+__all__ = [
+    "CheckFailed", "Plan", "PlanInfeasible", "Robot", "Scenario", "compile_table", "load_scenario", "plan",
+    "plan_joint_path", "sil", "verify",
+]
+
+_PLOTS = _os.path.join(_os.path.dirname(__file__), "plots")
+
+
+def _plot(script, directory):
+    """Runs one of the CLI's plot scripts (matplotlib) on a directory; False when it fails."""
+    done = _subprocess.run([_sys.executable, _os.path.join(_PLOTS, script), _os.fspath(directory)],
+                           stdout=_subprocess.DEVNULL)
+    return done.returncode == 0
+
+
+def _write(self, dir, plots=True):
+    """Writes the plan directory as ``cograsp plan`` does: plan.json, trajectory.csv (the same bytes as the
+    CLI's), plan.png and speed.png unless plots is False; a scenario from a dict goes beside them as
+    scenario.yaml. Returns plan.json's content."""
+    content = self._write_files(dir)
+    if plots and not _plot("plot_plan.py", dir):
+        print("cograsp: warning: plots not written (python3-matplotlib?)", file=_sys.stderr)
+    return content
+
+
+Plan.write = _write
+
+
+def sil(scenario, plan_dir, out=None, plots=True, **options):
+    """``cograsp sil``: the plan's table on the firmware controller against the simulated robots, box and
+    contacts. Returns summary.json's content as a dict (with ``held``); with ``out`` also writes sil.csv,
+    summary.json and (plots) sil.png there. Options: hold_s, geometric_error_m, error_seed, friction,
+    object_mass_kg, record, time_limit_s, progress."""
+    summary = _sil(scenario, plan_dir, out=out, **options)
+    if out is not None and plots and not _plot("plot_sil.py", out):
+        print("cograsp: warning: sil.png not written (python3-matplotlib?)", file=_sys.stderr)
+    return summary

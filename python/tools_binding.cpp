@@ -1,0 +1,116 @@
+#include "python/tools_binding.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "planner_host/io/files.hpp"
+#include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/plan_dir.hpp"
+#include "python/conversions.hpp"
+#include "python/errors.hpp"
+#include "python/plan_binding.hpp"
+#include "python/scenario_binding.hpp"
+#include "sim/bench/sil_bench.hpp"
+#include "tables/compiler/table_compiler.hpp"
+
+namespace py = pybind11;
+
+namespace cograsp::python {
+namespace {
+
+// Library errors that are not bad input (no layout within the tolerances, a SIL run that fails):
+// the CLI's exit code 1.
+template <class F>
+auto as_check(F&& f) {
+  try {
+    return f();
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw CheckFailed(e.what());
+  }
+}
+
+py::dict compile_table(const std::filesystem::path& dir, double position_tol, double velocity_tol,
+                       double acceleration_tol, bool progress) {
+  for (const double tol : {position_tol, velocity_tol, acceleration_tol})
+    if (!(tol > 0 && std::isfinite(tol))) throw py::value_error("tolerances must be finite numbers > 0");
+  tables::Tolerances t;
+  for (int s : {0, 1}) t.limit[s] = {position_tol, velocity_tol, acceleration_tol};
+  t.limit[2][0] = position_tol;
+  t.limit[3][0] = velocity_tol, t.limit[3][1] = acceleration_tol;
+  const auto hook = progress_hook(progress, "table");
+  const tables::CompileResult r =
+      without_gil([&] { return as_check([&] { return tables::compile_plan_directory(dir.string(), t, hook); }); });
+  return py::dict(py::arg("table") = (dir / "table.bin").string(), py::arg("source") = (dir / "table.cpp").string(),
+                  py::arg("bytes") = r.table.size(), py::arg("knot_spacing") = r.layout.knot_spacing,
+                  py::arg("extra_orders") = r.layout.extra_orders,
+                  py::arg("worst_error_of_tolerance") = r.error.worst_ratio(t, true),
+                  py::arg("candidates_tried") = r.candidates_tried, py::arg("report") = r.report);
+}
+
+// The file of `scenario` that the plan in `plan` must have been made for (require_plan_scenario).
+std::string scenario_file_of(py::handle scenario, const planner::PlanDirectory& plan) {
+  if (!py::isinstance<Scenario>(scenario)) return py::str(py::module_::import("os").attr("fspath")(scenario));
+  const Scenario& s = scenario.cast<const Scenario&>();
+  if (!s.file.empty()) return s.file;
+  if (io::read_text(plan.scenario_file()) != s.text)
+    throw io::input_error("<dict>", 0, "", "not the scenario of the plan in " + plan.dir);
+  return plan.scenario_file();
+}
+
+py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
+             const std::optional<std::filesystem::path>& out, double hold_s, std::optional<double> geometric_error_m,
+             std::uint64_t error_seed, std::optional<double> friction, std::optional<double> object_mass_kg,
+             bool record, double time_limit_s, bool progress) {
+  const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir.string());
+  planner::require_plan_scenario(scenario_file_of(scenario, plan), plan);
+  if (!(hold_s >= 0)) throw py::value_error("hold_s: must be >= 0");
+  if (geometric_error_m && !(*geometric_error_m >= 0)) throw py::value_error("geometric_error_m: must be >= 0");
+  if (friction && !(*friction >= 0)) throw py::value_error("friction: must be >= 0");
+  if (object_mass_kg && !(*object_mass_kg > 0)) throw py::value_error("object_mass_kg: must be > 0");
+  if (!(time_limit_s > 0)) throw py::value_error("time_limit_s: must be > 0");
+  sim::SilOptions o;
+  o.hold_s = hold_s;
+  o.wall_time_limit_s = time_limit_s;
+  o.geometric_error_m = geometric_error_m.value_or(-1);
+  o.error_seed = error_seed;
+  o.friction_coefficient = friction;
+  o.object_mass_kg = object_mass_kg;
+  o.record_replay = record;
+  o.progress = progress_hook(progress, "sil");
+  const sim::SilResult r = without_gil([&] {
+    sim::SilResult result = as_check([&] { return sim::run_sil(plan, o); });
+    if (out) sim::write_sil(out->string(), result);
+    return result;
+  });
+  py::dict summary = to_python(r.summary);
+  summary["held"] = r.held;
+  return summary;
+}
+
+}  // namespace
+
+void bind_tools(py::module_& m) {
+  m.def(
+      "verify", [](const std::filesystem::path& dir) { return verify_directory(dir.string()); }, py::arg("plan_dir"),
+      "`cograsp verify DIR`: a plan directory's trajectory re-checked against every limit. A dict: passed, "
+      "worst, uses (constraint, worst, at_t), report.");
+  m.def("compile_table", &compile_table, py::arg("plan_dir"), py::arg("position_tol") = 1e-6,
+        py::arg("velocity_tol") = 1e-4, py::arg("acceleration_tol") = 1e-2, py::arg("progress") = false,
+        "`cograsp table compile DIR`: the plan into DIR/table.bin and DIR/table.cpp, the smallest layout whose "
+        "interpolation stays within the tolerances [rad, m; rad/s, m/s; rad/s², m/s²]. Raises CheckFailed when "
+        "none does.");
+  m.def("sil", &sil, py::arg("scenario"), py::arg("plan_dir"), py::arg("out") = py::none(), py::arg("hold_s") = 0.3,
+        py::arg("geometric_error_m") = py::none(), py::arg("error_seed") = sim::kDefaultErrorSeed,
+        py::arg("friction") = py::none(), py::arg("object_mass_kg") = py::none(), py::arg("record") = false,
+        py::arg("time_limit_s") = 3600.0, py::arg("progress") = false,
+        "`cograsp sil`: the plan's table on the firmware controller against the simulated robots, box and "
+        "contacts. scenario: the plan's (file name or Scenario); out: where sil.csv and summary.json go (None: "
+        "nowhere). Returns summary.json's content as a dict, with 'held'.");
+}
+
+}  // namespace cograsp::python

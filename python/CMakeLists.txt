@@ -7,6 +7,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+set(COGRASP_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interpreter the module is built for")
 
 set(COGRASP_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/cograsp)
 pybind11_add_module(_cograsp NO_EXTRAS module.cpp errors.cpp conversions.cpp robot_binding.cpp scenario_binding.cpp

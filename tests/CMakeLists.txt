@@ -126,3 +126,14 @@ if(NOT COGRASP_SANITIZE)
                                           ${CMAKE_CURRENT_BINARY_DIR}/vm $<TARGET_FILE:cograsp>)
   set_tests_properties(vm.can_end_to_end PROPERTIES LABELS vm TIMEOUT 200)
 endif()
+
+# The Python module with pytest (python3-pytest): against the CLI, the model and its own stub.
+if(COGRASP_PYTHON)
+  foreach(suite robot joint_plan grasp stub)
+    add_test(NAME python.${suite}
+             COMMAND ${COGRASP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES LABELS integration ENVIRONMENT
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;COGRASP_CLI=$<TARGET_FILE:cograsp>")
+  endforeach()
+endif()

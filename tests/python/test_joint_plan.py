@@ -191,3 +191,15 @@ def test_the_solve_releases_the_gil_and_progress_is_optional(robot, capfd):
     cograsp.plan_joint_path(robot, [Q0, Q1], **LIMITS, grid=GRID, progress=True)
     err = capfd.readouterr().err
     assert "plan: DP3: stage" in err and "plan: refinement: iteration" in err
+
+
+def test_ctrl_c_reaches_a_long_solve():
+    import _thread
+    scenario = cograsp.load_scenario(example("paper_moderate.yaml"))
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    started = time.monotonic()
+    timer.start()
+    # This grid takes tens of seconds to plan; the progress hook sees the interrupt within a stage.
+    with pytest.raises(KeyboardInterrupt):
+        cograsp.plan(scenario, grid=(402, 4020, 10))
+    assert time.monotonic() - started < 10

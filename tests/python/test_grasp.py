@@ -1,0 +1,99 @@
+"""The two-robot grasp from Python: the paper's task planned as the CLI plans it, a scenario given as
+a dict, and the table and SIL tools on what Python wrote."""
+import os
+
+import numpy as np
+import pytest
+import yaml
+
+import cograsp
+from conftest import example, plan_json, read, run_cli
+
+PAPER = example("paper_moderate.yaml")
+
+
+@pytest.fixture(scope="module")
+def paper_plan():
+    return cograsp.plan(cograsp.load_scenario(PAPER))
+
+
+def paper_dict():
+    with open(PAPER) as f:
+        return yaml.safe_load(f)
+
+
+def test_the_paper_task_equals_the_cli_s_plan(paper_plan, cli_paper_moderate, tmp_path):
+    cli = plan_json(cli_paper_moderate)
+    assert paper_plan.duration == cli["duration_s"] and paper_plan.lower_bound == cli["lower_bound_s"]
+    paper_plan.write(tmp_path, plots=False)
+    assert read(tmp_path / "trajectory.csv") == read(cli_paper_moderate / "trajectory.csv")
+    # Written twice, the same bytes: writing starts the inverse kinematics over.
+    paper_plan.write(tmp_path / "again", plots=False)
+    assert read(tmp_path / "again" / "trajectory.csv") == read(tmp_path / "trajectory.csv")
+    assert paper_plan.robots == 2 and paper_plan.q.shape == (len(paper_plan.t), 12)
+    f_N = paper_plan.f_N
+    assert f_N.shape == (len(paper_plan.t), 2) and np.all(f_N >= 80 - 1e-6) and np.all(f_N <= 120 + 1e-6)
+    assert np.all(paper_plan.f_T <= 0.7 * f_N + 1e-6)  # the friction cone the scenario's μ keeps (28)
+
+
+def test_sampling_a_grasp_between_samples_stays_on_the_trajectory(paper_plan):
+    # The inverse kinematics at any s starts from the path's own walk: at the controller's samples it
+    # agrees with the trajectory to its convergence tolerance.
+    x = paper_plan.sample(paper_plan.t[:-1:7])
+    np.testing.assert_allclose(x["q"], paper_plan.q[:-1:7], atol=1e-9)
+    np.testing.assert_allclose(x["f_N"], paper_plan.f_N[:-1:7], atol=1e-6)
+
+
+def test_a_dict_scenario_plans_writes_its_scenario_and_runs_on_the_tools(tmp_path):
+    d = paper_dict()
+    for r in d["robots"]:  # file names in a dict are taken from base_dir
+        r["urdf"], r["drives"] = os.path.basename(r["urdf"]), os.path.basename(r["drives"])
+    s = cograsp.load_scenario(d, base_dir=example("robots"))
+    assert s.file is None and s.mode == "cooperative_grasp"
+    plan = cograsp.plan(s, grid=(52, 510, 10))
+    plan.write(tmp_path / "plan", plots=False)
+    assert plan_json(tmp_path / "plan")["scenario_file"] == str(tmp_path / "plan" / "scenario.yaml")
+    # The scenario written beside the plan is the same scenario: the CLI plans it to the same t_e.
+    run_cli("plan", tmp_path / "plan" / "scenario.yaml", "--out", tmp_path / "cli", "--no-plots",
+            "--N_s", 52, "--N_z", 510, "--N_ch", 10)
+    assert plan_json(tmp_path / "cli")["duration_s"] == plan.duration
+    assert run_cli("verify", tmp_path / "plan")[0] == 0
+    table = cograsp.compile_table(tmp_path / "plan")
+    run_cli("table", "compile", tmp_path / "cli")
+    assert table["bytes"] == os.path.getsize(tmp_path / "plan" / "table.bin")
+    assert read(tmp_path / "plan" / "table.bin") == read(tmp_path / "cli" / "table.bin")
+    summary = cograsp.sil(s, tmp_path / "plan", out=tmp_path / "sil", plots=False)
+    assert summary["held"] and summary["grasp_held"] and os.path.exists(tmp_path / "sil" / "sil.csv")
+    # Another scenario than the plan's is refused, naming it.
+    other = paper_dict()
+    other["object"]["mass_kg"] = other["object"]["mass_kg"] * 1.5
+    with pytest.raises(ValueError, match=r"<dict>: not the scenario of the plan"):
+        cograsp.sil(cograsp.load_scenario(other, base_dir=example()), tmp_path / "plan")
+    with pytest.raises(ValueError, match=r"paper_fast.yaml"):
+        cograsp.sil(example("paper_fast.yaml"), tmp_path / "plan")
+
+
+def test_a_sil_run_that_drops_the_object_says_so(paper_plan, tmp_path):
+    paper_plan.write(tmp_path, plots=False)
+    cograsp.compile_table(tmp_path)
+    held = cograsp.sil(PAPER, tmp_path)
+    slippery = cograsp.sil(PAPER, tmp_path, friction=0.05)
+    assert held["held"] and not slippery["held"]
+
+
+def test_bad_dict_scenarios_name_the_key():
+    d = paper_dict()
+    d["robots"][1]["limits"]["jerk_deg_s3"][4] = 0
+    with pytest.raises(ValueError, match=r"^<dict>: robots\[1\]\.limits\.jerk_deg_s3\[4\]: must be > 0"):
+        cograsp.load_scenario(d, base_dir=example())
+    d = paper_dict()
+    d["object"]["colour"] = "red"
+    with pytest.raises(ValueError, match=r"<dict>: object.*colour"):
+        cograsp.load_scenario(d, base_dir=example())
+    d = paper_dict()
+    d["object"]["mass_kg"] = {1, 2}
+    with pytest.raises(ValueError, match=r"<dict>: object\.mass_kg: expected a dict, list, number"):
+        cograsp.load_scenario(d, base_dir=example())
+    with pytest.raises(ValueError, match=r"no_such.yaml"):
+        cograsp.load_scenario(example("no_such.yaml"))
+    assert cograsp.load_scenario(paper_dict(), base_dir=example()).name == cograsp.load_scenario(PAPER).name

@@ -195,13 +195,12 @@ py::dict sample(const Plan& p, py::handle t_in) {
   return one;
 }
 
-void bind_plan_class(py::module_& m) {
-  using P = Plan;
-  const auto table = [](P& p) -> const planner::TrajectoryTable& { return p.trajectory(); };
-  py::class_<P, std::shared_ptr<P>>(m, "Plan",
-                                    "A time-optimal jerk-limited plan (DP3, refined): its duration, bounds and the "
-                                    "trajectory at the controller period.")
-      .def_property_readonly("scenario", [](const P& p) { return p.scenario; })
+using P = Plan;
+using PlanClass = py::class_<P, std::shared_ptr<P>>;
+
+// What the plan is: its durations, bounds, times and segments.
+void def_plan_figures(PlanClass& c) {
+  c.def_property_readonly("scenario", [](const P& p) { return p.scenario; })
       .def_property_readonly(
           "duration", [](const P& p) { return p.result.profile.duration_s; }, "t_e [s].")
       .def_property_readonly(
@@ -229,10 +228,15 @@ void bind_plan_class(py::module_& m) {
       .def_property_readonly("joint_names", &joint_names, "Columns of q, qd, ...: r<robot>_q<joint>.")
       .def_property_readonly(
           "segments", [](const P& p) { return to_python(planner::plan_segments(p.result.problem, p.result.profile)); },
-          "Per segment of the profile: s and z range, shape, duration_s, the active constraint and its ratio.")
-      .def_property_readonly(
-          "t", [=](P& p) { return columns(table(p).values, table(p).header.size(), 0, 1, true); },
-          "Sample times [s], one per controller period, the last at rest.")
+          "Per segment of the profile: s and z range, shape, duration_s, the active constraint and its ratio.");
+}
+
+// The trajectory at the controller period, sampled once on first use.
+void def_plan_arrays(PlanClass& c) {
+  const auto table = [](P& p) -> const planner::TrajectoryTable& { return p.trajectory(); };
+  c.def_property_readonly(
+       "t", [=](P& p) { return columns(table(p).values, table(p).header.size(), 0, 1, true); },
+       "Sample times [s], one per controller period, the last at rest.")
       .def_property_readonly(
           "s", [=](P& p) { return columns(table(p).values, table(p).header.size(), 1, 1, true); },
           "Path parameter s in [0, 1].")
@@ -273,10 +277,18 @@ void bind_plan_class(py::module_& m) {
       .def_property_readonly(
           "f_T",
           [=](P& p) { return contact_block(table(p).values, table(p).header.size(), p.robots(), p.contacts(), 1); },
-          "Contact tangential force magnitudes [N], samples x robots (None without contacts).")
-      .def("sample", &sample, py::arg("t"),
-           "The plan at time(s) t [s] in [0, duration]: a dict of t, s, sd, sdd, sddd, q, qd, qdd, qddd, tau, "
-           "power, f_N, f_T (arrays over t, or single values for a scalar t).")
+          "Contact tangential force magnitudes [N], samples x robots (None without contacts).");
+}
+
+void bind_plan_class(py::module_& m) {
+  PlanClass c(m, "Plan",
+              "A time-optimal jerk-limited plan (DP3, refined): its duration, bounds and the trajectory at the "
+              "controller period.");
+  def_plan_figures(c);
+  def_plan_arrays(c);
+  c.def("sample", &sample, py::arg("t"),
+        "The plan at time(s) t [s] in [0, duration]: a dict of t, s, sd, sdd, sddd, q, qd, qdd, qddd, tau, "
+        "power, f_N, f_T (arrays over t, or single values for a scalar t).")
       .def(
           "_write_files", [](P& p, const std::filesystem::path& dir) { return to_python(write(p, dir)); },
           py::arg("dir"))

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/setup.sh
 cmake --preset host >/dev/null
-cmake --build --preset host --target cograsp
+cmake --build --preset host --target cograsp _cograsp
 cli=build/host/cograsp
 out=${COGRASP_DEMO_OUT:-build/demo}
 for case in moderate fast; do
@@ -25,3 +25,5 @@ echo "== paper_moderate: SIL run of the firmware controller (fixed point) on the
 echo
 echo "Plans, trajectories (400 us samples) and plots:"
 ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.* "$out"/sil_moderate/*
+echo
+echo "From Python (the module is built): PYTHONPATH=build/host/python python3 examples/python/paper.py"

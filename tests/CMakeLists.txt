@@ -83,12 +83,12 @@ if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE} "-DARGS=${layering}|${CMAKE_CURRENT_SOURCE_DIR}/data/layering/${tree}"
                      -DEXPECT_EXIT=1 -DEXPECT_OUTPUT=may -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
   endforeach()
-  # Long algorithms are cut into named phases: no function of the planner or the SIL bench is longer
-  # than 80 lines; the check refuses one of 85.
+  # Long algorithms are cut into named phases: no function of the planner, the SIL bench or the Python
+  # module is longer than 80 lines; the check refuses one of 85.
   set(length ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py)
   add_test(NAME layering.function_length
            COMMAND Python3::Interpreter ${length} --max-lines 80 ${PROJECT_SOURCE_DIR}/planner_host/planner
-                   ${PROJECT_SOURCE_DIR}/sim/bench)
+                   ${PROJECT_SOURCE_DIR}/sim/bench ${PROJECT_SOURCE_DIR}/python)
   add_test(NAME layering.refuses_a_long_function
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
                    "-DARGS=${length}|--max-lines|80|${CMAKE_CURRENT_SOURCE_DIR}/data/function_length"
@@ -129,11 +129,11 @@ endif()
 
 # The Python module with pytest (python3-pytest): against the CLI, the model and its own stub.
 if(COGRASP_PYTHON)
-  foreach(suite robot joint_plan grasp stub)
+  foreach(suite robot joint_plan grasp stub examples install)
     add_test(NAME python.${suite}
              COMMAND ${COGRASP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES LABELS integration ENVIRONMENT
-                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;COGRASP_CLI=$<TARGET_FILE:cograsp>")
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;COGRASP_CLI=$<TARGET_FILE:cograsp>;COGRASP_BUILD_DIR=${PROJECT_BINARY_DIR};CMAKE_COMMAND=${CMAKE_COMMAND}")
   endforeach()
 endif()

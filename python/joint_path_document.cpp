@@ -35,12 +35,14 @@ const std::pair<const char*, const char*> kArgumentOf[] = {
 
 // One limit for all joints (a number) or one per joint.
 YAML::Node per_joint(py::handle v, const char* what) {
-  if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) {
+  // NumPy scalars and 0-d arrays count as numbers.
+  const py::object x = py::hasattr(v, "tolist") ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
+  if (py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x)) {
     YAML::Node seq(YAML::NodeType::Sequence);
-    for (int j = 0; j < 6; ++j) seq.push_back(to_yaml(v, kOrigin, what));
+    for (int j = 0; j < 6; ++j) seq.push_back(to_yaml(x, kOrigin, what));
     return seq;
   }
-  return to_yaml(v, kOrigin, what);
+  return to_yaml(x, kOrigin, what);
 }
 
 YAML::Node document(const JointPathArguments& a) {

@@ -167,7 +167,7 @@ py::dict verify(Plan& p) {
 
 // The plan at times t [s] in [0, duration]: a scalar gives one sample, an array one per element.
 py::dict sample(const Plan& p, py::handle t_in) {
-  const bool scalar = py::isinstance<py::float_>(t_in) || py::isinstance<py::int_>(t_in);
+  const bool scalar = py::module_::import("numpy").attr("ndim")(t_in).cast<int>() == 0;
   const std::vector<double> ts = doubles(t_in, "t [s]");
   const double T = p.result.profile.duration_s;
   std::vector<double> rows, sddd;

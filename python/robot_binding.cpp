@@ -2,6 +2,9 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
 
 #include <optional>
 
@@ -14,11 +17,14 @@ namespace py = pybind11;
 namespace cograsp::python {
 namespace {
 
-Robot from_urdf(const std::string& urdf, const std::string& base, const std::string& tip,
-                const std::optional<std::string>& drives) {
+Robot from_urdf(const std::filesystem::path& urdf, const std::string& base, const std::string& tip,
+                const std::optional<std::filesystem::path>& drives) {
   Robot r;
-  r.description = robot::load_robot(urdf, base, tip, drives.value_or(""));
+  r.description = robot::load_robot(urdf.string(), base, tip, drives ? drives->string() : "");
   r.with_drives = drives.has_value();
+  // What the CLI prints as "model: warning: ..." (accepted input worth a word).
+  for (const std::string& w : r.description.warnings)
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
   return r;
 }
 

@@ -203,3 +203,15 @@ def test_ctrl_c_reaches_a_long_solve():
     with pytest.raises(KeyboardInterrupt):
         cograsp.plan(scenario, grid=(402, 4020, 10))
     assert time.monotonic() - started < 10
+
+
+def test_numpy_scalars_arrays_and_paths_are_taken(tmp_path):
+    import pathlib
+    robot = cograsp.Robot.from_urdf(pathlib.Path(URDF), "base_link", "flange")
+    plan = cograsp.plan_joint_path(robot, np.array([Q0, Q1]), v_max=np.float64(2.0), a_max=np.int64(6),
+                                   j_max=np.array(40.0), grid=GRID)
+    same = cograsp.plan_joint_path(robot, [Q0, Q1], v_max=2.0, a_max=6, j_max=40.0, grid=GRID)
+    assert plan.duration == same.duration
+    assert plan.sample(np.int64(0))["q"].shape == (6,) and plan.sample([0.0])["q"].shape == (1, 6)
+    plan.write(tmp_path / "p", plots=False)
+    assert cograsp.verify(pathlib.Path(tmp_path / "p"))["passed"]

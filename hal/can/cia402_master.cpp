@@ -3,48 +3,7 @@
 namespace cograsp::hal::can {
 namespace {
 
-// One configuration transfer: write `value` (size bytes) or, with size 0, read the object.
-struct ConfigStep {
-  std::uint16_t index;
-  std::uint8_t subindex;
-  std::uint8_t size;
-  std::uint32_t value;
-};
-
 constexpr std::uint8_t kMasterNode = 0x7F;  // the heartbeat the drives consume (0x1016)
-
-// The steps for one drive. PDO mappings follow CiA 301: the mapping's entry count to 0, the
-// entries, then the count (classic CAN: velocity in TPDO2; CAN FD: all of it in TPDO1). The PDOs
-// keep the predefined COB-IDs (0x200 + node, 0x180 + node, 0x280 + node).
-constexpr int kSteps = 21;
-ConfigStep step_of(int i, const MasterConfig& c) {
-  const std::uint16_t velocity_pdo = c.fd ? 0x1A00 : 0x1A01;
-  const std::uint8_t velocity_entry = c.fd ? 3 : 1;
-  const ConfigStep steps[kSteps] = {
-      {0x6060, 0, 1, 10},                                                          // cyclic synchronous torque
-      {0x1006, 0, 4, c.cycle_us},                                                  // SYNC period
-      {0x1017, 0, 2, c.heartbeat_ms},                                              // heartbeat producer
-      {0x1016, 1, 4, (std::uint32_t{kMasterNode} << 16) | (3u * c.heartbeat_ms)},  // consumer of ours
-      {0x1600, 0, 1, 0},                                                           // RPDO1 mapping
-      {0x1600, 1, 4, 0x60400010},                                                  // controlword
-      {0x1600, 2, 4, 0x60710010},                                                  // target torque
-      {0x1600, 0, 1, 2},
-      {0x1A00, 0, 1, 0},           // TPDO1 mapping
-      {0x1A00, 1, 4, 0x60410010},  // statusword
-      {0x1A00, 2, 4, 0x60640020},  // position actual
-      {0x1A00, 0, 1, static_cast<std::uint32_t>(c.fd ? 0 : 2)},
-      {velocity_pdo, 0, 1, 0},
-      {velocity_pdo, velocity_entry, 4, 0x606C0020},  // velocity actual
-      {velocity_pdo, 0, 1, velocity_entry},
-      {0x1A00, 0, 1, static_cast<std::uint32_t>(c.fd ? 3 : 2)},
-      {0x6076, 0, 0, 0},  // read: rated torque, mN m
-      {0x608F, 1, 0, 0},  // read: encoder increments per turn
-      {0x603F, 0, 0, 0},  // read: the drive's error code
-      {0x1000, 0, 0, 0},  // read: device type (its profile number 402 is checked)
-      {0x6061, 0, 0, 0},  // read: the mode the drive is in now
-  };
-  return steps[i];
-}
 
 }  // namespace
 
@@ -54,6 +13,8 @@ const char* describe(MasterFault f) {
       return "none";
     case MasterFault::bus_budget_exceeded:
       return "the drives and sensors do not fit the cycle on this bus";
+    case MasterFault::bad_configuration:
+      return "the cycle has no interpolation time period (value x 10^index s, value at most 255)";
     case MasterFault::boot_timeout:
       return "a drive sent no boot-up";
     case MasterFault::sdo_failed:
@@ -74,13 +35,18 @@ const char* describe(MasterFault f) {
   return "unknown";
 }
 
-Cia402Master::Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count)
+Cia402Master::Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count,
+                           const NodeSetup* setups)
     : bus_(&bus), config_(config), count_(count < kMaxDrives ? count : kMaxDrives) {
-  for (int i = 0; i < count_; ++i) drives_[i].node = nodes[i];
+  for (int i = 0; i < count_; ++i) {
+    drives_[i].node = nodes[i];
+    if (setups) drives_[i].setup = setups[i];
+  }
 }
 
-void Cia402Master::latch(MasterFault f, std::uint8_t node, std::uint16_t index, std::uint32_t code) {
-  if (fault_.fault == MasterFault::none) fault_ = {f, node, index, code};
+void Cia402Master::latch(MasterFault f, std::uint8_t node, std::uint16_t index, std::uint32_t code,
+                         std::uint8_t subindex) {
+  if (fault_.fault == MasterFault::none) fault_ = {f, node, index, subindex, code};
   for (int i = 0; i < count_; ++i)
     if (node == 0 || drives_[i].node == node) drives_[i].failed = true;
   if (state_ != MasterState::operational) state_ = MasterState::failed;
@@ -165,30 +131,41 @@ void Cia402Master::on_frame(const Frame& f) {
   latch(MasterFault::unexpected_frame, 0, 0, f.id);
 }
 
+void Cia402Master::take_reading(DriveSlot& d, const SdoStep& s, std::uint32_t v) {
+  if (s.index == 0x1018 && s.subindex >= 1 && s.subindex <= 4) {
+    std::uint32_t* id[] = {&d.identity.vendor, &d.identity.product, &d.identity.revision, &d.identity.serial};
+    *id[s.subindex - 1] = v;
+  }
+  if (s.index == 0x6076) d.rated_mNm = v;
+  if (s.index == 0x608F) d.counts_per_rev = v;
+  if (s.index == 0x603F) d.error_code = static_cast<std::uint16_t>(v);
+  if ((s.index == 0x1000 && (v & 0xFFFFu) != 402) || (s.index == 0x6061 && (v & 0xFFu) != 10))
+    latch(MasterFault::bad_drive_value, d.node, s.index, v, s.subindex);
+}
+
 void Cia402Master::next_configuration_step() {
   // The result of the transfer that just ended.
   if (config_step_ >= 0) {
-    const ConfigStep s = step_of(config_step_, config_);
+    const SdoStep& s = plan_.steps[config_step_];
     DriveSlot& d = drives_[config_drive_];
-    if (sdo_.status() != sdo::Status::done) return latch(MasterFault::sdo_failed, d.node, s.index, sdo_.abort_code());
+    if (sdo_.status() != sdo::Status::done)
+      return latch(MasterFault::sdo_failed, d.node, s.index, sdo_.abort_code(), s.subindex);
     if (s.size == 0) {
       std::uint32_t v = 0;
       for (std::size_t k = 0; k < sdo_.size() && k < 4; ++k) v |= std::uint32_t{sdo_.data()[k]} << (8 * k);
-      if (s.index == 0x6076) d.rated_mNm = v;
-      if (s.index == 0x608F) d.counts_per_rev = v;
-      if (s.index == 0x603F) d.error_code = static_cast<std::uint16_t>(v);
-      if ((s.index == 0x1000 && (v & 0xFFFFu) != 402) || (s.index == 0x6061 && (v & 0xFFu) != 10))
-        return latch(MasterFault::bad_drive_value, d.node, s.index, v);
+      take_reading(d, s, v);
+      if (fault_.fault != MasterFault::none) return;
     }
   }
-  if (count_ == 0 || ++config_step_ == kSteps) {
-    if (count_ > 0) {
+  if (count_ == 0 || ++config_step_ == plan_.count) {
+    if (count_ > 0 && config_step_ > 0) {
       DriveSlot& d = drives_[config_drive_];
       if (d.rated_mNm == 0 || d.counts_per_rev == 0) return latch(MasterFault::bad_drive_value, d.node);
       d.scale = make_drive_scale(d.counts_per_rev, d.rated_mNm);
+      ++config_drive_;
     }
     config_step_ = 0;
-    if (count_ == 0 || ++config_drive_ == count_) {  // every drive configured (or none): start them all
+    if (count_ == 0 || config_drive_ == count_) {  // every drive configured (or none): start them all
       bus_->send(nmt_frame(NmtCommand::start, 0));
       state_ = MasterState::operational, state_cycle_ = cycle_;
       for (int i = 0; i < count_; ++i) drives_[i].last_heartbeat_cycle = cycle_;
@@ -196,8 +173,10 @@ void Cia402Master::next_configuration_step() {
       config_step_ = -1;
       return;
     }
+    const DriveSlot& d = drives_[config_drive_];
+    plan_ = drive_configuration(d.node, config_.cycle_us, config_.fd, config_.heartbeat_ms, kMasterNode, d.setup);
   }
-  const ConfigStep s = step_of(config_step_, config_);
+  const SdoStep& s = plan_.steps[config_step_];
   const std::uint8_t node = drives_[config_drive_].node;
   Frame request;
   std::uint8_t bytes[4] = {};
@@ -226,6 +205,7 @@ void Cia402Master::begin_cycle() {
       if (!fits_cycle(spec, config_.cycle_us, config_.margin_permille))
         return latch(MasterFault::bus_budget_exceeded, 0, 0,
                      static_cast<std::uint32_t>(cycle_traffic(spec).time_ns / 1000));
+      if (!interpolation_period(config_.cycle_us).exact) return latch(MasterFault::bad_configuration, 0);
       bus_->send(nmt_frame(NmtCommand::reset_communication, 0));
       state_ = MasterState::waiting_for_boot, state_cycle_ = cycle_;
       break;
@@ -237,6 +217,9 @@ void Cia402Master::begin_cycle() {
       if (all) {
         state_ = MasterState::configuring, state_cycle_ = cycle_;
         config_drive_ = 0, config_step_ = -1;
+        if (count_ > 0)
+          plan_ = drive_configuration(drives_[0].node, config_.cycle_us, config_.fd, config_.heartbeat_ms, kMasterNode,
+                                      drives_[0].setup);
         next_configuration_step();
       } else if (cycle_ - state_cycle_ > config_.boot_timeout_cycles) {
         for (int i = 0; i < count_; ++i)

@@ -14,6 +14,7 @@
 #include "hal/can/bus_time.hpp"
 #include "hal/can/can_ft_sensor.hpp"
 #include "hal/can/cia402.hpp"
+#include "hal/can/drive_configuration.hpp"
 #include "hal/can/drive_units.hpp"
 #include "hal/can/pdo.hpp"
 #include "hal/can/sdo.hpp"
@@ -39,6 +40,7 @@ enum class MasterState : std::uint8_t { resetting, waiting_for_boot, configuring
 enum class MasterFault : std::uint8_t {
   none,
   bus_budget_exceeded,  // the drives and sensors do not fit the cycle on this bus (refused at start)
+  bad_configuration,    // the cycle has no interpolation time period 0x60C2 (refused at start)
   boot_timeout,         // a drive sent no boot-up
   sdo_failed,           // a configuration transfer aborted, timed out or went wrong
   bad_drive_value,      // not CiA 402 (0x1000), not in torque mode (0x6061), or 0 rated torque or resolution
@@ -54,8 +56,14 @@ const char* describe(MasterFault f);
 struct MasterFaultRecord {
   MasterFault fault = MasterFault::none;
   std::uint8_t node = 0;
-  std::uint16_t index = 0;  // the object of a failed SDO transfer
-  std::uint32_t code = 0;   // its abort code, the EMCY error code, or the bus time in µs
+  std::uint16_t index = 0;    // the object of a failed SDO transfer
+  std::uint8_t subindex = 0;  // and its sub-index
+  std::uint32_t code = 0;     // its abort code (sdo::abort_name), the EMCY error code, or the bus time in µs
+};
+
+// What a drive says it is (0x1018): read during its configuration.
+struct DriveIdentity {
+  std::uint32_t vendor = 0, product = 0, revision = 0, serial = 0;
 };
 
 class Cia402Master {
@@ -63,8 +71,10 @@ class Cia402Master {
   static constexpr int kMaxDrives = 8;
   static constexpr int kMaxSensors = 2;
 
-  // nodes: the drives' node ids (1..127), count ≤ kMaxDrives.
-  Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count);
+  // nodes: the drives' node ids (1..127), count ≤ kMaxDrives; setups: what each node's
+  // configuration adds (null: the defaults of NodeSetup).
+  Cia402Master(Bus& bus, const MasterConfig& config, const std::uint8_t* nodes, int count,
+               const NodeSetup* setups = nullptr);
 
   // At the start of a cycle: every received frame, the configuration's next step, the timeouts.
   void begin_cycle();
@@ -81,11 +91,16 @@ class Cia402Master {
   MasterState state() const { return state_; }
   const MasterFaultRecord& fault() const { return fault_; }
   cia402::PowerState power_state(int drive) const { return drives_[drive].power; }
+  const DriveIdentity& identity(int drive) const { return drives_[drive].identity; }
+  std::uint32_t rated_torque_mNm(int drive) const { return drives_[drive].rated_mNm; }
+  std::uint32_t counts_per_rev(int drive) const { return drives_[drive].counts_per_rev; }
   std::uint32_t cycle() const { return cycle_; }
 
  private:
   struct DriveSlot {
     std::uint8_t node = 0;
+    NodeSetup setup{};
+    DriveIdentity identity{};
     DriveScale scale{};
     std::uint32_t rated_mNm = 0, counts_per_rev = 0;
     cia402::PowerState power = cia402::PowerState::unknown;
@@ -96,7 +111,9 @@ class Cia402Master {
     std::uint32_t last_heartbeat_cycle = 0;
     DriveCommand<FixedFormats> command{};
   };
-  void latch(MasterFault f, std::uint8_t node, std::uint16_t index = 0, std::uint32_t code = 0);
+  void latch(MasterFault f, std::uint8_t node, std::uint16_t index = 0, std::uint32_t code = 0,
+             std::uint8_t subindex = 0);
+  void take_reading(DriveSlot& d, const SdoStep& s, std::uint32_t v);
   void on_frame(const Frame& f);
   // A heartbeat of a node: boot-up before the start counts as booted; after it, a node that had been
   // operational rebooted (a fault), one that had not is the late echo of our reset and is started.
@@ -119,6 +136,7 @@ class Cia402Master {
   MasterFaultRecord fault_{};
   std::uint32_t cycle_ = 0, state_cycle_ = 0;
   sdo::Client sdo_;
+  DriveConfiguration plan_{};  // of the drive being configured
   int config_drive_ = 0, config_step_ = -1;
 };
 

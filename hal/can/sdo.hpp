@@ -16,13 +16,23 @@ inline constexpr std::uint32_t kRequestBase = 0x600;   // client → server, + n
 inline constexpr std::uint32_t kResponseBase = 0x580;  // server → client, + node id
 inline constexpr std::size_t kMaxData = 64;            // largest object this client moves
 
-// Abort codes used here (CiA 301 table 22).
+// Abort codes used here (CiA 301; every code with its name: sdo_abort.hpp).
 namespace abort_code {
 inline constexpr std::uint32_t toggle_bit = 0x05030000;
 inline constexpr std::uint32_t timeout = 0x05040000;
 inline constexpr std::uint32_t bad_command = 0x05040001;
+inline constexpr std::uint32_t unsupported_access = 0x06010000;
+inline constexpr std::uint32_t write_only = 0x06010001;
+inline constexpr std::uint32_t read_only = 0x06010002;
 inline constexpr std::uint32_t no_object = 0x06020000;
+inline constexpr std::uint32_t not_mappable = 0x06040041;
+inline constexpr std::uint32_t pdo_too_long = 0x06040042;
 inline constexpr std::uint32_t length_mismatch = 0x06070010;
+inline constexpr std::uint32_t length_too_high = 0x06070012;
+inline constexpr std::uint32_t length_too_low = 0x06070013;
+inline constexpr std::uint32_t no_subindex = 0x06090011;
+inline constexpr std::uint32_t invalid_value = 0x06090030;
+inline constexpr std::uint32_t value_too_high = 0x06090031;
 inline constexpr std::uint32_t general = 0x08000000;
 }  // namespace abort_code
 

@@ -136,7 +136,7 @@ TEST(Cia402Master, LateSdoAnswersAreWaitedForAndTooLateOnesFail) {
   late.run_until([&] { return late.master->state() == MasterState::failed; }, 2000);
   EXPECT_EQ(late.master->fault().fault, MasterFault::sdo_failed);
   EXPECT_EQ(late.master->fault().code, sdo::abort_code::timeout);
-  EXPECT_EQ(late.master->fault().index, 0x6060);
+  EXPECT_EQ(late.master->fault().index, 0x1000);  // the first step: the device type
 }
 
 TEST(Cia402Master, MissedSyncsShowAsStaleFeedbackNotAFault) {

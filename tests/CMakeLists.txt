@@ -42,7 +42,7 @@ cograsp_test(sim_test
 cograsp_test(hal_test
   SOURCES unit/hal/bus_time_test.cpp unit/hal/cia402_test.cpp unit/hal/sdo_test.cpp unit/hal/pdo_test.cpp
           unit/hal/cia402_master_test.cpp unit/hal/can_ft_sensor_test.cpp unit/hal/cia301_wire_test.cpp
-          unit/hal/strict_drive_test.cpp
+          unit/hal/strict_drive_test.cpp unit/hal/eds_test.cpp
   LIBS cograsp_can_budget cograsp_can_sim LABELS unit)
 cograsp_test(robot_test
   SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp

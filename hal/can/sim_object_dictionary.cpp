@@ -28,7 +28,7 @@ std::uint32_t load_le(const std::uint8_t* d, std::size_t size) {
 
 void add_pdo(std::vector<ObjectEntry>& e, std::uint16_t comm, std::uint32_t cob_id, bool tpdo,
              const std::vector<std::uint32_t>& mapping, const std::string& what) {
-  e.push_back({comm, 0, T::u8, A::constant, false, tpdo ? 5u : 2u, what + " communication parameter", ""});
+  e.push_back({comm, 0, T::u8, A::constant, false, tpdo ? 5u : 2u, "Highest sub-index supported", ""});
   e.push_back({comm, 1, T::u32, A::rw, false, cob_id, "COB-ID used by " + what, ""});
   e.push_back({comm, 2, T::u8, A::rw, false, 255, "Transmission type", ""});
   if (tpdo) {
@@ -37,7 +37,7 @@ void add_pdo(std::vector<ObjectEntry>& e, std::uint16_t comm, std::uint32_t cob_
   }
   const std::uint16_t map = static_cast<std::uint16_t>(comm + 0x200);
   e.push_back(
-      {map, 0, T::u8, A::rw, false, static_cast<std::uint32_t>(mapping.size()), what + " mapping parameter", ""});
+      {map, 0, T::u8, A::rw, false, static_cast<std::uint32_t>(mapping.size()), "Number of mapped objects", ""});
   for (std::uint8_t k = 1; k <= 8; ++k)
     e.push_back({map, k, T::u32, A::rw, false, k <= mapping.size() ? mapping[k - 1] : 0u,
                  "Mapped object " + std::to_string(k), ""});
@@ -52,10 +52,10 @@ std::vector<ObjectEntry> shipped_objects(const ObjectDictionaryIdentity& id) {
       {0x1006, 0, T::u32, A::rw, false, 0, "Communication cycle period", ""},
       {0x1008, 0, T::visible_string, A::constant, false, 0, "Manufacturer device name",
        "cograsp simulated CiA 402 drive"},
-      {0x1016, 0, T::u8, A::constant, false, 1, "Consumer heartbeat time", ""},
+      {0x1016, 0, T::u8, A::constant, false, 1, "Highest sub-index supported", ""},
       {0x1016, 1, T::u32, A::rw, false, 0, "Consumer heartbeat time 1", ""},
       {0x1017, 0, T::u16, A::rw, false, 0, "Producer heartbeat time", ""},
-      {0x1018, 0, T::u8, A::constant, false, 4, "Identity object", ""},
+      {0x1018, 0, T::u8, A::constant, false, 4, "Highest sub-index supported", ""},
       {0x1018, 1, T::u32, A::ro, false, id.vendor, "Vendor-ID", ""},
       {0x1018, 2, T::u32, A::ro, false, id.product, "Product code", ""},
       {0x1018, 3, T::u32, A::ro, false, id.revision, "Revision number", ""},
@@ -77,10 +77,10 @@ std::vector<ObjectEntry> shipped_objects(const ObjectDictionaryIdentity& id) {
       {0x6072, 0, T::u16, A::rw, false, 1000, "Max torque", ""},
       {0x6076, 0, T::u32, A::ro, false, id.rated_torque_mNm, "Motor rated torque", ""},
       {0x6077, 0, T::i16, A::ro, true, 0, "Torque actual value", ""},
-      {0x608F, 0, T::u8, A::constant, false, 2, "Position encoder resolution", ""},
+      {0x608F, 0, T::u8, A::constant, false, 2, "Highest sub-index supported", ""},
       {0x608F, 1, T::u32, A::ro, false, id.counts_per_rev, "Encoder increments", ""},
       {0x608F, 2, T::u32, A::ro, false, 1, "Motor revolutions", ""},
-      {0x60C2, 0, T::u8, A::constant, false, 2, "Interpolation time period", ""},
+      {0x60C2, 0, T::u8, A::constant, false, 2, "Highest sub-index supported", ""},
       {0x60C2, 1, T::u8, A::rw, false, 1, "Interpolation time period value", ""},
       {0x60C2, 2, T::i8, A::rw, false, 0xFD, "Interpolation time index", ""},
       {0x6502, 0, T::u32, A::ro, false, 0x00000200, "Supported drive modes", ""},  // bit 9: cyclic sync. torque

@@ -71,6 +71,7 @@ class SimObjectDictionary final : public sdo::ObjectDictionary {
   std::uint16_t apply_rpdo(int n, const Frame& f);
 
   const std::vector<ObjectEntry>& entries() const { return entries_; }
+  const std::vector<ObjectEntry>& shipped() const { return defaults_; }  // as the device left the factory
 
  private:
   ObjectEntry* find(std::uint16_t index, std::uint8_t sub);

@@ -53,5 +53,6 @@ void add_sil_command(CLI::App& app, Commands& commands);
 void add_replay_command(CLI::App& app, Commands& commands);
 void add_bus_budget_command(CLI::App& app, Commands& commands);
 void add_can_sim_command(CLI::App& app, Commands& commands);
+void add_bus_command(CLI::App& app, Commands& commands);
 
 }  // namespace cograsp::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cograsp::cli::add_replay_command(app, commands);
   cograsp::cli::add_bus_budget_command(app, commands);
   cograsp::cli::add_can_sim_command(app, commands);
+  cograsp::cli::add_bus_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

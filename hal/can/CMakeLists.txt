@@ -8,6 +8,6 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_library(cograsp_can_budget STATIC bus_budget.cpp)
   target_link_libraries(cograsp_can_budget PUBLIC cograsp_firmware_headers PRIVATE cograsp_warnings)
   # The simulated devices and the SocketCAN bus (Linux hosts: cograsp can-sim, the tests).
-  add_library(cograsp_can_sim STATIC eds.cpp sim_object_dictionary.cpp sim_drive_node.cpp sim_ft_node.cpp socketcan_bus.cpp)
+  add_library(cograsp_can_sim STATIC eds.cpp candump_log.cpp sim_object_dictionary.cpp sim_drive_node.cpp sim_ft_node.cpp socketcan_bus.cpp)
   target_link_libraries(cograsp_can_sim PUBLIC cograsp_can_protocol PRIVATE cograsp_warnings)
 endif()

@@ -358,3 +358,51 @@ cograsp_cli_test(bad_map_key_in_drive_file EXIT 2 OUTPUT "map_key.drives.yaml:[0
 add_test(NAME cli.bad_sil_corrupt_table
          COMMAND sh -c "rm -rf '${out}_corrupt' && cp -r '${CMAKE_CURRENT_BINARY_DIR}/plan_moderate' '${out}_corrupt' && printf 'X' | dd of='${out}_corrupt/table.bin' bs=1 seek=100 conv=notrunc 2>/dev/null && '${CMAKE_COMMAND}' -DPROGRAM=$<TARGET_FILE:cograsp> '-DARGS=sil|${moderate}|--plan|${out}_corrupt|--out|${out}_corrupt_sil|--no-plots' -DEXPECT_EXIT=2 '-DEXPECT_OUTPUT=table.bin: the controller refuses the table: CRC-32 mismatch' -P '${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake'")
 set_tests_properties(cli.bad_sil_corrupt_table PROPERTIES LABELS integration FIXTURES_REQUIRED "plan_moderate;table_moderate")
+
+# cograsp bus check / bus up: the bus file and the EDS files it names, checked before anything is
+# sent. The faulty EDS files are the shipped one with one thing changed, written at configure time.
+set(bus_work ${CMAKE_CURRENT_BINARY_DIR}/bus_files)
+file(READ ${bus}/cograsp_sim_drive.eds shipped_eds)
+string(REPLACE "[6072]\nParameterName=Max torque\nObjectType=0x7\nDataType=0x0006\nAccessType=rw"
+               "[6072]\nParameterName=Max torque\nObjectType=0x7\nDataType=0x0006\nAccessType=ro" ro_eds "${shipped_eds}")
+file(WRITE ${bus_work}/read_only_max_torque.eds "${ro_eds}")
+string(REPLACE "[6072]\nParameterName=Max torque\nObjectType=0x7\nDataType=0x0006"
+               "[6072]\nParameterName=Max torque\nObjectType=0x7\nDataType=0x0007" wide_eds "${shipped_eds}")
+file(WRITE ${bus_work}/wide_max_torque.eds "${wide_eds}")
+string(REPLACE "[6502]\nParameterName=Supported drive modes\nObjectType=0x7"
+               "[6502]\nParameterName=Supported drive modes\nObjectType" broken_eds "${shipped_eds}")
+file(WRITE ${bus_work}/broken.eds "${broken_eds}")
+foreach(eds read_only_max_torque wide_max_torque broken)
+  file(WRITE ${bus_work}/${eds}.yml "master: {sync_period: 4000}\ndefaults: {dcf: ${eds}.eds}\nnodes:\n  joint_1: {node_id: 1}\n")
+endforeach()
+file(WRITE ${bus_work}/twice.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\ndefaults: {dcf: cograsp_sim_drive.eds}\nnodes:\n"
+     "  joint_1: {node_id: 1}\n  joint_2: {node_id: 1}\n")
+file(WRITE ${bus_work}/no_such_object.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\ndefaults: {dcf: cograsp_sim_drive.eds}\nnodes:\n"
+     "  joint_1: {node_id: 1, sdo: [{index: 0x2100, sub_index: 1, value: 5}]}\n")
+file(WRITE ${bus_work}/odd_cycle.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 333}\ndefaults: {dcf: cograsp_sim_drive.eds}\nnodes:\n"
+     "  joint_1: {node_id: 1}\n")
+file(WRITE ${bus_work}/unknown_key.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\nnodes:\n  joint_1: {node_id: 1, dcf: cograsp_sim_drive.eds, polarity: -1}\n")
+cograsp_cli_test(bus_check_example EXIT 0 OUTPUT "6 drive\\(s\\), 1 F/T sensor\\(s\\); every configuration step is in its EDS"
+                 ARGS bus check ${bus}/sim_bus.yml)
+cograsp_cli_test(bus_check_read_only EXIT 2
+                 OUTPUT "read_only_max_torque.yml:4: node joint_1 \\(id 1\\): the configuration writes 0x6072:0x00, which is ro in .*read_only_max_torque.eds:615"
+                 ARGS bus check ${bus_work}/read_only_max_torque.yml)
+cograsp_cli_test(bus_check_wrong_size EXIT 2
+                 OUTPUT "the configuration writes 2 bytes to 0x6072:0x00, which has 4 in .*wide_max_torque.eds:615"
+                 ARGS bus check ${bus_work}/wide_max_torque.yml)
+cograsp_cli_test(bus_check_broken_eds EXIT 2 OUTPUT "broken.eds:[0-9]+: expected \\[section\\], key=value or a ;comment, got 'ObjectType'"
+                 ARGS bus check ${bus_work}/broken.yml)
+cograsp_cli_test(bus_check_node_twice EXIT 2 OUTPUT "twice.yml:6: nodes.joint_2.node_id: node id 1 is given twice"
+                 ARGS bus check ${bus_work}/twice.yml)
+cograsp_cli_test(bus_check_no_such_object EXIT 2 OUTPUT "no_such_object.yml:5: nodes.joint_1.sdo\\[0\\]: 0x2100:0x01 is not in .*cograsp_sim_drive.eds"
+                 ARGS bus check ${bus_work}/no_such_object.yml)
+cograsp_cli_test(bus_check_odd_cycle EXIT 2 OUTPUT "odd_cycle.yml:2: master.sync_period: has no interpolation time period"
+                 ARGS bus check ${bus_work}/odd_cycle.yml)
+cograsp_cli_test(bus_check_unknown_key EXIT 2 OUTPUT "unknown_key.yml:4: .*polarity"
+                 ARGS bus check ${bus_work}/unknown_key.yml)
+cograsp_cli_test(bus_up_no_interface EXIT 2 OUTPUT "--interface nosuchcan0"
+                 ARGS bus up ${bus}/sim_bus.yml --interface nosuchcan0)

@@ -55,7 +55,8 @@ BusNode read_drive(const YamlNode& n, const YamlNode* defaults, const std::strin
     if (defaults && defaults->has(key)) return (*defaults)[key];
     return std::nullopt;
   };
-  n.expect_keys({"node_id", "dcf", "max_torque_permille", "quick_stop_option", "sdo"});
+  n.expect_keys({"node_id", "dcf", "max_torque_permille", "quick_stop_option", "polarity", "counts_per_rev",
+                 "rated_torque_mNm", "sdo"});
   d.setup.node = static_cast<std::uint8_t>(unsigned_value(n["node_id"], 127));
   if (d.setup.node == 0) throw n["node_id"].error("a node id is 1 to 127");
   const std::optional<YamlNode> dcf = pick("dcf");
@@ -67,6 +68,19 @@ BusNode read_drive(const YamlNode& n, const YamlNode* defaults, const std::strin
   if (const auto q = pick("quick_stop_option")) {
     const std::uint32_t v = unsigned_value(*q, 8);
     d.setup.quick_stop_option = static_cast<std::int16_t>(v);
+  }
+  if (const auto pol = pick("polarity")) {
+    const std::string v = pol->as_string();
+    if (v != "1" && v != "-1") throw pol->error("must be 1 or -1, got '" + v + "'");
+    d.setup.polarity = static_cast<std::int8_t>(v == "1" ? 1 : -1);
+  }
+  if (const auto c = pick("counts_per_rev")) {
+    d.setup.counts_per_rev = unsigned_value(*c, 0x7FFFFFFF);
+    if (d.setup.counts_per_rev == 0) throw c->error("must be > 0 (or left out: the drive's 0x608F:1)");
+  }
+  if (const auto r = pick("rated_torque_mNm")) {
+    d.setup.rated_torque_mNm = unsigned_value(*r, 0x7FFFFFFF);
+    if (d.setup.rated_torque_mNm == 0) throw r->error("must be > 0 (or left out: the drive's 0x6076)");
   }
   if (const auto sdo = pick("sdo")) {
     const YamlNode list = *sdo;
@@ -106,7 +120,9 @@ BusDescription read_bus_description(const std::string& file) {
   read_master(root["master"], bus);
   std::optional<YamlNode> defaults;
   if (root.has("defaults")) defaults = root["defaults"];
-  if (defaults) defaults->expect_keys({"dcf", "max_torque_permille", "quick_stop_option", "sdo"});
+  if (defaults)
+    defaults->expect_keys(
+        {"dcf", "max_torque_permille", "quick_stop_option", "polarity", "counts_per_rev", "rated_torque_mNm", "sdo"});
   bool used[128] = {};
   const auto claim = [&](const YamlNode& at, std::uint8_t node) {
     if (node == bus.master_node) throw at.error("node id " + std::to_string(node) + " is the master's");

@@ -1,5 +1,6 @@
 // The bus file of `cograsp bus up` (YAML, in the spirit of ros2_canopen's bus.yml): the master's
-// cycle and bus, and per node its id, its EDS or DCF, extra SDO writes and its torque settings; read,
+// cycle and bus, and per node its id, its EDS or DCF, extra SDO writes, its torque settings,
+// polarity and scaling (increments per turn, rated torque, when the drive does not say); read,
 // and every node's configuration (the master's own steps, hal/can/drive_configuration.hpp) checked
 // against its EDS before anything is sent. Errors name the file and line (a missing object: the
 // node, index, sub-index and EDS; a wrong access type or size: the EDS file and line as well).

@@ -18,7 +18,7 @@ defaults:
 nodes:
   joint_1: {node_id: 1}
   joint_2: {node_id: 2}
-  joint_3: {node_id: 3}
+  joint_3: {node_id: 3, polarity: -1}  # mounted the other way round
   joint_4: {node_id: 4}
   joint_5: {node_id: 5, sdo: [{index: 0x6072, sub_index: 0, value: 800}]}
   joint_6: {node_id: 6}

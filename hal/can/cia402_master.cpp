@@ -160,8 +160,12 @@ void Cia402Master::next_configuration_step() {
   if (count_ == 0 || ++config_step_ == plan_.count) {
     if (count_ > 0 && config_step_ > 0) {
       DriveSlot& d = drives_[config_drive_];
+      if (d.setup.rated_torque_mNm) d.rated_mNm = d.setup.rated_torque_mNm;
+      if (d.setup.counts_per_rev) d.counts_per_rev = d.setup.counts_per_rev;
       if (d.rated_mNm == 0 || d.counts_per_rev == 0) return latch(MasterFault::bad_drive_value, d.node);
       d.scale = make_drive_scale(d.counts_per_rev, d.rated_mNm);
+      if (d.setup.polarity < 0)  // the other way round, at no cost in the cycle: negative factors
+        d.scale.counts_to_angle = -d.scale.counts_to_angle, d.scale.torque_to_permille = -d.scale.torque_to_permille;
       ++config_drive_;
     }
     config_step_ = 0;

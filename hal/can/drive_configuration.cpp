@@ -66,8 +66,8 @@ DriveConfiguration drive_configuration(std::uint8_t node, std::uint32_t cycle_us
     const SdoStep& e = setup.extra[k];
     s.write(e.index, e.subindex, e.size, e.value);
   }
-  s.read(0x6076, 0);
-  s.read(0x608F, 1);
+  if (setup.rated_torque_mNm == 0) s.read(0x6076, 0);
+  if (setup.counts_per_rev == 0) s.read(0x608F, 1);
   s.read(0x603F, 0);
   s.read(0x6061, 0);
   return c;

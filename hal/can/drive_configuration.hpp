@@ -9,7 +9,8 @@
 //                the entries, the count, and only then the COB-ID valid again (CiA 301: a mapping is
 //                written while its PDO is invalid); CAN FD leaves TPDO2 invalid
 //   the node's own writes (from its bus YAML entry)
-//   readings     rated torque 0x6076, encoder increments 0x608F:1, error code 0x603F, mode 0x6061
+//   readings     rated torque 0x6076 and encoder increments 0x608F:1 (unless the bus file gives
+//                them), error code 0x603F, mode 0x6061
 // Fixed capacity, no heap: it runs on the controller.
 #pragma once
 
@@ -25,12 +26,15 @@ struct SdoStep {
   std::uint32_t value = 0;
 };
 
-// What a node's configuration may add to the standard steps (bus YAML `sdo:` entries).
+// What a node's bus file entry adds to the standard steps and the drive's own figures.
 struct NodeSetup {
   static constexpr int kMaxExtraWrites = 16;
   std::uint8_t node = 0;
   std::uint16_t max_torque_permille = 1000;  // 0x6072
   std::int16_t quick_stop_option = 2;        // 0x605A: quick-stop ramp, then switch on disabled
+  std::int8_t polarity = 1;                  // -1: position, velocity and torque counted the other way
+  std::uint32_t counts_per_rev = 0;          // increments per motor turn; 0: the drive's 0x608F:1
+  std::uint32_t rated_torque_mNm = 0;        // 0: the drive's 0x6076
   SdoStep extra[kMaxExtraWrites] = {};
   int extra_count = 0;
 };

@@ -385,7 +385,9 @@ file(WRITE ${bus_work}/odd_cycle.yml
      "options: {dcf_path: ${bus}}\nmaster: {sync_period: 333}\ndefaults: {dcf: cograsp_sim_drive.eds}\nnodes:\n"
      "  joint_1: {node_id: 1}\n")
 file(WRITE ${bus_work}/unknown_key.yml
-     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\nnodes:\n  joint_1: {node_id: 1, dcf: cograsp_sim_drive.eds, polarity: -1}\n")
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\nnodes:\n  joint_1: {node_id: 1, dcf: cograsp_sim_drive.eds, gear: 2}\n")
+file(WRITE ${bus_work}/bad_polarity.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\ndefaults: {dcf: cograsp_sim_drive.eds, polarity: 2}\nnodes:\n  joint_1: {node_id: 1}\n")
 cograsp_cli_test(bus_check_example EXIT 0 OUTPUT "6 drive\\(s\\), 1 F/T sensor\\(s\\); every configuration step is in its EDS"
                  ARGS bus check ${bus}/sim_bus.yml)
 cograsp_cli_test(bus_check_read_only EXIT 2
@@ -402,7 +404,9 @@ cograsp_cli_test(bus_check_no_such_object EXIT 2 OUTPUT "no_such_object.yml:5: n
                  ARGS bus check ${bus_work}/no_such_object.yml)
 cograsp_cli_test(bus_check_odd_cycle EXIT 2 OUTPUT "odd_cycle.yml:2: master.sync_period: has no interpolation time period"
                  ARGS bus check ${bus_work}/odd_cycle.yml)
-cograsp_cli_test(bus_check_unknown_key EXIT 2 OUTPUT "unknown_key.yml:4: .*polarity"
+cograsp_cli_test(bus_check_unknown_key EXIT 2 OUTPUT "unknown_key.yml:4: .*gear"
                  ARGS bus check ${bus_work}/unknown_key.yml)
+cograsp_cli_test(bus_check_bad_polarity EXIT 2 OUTPUT "bad_polarity.yml:3: defaults.polarity: must be 1 or -1, got '2'"
+                 ARGS bus check ${bus_work}/bad_polarity.yml)
 cograsp_cli_test(bus_up_no_interface EXIT 2 OUTPUT "--interface nosuchcan0"
                  ARGS bus up ${bus}/sim_bus.yml --interface nosuchcan0)

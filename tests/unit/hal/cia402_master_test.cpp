@@ -28,7 +28,9 @@ MasterConfig test_config(bool fd = false) {
 }
 
 struct Rig {
-  explicit Rig(std::vector<SimDriveParams> params, MasterConfig config = test_config()) : cfg(config) {
+  explicit Rig(std::vector<SimDriveParams> params, MasterConfig config = test_config(),
+               const std::vector<NodeSetup>& setups = {})
+      : cfg(config) {
     master_port = &bus.attach();
     for (auto& p : params) {
       p.fd = config.fd;
@@ -36,7 +38,8 @@ struct Rig {
       node_ports.push_back(&bus.attach());
       ids.push_back(p.node);
     }
-    master = std::make_unique<Cia402Master>(*master_port, cfg, ids.data(), static_cast<int>(ids.size()));
+    master = std::make_unique<Cia402Master>(*master_port, cfg, ids.data(), static_cast<int>(ids.size()),
+                                            setups.empty() ? nullptr : setups.data());
   }
   // One controller cycle: the master reads, the commands are set, the master sends, the nodes react.
   void cycle() {
@@ -102,6 +105,28 @@ TEST(Cia402Master, BootsConfiguresEnablesAndCommandsTorque) {
     }
     EXPECT_EQ(r.master->fault().fault, MasterFault::none);
   }
+}
+
+TEST(Cia402Master, PolarityAndScalingFromTheBusFile) {
+  NodeSetup turned, plain;
+  turned.node = 1, turned.polarity = -1, turned.rated_torque_mNm = 1000;  // the drive says 2000
+  plain.node = 2;
+  Rig r({drive(1), drive(2)}, test_config(), {turned, plain});
+  ASSERT_GE(r.run_until([&] { return operational(r); }, 500), 0) << describe(r.master->fault().fault);
+  EXPECT_EQ(r.master->rated_torque_mNm(0), 1000u);
+  EXPECT_EQ(r.master->rated_torque_mNm(1), 2000u);
+  for (int i = 0; i < 2; ++i) r.commands[i] = {true, false, num::to_fixed_as<FixedFormats::MotorTorque>(0.5)};
+  for (int n = 0; n < 100; ++n) r.cycle();
+  // 0.5 N m of a rated 1 N m is 500 per mille, which the drive turns into 1 N m of its 2, the other way.
+  EXPECT_NEAR(r.nodes[0]->applied_torque_N_m(), -1.0, 1e-12);
+  EXPECT_NEAR(r.nodes[1]->applied_torque_N_m(), 0.5, 1e-12);
+  // The feedback of the turned drive is counted the other way: it moves forward as commanded.
+  const double step = 2 * M_PI / (1 << 17);
+  const double travel = r.nodes[0]->motor_velocity_rad_s() * r.cfg.cycle_us * 1e-6;
+  EXPECT_LT(r.nodes[0]->motor_angle_rad(), 0);
+  EXPECT_NEAR(-r.nodes[0]->motor_angle_rad() - num::to_double(r.master->feedback(0).position), -2 * travel,
+              0.01 * std::abs(travel) + step);
+  EXPECT_GT(num::to_double(r.master->feedback(0).velocity), 0);
 }
 
 TEST(Cia402Master, QuickStopAndDisable) {

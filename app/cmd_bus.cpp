@@ -125,8 +125,8 @@ int bus_up(const UpOptions& o) {
   }
   if (master.state() == hal::can::MasterState::operational) {
     print_nodes(master, bus);
-    const long hold = static_cast<long>(o.duration / cycle_s);
-    bool all_enabled = false;
+    const long hold = static_cast<long>(o.duration / cycle_s), patience = static_cast<long>(o.timeout / cycle_s);
+    bool all_enabled = false, ever_enabled = false;
     for (long k = 0; o.enable && !interrupted && (o.duration <= 0 || k < hold); ++k) {
       cycle(true, false);
       if (master.fault().fault != hal::can::MasterFault::none) break;
@@ -134,7 +134,20 @@ int bus_up(const UpOptions& o) {
       for (std::size_t i = 0; i < ids.size(); ++i)
         enabled = enabled && master.feedback(static_cast<int>(i)).status == hal::DriveStatus::enabled;
       if (enabled && !all_enabled) std::printf("bus: every drive in operation enabled, zero torque; holding\n");
-      all_enabled = enabled;
+      all_enabled = enabled, ever_enabled = ever_enabled || enabled;
+      if (!ever_enabled && k >= patience) {  // a drive that will not enable is a failed bring-up
+        for (std::size_t i = 0; i < ids.size(); ++i)
+          if (master.feedback(static_cast<int>(i)).status != hal::DriveStatus::enabled)
+            std::fprintf(stderr, "cograsp bus up: %s (node %d) is not in operation enabled after %.6g s (--timeout)\n",
+                         bus.drives[i].name.c_str(), bus.drives[i].setup.node, o.timeout);
+        code = 1;
+        break;
+      }
+    }
+    if (o.enable && !interrupted && !ever_enabled && code == 0 && master.fault().fault == hal::can::MasterFault::none) {
+      std::fprintf(stderr, "cograsp bus up: the drives did not all reach operation enabled in %.6g s (--duration)\n",
+                   o.duration);
+      code = 1;
     }
   }
   if (master.fault().fault != hal::can::MasterFault::none) {

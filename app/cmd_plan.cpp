@@ -36,10 +36,15 @@ void add_plan_command(CLI::App& app, Commands& commands) {
       ->check(positive());
   cmd->add_flag("!--no-refine", o->plan.refine, "Keep DP3's own profile (no refinement after it)");
   cmd->add_flag("!--no-plots", o->plots, "Skip the PNG plots");
+  cmd->add_option_function<std::string>(
+         "--export", [o](const std::string&) { o->plan.export_joint_trajectory = true; },
+         "Also write trajectory.json: joint_trajectory, one ROS trajectory_msgs/JointTrajectory per robot")
+      ->check(CLI::IsMember({"joint_trajectory"}));
   cmd->callback([&commands, o] {
     commands.action = [o] {
       o->plan.progress = [](const std::string& m) { std::cerr << "plan: " << m << '\n'; };
-      require_output_directory(o->out, {"plan.json", "trajectory.csv", "plan.png", "speed.png"}, {o->scenario});
+      require_output_directory(o->out, {"plan.json", "trajectory.csv", "trajectory.json", "plan.png", "speed.png"},
+                               {o->scenario});
       auto task = planner::load_plan_task(o->scenario);
       try {
         const planner::PlanResult r = planner::make_plan(*task, o->plan);

@@ -122,7 +122,7 @@ planner::PlanOptions options(py::object grid, bool refine, int threads, double j
 }
 
 // Writes the plan directory as `cograsp plan` does; a scenario from memory goes beside it.
-nlohmann::json write(Plan& p, const std::filesystem::path& dir) {
+nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_joint_trajectory = false) {
   std::string scenario_file;
   std::filesystem::create_directories(dir);
   if (p.scenario->file.empty()) {
@@ -131,7 +131,9 @@ nlohmann::json write(Plan& p, const std::filesystem::path& dir) {
   }
   const std::lock_guard<std::mutex> lock(*p.scenario->task_mutex);
   p.scenario->task->restart();
-  return planner::write_plan(dir.string(), *p.scenario->task, p.result, p.options, scenario_file);
+  planner::PlanOptions o = p.options;
+  o.export_joint_trajectory = export_joint_trajectory;
+  return planner::write_plan(dir.string(), *p.scenario->task, p.result, o, scenario_file);
 }
 
 }  // namespace
@@ -290,8 +292,11 @@ void bind_plan_class(py::module_& m) {
         "The plan at time(s) t [s] in [0, duration]: a dict of t, s, sd, sdd, sddd, q, qd, qdd, qddd, tau, "
         "power, f_N, f_T (arrays over t, or single values for a scalar t).")
       .def(
-          "_write_files", [](P& p, const std::filesystem::path& dir) { return to_python(write(p, dir)); },
-          py::arg("dir"))
+          "_write_files",
+          [](P& p, const std::filesystem::path& dir, bool export_joint_trajectory) {
+            return to_python(write(p, dir, export_joint_trajectory));
+          },
+          py::arg("dir"), py::arg("export_joint_trajectory") = false)
       .def("verify", &verify,
            "`cograsp verify` on this plan: every limit re-checked from the written trajectory, independently "
            "of the planner. A dict: passed, worst, uses (constraint, worst, at_t), report.")

@@ -11,6 +11,7 @@
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
+#include "planner_host/planner/joint_trajectory_export.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/smoothness.hpp"
 
@@ -142,7 +143,7 @@ struct Closeness {
 // trajectory.csv: one row per controller sample, the joints' motion and torques, the power and the
 // contact forces; written atomically.
 Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem& p,
-                           const std::vector<ProfileSample>& samples) {
+                           const std::vector<ProfileSample>& samples, bool export_joint_trajectory) {
   Closeness close;
   const TrajectoryTable table = sample_trajectory(task, samples, [&](const Sample& c, const ProfileSample& x) {
     if (x.z <= 0) return;
@@ -152,6 +153,9 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
     close.above_90 += (w >= 0.9);
   });
   io::write_file_atomically(dir + "/trajectory.csv", trajectory_csv(table));
+  if (export_joint_trajectory)
+    io::write_file_atomically(dir + "/trajectory.json",
+                              io::finite_dump(joint_trajectories(task, table), dir + "/trajectory.json"));
   return close;
 }
 
@@ -189,7 +193,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
     throw io::input_error(task.scenario_file(), 0, "", m);
   }
   const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
-  const Closeness close = write_trajectory(dir, task, p, samples);
+  const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory);
   nlohmann::json plan;
   plan["scenario"] = task.name();
   plan["scenario_file"] =

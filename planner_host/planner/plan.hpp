@@ -39,6 +39,7 @@ struct PlanOptions {
   double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
   bool refine = true;          // the refinement after DP3 (refine.hpp)
   double time_limit_s = 3600;  // wall clock for DP3 and the refinement: beyond it io::InputError names --time-limit
+  bool export_joint_trajectory = false;  // write_plan also writes trajectory.json (joint_trajectory_export.hpp)
   std::function<void(const std::string&)> progress;
 };
 
@@ -48,7 +49,8 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 // limit at its checkpoints and which limit that is (plan.json's "segments").
 nlohmann::json plan_segments(const Problem& problem, const SpeedProfile& profile);
 
-// plan.json and trajectory.csv into dir (created if missing); returns plan.json's content.
+// plan.json and trajectory.csv (and trajectory.json when asked) into dir (created if missing);
+// returns plan.json's content.
 // `scenario_file` is where the tools that read the plan find its scenario (default: the task's).
 nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& result, const PlanOptions& options,
                           const std::string& scenario_file = {});

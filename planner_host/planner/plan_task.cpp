@@ -16,6 +16,7 @@ class GraspTask : public PlanTask {
   const std::string& name() const override { return scenario_.name; }
   const scenario::PlannerSettings& settings() const override { return scenario_.planner; }
   int robots() const override { return 2; }
+  const scenario::RobotSetup& robot(int r) const override { return scenario_.robots[r]; }
   bool has_contacts() const override { return true; }
   Problem problem(int N_s, int N_ch) const override { return build_task_problem(model_, N_s, N_ch); }
   PathState at(double s) override {
@@ -46,6 +47,7 @@ class JointTask : public PlanTask {
   const std::string& name() const override { return scenario_.name; }
   const scenario::PlannerSettings& settings() const override { return scenario_.planner; }
   int robots() const override { return 1; }
+  const scenario::RobotSetup& robot(int) const override { return scenario_.robot; }
   bool has_contacts() const override { return false; }
   Problem problem(int N_s, int N_ch) const override { return build_joint_problem(scenario_, path_, N_s, N_ch); }
   PathState at(double s) override { return state_at(s); }

@@ -25,6 +25,7 @@ class PlanTask {
   virtual const std::string& name() const = 0;
   virtual const scenario::PlannerSettings& settings() const = 0;
   virtual int robots() const = 0;
+  virtual const scenario::RobotSetup& robot(int r) const = 0;  // its name, URDF chain and limits
   virtual bool has_contacts() const = 0;
   virtual Problem problem(int N_s, int N_ch) const = 0;
   // Non-const: the inverse kinematics continues from the previous call (call with increasing s).

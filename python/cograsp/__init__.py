@@ -45,11 +45,12 @@ def _plot(script, directory):
     return done.returncode == 0
 
 
-def _write(self, dir, plots=True):
+def _write(self, dir, plots=True, export_joint_trajectory=False):
     """Writes the plan directory as ``cograsp plan`` does: plan.json, trajectory.csv (the same bytes as the
-    CLI's), plan.png and speed.png unless plots is False; a scenario from a dict goes beside them as
-    scenario.yaml. Returns plan.json's content."""
-    content = self._write_files(dir)
+    CLI's), plan.png and speed.png unless plots is False, and with export_joint_trajectory trajectory.json
+    (one ROS trajectory_msgs/JointTrajectory per robot, as ``--export joint_trajectory``); a scenario from
+    a dict goes beside them as scenario.yaml. Returns plan.json's content."""
+    content = self._write_files(dir, export_joint_trajectory)
     if plots and not _plot("plot_plan.py", dir):
         print("cograsp: warning: plots not written (python3-matplotlib?)", file=_sys.stderr)
     return content

@@ -139,7 +139,7 @@ class Plan:
         """Contact tangential forces [N]."""
     def sample(self, t: ArrayLike) -> dict[str, Any]:
         """The plan at time(s) t [s] in [0, duration]: t, s, sd, sdd, sddd, q, qd, qdd, qddd, tau, power, f_N, f_T."""
-    def write(self, dir: PathLike, plots: bool = True) -> dict[str, Any]:
+    def write(self, dir: PathLike, plots: bool = True, export_joint_trajectory: bool = False) -> dict[str, Any]:
         """The plan directory as `cograsp plan` writes it; returns plan.json's content."""
     def verify(self) -> dict[str, Any]:
         """`cograsp verify` on this plan: passed, worst, uses, report."""

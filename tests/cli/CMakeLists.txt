@@ -410,3 +410,7 @@ cograsp_cli_test(bus_check_bad_polarity EXIT 2 OUTPUT "bad_polarity.yml:3: defau
                  ARGS bus check ${bus_work}/bad_polarity.yml)
 cograsp_cli_test(bus_up_no_interface EXIT 2 OUTPUT "--interface nosuchcan0"
                  ARGS bus up ${bus}/sim_bus.yml --interface nosuchcan0)
+
+cograsp_cli_test(plan_export_unknown EXIT 2 OUTPUT "--export: .*joint_trajectory"
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/export_unknown
+                      --export trajectory_msgs)

@@ -73,6 +73,11 @@ def test_a_scenario_file_planned_from_python_writes_the_cli_s_files(tmp_path):
     assert read(tmp_path / "py" / "trajectory.csv") == read(tmp_path / "cli" / "trajectory.csv")
     assert content["duration_s"] == plan_json(tmp_path / "cli")["duration_s"] == plan.duration
     assert content["scenario_file"] == os.path.abspath(example("joint_line.yaml"))
+    assert not os.path.exists(tmp_path / "py" / "trajectory.json")
+    run_cli("plan", example("joint_line.yaml"), "--out", tmp_path / "cli", "--no-plots", "--N_s", 52, "--N_z", 510,
+            "--export", "joint_trajectory")
+    plan.write(tmp_path / "py", plots=False, export_joint_trajectory=True)
+    assert read(tmp_path / "py" / "trajectory.json") == read(tmp_path / "cli" / "trajectory.json")
     # The CLI's tools take the directory Python wrote.
     assert run_cli("verify", tmp_path / "py")[0] == 0
 

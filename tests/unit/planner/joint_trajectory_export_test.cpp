@@ -1,0 +1,76 @@
+// trajectory.json (ROS trajectory_msgs/JointTrajectory, one per robot) read back against
+// trajectory.csv: the same positions, velocities, accelerations, efforts and times, for one robot
+// and for two.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "planner_host/planner/plan.hpp"
+#include "planner_host/planner/plan_dir.hpp"
+
+namespace cograsp::planner {
+namespace {
+
+void expect_round_trip(const std::string& scenario, const std::string& dir, int robots) {
+  auto task = load_plan_task(scenario);
+  PlanOptions o;
+  o.N_s = 22, o.N_z = 110, o.N_ch = 5;
+  o.export_joint_trajectory = true;
+  const PlanResult r = make_plan(*task, o);
+  write_plan(dir, *task, r, o);
+  std::ifstream in(dir + "/trajectory.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const Trajectory csv = read_trajectory(dir + "/trajectory.csv");
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(static_cast<int>(j.size()), robots);
+  for (int rb = 0; rb < robots; ++rb) {
+    const nlohmann::json& m = j[rb];
+    EXPECT_EQ(m["header"]["frame_id"], task->robot(rb).robot.base_link);
+    ASSERT_EQ(m["joint_names"].size(), 6u);
+    EXPECT_EQ(m["joint_names"][0], task->robot(rb).robot.joints[0].name);
+    ASSERT_EQ(m["points"].size(), csv.samples());
+    const std::string p = std::string("r").append(std::to_string(rb + 1)).append("_");
+    for (std::size_t i = 0; i < csv.samples(); ++i) {
+      const nlohmann::json& pt = m["points"][i];
+      const double t =
+          pt["time_from_start"]["sec"].get<double>() + pt["time_from_start"]["nanosec"].get<double>() * 1e-9;
+      EXPECT_NEAR(t, csv.rows[i][0], 1e-9);
+      ASSERT_LT(pt["time_from_start"]["nanosec"].get<long long>(), 1000000000LL);
+      for (int jn = 0; jn < 6; ++jn) {
+        const auto col = [&](const char* what) {
+          return csv.column_index(std::string(p).append(what).append(std::to_string(jn + 1)));
+        };
+        EXPECT_NEAR(pt["positions"][jn].get<double>(), csv.rows[i][col("q")], 1e-9);
+        EXPECT_NEAR(pt["velocities"][jn].get<double>(), csv.rows[i][col("qd")], 1e-9);
+        EXPECT_NEAR(pt["accelerations"][jn].get<double>(), csv.rows[i][col("qdd")], 1e-9);
+        EXPECT_NEAR(pt["effort"][jn].get<double>(), csv.rows[i][col("tau")], 1e-9);
+      }
+    }
+  }
+}
+
+TEST(JointTrajectoryExport, OneRobotRoundTripsToTheCsv) {
+  const std::string dir = testing::TempDir() + "/export_joint_line";
+  expect_round_trip(COGRASP_SOURCE_DIR "/examples/joint_line.yaml", dir, 1);
+}
+
+TEST(JointTrajectoryExport, TwoRobotsOneMessageEach) {
+  const std::string dir = testing::TempDir() + "/export_paper";
+  expect_round_trip(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml", dir, 2);
+}
+
+TEST(JointTrajectoryExport, NotWrittenUnlessAsked) {
+  const std::string dir = testing::TempDir() + "/export_none";
+  std::filesystem::remove_all(dir);
+  auto task = load_plan_task(COGRASP_SOURCE_DIR "/examples/joint_line.yaml");
+  PlanOptions o;
+  o.N_s = 22, o.N_z = 110, o.N_ch = 5;
+  write_plan(dir, *task, make_plan(*task, o), o);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/trajectory.json"));
+}
+
+}  // namespace
+}  // namespace cograsp::planner

@@ -45,8 +45,18 @@ nlohmann::json joint_check_report(const scenario::JointScenario& s) {
     const auto& jd = s.robot.robot.joints[j];
     const double span = jd.limits.upper_rad - jd.limits.lower_rad;
     ok = ok && leaves_at[j] < 0;
+    const scenario::JointLimits& lim = s.robot.limits;
+    const auto limit = [&](int kind, double value) {
+      return nlohmann::json{{"value", kind == 3 && !lim.has_torque ? nlohmann::json(nullptr) : nlohmann::json(value)},
+                            {"source", lim.source[kind][j]}};
+    };
     joints.push_back(
         {{"name", jd.name},
+         {"limits",
+          {{"velocity_rad_s", limit(0, lim.velocity_rad_s[j])},
+           {"acceleration_rad_s2", limit(1, lim.acceleration_rad_s2[j])},
+           {"jerk_rad_s3", limit(2, lim.jerk_rad_s3[j])},
+           {"torque_N_m", limit(3, lim.torque_N_m[j])}}},
          {"min_rad", lo[j]},
          {"max_rad", hi[j]},
          {"limits_rad", {jd.limits.lower_rad, jd.limits.upper_rad}},
@@ -88,6 +98,17 @@ std::string format_joint_check_report(const nlohmann::json& r) {
                   j["limits_rad"][0].get<double>(), j["limits_rad"][1].get<double>(),
                   j["range_used_percent"].get<double>(), j["leaves_its_range_at_s"].is_null() ? "" : "  LEAVES IT");
     t += line;
+    // Each limit with where it came from.
+    for (const auto& [key, unit] : {std::pair{"velocity_rad_s", "rad/s"}, std::pair{"acceleration_rad_s2", "rad/s^2"},
+                                    std::pair{"jerk_rad_s3", "rad/s^3"}, std::pair{"torque_N_m", "N m"}}) {
+      const auto& l = j["limits"][key];
+      if (l["value"].is_null())
+        std::snprintf(line, sizeof line, "      %-20s unlimited (%s)\n", key, l["source"].get<std::string>().c_str());
+      else
+        std::snprintf(line, sizeof line, "      %-20s %10.6g %-7s from %s\n", key, l["value"].get<double>(), unit,
+                      l["source"].get<std::string>().c_str());
+      t += line;
+    }
   }
   return t;
 }

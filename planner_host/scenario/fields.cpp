@@ -5,6 +5,7 @@
 
 #include "planner_host/math/so3.hpp"
 #include "planner_host/robot/load_urdf.hpp"
+#include "planner_host/scenario/joint_limits.hpp"
 
 namespace cograsp::scenario::fields {
 
@@ -85,38 +86,6 @@ std::string path_beside(const YamlNode& n, const std::string& scenario_file) {
   return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
-namespace {
-
-void read_limits(const YamlNode& n, RobotSetup& r, bool torque_required) {
-  const YamlNode lim = n["limits"];
-  lim.expect_keys({"velocity_rad_s", "velocity_deg_s", "acceleration_rad_s2", "acceleration_deg_s2", "jerk_rad_s3",
-                   "jerk_deg_s3", "torque_N_m", "torque_speed"});
-  r.limits.velocity_rad_s = read_positive6(lim, "velocity_rad_s", "velocity_deg_s");
-  r.limits.acceleration_rad_s2 = read_positive6(lim, "acceleration_rad_s2", "acceleration_deg_s2");
-  r.limits.jerk_rad_s3 = read_positive6(lim, "jerk_rad_s3", "jerk_deg_s3");
-  r.limits.has_torque = torque_required || lim.has("torque_N_m");
-  if (r.limits.has_torque) {
-    const YamlNode tn = lim["torque_N_m"];
-    r.limits.torque_N_m = read_vec6(tn);
-    for (int j = 0; j < 6; ++j)
-      if (!(r.limits.torque_N_m[j] > 0)) throw tn.at(j).error("must be > 0");
-  }
-  if (lim.has("torque_speed")) {
-    const YamlNode ts = lim["torque_speed"];
-    const std::string mode = ts.as_string();
-    if (mode != "drives" && mode != "constant") throw ts.error("expected 'drives' or 'constant', got '" + mode + "'");
-    r.limits.torque_from_drives = mode == "drives";
-    if (r.limits.torque_from_drives && r.robot.drive_file.empty())
-      throw ts.error("'drives' needs the robot's drive file (key drives), which this robot has not");
-    if (r.limits.torque_from_drives)
-      for (const auto& j : r.robot.joints)
-        if (j.drive.torque_speed.empty())
-          throw ts.error("the drive file " + r.robot.drive_file + " has no torque_speed_curve for " + j.name);
-  }
-}
-
-}  // namespace
-
 RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_required) {
   // Joint-space scenarios (torque optional) need neither a tool nor an initial configuration.
   const bool grasping = torque_required;
@@ -133,7 +102,7 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   r.base_in_world = grasping || n.has("base_pose") ? read_pose(n["base_pose"]) : Pose{math::identity(), Vec3::zero()};
   r.tool_in_flange = grasping || n.has("tool_pose") ? read_pose(n["tool_pose"]) : Pose{math::identity(), Vec3::zero()};
   if (!grasping && !n.has("initial_q_rad") && !n.has("initial_q_deg")) {
-    read_limits(n, r, torque_required);
+    read_joint_limits(n, file, r, torque_required);
     return r;
   }
   const char* qkey = pick(n, "initial_q_rad", "initial_q_deg");
@@ -146,7 +115,7 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
       throw qn.at(j).error("outside the joint range of " + r.robot.joints[j].name + " [" + std::to_string(l.lower_rad) +
                            ", " + std::to_string(l.upper_rad) + "] rad");
   }
-  read_limits(n, r, torque_required);
+  read_joint_limits(n, file, r, torque_required);
   return r;
 }
 

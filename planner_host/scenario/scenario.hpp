@@ -26,6 +26,9 @@ struct JointLimits {
   bool has_torque = true;           // joint-space scenarios may leave the torque unconstrained
   Vec6 torque_N_m{};                // at rest
   bool torque_from_drives = false;  // the drive file's torque-speed curves, scaled to torque_N_m at rest
+  // Where each limit came from (velocity, acceleration, jerk, torque; per joint): "scenario",
+  // "<joint_limits.yaml>:<line>", "URDF <file>", or "none" (an unlimited torque).
+  std::array<std::array<std::string, 6>, 4> source;
 };
 
 struct RobotSetup {

@@ -414,3 +414,18 @@ cograsp_cli_test(bus_up_no_interface EXIT 2 OUTPUT "--interface nosuchcan0"
 cograsp_cli_test(plan_export_unknown EXIT 2 OUTPUT "--export: .*joint_trajectory"
                  ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/export_unknown
                       --export trajectory_msgs)
+
+# Limits from the URDF and a MoveIt joint_limits.yaml, with their sources; a limit found nowhere is
+# refused naming the joint.
+cograsp_cli_test(check_urdf_only_sources EXIT 0
+                 OUTPUT "acceleration_rad_s2 +8 rad/s\\^2 from .*puma560.joint_limits.yaml:6.*torque_N_m +100 N m +from URDF"
+                 ARGS check ${PROJECT_SOURCE_DIR}/examples/joint_line_urdf_only.yaml)
+cograsp_cli_test(plan_urdf_only EXIT 0 OUTPUT "joint_line_urdf_only: t_e = "
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line_urdf_only.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/urdf_only
+                      --no-plots --N_s 52 --N_z 510)
+cograsp_cli_test(check_no_acceleration_limit EXIT 2
+                 OUTPUT "urdf_only_no_acceleration.yaml:10: robot.limits: no acceleration limit for joint_1: give limits.acceleration_rad_s2"
+                 ARGS check ${data}/urdf_only_no_acceleration.yaml)
+cograsp_cli_test(check_moveit_limit_missing EXIT 2
+                 OUTPUT "moveit_limits_without_max.yaml:4: joint_limits.joint_2.max_jerk: missing"
+                 ARGS check ${data}/urdf_only_bad_moveit.yaml)

@@ -63,17 +63,24 @@ nlohmann::json joint_check_report(const scenario::JointScenario& s) {
          {"range_used_percent", 100 * (hi[j] - lo[j]) / span},
          {"leaves_its_range_at_s", leaves_at[j] < 0 ? nlohmann::json(nullptr) : nlohmann::json(leaves_at[j])}});
   }
-  return {{"scenario", s.name},
-          {"file", s.file},
-          {"mode", "joint_space"},
-          {"ok", ok},
-          {"path", {{"waypoints", s.waypoints_rad.size()}, {"interpolation", s.interpolation}, {"length_rad", length}}},
-          {"robot",
-           {{"name", s.robot.name},
-            {"min_manipulability", min_manip},
-            {"min_manipulability_at_s", s_manip},
-            {"max_condition_number", max_cond},
-            {"joints", joints}}}};
+  return {
+      {"scenario", s.name},
+      {"file", s.file},
+      {"mode", "joint_space"},
+      {"ok", ok},
+      {"path",
+       {{"waypoints", s.waypoints_rad.size()},
+        {"interpolation", s.interpolation},
+        {"length_rad", length},
+        {"knots", path.knots_used()},
+        {"fit_tolerance_rad", s.fit_tolerance_rad > 0 ? nlohmann::json(s.fit_tolerance_rad) : nlohmann::json(nullptr)},
+        {"fit_deviation_rad", path.deviation_rad()}}},
+      {"robot",
+       {{"name", s.robot.name},
+        {"min_manipulability", min_manip},
+        {"min_manipulability_at_s", s_manip},
+        {"max_condition_number", max_cond},
+        {"joints", joints}}}};
 }
 
 std::string format_joint_check_report(const nlohmann::json& r) {
@@ -86,6 +93,12 @@ std::string format_joint_check_report(const nlohmann::json& r) {
                 r["path"]["waypoints"].get<std::size_t>(), r["path"]["interpolation"].get<std::string>().c_str(),
                 r["path"]["length_rad"].get<double>());
   t += line;
+  if (!r["path"]["fit_tolerance_rad"].is_null()) {
+    std::snprintf(line, sizeof line, "  fit: %zu of the %zu waypoints as knots, within %.3g rad of every one (%.3g)\n",
+                  r["path"]["knots"].get<std::size_t>(), r["path"]["waypoints"].get<std::size_t>(),
+                  r["path"]["fit_tolerance_rad"].get<double>(), r["path"]["fit_deviation_rad"].get<double>());
+    t += line;
+  }
   const auto& rb = r["robot"];
   std::snprintf(line, sizeof line, "  robot %s: min manipulability %.4f at s = %.3f, max condition number %.1f\n",
                 rb["name"].get<std::string>().c_str(), rb["min_manipulability"].get<double>(),

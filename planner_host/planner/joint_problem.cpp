@@ -1,4 +1,5 @@
 #include "planner_host/planner/joint_problem.hpp"
+#include "planner_host/planner/path_fit.hpp"
 
 #include "planner_host/planner/robot_limits.hpp"
 
@@ -11,18 +12,16 @@ namespace cograsp::planner {
 JointPath::JointPath(const scenario::JointScenario& s)
     : waypoints_(s.waypoints_rad), linear_(s.interpolation == "linear") {
   if (linear_) return;
-  std::vector<double> knots{0.0};
-  for (std::size_t k = 1; k < waypoints_.size(); ++k) {
-    double d = 0;
-    for (int j = 0; j < 6; ++j)
-      d += (waypoints_[k][j] - waypoints_[k - 1][j]) * (waypoints_[k][j] - waypoints_[k - 1][j]);
-    knots.push_back(knots.back() + std::sqrt(d));
+  std::vector<scenario::Vec6> knots = waypoints_;
+  if (s.fit_tolerance_rad > 0) {  // a dense path: the fewest waypoints whose spline stays within it
+    const PathFit fit = fit_path(waypoints_, s.fit_tolerance_rad);
+    knots.clear();
+    for (std::size_t i : fit.kept) knots.push_back(waypoints_[i]);
+    deviation_rad_ = fit.deviation_rad;
   }
-  for (double& k : knots) k /= knots.back();
-  std::vector<num::Vec3<double>> a, b;
-  for (const auto& w : waypoints_) a.push_back({w[0], w[1], w[2]}), b.push_back({w[3], w[4], w[5]});
-  first_ = std::make_unique<path::QuinticSpline>(knots, a);
-  second_ = std::make_unique<path::QuinticSpline>(knots, b);
+  knots_used_ = knots.size();
+  JointSpline sp = spline_through(knots);
+  first_ = std::move(sp.first), second_ = std::move(sp.second);
 }
 
 task::JointPathPoint JointPath::at(double s) const {

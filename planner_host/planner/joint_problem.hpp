@@ -16,10 +16,14 @@ class JointPath {
  public:
   explicit JointPath(const scenario::JointScenario& s);
   task::JointPathPoint at(double s) const;
+  std::size_t knots_used() const { return knots_used_; }   // waypoints the spline passes through
+  double deviation_rad() const { return deviation_rad_; }  // of a fitted path from its waypoints
 
  private:
   std::vector<scenario::Vec6> waypoints_;
   bool linear_ = true;
+  std::size_t knots_used_ = 2;
+  double deviation_rad_ = 0;
   std::unique_ptr<path::QuinticSpline> first_, second_;  // joints 1-3 and 4-6
 };
 

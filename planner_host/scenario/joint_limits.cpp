@@ -64,7 +64,13 @@ void read_kind(const YamlNode& lim, int kind, const char* rad, const char* deg, 
       r.limits.source[kind][j] = "URDF " + r.robot.urdf_file;
     } else {
       std::string m_text = std::string("no ") + kKind[kind] + " limit for " + jd.name + ": give limits." + rad;
-      if (!yaml_file.empty()) m_text.append(", or has_").append(kKind[kind]).append("_limits and max_").append(kKind[kind]).append(" for it in ").append(yaml_file);
+      if (!yaml_file.empty())
+        m_text.append(", or has_")
+            .append(kKind[kind])
+            .append("_limits and max_")
+            .append(kKind[kind])
+            .append(" for it in ")
+            .append(yaml_file);
       if (kind == 0) m_text.append(", or velocity in its URDF <limit>");
       throw lim.error(m_text);
     }

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/scenario/fields.hpp"
+#include "planner_host/scenario/waypoints_file.hpp"
 
 namespace cograsp::scenario {
 
@@ -23,6 +25,30 @@ std::string scenario_mode(const YamlNode& root) {
   return mode;
 }
 
+namespace {
+
+// Appends a waypoint after checking it: within the joint ranges, apart from the one before it.
+// `error(joint, message)` locates a refusal (joint -1: the whole waypoint).
+template <class Error>
+void add_waypoint(JointScenario& s, const Vec6& q, const Error& error) {
+  for (int j = 0; j < 6; ++j) {
+    const auto& l = s.robot.robot.joints[j].limits;
+    if (q[j] < l.lower_rad || q[j] > l.upper_rad)
+      throw error(j, "outside the range of " + s.robot.robot.joints[j].name + ", " + io::shortest_text(l.lower_rad) +
+                         " to " + io::shortest_text(l.upper_rad) + " rad in " + s.robot.robot.urdf_file);
+  }
+  if (!s.waypoints_rad.empty()) {
+    double d2 = 0;
+    for (int j = 0; j < 6; ++j) d2 += (q[j] - s.waypoints_rad.back()[j]) * (q[j] - s.waypoints_rad.back()[j]);
+    if (!(std::sqrt(d2) >= 1e-6))  // the path's parameter runs along it: no length, no path
+      throw error(
+          -1, "the same configuration as waypoint " + std::to_string(s.waypoints_rad.size() - 1) + " (within 1 µrad)");
+  }
+  s.waypoints_rad.push_back(q);
+}
+
+}  // namespace
+
 JointScenario load_joint_scenario(const std::string& file) {
   return load_joint_scenario(YamlNode::load_file(file));
 }
@@ -37,37 +63,43 @@ JointScenario load_joint_scenario(const YamlNode& root) {
   if (root.has("gravity_m_s2")) s.gravity_m_s2 = fields::read_vec3(root["gravity_m_s2"]);
   s.robot = fields::read_robot(root["robot"], file, false);
   const YamlNode path = root["path"];
-  path.expect_keys({"interpolation", "waypoints_rad", "waypoints_deg"});
+  path.expect_keys({"interpolation", "waypoints_rad", "waypoints_deg", "waypoints_file", "fit_tolerance_rad"});
   if (path.has("interpolation")) {
     const YamlNode i = path["interpolation"];
     s.interpolation = i.as_string();
     if (s.interpolation != "linear" && s.interpolation != "quintic_spline")
       throw i.error("expected linear or quintic_spline, got '" + s.interpolation + "'");
   }
-  const char* key = fields::pick(path, "waypoints_rad", "waypoints_deg");
-  const YamlNode w = path[key];
-  w.expect_sequence(2);
-  if (s.interpolation == "linear" && w.size() != 2)
-    throw w.error(
-        "a linear path joins exactly two waypoints (the robot would have to stop at every corner); use quintic_spline");
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    Vec6 q = fields::read_vec6(w.at(k));
-    for (int j = 0; j < 6; ++j) {
-      if (key == std::string("waypoints_deg")) q[j] *= M_PI / 180;
-      const auto& l = s.robot.robot.joints[j].limits;
-      if (q[j] < l.lower_rad || q[j] > l.upper_rad)
-        throw w.at(k).at(j).error("outside the range of " + s.robot.robot.joints[j].name + ", " +
-                                  io::shortest_text(l.lower_rad) + " to " + io::shortest_text(l.upper_rad) +
-                                  " rad in " + s.robot.robot.urdf_file);
+  if (path.has("waypoints_file")) {
+    if (path.has("waypoints_rad") || path.has("waypoints_deg"))
+      throw path.error("give the waypoints once: waypoints_file, waypoints_rad or waypoints_deg");
+    const std::string csv = fields::path_beside(path["waypoints_file"], file);
+    const WaypointRows rows = read_waypoints_file(csv, s.robot.robot);
+    if (rows.q_rad.size() < 2)
+      throw path["waypoints_file"].error(csv + " has " + std::to_string(rows.q_rad.size()) + " rows; a path needs 2");
+    for (std::size_t k = 0; k < rows.q_rad.size(); ++k)
+      add_waypoint(s, rows.q_rad[k], [&](int j, const std::string& m) {
+        return io::input_error(csv, rows.line[k], j >= 0 ? s.robot.robot.joints[j].name : "", m);
+      });
+  } else {
+    const char* key = fields::pick(path, "waypoints_rad", "waypoints_deg");
+    const YamlNode w = path[key];
+    w.expect_sequence(2);
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      Vec6 q = fields::read_vec6(w.at(k));
+      if (key == std::string("waypoints_deg"))
+        for (double& x : q) x *= M_PI / 180;
+      add_waypoint(s, q,
+                   [&](int j, const std::string& m) { return j >= 0 ? w.at(k).at(j).error(m) : w.at(k).error(m); });
     }
-    if (k > 0) {
-      double d2 = 0;
-      for (int j = 0; j < 6; ++j) d2 += (q[j] - s.waypoints_rad.back()[j]) * (q[j] - s.waypoints_rad.back()[j]);
-      if (!(std::sqrt(d2) >= 1e-6))  // the path's parameter runs along it: no length, no path
-        throw w.at(k).error("the same configuration as waypoint " + std::to_string(k - 1) + " (within 1 µrad)");
-    }
-    s.waypoints_rad.push_back(q);
   }
+  if (path.has("fit_tolerance_rad")) {
+    if (s.interpolation != "quintic_spline") throw path["fit_tolerance_rad"].error("a fit is a quintic_spline's");
+    s.fit_tolerance_rad = fields::positive(path["fit_tolerance_rad"]);
+  }
+  if (s.interpolation == "linear" && s.waypoints_rad.size() != 2)
+    throw path.error(
+        "a linear path joins exactly two waypoints (the robot would have to stop at every corner); use quintic_spline");
   if (root.has("power_W")) {
     const YamlNode p = root["power_W"];
     p.expect_keys({"min", "max"});

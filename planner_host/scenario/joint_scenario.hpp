@@ -16,6 +16,7 @@ struct JointScenario {
   RobotSetup robot;
   std::string interpolation = "linear";  // linear (two waypoints) | quintic_spline
   std::vector<Vec6> waypoints_rad;
+  double fit_tolerance_rad = 0;  // > 0: a fitted spline within it (dense paths), else through every waypoint
   bool has_power = false;
   double power_min_W = 0, power_max_W = 0;
   PlannerSettings planner;

@@ -429,3 +429,19 @@ cograsp_cli_test(check_no_acceleration_limit EXIT 2
 cograsp_cli_test(check_moveit_limit_missing EXIT 2
                  OUTPUT "moveit_limits_without_max.yaml:4: joint_limits.joint_2.max_jerk: missing"
                  ARGS check ${data}/urdf_only_bad_moveit.yaml)
+
+# Joint paths from CSV files: the header names the joints in any order with their unit.
+cograsp_cli_test(check_path_csv_deg EXIT 0 OUTPUT "joint_5 +0.349 \\.\\. +0.698 rad.*joint_6 +0.000 \\.\\. +0.175 rad"
+                 ARGS check ${data}/path_deg.yaml)
+cograsp_cli_test(check_path_csv_no_unit EXIT 2 OUTPUT "path_no_unit.csv:1: column 6: 'joint_6': state the unit"
+                 ARGS check ${data}/path_no_unit.yaml)
+cograsp_cli_test(check_path_csv_unknown_joint EXIT 2 OUTPUT "path_unknown_joint.csv:1: column 6: 'elbow' is no joint of the chain base_link -> flange"
+                 ARGS check ${data}/path_unknown_joint.yaml)
+cograsp_cli_test(check_path_csv_short_row EXIT 2 OUTPUT "path_short_row.csv:3: 5 values, the header has 6"
+                 ARGS check ${data}/path_short_row.yaml)
+cograsp_cli_test(check_path_csv_mixed_units EXIT 2 OUTPUT "path_mixed_units.csv:1: column 6: mixes rad and deg"
+                 ARGS check ${data}/path_mixed_units.yaml)
+cograsp_cli_test(check_path_csv_bad_number EXIT 2 OUTPUT "path_bad_number.csv:3: column 3: 'nan' is not a finite number"
+                 ARGS check ${data}/path_bad_number.yaml)
+cograsp_cli_test(check_dense_csv_fit EXIT 0 OUTPUT "fit: [0-9]+ of the 2000 waypoints as knots, within 0.0001 rad"
+                 ARGS check ${PROJECT_SOURCE_DIR}/examples/joint_path_from_csv.yaml)

@@ -68,23 +68,27 @@ void explore(double cycle_s, double margin) {
 
 void add_bus_budget_command(CLI::App& app, Commands& commands) {
   struct Options {
-    std::string config, json;
-    bool explore = false;
+    std::string config, json_file;
+    bool explore = false, json = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "bus-budget", "Worst-case CAN bus time per controller cycle for drives and F/T sensors assigned to buses");
   cmd->add_option("CONFIG", o->config, "Bus configuration (YAML: cycle_us, margin, buses)")->required();
-  cmd->add_option("--json", o->json, "Also write the figures to this JSON file");
+  cmd->add_flag("--json", o->json, "Print the figures as JSON (instead of the table)");
+  cmd->add_option("--json-file", o->json_file, "Also write the figures to this JSON file");
   cmd->add_flag("--explore", o->explore,
                 "Also show how many buses of each kind the paper's 12 drives and 2 sensors need at this cycle");
   cmd->callback([&commands, o] {
     commands.action = [o] {
       const BusConfig c = read_bus_config(o->config);
       const hal::can::BusBudget b = hal::can::bus_budget(c.buses, c.cycle_s, c.margin);
-      print(b);
-      if (o->explore) explore(c.cycle_s, c.margin);
-      if (!o->json.empty()) io::write_file_atomically(o->json, io::finite_dump(to_json(b), o->json));
+      if (o->json)
+        std::cout << io::finite_dump(to_json(b), "the bus budget") << '\n';
+      else
+        print(b);
+      if (o->explore && !o->json) explore(c.cycle_s, c.margin);
+      if (!o->json_file.empty()) io::write_file_atomically(o->json_file, io::finite_dump(to_json(b), o->json_file));
       return b.fits ? 0 : 1;
     };
   });

@@ -19,6 +19,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     std::int64_t error_seed = static_cast<std::int64_t>(sim::kDefaultErrorSeed);
     bool plots = true;
     bool record = false;
+    bool json = false;
     double friction = -1, mass = -1;
     std::vector<double> drive_fault;
   };
@@ -52,6 +53,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(positive());
   cmd->add_flag("!--no-plots", o->plots, "Skip sil.png");
+  cmd->add_flag("--json", o->json, "Print only the summary, as JSON (summary.json's content)");
   cmd->add_flag("--record", o->record,
                 "Also write replay.bin: the controller's configuration, inputs and outputs of every cycle "
                 "(cograsp replay, the Cortex-M replay image)");
@@ -83,7 +85,8 @@ void add_sil_command(CLI::App& app, Commands& commands) {
         const sim::SilResult r = sim::run_sil(plan, opt);
         sim::write_sil(o->out, r);
         if (o->plots && !write_sil_plots(o->out)) std::cerr << "sil: warning: no plots (python3-matplotlib?)\n";
-        std::cout << r.summary.dump(2) << "\n-> " << o->out << "/sil.csv, " << o->out << "/summary.json\n";
+        std::cout << r.summary.dump(2) << '\n';
+        if (!o->json) std::cout << "-> " << o->out << "/sil.csv, " << o->out << "/summary.json\n";
         return r.held ? 0 : 1;
       } catch (const io::InputError&) {
         throw;  // exit 2, with the file named

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "planner_host/io/finite_json.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "tables/compiler/table_compiler.hpp"
 
@@ -12,6 +13,7 @@ struct TableOptions {
   std::string path;
   std::string plan;
   double position = 1e-6, velocity = 1e-4, acceleration = 1e-2;
+  bool json = false;
   tables::Tolerances tolerances() const {
     tables::Tolerances t;
     for (int s : {0, 1}) t.limit[s] = {position, velocity, acceleration};
@@ -69,10 +71,14 @@ void add_table_command(CLI::App& app, Commands& commands) {
 
   CLI::App* inspect = table->add_subcommand("inspect", "Print a table's header, signals and value ranges");
   inspect->add_option("FILE", o->path, "table.bin")->required();
+  inspect->add_flag("--json", o->json, "Print the report as JSON");
   inspect->callback([&commands, o] {
     commands.action = [o] {
       const tables::TableCheck c = tables::inspect_table(o->path);
-      (c.passed ? std::cout : std::cerr) << c.report;
+      if (o->json)
+        std::cout << io::finite_dump(c.json, "the table report") << '\n';
+      else
+        (c.passed ? std::cout : std::cerr) << c.report;
       return c.passed ? 0 : 1;
     };
   });
@@ -82,11 +88,12 @@ void add_table_command(CLI::App& app, Commands& commands) {
   verify->add_option("FILE", o->path, "table.bin")->required();
   verify->add_option("--plan", o->plan, "Plan directory the table was compiled from");
   add_tolerances(verify, *o);
+  verify->add_flag("--json", o->json, "Print the report as JSON");
   verify->callback([&commands, o] {
     commands.action = [o] {
       return guarded("table verify", [o] {
         const tables::TableCheck c = tables::verify_table(o->path, o->plan, o->tolerances());
-        std::cout << c.report;
+        std::cout << (o->json ? io::finite_dump(c.json, "the table report") + "\n" : c.report);
         return c.passed ? 0 : 1;
       });
     };

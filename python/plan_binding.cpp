@@ -140,13 +140,9 @@ nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_join
 
 py::dict verify_directory(const std::string& dir) {
   const planner::VerifyReport r = without_gil([&] { return planner::verify_plan(dir); });
-  py::list uses;
-  for (const planner::LimitUse& u : r.uses)
-    uses.append(py::dict(py::arg("constraint") = u.constraint, py::arg("worst") = u.worst, py::arg("at_t") = u.at_t));
-  return py::dict(py::arg("passed") = r.passed(), py::arg("worst") = r.worst, py::arg("uses") = uses,
-                  py::arg("jerk_rounding_rad_s3") = r.jerk_rounding_rad_s3,
-                  py::arg("jerk_rounding_of_limit") = r.jerk_rounding_of_limit,
-                  py::arg("report") = planner::format_verify_report(r));
+  py::dict out = to_python(planner::verify_report_json(r));
+  out["report"] = planner::format_verify_report(r);
+  return out;
 }
 
 namespace {

@@ -102,7 +102,7 @@ def main(argv):
         host = json.load(open(host_json))
         bus_json = os.path.join(tmp, "bus.json")
         bus_config = os.path.join(ROOT, L["bus_config"])
-        rc, bus_out = run([cli, "bus-budget", bus_config, "--json", bus_json])
+        rc, bus_out = run([cli, "bus-budget", bus_config, "--json-file", bus_json])
         if not os.path.exists(bus_json):
             fail("cograsp bus-budget: " + bus_out)
         bus = json.load(open(bus_json))

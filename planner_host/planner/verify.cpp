@@ -323,4 +323,14 @@ std::string format_verify_report(const VerifyReport& r) {
   return out + line;
 }
 
+nlohmann::json verify_report_json(const VerifyReport& r) {
+  nlohmann::json uses = nlohmann::json::array();
+  for (const LimitUse& u : r.uses) uses.push_back({{"constraint", u.constraint}, {"worst", u.worst}, {"at_t", u.at_t}});
+  return {{"passed", r.passed()},
+          {"worst", r.worst},
+          {"uses", uses},
+          {"jerk_rounding_rad_s3", r.jerk_rounding_rad_s3},
+          {"jerk_rounding_of_limit", r.jerk_rounding_of_limit}};
+}
+
 }  // namespace cograsp::planner

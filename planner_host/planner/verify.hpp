@@ -8,6 +8,7 @@
 // worst use of every limit.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,7 @@ struct VerifyReport {
 // Throws io::InputError for a missing or malformed plan directory.
 VerifyReport verify_plan(const std::string& dir);
 std::string format_verify_report(const VerifyReport& r);
+// The same as JSON: passed, worst, uses (constraint, worst, at_t), the jerk's rounding.
+nlohmann::json verify_report_json(const VerifyReport& r);
 
 }  // namespace cograsp::planner

@@ -191,6 +191,20 @@ CompileResult compile_plan_directory(const std::string& dir, const Tolerances& t
 
 namespace {
 
+nlohmann::json header_json(const TableHeader& h) {
+  return {{"format_version", kVersion},
+          {"bytes", h.total_size},
+          {"robots", h.robots},
+          {"contact_signals", h.contact},
+          {"period_us", h.period_us},
+          {"knots", h.knot_count},
+          {"knot_spacing", h.knot_spacing},
+          {"samples", h.sample_count},
+          {"extra_orders", h.extra_orders},
+          {"model_hash", hex64(h.model_hash)},
+          {"scenario_hash", hex64(h.scenario_hash)}};
+}
+
 std::string describe_header(const TableHeader& h) {
   std::ostringstream o;
   char b[200];
@@ -211,12 +225,17 @@ TableCheck inspect_table(const std::string& file) {
   TableHeader h;
   const TableError e = parse_table(t.data(), t.size(), h);
   TableCheck c;
+  c.json = {{"file", file}, {"passed", false}};
   if (e != TableError::ok) {
     c.report = file + ": refused: " + describe(e) + "\n";
+    c.json["refused"] = describe(e);
     return c;
   }
   c.passed = true;
   c.report = file + ":\n" + describe_header(h);
+  c.json["passed"] = true;
+  c.json["header"] = header_json(h);
+  c.json["signals"] = nlohmann::json::array();
   // The directory with the range of every stored order over the knots.
   TableView v;
   (void)v.open(t.data(), t.size(), {h.robots, h.contact, h.period_us, h.model_hash});
@@ -227,6 +246,7 @@ TableCheck inspect_table(const std::string& file) {
       const SignalSpec& sp = kSignalSpecs[s];
       std::snprintf(line, sizeof line, "  %d  %-22s %d", r + 1, signal_name(sp.kind), sp.components);
       c.report += line;
+      nlohmann::json orders = nlohmann::json::array();
       for (int o = 0; o < stored_orders(sp, h.extra_orders); ++o) {
         double lo = INFINITY, hi = -INFINITY;
         for (std::uint32_t k = 0; k < h.knot_count; ++k)
@@ -237,8 +257,13 @@ TableCheck inspect_table(const std::string& file) {
         std::snprintf(line, sizeof line, "  d%d: Q%d.%d [%.4g, %.4g]", o, 31 - sp.frac_bits[o], sp.frac_bits[o], lo,
                       hi);
         c.report += line;
+        char q[16];
+        std::snprintf(q, sizeof q, "Q%d.%d", 31 - sp.frac_bits[o], sp.frac_bits[o]);
+        orders.push_back({{"order", o}, {"q_format", q}, {"min", lo}, {"max", hi}});
       }
       c.report += "\n";
+      c.json["signals"].push_back(
+          {{"robot", r + 1}, {"name", signal_name(sp.kind)}, {"components", sp.components}, {"orders", orders}});
     }
   return c;
 }
@@ -247,41 +272,49 @@ TableCheck verify_table(const std::string& file, const std::string& plan_dir, co
   const std::vector<std::uint8_t> t = io::read_bytes(file);
   TableHeader h;
   TableCheck c;
+  c.json = {{"file", file}, {"passed", false}};
   const TableError e = parse_table(t.data(), t.size(), h);
   if (e != TableError::ok) {
     c.report = file + ": FAIL: " + describe(e) + "\n";
+    c.json["integrity"] = describe(e);
     return c;
   }
   c.report = file + ": integrity ok (magic, version, sizes, CRC-32, directory, knots, rest at both ends)\n";
+  c.json["integrity"] = "ok";
+  c.json["header"] = header_json(h);
   if (plan_dir.empty()) {
     c.passed = true;
+    c.json["passed"] = true;
     return c;
   }
+  c.json["plan"] = plan_dir;
+  const auto fail = [&](const std::string& why) {
+    c.report += "FAIL: " + why + "\n";
+    c.json["failure"] = why;
+    return c;
+  };
   const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir);
   const planner::PlanScenario scenario(plan.scenario_file());
   const std::uint64_t model = scenario.model_hash();
-  if (model != h.model_hash) {
-    c.report += "FAIL: " + std::string(describe(TableError::model_mismatch)) + ": table " + hex64(h.model_hash) +
-                ", scenario " + plan.scenario_file() + " " + hex64(model) + "\n";
-    return c;
-  }
+  if (model != h.model_hash)
+    return fail(std::string(describe(TableError::model_mismatch)) + ": table " + hex64(h.model_hash) + ", scenario " +
+                plan.scenario_file() + " " + hex64(model));
   const std::uint64_t scen = file_hash(plan.scenario_file());
-  if (scen != h.scenario_hash) {
-    c.report += "FAIL: the scenario file " + plan.scenario_file() + " changed since the table was made (hash " +
-                hex64(scen) + ", table " + hex64(h.scenario_hash) + ")\n";
-    return c;
-  }
+  if (scen != h.scenario_hash)
+    return fail("the scenario file " + plan.scenario_file() + " changed since the table was made (hash " + hex64(scen) +
+                ", table " + hex64(h.scenario_hash) + ")");
   PlanSignals sig = plan_signals(plan, scenario);
   if (sig.robots != h.robots || sig.contact != h.contact || sig.period_us != h.period_us ||
-      h.sample_count < sig.plan_samples) {
-    c.report += "FAIL: the table does not cover the plan (robots, contact signals, period or duration differ)\n";
-    return c;
-  }
+      h.sample_count < sig.plan_samples)
+    return fail("the table does not cover the plan (robots, contact signals, period or duration differ)");
   sig.extend_at_rest(h.sample_count);
   const InterpolationError err = measure_interpolation(t, sig, model);
   c.passed = err.within(tol, sig.contact);
   c.report += "interpolation against " + plan_dir + " at every controller sample:\n" +
               format_errors(err, tol, sig.contact) + (c.passed ? "PASS\n" : "FAIL: a tolerance is exceeded\n");
+  c.json["passed"] = c.passed;
+  c.json["interpolation"] = {{"worst_error_of_tolerance", err.worst_ratio(tol, sig.contact)},
+                             {"within_tolerances", c.passed}};
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,8 @@ std::string table_source(const std::vector<std::uint8_t>& table, const std::stri
 
 struct TableCheck {
   bool passed = false;
-  std::string report;
+  std::string report;   // for the terminal
+  nlohmann::json json;  // the same, for --json
 };
 TableCheck inspect_table(const std::string& file);
 // Integrity, and with a plan directory: model and scenario hashes and the interpolation error.

@@ -445,3 +445,22 @@ cograsp_cli_test(check_path_csv_bad_number EXIT 2 OUTPUT "path_bad_number.csv:3:
                  ARGS check ${data}/path_bad_number.yaml)
 cograsp_cli_test(check_dense_csv_fit EXIT 0 OUTPUT "fit: [0-9]+ of the 2000 waypoints as knots, within 0.0001 rad"
                  ARGS check ${PROJECT_SOURCE_DIR}/examples/joint_path_from_csv.yaml)
+
+# Every report also as JSON on stdout (--json): the verdict the same as the text's.
+cograsp_cli_test(verify_json EXIT 0 OUTPUT "\"passed\": true.*\"uses\": .*\"constraint\": \"acceleration of robot"
+                 ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --json)
+cograsp_cli_test(verify_json_fails EXIT 1 OUTPUT "\"passed\": false"
+                 ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk --json)
+set_tests_properties(cli.verify_json PROPERTIES FIXTURES_REQUIRED plan_joint)
+set_tests_properties(cli.verify_json_fails PROPERTIES FIXTURES_REQUIRED plan_nojerk)
+cograsp_cli_test(table_inspect_json EXIT 0 OUTPUT "\"contact_signals\": true.*\"q_format\": \"Q"
+                 ARGS table inspect ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin --json)
+set_tests_properties(cli.table_inspect_json PROPERTIES FIXTURES_REQUIRED table_fast)
+cograsp_cli_test(table_verify_json EXIT 0 OUTPUT "\"integrity\": \"ok\".*\"within_tolerances\": true"
+                 ARGS table verify ${CMAKE_CURRENT_BINARY_DIR}/plan_joint/table.bin --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --json)
+set_tests_properties(cli.table_verify_json PROPERTIES FIXTURES_REQUIRED "plan_joint;table_joint")
+cograsp_cli_test(table_verify_json_other_robots EXIT 1 OUTPUT "\"failure\": \"made for other robots"
+                 ARGS table verify ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --json)
+set_tests_properties(cli.table_verify_json_other_robots PROPERTIES FIXTURES_REQUIRED "table_fast;plan_joint")
+cograsp_cli_test(bus_budget_json EXIT 1 OUTPUT "\"fits\": false"
+                 ARGS bus-budget ${bus}/one_classic_bus.yaml --json)

@@ -230,7 +230,7 @@ def bus_cases(base, rng, n):
         text = (base.examples / "bus" / name).read_bytes()
         for m in mut.text_mutations(text, rng, n // 2, yaml=True):
             cases.append(Case("bus config", f"{name}: {m.label}",
-                              ["bus-budget", "{case}/examples/bus/" + name, "--json", "{case}/budget.json"], [name],
+                              ["bus-budget", "{case}/examples/bus/" + name, "--json-file", "{case}/budget.json"], [name],
                               file_setup(base, "examples/bus/" + name, m), ("budget.json",), ("budget.json",)))
     return cases
 
@@ -319,7 +319,7 @@ def argument_cases(base):
     table += [(["verify", p], p.split("/")[-1] or p) for p in ("{case}/nothere", "{case}/examples", "/dev/null")]
     table += [(["table", "inspect", p], p.split("/")[-1]) for p in ("/dev/zero", "{case}/examples", "{case}/fifo")]
     table += [(["check", "{case}/fifo"], "fifo"), (["check", "{case}/examples"], "examples")]
-    table += [(["bus-budget", "{case}/examples/bus/one_classic_bus.yaml", "--json", "{case}/examples"], "examples")]
+    table += [(["bus-budget", "{case}/examples/bus/one_classic_bus.yaml", "--json-file", "{case}/examples"], "examples")]
     table += [(["can-sim", "--interface", "vcan0", "--drives", v], "--drives") for v in ("0", "128", "1,1", "", "x")]
     cases = []
     for args, name in table:

@@ -14,21 +14,25 @@ namespace py = pybind11;
 namespace cograsp::python {
 namespace {
 
-// The file names a scenario holds (robots[i] or robot: urdf, drives), made absolute from base_dir.
+// The file names a scenario holds (a robot's urdf, drives and limits.joint_limits_yaml; the path's
+// waypoints_file), made absolute from base_dir, so that the document means the same beside a plan.
 void absolute_file_names(YAML::Node document, const std::filesystem::path& base_dir) {
   if (!document.IsMap()) return;
-  const auto fix = [&](YAML::Node robot) {
-    if (!robot.IsMap()) return;
-    for (const char* key : {"urdf", "drives"}) {
-      YAML::Node n = robot[key];
-      if (!n || !n.IsScalar()) continue;
-      const std::filesystem::path p(n.Scalar());
-      if (p.is_relative()) n = (base_dir / p).lexically_normal().string();
-    }
+  const auto fix = [&](YAML::Node map, const char* key) {
+    if (!map.IsMap()) return;
+    YAML::Node n = map[key];
+    if (!n || !n.IsScalar()) return;
+    const std::filesystem::path p(n.Scalar());
+    if (p.is_relative()) n = (base_dir / p).lexically_normal().string();
   };
-  if (document["robot"]) fix(document["robot"]);
+  const auto robot = [&](YAML::Node r) {
+    fix(r, "urdf"), fix(r, "drives");
+    if (r.IsMap() && r["limits"]) fix(r["limits"], "joint_limits_yaml");
+  };
+  if (document["robot"]) robot(document["robot"]);
   if (document["robots"] && document["robots"].IsSequence())
-    for (std::size_t i = 0; i < document["robots"].size(); ++i) fix(document["robots"][i]);
+    for (std::size_t i = 0; i < document["robots"].size(); ++i) robot(document["robots"][i]);
+  if (document["path"]) fix(document["path"], "waypoints_file");
 }
 
 std::shared_ptr<Scenario> make(const io::YamlNode& root, std::string file, std::string text) {

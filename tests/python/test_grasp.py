@@ -97,3 +97,15 @@ def test_bad_dict_scenarios_name_the_key():
     with pytest.raises(ValueError, match=r"no_such.yaml"):
         cograsp.load_scenario(example("no_such.yaml"))
     assert cograsp.load_scenario(paper_dict(), base_dir=example()).name == cograsp.load_scenario(PAPER).name
+
+
+def test_a_dict_scenarios_files_are_taken_from_base_dir_and_stay_found_beside_its_plan(tmp_path):
+    with open(example("joint_path_from_csv.yaml")) as f:
+        d = yaml.safe_load(f)
+    d["planner"] = {"N_s": 52, "N_z": 510, "N_ch": 10}
+    s = cograsp.load_scenario(d, base_dir=example())  # urdf, joint_limits_yaml, waypoints_file: relative
+    plan = cograsp.plan(s)
+    plan.write(tmp_path / "plan", plots=False)
+    assert run_cli("verify", tmp_path / "plan")[0] == 0  # the scenario beside the plan finds its files
+    with pytest.raises(ValueError, match=r"robots/puma560.urdf: cannot open"):
+        cograsp.load_scenario(d, base_dir=tmp_path)  # from elsewhere they are not there

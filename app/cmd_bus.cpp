@@ -4,8 +4,6 @@
 // found; with --enable the drives to operation enabled at zero torque, held until Ctrl-C or
 // --duration. Every way out (Ctrl-C, a fault, the end) goes through quick stop and NMT stop. Every
 // frame goes to a candump -L log, for can-utils' canplayer and a support case.
-#include <time.h>
-
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +12,7 @@
 
 #include "app/bus_description.hpp"
 #include "app/commands.hpp"
+#include "app/real_time_pace.hpp"
 #include "hal/can/candump_log.hpp"
 #include "hal/can/sdo_abort.hpp"
 #include "hal/can/socketcan_bus.hpp"
@@ -23,26 +22,6 @@ namespace cograsp::cli {
 namespace {
 
 volatile std::sig_atomic_t interrupted = 0;
-
-// Real-time pacing of the cycle: sleeps to the next period boundary, never bursting behind.
-class Pace {
- public:
-  explicit Pace(std::uint32_t period_us) : period_ns_(static_cast<long>(period_us) * 1000) {
-    clock_gettime(CLOCK_MONOTONIC, &next_);
-  }
-  void wait() {
-    next_.tv_nsec += period_ns_;
-    while (next_.tv_nsec >= 1000000000L) next_.tv_nsec -= 1000000000L, ++next_.tv_sec;
-    timespec now{};
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    if (now.tv_sec > next_.tv_sec || (now.tv_sec == next_.tv_sec && now.tv_nsec > next_.tv_nsec)) next_ = now;
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr);
-  }
-
- private:
-  long period_ns_;
-  timespec next_{};
-};
 
 std::string fault_text(const hal::can::MasterFaultRecord& f, const BusDescription& bus) {
   std::string who = "the bus";
@@ -107,7 +86,7 @@ int bus_up(const UpOptions& o) {
   }
   std::signal(SIGINT, [](int) { interrupted = 1; });
   std::signal(SIGTERM, [](int) { interrupted = 1; });
-  Pace pace(bus.master.cycle_us);
+  RealTimePace pace(bus.master.cycle_us);
   const double cycle_s = bus.master.cycle_us * 1e-6;
   const auto cycle = [&](bool enable, bool quick_stop) {
     master.begin_cycle();

@@ -1,8 +1,6 @@
 // `cograsp can-sim`: simulated CiA 402 drive nodes and F/T sensor nodes on real CAN interfaces
 // (SocketCAN), speaking the frames a real master expects, until stopped or for a given time. For a
 // master, `candump` or a PLC to talk to when no drive is at hand.
-#include <time.h>
-
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/real_time_pace.hpp"
 #include "hal/can/sim_drive_node.hpp"
 #include "hal/can/sim_ft_node.hpp"
 #include "hal/can/socketcan_bus.hpp"
@@ -97,19 +96,13 @@ void add_can_sim_command(CLI::App& app, Commands& commands) {
       std::cerr << "can-sim: " << drives.size() << " drive(s), " << sensors.size() << " F/T sensor(s) on "
                 << o->interface << (o->fd ? " (CAN FD)" : "") << "\n";
       const double dt = o->cycle_us * 1e-6;
-      timespec next{};
-      clock_gettime(CLOCK_MONOTONIC, &next);
+      RealTimePace pace(o->cycle_us);
       const long steps = o->duration > 0 ? static_cast<long>(o->duration / dt) : -1;
       for (long n = 0; !stop_requested && (steps < 0 || n < steps); ++n) {
         std::size_t b = 0;
         for (auto& d : drives) d->step(*buses[b++], dt);
         for (auto& s : sensors) s->step(*buses[b++], dt);
-        next.tv_nsec += static_cast<long>(o->cycle_us) * 1000;
-        if (next.tv_nsec >= 1000000000L) next.tv_nsec -= 1000000000L, ++next.tv_sec;
-        timespec now{};  // behind schedule: go on from now, do not burst the missed steps
-        clock_gettime(CLOCK_MONOTONIC, &now);
-        if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) next = now;
-        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+        pace.wait();
       }
       std::cerr << "can-sim: stopped\n";
       return 0;

@@ -14,13 +14,7 @@ struct TableOptions {
   std::string plan;
   double position = 1e-6, velocity = 1e-4, acceleration = 1e-2;
   bool json = false;
-  tables::Tolerances tolerances() const {
-    tables::Tolerances t;
-    for (int s : {0, 1}) t.limit[s] = {position, velocity, acceleration};
-    t.limit[2][0] = position;
-    t.limit[3][0] = velocity, t.limit[3][1] = acceleration;
-    return t;
-  }
+  tables::Tolerances tolerances() const { return tables::motion_tolerances(position, velocity, acceleration); }
 };
 
 void add_tolerances(CLI::App* cmd, TableOptions& o) {

@@ -60,7 +60,7 @@ py::array_t<double> joint_block(const std::vector<double>& values, std::size_t w
   out.reserve(rows * 6 * robots);
   for (std::size_t r = 0; r < rows; ++r)
     for (int rb = 0; rb < robots; ++rb) {
-      const auto start = values.begin() + r * width + 4 + 30 * rb + 6 * block;
+      const auto start = values.begin() + r * width + planner::joint_column(rb, block, 0);
       out.insert(out.end(), start, start + 6);
     }
   return array(out, {static_cast<py::ssize_t>(rows), 6 * robots});
@@ -72,7 +72,7 @@ py::object contact_block(const std::vector<double>& values, std::size_t width, i
   const std::size_t rows = values.size() / width;
   std::vector<double> out;
   for (std::size_t r = 0; r < rows; ++r)
-    for (int rb = 0; rb < robots; ++rb) out.push_back(values[r * width + 5 + 30 * robots + 2 * rb + which]);
+    for (int rb = 0; rb < robots; ++rb) out.push_back(values[r * width + planner::contact_column(robots, rb, which)]);
   return array(out, {static_cast<py::ssize_t>(rows), robots});
 }
 
@@ -184,7 +184,7 @@ py::dict sample(const Plan& p, py::handle t_in) {
   out["sddd"] = array(sddd, {static_cast<py::ssize_t>(sddd.size())});
   const char* blocks[] = {"q", "qd", "qdd", "qddd", "tau"};
   for (int b = 0; b < 5; ++b) out[blocks[b]] = joint_block(rows, width, p.robots(), b);
-  out["power"] = columns(rows, width, 4 + 30 * p.robots(), 1, true);
+  out["power"] = columns(rows, width, planner::power_column(p.robots()), 1, true);
   out["f_N"] = contact_block(rows, width, p.robots(), p.contacts(), 0);
   out["f_T"] = contact_block(rows, width, p.robots(), p.contacts(), 1);
   if (!scalar) return out;
@@ -266,7 +266,10 @@ void def_plan_arrays(PlanClass& c) {
           "tau", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 4); },
           "Joint (drive) torques [N m], with the object's share in a grasp.")
       .def_property_readonly(
-          "power", [=](P& p) { return columns(table(p).values, table(p).header.size(), 4 + 30 * p.robots(), 1, true); },
+          "power",
+          [=](P& p) {
+            return columns(table(p).values, table(p).header.size(), planner::power_column(p.robots()), 1, true);
+          },
           "Total drive power [W].")
       .def_property_readonly(
           "f_N",

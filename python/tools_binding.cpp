@@ -38,10 +38,7 @@ py::dict compile_table(const std::filesystem::path& dir, double position_tol, do
                        double acceleration_tol, bool progress) {
   for (const double tol : {position_tol, velocity_tol, acceleration_tol})
     if (!(tol > 0 && std::isfinite(tol))) throw py::value_error("tolerances must be finite numbers > 0");
-  tables::Tolerances t;
-  for (int s : {0, 1}) t.limit[s] = {position_tol, velocity_tol, acceleration_tol};
-  t.limit[2][0] = position_tol;
-  t.limit[3][0] = velocity_tol, t.limit[3][1] = acceleration_tol;
+  const tables::Tolerances t = tables::motion_tolerances(position_tol, velocity_tol, acceleration_tol);
   const auto hook = progress_hook(progress, "table");
   const tables::CompileResult r =
       without_gil([&] { return as_check([&] { return tables::compile_plan_directory(dir.string(), t, hook); }); });

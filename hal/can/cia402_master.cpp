@@ -143,6 +143,11 @@ void Cia402Master::take_reading(DriveSlot& d, const SdoStep& s, std::uint32_t v)
     latch(MasterFault::bad_drive_value, d.node, s.index, v, s.subindex);
 }
 
+void Cia402Master::plan_configuration(int drive) {
+  const DriveSlot& d = drives_[drive];
+  plan_ = drive_configuration(d.node, config_.cycle_us, config_.fd, config_.heartbeat_ms, kMasterNode, d.setup);
+}
+
 void Cia402Master::next_configuration_step() {
   // The result of the transfer that just ended.
   if (config_step_ >= 0) {
@@ -177,8 +182,7 @@ void Cia402Master::next_configuration_step() {
       config_step_ = -1;
       return;
     }
-    const DriveSlot& d = drives_[config_drive_];
-    plan_ = drive_configuration(d.node, config_.cycle_us, config_.fd, config_.heartbeat_ms, kMasterNode, d.setup);
+    plan_configuration(config_drive_);
   }
   const SdoStep& s = plan_.steps[config_step_];
   const std::uint8_t node = drives_[config_drive_].node;
@@ -221,9 +225,7 @@ void Cia402Master::begin_cycle() {
       if (all) {
         state_ = MasterState::configuring, state_cycle_ = cycle_;
         config_drive_ = 0, config_step_ = -1;
-        if (count_ > 0)
-          plan_ = drive_configuration(drives_[0].node, config_.cycle_us, config_.fd, config_.heartbeat_ms, kMasterNode,
-                                      drives_[0].setup);
+        if (count_ > 0) plan_configuration(0);
         next_configuration_step();
       } else if (cycle_ - state_cycle_ > config_.boot_timeout_cycles) {
         for (int i = 0; i < count_; ++i)

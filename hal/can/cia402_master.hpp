@@ -119,6 +119,7 @@ class Cia402Master {
   // operational rebooted (a fault), one that had not is the late echo of our reset and is started.
   void on_heartbeat(std::uint8_t node, NmtState s, bool& booted, bool& seen_operational, std::uint32_t& last);
   void next_configuration_step();
+  void plan_configuration(int drive);  // plan_ for that drive
   int slot_of(std::uint32_t id, std::uint32_t base) const;
 
   struct SensorSlot {

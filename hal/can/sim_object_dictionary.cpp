@@ -3,7 +3,11 @@
 namespace cograsp::hal::can {
 namespace {
 
-using T = ObjectType;
+// The data types by their sizes, for the table below.
+namespace T {
+constexpr EdsType u8 = EdsType::unsigned8, i8 = EdsType::integer8, u16 = EdsType::unsigned16, i16 = EdsType::integer16,
+                  u32 = EdsType::unsigned32, i32 = EdsType::integer32, visible_string = EdsType::visible_string;
+}  // namespace T
 using A = ObjectAccess;
 namespace ac = sdo::abort_code;
 
@@ -90,23 +94,6 @@ std::vector<ObjectEntry> shipped_objects(const ObjectDictionaryIdentity& id) {
 }
 
 }  // namespace
-
-std::size_t size_of(ObjectType t) {
-  switch (t) {
-    case T::u8:
-    case T::i8:
-      return 1;
-    case T::u16:
-    case T::i16:
-      return 2;
-    case T::u32:
-    case T::i32:
-      return 4;
-    case T::visible_string:
-      return 0;
-  }
-  return 0;
-}
 
 SimObjectDictionary::SimObjectDictionary(const ObjectDictionaryIdentity& id)
     : entries_(shipped_objects(id)), defaults_(entries_), fd_(id.fd) {}

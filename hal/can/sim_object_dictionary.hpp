@@ -13,26 +13,24 @@
 #include <string>
 #include <vector>
 
+#include "hal/can/eds.hpp"
 #include "hal/can/frame.hpp"
 #include "hal/can/sdo.hpp"
 
 namespace cograsp::hal::can {
 
-enum class ObjectType : std::uint8_t { u8, i8, u16, i16, u32, i32, visible_string };
 enum class ObjectAccess : std::uint8_t { ro, wo, rw, constant };
 
 struct ObjectEntry {
   std::uint16_t index;
   std::uint8_t subindex;
-  ObjectType type;
+  EdsType type;  // CiA 301's data types, as an EDS names them
   ObjectAccess access;
   bool mappable;
   std::uint32_t value;  // two's complement in the type's width; strings in `text`
   std::string name;
   std::string text;
 };
-
-std::size_t size_of(ObjectType t);
 
 struct ObjectDictionaryIdentity {
   std::uint8_t node = 1;

@@ -5,11 +5,6 @@
 namespace cograsp::planner {
 namespace {
 
-// Columns of robot r's joints in trajectory.csv (trajectory_header): q, qd, qdd, qddd, tau.
-constexpr std::size_t column(int r, int block, int joint) {
-  return 4 + 30 * static_cast<std::size_t>(r) + 6 * static_cast<std::size_t>(block) + static_cast<std::size_t>(joint);
-}
-
 nlohmann::json time_from_start(double t) {
   const long long ns = std::llround(t * 1e9);  // the samples' times are whole nanoseconds
   return {{"sec", ns / 1000000000LL}, {"nanosec", ns % 1000000000LL}};
@@ -29,7 +24,7 @@ nlohmann::json joint_trajectories(const PlanTask& task, const TrajectoryTable& t
       const double* row = table.values.data() + i * width;
       const auto block = [&](int b) {
         std::vector<double> v(6);
-        for (int j = 0; j < 6; ++j) v[j] = row[column(r, b, j)];
+        for (int j = 0; j < 6; ++j) v[j] = row[joint_column(r, b, j)];
         return v;
       };
       points.push_back({{"positions", block(0)},

@@ -28,6 +28,18 @@ struct TrajectoryTable {
   std::size_t samples() const { return header.empty() ? 0 : values.size() / header.size(); }
 };
 
+// Where trajectory_header puts each quantity: robot r's joint j, quantity 0 q, 1 qd, 2 qdd, 3 qddd,
+// 4 tau; the power; contact r's force, 0 normal, 1 tangential.
+constexpr std::size_t joint_column(int r, int quantity, int j) {
+  return static_cast<std::size_t>(4 + 30 * r + 6 * quantity + j);
+}
+constexpr std::size_t power_column(int robots) {
+  return static_cast<std::size_t>(4 + 30 * robots);
+}
+constexpr std::size_t contact_column(int robots, int r, int force) {
+  return static_cast<std::size_t>(5 + 30 * robots + 2 * r + force);
+}
+
 // Appends one row: the path state at x.s combined with x's time derivatives of s. Throws
 // std::runtime_error naming the quantity, s and t when a value is not finite.
 void append_trajectory_row(const PathState& state, const ProfileSample& x, bool contacts, std::vector<double>& row);

@@ -20,8 +20,7 @@ struct MoveItJoint {
 };
 
 // A MoveIt joint_limits.yaml: joint_limits.<joint>.has_<kind>_limits and max_<kind>.
-std::map<std::string, MoveItJoint> read_moveit_limits(const YamlNode& file_key, const std::string& scenario_file) {
-  const std::string file = fields::path_beside(file_key, scenario_file);
+std::map<std::string, MoveItJoint> read_moveit_limits(const std::string& file) {
   const YamlNode root = YamlNode::load_file(file);
   root.expect_keys({"joint_limits", "default_velocity_scaling_factor", "default_acceleration_scaling_factor"});
   std::map<std::string, MoveItJoint> out;
@@ -124,7 +123,7 @@ void read_joint_limits(const YamlNode& n, const std::string& scenario_file, Robo
   std::string yaml_file;
   if (lim.has("joint_limits_yaml")) {
     yaml_file = fields::path_beside(lim["joint_limits_yaml"], scenario_file);
-    moveit = read_moveit_limits(lim["joint_limits_yaml"], scenario_file);
+    moveit = read_moveit_limits(yaml_file);
   }
   read_kind(lim, 0, "velocity_rad_s", "velocity_deg_s", yaml_file, moveit, r);
   read_kind(lim, 1, "acceleration_rad_s2", "acceleration_deg_s2", yaml_file, moveit, r);

@@ -220,6 +220,14 @@ std::string describe_header(const TableHeader& h) {
 
 }  // namespace
 
+Tolerances motion_tolerances(double position, double velocity, double acceleration) {
+  Tolerances t;
+  for (int s : {0, 1}) t.limit[s] = {position, velocity, acceleration};
+  t.limit[2][0] = position;
+  t.limit[3][0] = velocity, t.limit[3][1] = acceleration;
+  return t;
+}
+
 TableCheck inspect_table(const std::string& file) {
   const std::vector<std::uint8_t> t = io::read_bytes(file);
   TableHeader h;

@@ -30,6 +30,10 @@ struct Tolerances {
   }};
 };
 
+// The defaults with the position, velocity and acceleration entries (joint, tool, rotation, angular)
+// set to the given ones, as `cograsp table --position-tol ...` takes them.
+Tolerances motion_tolerances(double position, double velocity, double acceleration);
+
 // The worst interpolation error per signal and output order, over every sample and robot.
 struct InterpolationError {
   std::array<std::array<double, 3>, kSignalsPerRobot> worst{};

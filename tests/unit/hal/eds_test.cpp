@@ -13,26 +13,6 @@ namespace {
 
 const std::string kEds = COGRASP_SOURCE_DIR "/examples/bus/cograsp_sim_drive.eds";
 
-EdsType eds_type(ObjectType t) {
-  switch (t) {
-    case ObjectType::u8:
-      return EdsType::unsigned8;
-    case ObjectType::i8:
-      return EdsType::integer8;
-    case ObjectType::u16:
-      return EdsType::unsigned16;
-    case ObjectType::i16:
-      return EdsType::integer16;
-    case ObjectType::u32:
-      return EdsType::unsigned32;
-    case ObjectType::i32:
-      return EdsType::integer32;
-    case ObjectType::visible_string:
-      return EdsType::visible_string;
-  }
-  return EdsType::boolean;
-}
-
 const char* eds_access(ObjectAccess a) {
   switch (a) {
     case ObjectAccess::ro:
@@ -62,11 +42,11 @@ TEST(Eds, TheSimulatedDrivesEdsDescribesItsObjectDictionaryObjectByObject) {
       const EdsEntry* e = eds.find(o.index, o.subindex);
       ASSERT_NE(e, nullptr) << "not in the EDS";
       seen.insert({o.index, o.subindex});
-      EXPECT_EQ(e->type, eds_type(o.type));
+      EXPECT_EQ(e->type, o.type);
       EXPECT_EQ(e->access, eds_access(o.access));
       EXPECT_EQ(e->pdo_mapping, o.mappable);
       EXPECT_EQ(e->name, o.name);
-      if (o.type == ObjectType::visible_string) {
+      if (o.type == EdsType::visible_string) {
         EXPECT_EQ(e->default_value, o.text);
         continue;
       }

@@ -51,6 +51,29 @@ void expect_round_trip(const std::string& scenario, const std::string& dir, int 
   }
 }
 
+TEST(TrajectoryColumns, AreWhereTheHeaderNamesThem) {
+  for (int robots : {1, 2}) {
+    const std::vector<std::string> h = trajectory_header(robots, robots == 2);
+    const char* quantity[] = {"q", "qd", "qdd", "qddd", "tau"};
+    for (int r = 0; r < robots; ++r)
+      for (int q = 0; q < 5; ++q)
+        for (int j = 0; j < 6; ++j)
+          EXPECT_EQ(h[joint_column(r, q, j)], std::string("r")
+                                                  .append(std::to_string(r + 1))
+                                                  .append("_")
+                                                  .append(quantity[q])
+                                                  .append(std::to_string(j + 1)));
+    EXPECT_EQ(h[power_column(robots)], "power");
+    if (robots == 2) {
+      EXPECT_EQ(h[contact_column(2, 1, 0)], "r2_fN");
+      EXPECT_EQ(h[contact_column(2, 0, 1)], "r1_fT");
+      EXPECT_EQ(h.size(), contact_column(2, 1, 1) + 1);
+    } else {
+      EXPECT_EQ(h.size(), power_column(1) + 1);
+    }
+  }
+}
+
 TEST(JointTrajectoryExport, OneRobotRoundTripsToTheCsv) {
   const std::string dir = testing::TempDir() + "/export_joint_line";
   expect_round_trip(COGRASP_SOURCE_DIR "/examples/joint_line.yaml", dir, 1);

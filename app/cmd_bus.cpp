@@ -158,7 +158,16 @@ void add_bus_command(CLI::App& app, Commands& commands) {
       check_against_eds(b);
       std::printf("bus: %s: %zu drive(s), %zu F/T sensor(s); every configuration step is in its EDS\n",
                   o->config.c_str(), b.drives.size(), b.ft_sensors.size());
-      return 0;
+      // The budget the master holds the bus to before it sends anything (cograsp bus-budget for more).
+      const hal::can::MasterConfig& m = b.master;
+      const hal::can::BusSpec spec{m.fd ? hal::can::BusKind::fd : hal::can::BusKind::classic, m.nominal_bit_rate,
+                                   m.data_bit_rate, static_cast<int>(b.drives.size()),
+                                   static_cast<int>(b.ft_sensors.size())};
+      const bool fits = hal::can::fits_cycle(spec, m.cycle_us, m.margin_permille);
+      std::printf("bus: worst-case %.1f us of the %u us cycle, %u %% kept free: %s\n",
+                  hal::can::cycle_traffic(spec).time_ns * 1e-3, m.cycle_us, m.margin_permille / 10,
+                  fits ? "fits" : "does not fit (the master would refuse it)");
+      return fits ? 0 : 1;
     };
   });
   CLI::App* up = bus->add_subcommand("up", "Bring the bus up: reset, boot-up, identity, configuration; --enable holds");

@@ -388,8 +388,13 @@ file(WRITE ${bus_work}/unknown_key.yml
      "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\nnodes:\n  joint_1: {node_id: 1, dcf: cograsp_sim_drive.eds, gear: 2}\n")
 file(WRITE ${bus_work}/bad_polarity.yml
      "options: {dcf_path: ${bus}}\nmaster: {sync_period: 4000}\ndefaults: {dcf: cograsp_sim_drive.eds, polarity: 2}\nnodes:\n  joint_1: {node_id: 1}\n")
-cograsp_cli_test(bus_check_example EXIT 0 OUTPUT "6 drive\\(s\\), 1 F/T sensor\\(s\\); every configuration step is in its EDS"
+cograsp_cli_test(bus_check_example EXIT 0 OUTPUT "6 drive\\(s\\), 1 F/T sensor\\(s\\); every configuration step is in its EDS.*of the 4000 us cycle, 20 % kept free: fits"
                  ARGS bus check ${bus}/sim_bus.yml)
+file(WRITE ${bus_work}/too_fast.yml
+     "options: {dcf_path: ${bus}}\nmaster: {sync_period: 250}\ndefaults: {dcf: cograsp_sim_drive.eds}\nnodes:\n"
+     "  joint_1: {node_id: 1}\n  joint_2: {node_id: 2}\n  joint_3: {node_id: 3}\n")
+cograsp_cli_test(bus_check_too_fast EXIT 1 OUTPUT "of the 250 us cycle, 20 % kept free: does not fit"
+                 ARGS bus check ${bus_work}/too_fast.yml)
 cograsp_cli_test(bus_check_read_only EXIT 2
                  OUTPUT "read_only_max_torque.yml:4: node joint_1 \\(id 1\\): the configuration writes 0x6072:0x00, which is ro in .*read_only_max_torque.eds:615"
                  ARGS bus check ${bus_work}/read_only_max_torque.yml)

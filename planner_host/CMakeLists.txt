@@ -3,8 +3,8 @@ add_library(cograsp_io STATIC io/yaml_reader.cpp io/files.cpp io/number_text.cpp
 target_link_libraries(cograsp_io PUBLIC cograsp_firmware_headers yaml-cpp PRIVATE cograsp_warnings)
 
 add_library(cograsp_robot STATIC robot/load_urdf.cpp robot/drive_file.cpp robot/robot_description.cpp
-                                 robot/rigid_body.cpp robot/model_report.cpp robot/urdf_syntax.cpp)
-target_link_libraries(cograsp_robot PUBLIC cograsp_io cograsp_firmware_headers nlohmann_json::nlohmann_json
+                                 robot/rigid_body.cpp robot/model_report.cpp robot/any_chain.cpp robot/urdf_syntax.cpp)
+target_link_libraries(cograsp_robot PUBLIC cograsp_io cograsp_firmware_headers nlohmann_json::nlohmann_json Eigen3::Eigen
                                     PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml cograsp_warnings)
 
 add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object_path.cpp scenario/load_scenario.cpp scenario/fields.cpp scenario/joint_scenario.cpp scenario/joint_limits.cpp scenario/waypoints_file.cpp

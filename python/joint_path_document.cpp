@@ -34,12 +34,12 @@ const std::pair<const char*, const char*> kArgumentOf[] = {
 };
 
 // One limit for all joints (a number) or one per joint.
-YAML::Node per_joint(py::handle v, const char* what) {
+YAML::Node per_joint(py::handle v, std::size_t joints, const char* what) {
   // NumPy scalars and 0-d arrays count as numbers.
   const py::object x = py::hasattr(v, "tolist") ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
   if (py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x)) {
     YAML::Node seq(YAML::NodeType::Sequence);
-    for (int j = 0; j < 6; ++j) seq.push_back(to_yaml(x, kOrigin, what));
+    for (std::size_t j = 0; j < joints; ++j) seq.push_back(to_yaml(x, kOrigin, what));
     return seq;
   }
   return to_yaml(x, kOrigin, what);
@@ -58,10 +58,10 @@ YAML::Node document(const JointPathArguments& a) {
   robot["base_link"] = r.base_link;
   robot["tip_link"] = r.tip_link;
   YAML::Node limits(YAML::NodeType::Map);
-  limits["velocity_rad_s"] = per_joint(a.v_max, "v_max");
-  limits["acceleration_rad_s2"] = per_joint(a.a_max, "a_max");
-  limits["jerk_rad_s3"] = per_joint(a.j_max, "j_max");
-  if (!a.tau_max.is_none()) limits["torque_N_m"] = per_joint(a.tau_max, "tau_max");
+  limits["velocity_rad_s"] = per_joint(a.v_max, r.joints.size(), "v_max");
+  limits["acceleration_rad_s2"] = per_joint(a.a_max, r.joints.size(), "a_max");
+  limits["jerk_rad_s3"] = per_joint(a.j_max, r.joints.size(), "j_max");
+  if (!a.tau_max.is_none()) limits["torque_N_m"] = per_joint(a.tau_max, r.joints.size(), "tau_max");
   robot["limits"] = limits;
   d["robot"] = robot;
   YAML::Node path(YAML::NodeType::Map);

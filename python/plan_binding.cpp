@@ -31,6 +31,7 @@ struct Plan {
 
   int robots() const { return scenario->task->robots(); }
   bool contacts() const { return scenario->task->has_contacts(); }
+  planner::TrajectoryLayout layout() const { return planner::trajectory_layout(*scenario->task); }
   const planner::TrajectoryTable& trajectory() {
     if (!table) {
       const std::lock_guard<std::mutex> lock(*scenario->task_mutex);
@@ -53,33 +54,34 @@ py::array_t<double> columns(const std::vector<double>& values, std::size_t width
   return array(out, {static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(count)});
 }
 
-// The joints' quantity `block` (0 q, 1 qd, 2 qdd, 3 qddd, 4 tau) of every robot, rows x 6R.
-py::array_t<double> joint_block(const std::vector<double>& values, std::size_t width, int robots, int block) {
-  const std::size_t rows = values.size() / width;
+// The joints' quantity `block` (0 q, 1 qd, 2 qdd, 3 qddd, 4 tau) of every robot, rows x nR.
+py::array_t<double> joint_block(const std::vector<double>& values, const planner::TrajectoryLayout& l, int block) {
+  const std::size_t width = l.header().size(), rows = values.size() / width;
+  const int n = l.joints;
   std::vector<double> out;
-  out.reserve(rows * 6 * robots);
+  out.reserve(rows * n * l.robots);
   for (std::size_t r = 0; r < rows; ++r)
-    for (int rb = 0; rb < robots; ++rb) {
-      const auto start = values.begin() + r * width + planner::joint_column(rb, block, 0);
-      out.insert(out.end(), start, start + 6);
+    for (int rb = 0; rb < l.robots; ++rb) {
+      const auto start = values.begin() + r * width + l.joint_column(rb, block, 0);
+      out.insert(out.end(), start, start + n);
     }
-  return array(out, {static_cast<py::ssize_t>(rows), 6 * robots});
+  return array(out, {static_cast<py::ssize_t>(rows), n * l.robots});
 }
 
 // Contact force `which` (0 normal, 1 tangential) of every robot, rows x R; None without contacts.
-py::object contact_block(const std::vector<double>& values, std::size_t width, int robots, bool contacts, int which) {
-  if (!contacts) return py::none();
-  const std::size_t rows = values.size() / width;
+py::object contact_block(const std::vector<double>& values, const planner::TrajectoryLayout& l, int which) {
+  if (!l.contacts) return py::none();
+  const std::size_t width = l.header().size(), rows = values.size() / width;
   std::vector<double> out;
   for (std::size_t r = 0; r < rows; ++r)
-    for (int rb = 0; rb < robots; ++rb) out.push_back(values[r * width + planner::contact_column(robots, rb, which)]);
-  return array(out, {static_cast<py::ssize_t>(rows), robots});
+    for (int rb = 0; rb < l.robots; ++rb) out.push_back(values[r * width + l.contact_column(rb, which)]);
+  return array(out, {static_cast<py::ssize_t>(rows), l.robots});
 }
 
 std::vector<std::string> joint_names(const Plan& p) {
   std::vector<std::string> out;
   for (int r = 0; r < p.robots(); ++r)
-    for (int j = 1; j <= 6; ++j)
+    for (int j = 1; j <= p.layout().joints; ++j)
       out.push_back(std::string("r").append(std::to_string(r + 1)).append("_q").append(std::to_string(j)));
   return out;
 }
@@ -177,16 +179,17 @@ py::dict sample(const Plan& p, py::handle t_in) {
     planner::append_trajectory_row(p.scenario->task->state_at(x.s), x, p.contacts(), rows);
     sddd.push_back(x.sdddot);
   }
-  const std::size_t width = planner::trajectory_header(p.robots(), p.contacts()).size();
+  const planner::TrajectoryLayout layout = p.layout();
+  const std::size_t width = layout.header().size();
   py::dict out;
   const char* scalars[] = {"t", "s", "sd", "sdd"};
   for (int c = 0; c < 4; ++c) out[scalars[c]] = columns(rows, width, c, 1, true);
   out["sddd"] = array(sddd, {static_cast<py::ssize_t>(sddd.size())});
   const char* blocks[] = {"q", "qd", "qdd", "qddd", "tau"};
-  for (int b = 0; b < 5; ++b) out[blocks[b]] = joint_block(rows, width, p.robots(), b);
-  out["power"] = columns(rows, width, planner::power_column(p.robots()), 1, true);
-  out["f_N"] = contact_block(rows, width, p.robots(), p.contacts(), 0);
-  out["f_T"] = contact_block(rows, width, p.robots(), p.contacts(), 1);
+  for (int b = 0; b < 5; ++b) out[blocks[b]] = joint_block(rows, layout, b);
+  out["power"] = columns(rows, width, layout.power_column(), 1, true);
+  out["f_N"] = contact_block(rows, layout, 0);
+  out["f_T"] = contact_block(rows, layout, 1);
   if (!scalar) return out;
   py::dict one;
   for (auto item : out) one[item.first] = item.second.is_none() ? py::none() : item.second.attr("__getitem__")(0);
@@ -251,33 +254,29 @@ void def_plan_arrays(PlanClass& c) {
           },
           "d³s/dt³ [1/s³].")
       .def_property_readonly(
-          "q", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 0); },
-          "Joint positions [rad], samples x 6·robots.")
+          "q", [=](P& p) { return joint_block(table(p).values, table(p).layout, 0); },
+          "Joint positions [rad], samples x joints·robots.")
       .def_property_readonly(
-          "qd", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 1); },
-          "Joint velocities [rad/s].")
+          "qd", [=](P& p) { return joint_block(table(p).values, table(p).layout, 1); }, "Joint velocities [rad/s].")
       .def_property_readonly(
-          "qdd", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 2); },
+          "qdd", [=](P& p) { return joint_block(table(p).values, table(p).layout, 2); },
           "Joint accelerations [rad/s²].")
       .def_property_readonly(
-          "qddd", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 3); },
-          "Joint jerks [rad/s³].")
+          "qddd", [=](P& p) { return joint_block(table(p).values, table(p).layout, 3); }, "Joint jerks [rad/s³].")
       .def_property_readonly(
-          "tau", [=](P& p) { return joint_block(table(p).values, table(p).header.size(), p.robots(), 4); },
+          "tau", [=](P& p) { return joint_block(table(p).values, table(p).layout, 4); },
           "Joint (drive) torques [N m], with the object's share in a grasp.")
       .def_property_readonly(
           "power",
           [=](P& p) {
-            return columns(table(p).values, table(p).header.size(), planner::power_column(p.robots()), 1, true);
+            return columns(table(p).values, table(p).header.size(), table(p).layout.power_column(), 1, true);
           },
           "Total drive power [W].")
       .def_property_readonly(
-          "f_N",
-          [=](P& p) { return contact_block(table(p).values, table(p).header.size(), p.robots(), p.contacts(), 0); },
+          "f_N", [=](P& p) { return contact_block(table(p).values, table(p).layout, 0); },
           "Contact normal forces [N], samples x robots (None without contacts).")
       .def_property_readonly(
-          "f_T",
-          [=](P& p) { return contact_block(table(p).values, table(p).header.size(), p.robots(), p.contacts(), 1); },
+          "f_T", [=](P& p) { return contact_block(table(p).values, table(p).layout, 1); },
           "Contact tangential force magnitudes [N], samples x robots (None without contacts).");
 }
 
@@ -332,8 +331,8 @@ void bind_plan(py::module_& m) {
       py::arg("tau_max") = py::none(), py::arg("interpolation") = "linear", py::arg("grid") = py::none(),
       py::arg("period") = 400e-6, py::arg("power_W") = py::none(), py::arg("gravity_m_s2") = py::none(),
       py::arg("refine") = true, py::arg("threads") = 2, py::arg("time_limit_s") = 3600.0, py::arg("progress") = false,
-      "Time-optimal jerk-limited motion of one 6-joint robot along a joint path through `waypoints` [rad] "
-      "(K x 6; linear: exactly two). Limits per joint or one for all: v_max [rad/s], a_max [rad/s²], j_max "
+      "Time-optimal jerk-limited motion of one robot (1 to 7 joints) along a joint path through `waypoints` "
+      "[rad] (K x joints; linear: exactly two). Limits per joint or one for all: v_max [rad/s], a_max [rad/s²], j_max "
       "[rad/s³], tau_max [N m] (None: torque unlimited); interpolation linear or quintic_spline; grid (N_s, N_z, "
       "N_ch); period [s] of the samples; power_W (min, max) [W]. Raises ValueError naming the argument, "
       "PlanInfeasible naming s and the constraint.");

@@ -46,7 +46,7 @@ cograsp_test(hal_test
           unit/hal/strict_drive_test.cpp unit/hal/eds_test.cpp
   LIBS cograsp_can_budget cograsp_can_sim LABELS unit)
 cograsp_test(robot_test
-  SOURCES unit/robot/puma560_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
+  SOURCES unit/robot/puma560_reference_test.cpp unit/robot/panda_reference_test.cpp unit/robot/urdf_loading_test.cpp unit/robot/drive_file_test.cpp
           unit/robot/fixed_model_hash_test.cpp unit/robot/rigid_body_test.cpp
   LIBS cograsp_robot LABELS unit)
 

@@ -48,7 +48,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
     rc.chain = k.chain();
     rc.gravity = num::transpose_times(k.setup().base_in_world.rotation, scenario.gravity_m_s2());
     model::ChainKinematics<model::DoubleQuantities, 6> kin{};
-    model::forward_kinematics(rc.chain, k.setup().initial_q_rad, kin);
+    model::forward_kinematics(rc.chain, k.initial_q(), kin);
     model::JointMatrix<double, 6> M{};
     model::mass_matrix(rc.chain, kin.local, M);
     for (int j = 0; j < 6; ++j) {

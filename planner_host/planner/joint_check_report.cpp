@@ -5,43 +5,55 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include "planner_host/planner/joint_problem.hpp"
-#include "planner_host/task/robot_kinematics.hpp"
 
 namespace cograsp::planner {
 namespace {
 
 constexpr int kSamples = 1000;  // along s, as `check` of a grasp walks its path
 
+// Yoshikawa's manipulability √det(J Jᵀ) of a 6 x n Jacobian, for n < 6 the volume √det(Jᵀ J) its
+// columns span, and its condition number σ_max / σ_min over its min(6, n) singular values.
+struct Dexterity {
+  double manipulability, condition_number;
+};
+Dexterity dexterity(const robot::Jacobian6xN& J) {
+  const Eigen::MatrixXd G = J.cols() >= 6 ? Eigen::MatrixXd(J * J.transpose()) : Eigen::MatrixXd(J.transpose() * J);
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+  const double smallest = sigma(sigma.size() - 1);
+  return {std::sqrt(std::max(0.0, G.determinant())), smallest > 0 ? sigma(0) / smallest : INFINITY};
+}
+
 }  // namespace
 
 nlohmann::json joint_check_report(const scenario::JointScenario& s) {
   const JointPath path(s);
-  const task::RobotKinematics robot(s.robot);
-  std::array<double, 6> lo, hi, leaves_at;
-  lo.fill(INFINITY), hi.fill(-INFINITY), leaves_at.fill(-1);
+  const robot::AnyChain chain(s.robot.with_contact_tool(), robot::DriveModel::rigid_bodies);
+  const int n = s.robot.joints();
+  std::vector<double> lo(n, INFINITY), hi(n, -INFINITY), leaves_at(n, -1);
   double length = 0, max_cond = 0, min_manip = INFINITY, s_manip = 0;
-  task::Vec6d prev{};
+  robot::ChainVector prev{};
   for (int i = 0; i <= kSamples; ++i) {
     const double si = static_cast<double>(i) / kSamples;
-    const task::Vec6d q = path.at(si).q;
+    const robot::ChainVector q = path.at(si).q;
     double step = 0;
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < n; ++j) {
       lo[j] = std::min(lo[j], q[j]), hi[j] = std::max(hi[j], q[j]);
       const auto& l = s.robot.robot.joints[j].limits;
       if (leaves_at[j] < 0 && (q[j] < l.lower_rad || q[j] > l.upper_rad)) leaves_at[j] = si;
       step += i > 0 ? (q[j] - prev[j]) * (q[j] - prev[j]) : 0.0;
     }
     length += std::sqrt(step);
-    const task::Mat66 J = robot.jacobian_world(q);
-    const double manip = std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
-    if (manip < min_manip) min_manip = manip, s_manip = si;
-    max_cond = std::max(max_cond, robot.condition_number(q));
+    const Dexterity d = dexterity(chain.jacobian(q));  // rotating to the world changes neither
+    if (d.manipulability < min_manip) min_manip = d.manipulability, s_manip = si;
+    max_cond = std::max(max_cond, d.condition_number);
     prev = q;
   }
   nlohmann::json joints = nlohmann::json::array();
   bool ok = true;
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < n; ++j) {
     const auto& jd = s.robot.robot.joints[j];
     const double span = jd.limits.upper_rad - jd.limits.lower_rad;
     ok = ok && leaves_at[j] < 0;

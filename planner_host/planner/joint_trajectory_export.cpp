@@ -23,8 +23,8 @@ nlohmann::json joint_trajectories(const PlanTask& task, const TrajectoryTable& t
     for (std::size_t i = 0; i < table.samples(); ++i) {
       const double* row = table.values.data() + i * width;
       const auto block = [&](int b) {
-        std::vector<double> v(6);
-        for (int j = 0; j < 6; ++j) v[j] = row[joint_column(r, b, j)];
+        std::vector<double> v(table.layout.joints);
+        for (int j = 0; j < table.layout.joints; ++j) v[j] = row[table.layout.joint_column(r, b, j)];
         return v;
       };
       points.push_back({{"positions", block(0)},

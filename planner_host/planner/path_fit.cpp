@@ -6,11 +6,11 @@
 namespace cograsp::planner {
 namespace {
 
-std::vector<double> chord_lengths(const std::vector<scenario::Vec6>& w) {
+std::vector<double> chord_lengths(const std::vector<scenario::JointValues>& w) {
   std::vector<double> u{0.0};
   for (std::size_t k = 1; k < w.size(); ++k) {
     double d = 0;
-    for (int j = 0; j < 6; ++j) d += (w[k][j] - w[k - 1][j]) * (w[k][j] - w[k - 1][j]);
+    for (std::size_t j = 0; j < w[k].size(); ++j) d += (w[k][j] - w[k - 1][j]) * (w[k][j] - w[k - 1][j]);
     u.push_back(u.back() + std::sqrt(d));
   }
   for (double& x : u) x /= u.back();
@@ -19,29 +19,46 @@ std::vector<double> chord_lengths(const std::vector<scenario::Vec6>& w) {
 
 }  // namespace
 
-scenario::Vec6 JointSpline::at(double s) const {
-  const auto a = first->expand<0>(s), b = second->expand<0>(s);
-  return {a[0].c[0], a[1].c[0], a[2].c[0], b[0].c[0], b[1].c[0], b[2].c[0]};
+scenario::JointValues JointSpline::at(double s) const {
+  scenario::JointValues q(joints);
+  for (int j = 0; j < joints; ++j) q[j] = groups[j / 3]->expand<0>(s)[j % 3].c[0];
+  return q;
 }
 
-JointSpline spline_through(const std::vector<scenario::Vec6>& w) {
+JointMotion JointSpline::motion(double s) const {
+  JointMotion m;
+  m.joints = joints;
+  for (int g = 0; 3 * g < joints; ++g) {
+    const auto e = groups[g]->expand<3>(s);
+    for (int j = 3 * g; j < std::min(joints, 3 * g + 3); ++j) {
+      const auto& x = e[j % 3];
+      m.q[j] = x.derivative(0), m.dq[j] = x.derivative(1), m.ddq[j] = x.derivative(2), m.dddq[j] = x.derivative(3);
+    }
+  }
+  return m;
+}
+
+JointSpline spline_through(const std::vector<scenario::JointValues>& w) {
   JointSpline sp;
+  sp.joints = static_cast<int>(w.front().size());
   sp.knots = chord_lengths(w);
-  std::vector<num::Vec3<double>> a, b;
-  for (const auto& q : w) a.push_back({q[0], q[1], q[2]}), b.push_back({q[3], q[4], q[5]});
-  sp.first = std::make_unique<path::QuinticSpline>(sp.knots, a);
-  sp.second = std::make_unique<path::QuinticSpline>(sp.knots, b);
+  for (int g = 0; 3 * g < sp.joints; ++g) {
+    std::vector<num::Vec3<double>> values;
+    const auto at = [&](const scenario::JointValues& q, int j) { return j < sp.joints ? q[j] : 0.0; };
+    for (const auto& q : w) values.push_back({at(q, 3 * g), at(q, 3 * g + 1), at(q, 3 * g + 2)});
+    sp.groups.push_back(std::make_unique<path::QuinticSpline>(sp.knots, values));
+  }
   return sp;
 }
 
-PathFit fit_path(const std::vector<scenario::Vec6>& w, double tolerance_rad) {
+PathFit fit_path(const std::vector<scenario::JointValues>& w, double tolerance_rad) {
   const std::vector<double> u = chord_lengths(w);
   const std::size_t n = w.size();
   PathFit fit;
   for (std::size_t k = 0; k < 9; ++k) fit.kept.push_back(k * (n - 1) / 8);  // a first guess
   fit.kept.erase(std::unique(fit.kept.begin(), fit.kept.end()), fit.kept.end());
   for (;;) {
-    std::vector<scenario::Vec6> knots_q;
+    std::vector<scenario::JointValues> knots_q;
     for (std::size_t i : fit.kept) knots_q.push_back(w[i]);
     const JointSpline sp = spline_through(knots_q);
     // Each interval's worst waypoint, at its chord position mapped between the interval's knots.
@@ -53,8 +70,8 @@ PathFit fit_path(const std::vector<scenario::Vec6>& w, double tolerance_rad) {
       double worst = 0;
       for (std::size_t i = a + 1; i < b; ++i) {
         const double s = sp.knots[k] + (u[i] - u[a]) / (u[b] - u[a]) * (sp.knots[k + 1] - sp.knots[k]);
-        const scenario::Vec6 q = sp.at(s);
-        for (int j = 0; j < 6; ++j) worst = std::max(worst, std::abs(q[j] - w[i][j]));
+        const scenario::JointValues q = sp.at(s);
+        for (std::size_t j = 0; j < q.size(); ++j) worst = std::max(worst, std::abs(q[j] - w[i][j]));
       }
       fit.deviation_rad = std::max(fit.deviation_rad, worst);
       if (worst > tolerance_rad && b - a > 1) next.push_back((a + b) / 2), refined = true;

@@ -10,17 +10,21 @@
 #include <vector>
 
 #include "planner_host/path/quintic_spline.hpp"
+#include "planner_host/planner/joint_motion.hpp"
 #include "planner_host/scenario/scenario.hpp"
 
 namespace cograsp::planner {
 
-// A C4 path through waypoints: two quintic splines in R^3 (joints 1-3, 4-6) over the chord length.
+// A C4 path through waypoints over their chord length: quintic splines in R^3, one per three
+// joints (joints 1-3, 4-6, 7), the last one's unused coordinates zero.
 struct JointSpline {
+  int joints = 0;
   std::vector<double> knots;  // normalized chord length of the waypoints kept
-  std::unique_ptr<path::QuinticSpline> first, second;
-  scenario::Vec6 at(double s) const;
+  std::vector<std::unique_ptr<path::QuinticSpline>> groups;
+  scenario::JointValues at(double s) const;
+  JointMotion motion(double s) const;  // q and its first three derivatives
 };
-JointSpline spline_through(const std::vector<scenario::Vec6>& waypoints);
+JointSpline spline_through(const std::vector<scenario::JointValues>& waypoints);
 
 struct PathFit {
   std::vector<std::size_t> kept;  // indices of the waypoints that are knots
@@ -29,6 +33,6 @@ struct PathFit {
 
 // tolerance_rad > 0. The deviation of waypoint i is taken at its own chord-length position between
 // the knots around it (at most the distance to the path, never less).
-PathFit fit_path(const std::vector<scenario::Vec6>& waypoints, double tolerance_rad);
+PathFit fit_path(const std::vector<scenario::JointValues>& waypoints, double tolerance_rad);
 
 }  // namespace cograsp::planner

@@ -26,7 +26,7 @@ std::vector<double> Trajectory::column(const std::string& name) const {
   return v;
 }
 
-std::vector<std::string> trajectory_header(int robots, bool contacts) {
+std::vector<std::string> TrajectoryLayout::header() const {
   std::vector<std::string> h{"t", "s", "sdot", "sddot"};
   const auto column = [](int robot, const char* what, int joint) {
     std::string c = "r";
@@ -36,7 +36,7 @@ std::vector<std::string> trajectory_header(int robots, bool contacts) {
   };
   for (int r = 1; r <= robots; ++r)
     for (const char* q : {"q", "qd", "qdd", "qddd", "tau"})
-      for (int j = 1; j <= 6; ++j) h.push_back(column(r, q, j));
+      for (int j = 1; j <= joints; ++j) h.push_back(column(r, q, j));
   h.push_back("power");
   if (contacts)
     for (int r = 1; r <= robots; ++r)
@@ -46,10 +46,28 @@ std::vector<std::string> trajectory_header(int robots, bool contacts) {
 
 namespace {
 
-// The header against the writer's: the first column that differs is named.
-void require_known_header(const std::string& file, const std::vector<std::string>& header) {
-  const std::vector<std::string> expected =
-      header.size() > 35 ? trajectory_header(2, header.size() > 65) : trajectory_header(1, false);
+// The joints per robot by the highest joint number in robot 1's columns, whether there is a second
+// robot and contacts: a header with a column missing or renamed still finds its layout.
+TrajectoryLayout guess_layout(const std::vector<std::string>& header) {
+  TrajectoryLayout l;
+  l.joints = 1;
+  for (const std::string& h : header) {
+    if (h.rfind("r1_", 0) != 0) continue;
+    const std::size_t d = h.find_last_not_of("0123456789");
+    if (d + 1 < h.size() && h.size() - d <= 3) l.joints = std::max(l.joints, std::stoi(h.substr(d + 1)));
+  }
+  l.robots = std::find(header.begin(), header.end(), "r2_q1") != header.end() ? 2 : 1;
+  l.contacts = std::find(header.begin(), header.end(), "r1_fN") != header.end();
+  return l;
+}
+
+}  // namespace
+
+// The header against the writer's of the layout it comes closest to: the first column that
+// differs is named.
+TrajectoryLayout TrajectoryLayout::of_header(const std::string& file, const std::vector<std::string>& header) {
+  const TrajectoryLayout layout = guess_layout(header);
+  const std::vector<std::string> expected = layout.header();
   for (std::size_t i = 0; i < std::max(header.size(), expected.size()); ++i) {
     if (i < header.size() && i < expected.size() && header[i] == expected[i]) continue;
     std::string m = "column " + std::to_string(i + 1) + " is ";
@@ -65,9 +83,10 @@ void require_known_header(const std::string& file, const std::vector<std::string
     m.append(" was expected (the header of cograsp plan)");
     throw io::input_error(file, 1, "", m);
   }
+  return layout;
 }
 
-}  // namespace
+namespace {}  // namespace
 
 Trajectory read_trajectory(const std::string& file) {
   std::istringstream in(io::read_text(file));
@@ -77,7 +96,7 @@ Trajectory read_trajectory(const std::string& file) {
   std::getline(in, line);
   std::stringstream hs(line);
   for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
-  require_known_header(file, c.header);
+  c.layout = TrajectoryLayout::of_header(file, c.header);
   c.rounding.assign(c.header.size(), 0.0);
   std::vector<int> digits(c.header.size(), 0);
   std::vector<double> largest(c.header.size(), 0.0);
@@ -115,11 +134,12 @@ Trajectory read_trajectory(const std::string& file) {
 PlanScenario::PlanScenario(const std::string& scenario_file) : file_(scenario_file) {
   if (scenario::scenario_mode(scenario_file) == "joint_space") {
     joint_space_ = std::make_unique<scenario::JointScenario>(scenario::load_joint_scenario(scenario_file));
-    single_ = std::make_unique<task::RobotKinematics>(joint_space_->robot);
+    if (joint_space_->robot.joints() == 6) single_ = std::make_unique<task::RobotKinematics>(joint_space_->robot);
   } else {
     grasp_ = std::make_unique<scenario::Scenario>(scenario::load_scenario(scenario_file));
     model_ = std::make_unique<task::TaskModel>(*grasp_);
   }
+  for (int r = 0; r < robots(); ++r) chains_.emplace_back(setup(r).with_contact_tool(), robot::DriveModel::with_drives);
 }
 
 PlanScenario::~PlanScenario() = default;
@@ -128,8 +148,17 @@ int PlanScenario::robots() const {
   return grasp_ ? 2 : 1;
 }
 
+const scenario::RobotSetup& PlanScenario::setup(int r) const {
+  return grasp_ ? grasp_->robots[r] : joint_space_->robot;
+}
+
 const task::RobotKinematics& PlanScenario::robot(int r) const {
-  return grasp_ ? model_->robot(r) : *single_;
+  if (grasp_) return model_->robot(r);
+  if (!single_)
+    throw io::input_error(file_, 0, "robot",
+                          "has " + std::to_string(joint_space_->robot.joints()) +
+                              " joints; the controller and its tables take robots of 6 (the firmware is 2 x 6)");
+  return *single_;
 }
 
 const scenario::Vec3& PlanScenario::gravity_m_s2() const {

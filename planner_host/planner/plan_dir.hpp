@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner_host/robot/any_chain.hpp"
 #include "planner_host/scenario/joint_scenario.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/robot_kinematics.hpp"
@@ -16,9 +17,31 @@
 
 namespace cograsp::planner {
 
+// The columns of trajectory.csv: t, s, ṡ, s̈; per robot q, q̇, q̈, q⃛ and τ of each of its joints;
+// the power; per contact f_N and f_T.
+struct TrajectoryLayout {
+  int robots = 1;
+  int joints = 6;  // per robot
+  bool contacts = false;
+
+  std::vector<std::string> header() const;  // r1_q1, ..., r1_tau6, ..., power, r1_fN, r1_fT, ...
+  // Robot r's joint j, quantity 0 q, 1 qd, 2 qdd, 3 qddd, 4 tau (all from 0).
+  std::size_t joint_column(int r, int quantity, int j) const {
+    return static_cast<std::size_t>(4 + 5 * joints * r + joints * quantity + j);
+  }
+  std::size_t power_column() const { return static_cast<std::size_t>(4 + 5 * joints * robots); }
+  std::size_t contact_column(int r, int force) const {  // force 0 normal, 1 tangential
+    return static_cast<std::size_t>(5 + 5 * joints * robots + 2 * r + force);
+  }
+  // The layout whose header this is; throws io::InputError naming `file` and the first column
+  // that differs from every layout's.
+  static TrajectoryLayout of_header(const std::string& file, const std::vector<std::string>& header);
+};
+
 // trajectory.csv: one row per controller sample.
 struct Trajectory {
   std::string file;
+  TrajectoryLayout layout;
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
   std::vector<double> rounding;                     // per column: the largest rounding of its text (io::parse_number)
@@ -27,11 +50,7 @@ struct Trajectory {
   std::size_t samples() const { return rows.size(); }
 };
 
-// The columns of trajectory.csv for `robots` robots, with or without contact forces: the writer's
-// header and what the reader requires.
-std::vector<std::string> trajectory_header(int robots, bool contacts);
-
-// Refused unless the header is one of trajectory_header's, every cell a finite decimal number and
+// Refused unless the header is one of TrajectoryLayout's, every cell a finite decimal number and
 // the rows at least five.
 Trajectory read_trajectory(const std::string& file);
 
@@ -44,6 +63,11 @@ class PlanScenario {
 
   const std::string& file() const { return file_; }
   int robots() const;
+  const scenario::RobotSetup& setup(int r) const;
+  // Robot r's chain with its drives, the tool frame at the contact (tool_pose in the flange).
+  const robot::AnyChain& chain(int r) const { return chains_[r]; }
+  // The grasping arms' kinematics, and a joint-space robot's when it has 6 joints (the table's);
+  // throws io::InputError naming the scenario otherwise.
   const task::RobotKinematics& robot(int r) const;
   const scenario::Vec3& gravity_m_s2() const;
   const scenario::Scenario* grasp() const { return grasp_.get(); }  // null in joint-space mode
@@ -57,6 +81,7 @@ class PlanScenario {
   std::unique_ptr<scenario::JointScenario> joint_space_;
   std::unique_ptr<task::TaskModel> model_;
   std::unique_ptr<task::RobotKinematics> single_;
+  std::vector<robot::AnyChain> chains_;
 };
 
 struct PlanDirectory {

@@ -30,7 +30,7 @@ class GraspTask : public PlanTask {
  private:
   PathState state(const task::PathPoint& p) const {
     PathState st;
-    for (int r = 0; r < 2; ++r) st.robots.push_back(p.robots[r].joint);
+    for (int r = 0; r < 2; ++r) st.robots.push_back(joint_motion(p.robots[r].joint));
     st.coefficients = task_sample(p, scenario_.contact.friction_coefficient);
     return st;
   }
@@ -42,7 +42,7 @@ class GraspTask : public PlanTask {
 class JointTask : public PlanTask {
  public:
   explicit JointTask(const io::YamlNode& root)
-      : scenario_(scenario::load_joint_scenario(root)), path_(scenario_), kinematics_(scenario_.robot) {}
+      : scenario_(scenario::load_joint_scenario(root)), path_(scenario_), model_(scenario_) {}
   const std::string& scenario_file() const override { return scenario_.file; }
   const std::string& name() const override { return scenario_.name; }
   const scenario::PlannerSettings& settings() const override { return scenario_.planner; }
@@ -54,7 +54,7 @@ class JointTask : public PlanTask {
   PathState state_at(double s) const override {
     PathState st;
     st.robots.push_back(path_.at(s));
-    st.coefficients = joint_sample(scenario_, kinematics_.chain(), st.robots[0]);
+    st.coefficients = joint_sample(model_, st.robots[0]);
     st.coefficients.s = s;
     return st;
   }
@@ -62,7 +62,7 @@ class JointTask : public PlanTask {
  private:
   scenario::JointScenario scenario_;
   JointPath path_;
-  task::RobotKinematics kinematics_;
+  JointModel model_;
 };
 
 }  // namespace

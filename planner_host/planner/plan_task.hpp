@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner_host/planner/joint_motion.hpp"
 #include "planner_host/planner/problem.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/robot_kinematics.hpp"
@@ -14,7 +15,7 @@
 namespace cograsp::planner {
 
 struct PathState {
-  std::vector<task::JointPathPoint> robots;  // q(s), q', q'', q''' per robot
+  std::vector<JointMotion> robots;  // q(s), q', q'', q''' per robot
   Sample coefficients;
 };
 

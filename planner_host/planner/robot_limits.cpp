@@ -6,7 +6,7 @@ namespace cograsp::planner {
 
 std::vector<JointLimit> robot_limits(const scenario::RobotSetup& rs) {
   std::vector<JointLimit> out;
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < rs.joints(); ++j) {
     JointLimit l;
     l.robot = rs.name;
     l.joint = rs.robot.joints[j].name;

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "planner_host/io/number_text.hpp"
-#include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/smoothness.hpp"
 
 namespace cograsp::planner {
@@ -48,6 +47,10 @@ ProfileSample profile_at(const SpeedProfile& prof, double t) {
   return sample_in(prof, k, t_seg, tc, t, t >= prof.duration_s);
 }
 
+TrajectoryLayout trajectory_layout(const PlanTask& task) {
+  return {task.robots(), task.robot(0).joints(), task.has_contacts()};
+}
+
 void append_trajectory_row(const PathState& st, const ProfileSample& x, bool contacts, std::vector<double>& row) {
   // Nothing non-finite is written: a value that is not stops the plan, naming it, s and t.
   const auto put = [&](double v, const char* what) {
@@ -60,13 +63,15 @@ void append_trajectory_row(const PathState& st, const ProfileSample& x, bool con
   };
   const double z = x.z, dz = x.dz, rz = std::sqrt(z);
   put(x.t, "t"), put(x.s, "s"), put(x.sdot, "sdot"), put(x.sddot, "sddot");
-  for (std::size_t rb = 0; rb < st.robots.size(); ++rb) {
-    const task::JointPathPoint& jp = st.robots[rb];
-    for (int j = 0; j < 6; ++j) put(jp.q[j], "q");
-    for (int j = 0; j < 6; ++j) put(jp.dq[j] * rz, "qd");
-    for (int j = 0; j < 6; ++j) put(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz, "qdd");
-    for (int j = 0; j < 6; ++j) put(joint_jerk(jp, j, x), "qddd");
-    for (int j = 0; j < 6; ++j) put(st.coefficients.joints[6 * rb + j].torque(z, dz, rz), "tau");
+  int first = 0;  // of the robot's joints in the coefficients
+  for (const JointMotion& jp : st.robots) {
+    const int n = jp.joints;
+    for (int j = 0; j < n; ++j) put(jp.q[j], "q");
+    for (int j = 0; j < n; ++j) put(jp.dq[j] * rz, "qd");
+    for (int j = 0; j < n; ++j) put(jp.ddq[j] * z + 0.5 * jp.dq[j] * dz, "qdd");
+    for (int j = 0; j < n; ++j) put(joint_jerk(jp, j, x), "qddd");
+    for (int j = 0; j < n; ++j) put(st.coefficients.joints[first + j].torque(z, dz, rz), "tau");
+    first += n;
   }
   const Sample& c = st.coefficients;
   put(c.power(z, dz, rz), "power");
@@ -80,7 +85,8 @@ void append_trajectory_row(const PathState& st, const ProfileSample& x, bool con
 TrajectoryTable sample_trajectory(PlanTask& task, const std::vector<ProfileSample>& samples,
                                   const std::function<void(const Sample&, const ProfileSample&)>& visit) {
   TrajectoryTable table;
-  table.header = trajectory_header(task.robots(), task.has_contacts());
+  table.layout = trajectory_layout(task);
+  table.header = table.layout.header();
   table.values.reserve(samples.size() * table.header.size());
   for (const ProfileSample& x : samples) {
     const PathState st = task.at(x.s);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner_host/planner/dp3.hpp"
+#include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/plan_task.hpp"
 
 namespace cograsp::planner {
@@ -21,24 +22,16 @@ std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double pe
 // The profile at any time t in [0, duration] (beyond it: at rest at s = 1).
 ProfileSample profile_at(const SpeedProfile& profile, double t);
 
-// The columns of trajectory_header (plan_dir.hpp), row after row.
+// The columns of a TrajectoryLayout (plan_dir.hpp), row after row.
 struct TrajectoryTable {
+  TrajectoryLayout layout;
   std::vector<std::string> header;
   std::vector<double> values;  // samples() x header.size(), row-major
   std::size_t samples() const { return header.empty() ? 0 : values.size() / header.size(); }
 };
 
-// Where trajectory_header puts each quantity: robot r's joint j, quantity 0 q, 1 qd, 2 qdd, 3 qddd,
-// 4 tau; the power; contact r's force, 0 normal, 1 tangential.
-constexpr std::size_t joint_column(int r, int quantity, int j) {
-  return static_cast<std::size_t>(4 + 30 * r + 6 * quantity + j);
-}
-constexpr std::size_t power_column(int robots) {
-  return static_cast<std::size_t>(4 + 30 * robots);
-}
-constexpr std::size_t contact_column(int robots, int r, int force) {
-  return static_cast<std::size_t>(5 + 30 * robots + 2 * r + force);
-}
+// The columns of a task's trajectory.csv.
+TrajectoryLayout trajectory_layout(const PlanTask& task);
 
 // Appends one row: the path state at x.s combined with x's time derivatives of s. Throws
 // std::runtime_error naming the quantity, s and t when a value is not finite.

@@ -9,7 +9,7 @@
 namespace cograsp::planner {
 
 // The joint jerk (eq. 2) as q''' ṡ³ + 3 q'' ṡ s̈ + q' s⃛: exact also at rest.
-inline double joint_jerk(const task::JointPathPoint& p, int j, const ProfileSample& x) {
+inline double joint_jerk(const JointMotion& p, int j, const ProfileSample& x) {
   const double rz = x.sdot;
   return p.dddq[j] * x.z * rz + 3 * p.ddq[j] * rz * x.sddot + p.dq[j] * x.sdddot;
 }

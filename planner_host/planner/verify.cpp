@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "firmware/model/rnea.hpp"
+#include "firmware/model/kinematics.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/problem.hpp"
@@ -58,7 +58,7 @@ TorqueCurve torque_curve(const nlohmann::json& j) {
 // plan.json's limits before anything is computed with them: one entry of positive numbers per joint
 // of the scenario's robots, torque curves of matching lengths, a power band around zero, a positive
 // jerk scale. Errors name the key.
-void check_limits(const nlohmann::json& plan, const std::string& file, int robots) {
+void check_limits(const nlohmann::json& plan, const std::string& file, int scenario_joints) {
   auto fail = [&](const std::string& key, const std::string& what) { throw io::input_error(file, 0, key, what); };
   auto positive_number = [](const nlohmann::json& x) {
     return x.is_number() && x.get<double>() > 0 && std::isfinite(x.get<double>());
@@ -67,9 +67,9 @@ void check_limits(const nlohmann::json& plan, const std::string& file, int robot
     fail("limits.joints", "missing (a list of the joints' limits)");
   const nlohmann::json& limits = plan["limits"];
   const nlohmann::json& joints = limits["joints"];
-  if (joints.size() != static_cast<std::size_t>(6 * robots))
+  if (joints.size() != static_cast<std::size_t>(scenario_joints))
     fail("limits.joints", "has " + std::to_string(joints.size()) + " entries, the scenario's robots have " +
-                              std::to_string(6 * robots) + " joints");
+                              std::to_string(scenario_joints) + " joints");
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const std::string at = "limits.joints[" + std::to_string(k) + "]";
     const nlohmann::json& l = joints[k];
@@ -157,11 +157,12 @@ std::vector<std::array<task::Vec6, 2>> contact_wrenches(const PlanUnderCheck& c)
 
 // One robot's joint trajectory and its first three time derivatives by differences.
 struct JointSeries {
-  std::array<std::vector<double>, 6> q, qd, qdd, qddd;
+  std::vector<std::vector<double>> q, qd, qdd, qddd;  // per joint
 };
-JointSeries joint_series(const Trajectory& csv, int rb, double dt) {
+JointSeries joint_series(const Trajectory& csv, int rb, int joints, double dt) {
   JointSeries x;
-  for (int j = 0; j < 6; ++j) {
+  x.q.resize(joints), x.qd.resize(joints), x.qdd.resize(joints), x.qddd.resize(joints);
+  for (int j = 0; j < joints; ++j) {
     // Appended piece by piece: GCC 12 reports a false -Wrestrict for chained string operator+.
     std::string name = "r";
     name.append(std::to_string(rb + 1)).append("_q").append(std::to_string(j + 1));
@@ -189,9 +190,9 @@ void check_contact(const PlanUnderCheck& c, int rb, std::size_t i, const math::V
 
 // The most that a rounding of each joint's q column can add to its third-difference jerk: r / Δt³,
 // with r the column's text rounding or the double's own (2^-52 of |q|), whichever is larger.
-std::array<double, 6> jerk_rounding(const Trajectory& csv, const JointSeries& x, int rb, double dt) {
-  std::array<double, 6> noise{};
-  for (int j = 0; j < 6; ++j) {
+std::vector<double> jerk_rounding(const Trajectory& csv, const JointSeries& x, int rb, double dt) {
+  std::vector<double> noise(x.q.size());
+  for (std::size_t j = 0; j < x.q.size(); ++j) {
     std::string name = "r";
     name.append(std::to_string(rb + 1)).append("_q").append(std::to_string(j + 1));
     double q_max = 0;
@@ -205,8 +206,9 @@ std::array<double, 6> jerk_rounding(const Trajectory& csv, const JointSeries& x,
 // The plan's own q̇, q̈, q⃛ columns, which the table compiler reads, against the same limits: an
 // edited or corrupted column is caught even where q itself is right.
 void check_written_columns(const PlanUnderCheck& c, const Trajectory& csv, int rb, const std::string& who, Uses& uses) {
-  for (int j = 0; j < 6; ++j) {
-    const auto& jl = c.joints[6 * rb + j];
+  const int n = c.scene.setup(rb).joints();
+  for (int j = 0; j < n; ++j) {
+    const auto& jl = c.joints[n * rb + j];
     const std::string name = who + " " + jl["joint"].get<std::string>();
     const double limits[3] = {jl["velocity_rad_s"].get<double>(), jl["acceleration_rad_s2"].get<double>(),
                               jl["jerk_rad_s3"].get<double>() / c.jerk_scale};
@@ -226,35 +228,36 @@ void check_written_columns(const PlanUnderCheck& c, const Trajectory& csv, int r
 // (RNEA with the tool's wrench) under its speed-dependent limit; its power added to `power`.
 void check_robot(const PlanUnderCheck& c, const Trajectory& csv, int rb, Uses& uses, std::vector<double>& power,
                  VerifyReport& report) {
-  const task::RobotKinematics& rk = c.scene.robot(rb);
-  const std::string who = "robot '" + c.joints[6 * rb]["robot"].get<std::string>() + "'";
-  const JointSeries x = joint_series(csv, rb, c.dt);
-  const std::array<double, 6> noise = jerk_rounding(csv, x, rb, c.dt);
-  for (int j = 0; j < 6; ++j) {
-    const double limit = c.joints[6 * rb + j]["jerk_rad_s3"].get<double>() / c.jerk_scale;
+  const scenario::RobotSetup& setup = c.scene.setup(rb);
+  const robot::AnyChain& chain = c.scene.chain(rb);
+  const int n = setup.joints();  // every robot of a scenario has as many
+  const std::string who = "robot '" + c.joints[n * rb]["robot"].get<std::string>() + "'";
+  const JointSeries x = joint_series(csv, rb, n, c.dt);
+  const std::vector<double> noise = jerk_rounding(csv, x, rb, c.dt);
+  for (int j = 0; j < n; ++j) {
+    const double limit = c.joints[n * rb + j]["jerk_rad_s3"].get<double>() / c.jerk_scale;
     report.jerk_rounding_rad_s3 = std::max(report.jerk_rounding_rad_s3, noise[j]);
     report.jerk_rounding_of_limit = std::max(report.jerk_rounding_of_limit, noise[j] / limit);
   }
   check_written_columns(c, csv, rb, who, uses);
-  const auto& base = rk.setup().base_in_world;
+  const auto& base = setup.base_in_world;
   const math::Vec3 g_base = num::transpose_times(base.rotation, c.gravity);
   for (std::size_t i = 0; i < c.n; ++i) {
-    model::RneaInput<task::Q, 6> in{};
-    for (int j = 0; j < 6; ++j) in.q[j] = x.q[j][i], in.qd[j] = x.qd[j][i], in.qdd[j] = x.qdd[j][i];
-    in.gravity = g_base;
+    robot::ChainVector q{}, qd{}, qdd{};
+    for (int j = 0; j < n; ++j) q[j] = x.q[j][i], qd[j] = x.qd[j][i], qdd[j] = x.qdd[j][i];
+    model::ToolWrench<task::Q> wrench{math::Vec3::zero(), math::Vec3::zero()};
     if (c.grasp) {
-      const scenario::Pose tool = rk.tool_in_world(in.q);
+      const scenario::Pose tool = model::compose(base, chain.tool_pose(q));
       const task::Vec6& hr = c.h[i][rb];
       const math::Vec3 f{hr(0), hr(1), hr(2)}, m{hr(3), hr(4), hr(5)};
-      in.tool_wrench = {num::transpose_times(tool.rotation, f), num::transpose_times(tool.rotation, m)};
+      wrench = {num::transpose_times(tool.rotation, f), num::transpose_times(tool.rotation, m)};
       check_contact(c, rb, i, f, who, uses);
     }
-    task::Vec6d tau{};
-    model::rnea(rk.chain(), in, tau);
-    for (int j = 0; j < 6; ++j) {
-      const auto& jl = c.joints[6 * rb + j];
+    const robot::ChainVector tau = chain.inverse_dynamics(q, qd, qdd, g_base, wrench);
+    for (int j = 0; j < n; ++j) {
+      const auto& jl = c.joints[n * rb + j];
       const std::string name = who + " " + jl["joint"].get<std::string>();
-      const auto& range = rk.setup().robot.joints[j].limits;  // the URDF's, as the scenario loaded it
+      const auto& range = setup.robot.joints[j].limits;  // the URDF's, as the scenario loaded it
       uses.add("range of " + name, x.q[j][i] - 0.5 * (range.lower_rad + range.upper_rad),
                0.5 * (range.upper_rad - range.lower_rad), c.t[i]);
       uses.add("velocity of " + name, x.qd[j][i], jl["velocity_rad_s"], c.t[i]);
@@ -278,7 +281,9 @@ VerifyReport verify_plan(const std::string& dir) {
   const Trajectory& csv = pd.trajectory;
   if (csv.samples() < 5) throw io::input_error(csv.file, 0, "", "too few samples to differentiate");
   const PlanScenario scene(pd.scenario_file());
-  check_limits(plan, pd.dir + "/plan.json", scene.robots());
+  int scenario_joints = 0;
+  for (int r = 0; r < scene.robots(); ++r) scenario_joints += scene.setup(r).joints();
+  check_limits(plan, pd.dir + "/plan.json", scenario_joints);
   PlanUnderCheck c{plan.at("limits").at("joints"),
                    pd.period_s,
                    plan.value("jerk_scale", 1.0),
@@ -293,7 +298,7 @@ VerifyReport verify_plan(const std::string& dir) {
   if (c.grasp) c.h = contact_wrenches(c);
   Uses uses;
   std::vector<double> power(c.n, 0.0);
-  const int R = static_cast<int>(c.joints.size()) / 6;
+  const int R = scene.robots();
   VerifyReport rounding;
   for (int rb = 0; rb < R; ++rb) check_robot(c, csv, rb, uses, power, rounding);
   const auto& pw = plan.at("limits").at("power_W");

@@ -7,13 +7,13 @@
 #include "firmware/model/rnea.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/robot/any_chain.hpp"
 
 namespace cograsp::robot {
 namespace {
 
 template <int N>
-ModelState evaluate(const RobotDescription& robot, const ModelQuery& query) {
-  const model::Chain<Q, N> chain = make_chain<N>(robot, query.drives);
+ModelState evaluate(const model::Chain<Q, N>& chain, const ModelQuery& query) {
   model::RneaInput<Q, N> in{};
   for (int i = 0; i < N; ++i) {
     in.q[i] = query.q[i];
@@ -51,14 +51,6 @@ ModelState evaluate(const RobotDescription& robot, const ModelQuery& query) {
   return out;
 }
 
-template <int... Ns>
-ModelState dispatch(const RobotDescription& robot, const ModelQuery& query, std::integer_sequence<int, Ns...>) {
-  ModelState out;
-  const int n = static_cast<int>(robot.joints.size());
-  ((n == Ns + 1 ? (out = evaluate<Ns + 1>(robot, query), true) : false) || ...);
-  return out;
-}
-
 void check_length(const std::vector<double>& v, std::size_t n, const char* option, bool optional) {
   if ((optional && v.empty()) || v.size() == n) return;
   throw io::input_error(
@@ -76,14 +68,12 @@ nlohmann::json matrix(const std::vector<double>& m, int rows, int cols) {
 }  // namespace
 
 ModelState evaluate_model(const RobotDescription& robot, const ModelQuery& query) {
+  const AnyChain chain(robot, query.drives);  // refuses a chain too long
   const std::size_t n = robot.joints.size();
-  if (n > 7)
-    throw io::input_error(robot.urdf_file, 0, "",
-                          "chains of at most 7 joints are supported, this has " + std::to_string(n));
   check_length(query.q, n, "--q", false);
   check_length(query.qd, n, "--qd", true);
   check_length(query.qdd, n, "--qdd", true);
-  return dispatch(robot, query, std::make_integer_sequence<int, 7>{});
+  return chain.visit([&](const auto& c) { return evaluate(c, query); });
 }
 
 nlohmann::json model_report(const RobotDescription& robot, const ModelQuery& query) {

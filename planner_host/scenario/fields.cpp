@@ -3,9 +3,20 @@
 #include <cmath>
 #include <filesystem>
 
+#include "firmware/model/kinematics.hpp"
 #include "planner_host/math/so3.hpp"
 #include "planner_host/robot/load_urdf.hpp"
 #include "planner_host/scenario/joint_limits.hpp"
+
+namespace cograsp::scenario {
+
+robot::RobotDescription RobotSetup::with_contact_tool() const {
+  robot::RobotDescription d = robot;
+  d.tool = model::compose(d.tool, tool_in_flange);
+  return d;
+}
+
+}  // namespace cograsp::scenario
 
 namespace cograsp::scenario::fields {
 
@@ -56,11 +67,17 @@ Vec6 read_vec6(const YamlNode& n) {
   return r;
 }
 
-Vec6 read_positive6(const YamlNode& parent, const char* rad_key, const char* deg_key) {
+JointValues read_joint_values(const YamlNode& n, int joints) {
+  if (!n.raw().IsSequence() || n.size() != static_cast<std::size_t>(joints))
+    throw n.error("expected a list of " + std::to_string(joints) + " numbers, one per joint of the chain");
+  return n.as_doubles(static_cast<std::size_t>(joints));
+}
+
+JointValues read_positive_joint_values(const YamlNode& parent, const char* rad_key, const char* deg_key, int joints) {
   const char* key = pick(parent, rad_key, deg_key);
   const YamlNode n = parent[key];
-  Vec6 v = read_vec6(n);
-  for (int i = 0; i < 6; ++i) {
+  JointValues v = read_joint_values(n, joints);
+  for (int i = 0; i < joints; ++i) {
     if (!(v[i] > 0)) throw n.at(i).error("must be > 0");
     if (key == std::string(deg_key)) v[i] *= kDeg;
   }
@@ -97,8 +114,13 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   // Without a drive file (joint space only) the joints are rigid bodies with the URDF's <dynamics>.
   const std::string drives = grasping || n.has("drives") ? path_beside(n["drives"], file) : "";
   r.robot = robot::load_robot(urdf, n["base_link"].as_string(), n["tip_link"].as_string(), drives);
-  if (r.robot.joints.size() != 6)
-    throw n["tip_link"].error("the chain has " + std::to_string(r.robot.joints.size()) + " joints; 6 are needed");
+  const int joints = r.joints();
+  if (grasping && joints != 6)  // the task model's inverse kinematics takes a square Jacobian
+    throw n["tip_link"].error("the chain has " + std::to_string(joints) +
+                              " joints; a cooperative grasp needs 6 (other joint counts: mode joint_space)");
+  if (joints < 1 || joints > kMaxArmJoints)
+    throw n["tip_link"].error("the chain has " + std::to_string(joints) + " joints; 1 to " +
+                              std::to_string(kMaxArmJoints) + " are supported");
   r.base_in_world = grasping || n.has("base_pose") ? read_pose(n["base_pose"]) : Pose{math::identity(), Vec3::zero()};
   r.tool_in_flange = grasping || n.has("tool_pose") ? read_pose(n["tool_pose"]) : Pose{math::identity(), Vec3::zero()};
   if (!grasping && !n.has("initial_q_rad") && !n.has("initial_q_deg")) {
@@ -107,8 +129,8 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   }
   const char* qkey = pick(n, "initial_q_rad", "initial_q_deg");
   const YamlNode qn = n[qkey];
-  r.initial_q_rad = read_vec6(qn);
-  for (int j = 0; j < 6; ++j) {
+  r.initial_q_rad = read_joint_values(qn, joints);
+  for (int j = 0; j < joints; ++j) {
     if (qkey == std::string("initial_q_deg")) r.initial_q_rad[j] *= kDeg;
     const auto& l = r.robot.joints[j].limits;
     if (r.initial_q_rad[j] < l.lower_rad || r.initial_q_rad[j] > l.upper_rad)

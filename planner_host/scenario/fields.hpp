@@ -14,7 +14,10 @@ const char* pick(const io::YamlNode& parent, const char* rad_key, const char* de
 Mat3 read_rotation(const io::YamlNode& parent);  // rpy_rad | rpy_deg | quaternion_xyzw (identity if none)
 Pose read_pose(const io::YamlNode& n);
 Vec6 read_vec6(const io::YamlNode& n);
-Vec6 read_positive6(const io::YamlNode& parent, const char* rad_key, const char* deg_key);  // deg converted
+JointValues read_joint_values(const io::YamlNode& n, int joints);  // one per joint
+// One of rad_key or deg_key (deg converted), every value > 0.
+JointValues read_positive_joint_values(const io::YamlNode& parent, const char* rad_key, const char* deg_key,
+                                       int joints);
 double positive(const io::YamlNode& n);
 int positive_int(const io::YamlNode& n, int min, int max = 1 << 30);
 std::string path_beside(const io::YamlNode& n, const std::string& scenario_file);

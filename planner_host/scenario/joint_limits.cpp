@@ -42,17 +42,21 @@ std::map<std::string, MoveItJoint> read_moveit_limits(const std::string& file) {
   return out;
 }
 
-// Velocity, acceleration or jerk of every joint: the scenario's six values, else joint_limits.yaml,
+// Velocity, acceleration or jerk of every joint: the scenario's values (one per joint), else joint_limits.yaml,
 // else (velocity) the URDF.
 void read_kind(const YamlNode& lim, int kind, const char* rad, const char* deg, const std::string& yaml_file,
                const std::map<std::string, MoveItJoint>& moveit, RobotSetup& r) {
-  Vec6& v = kind == 0 ? r.limits.velocity_rad_s : (kind == 1 ? r.limits.acceleration_rad_s2 : r.limits.jerk_rad_s3);
+  JointValues& v =
+      kind == 0 ? r.limits.velocity_rad_s : (kind == 1 ? r.limits.acceleration_rad_s2 : r.limits.jerk_rad_s3);
+  const int joints = r.joints();
   if (lim.has(rad) || lim.has(deg)) {
-    v = fields::read_positive6(lim, rad, deg);
-    r.limits.source[kind].fill("scenario");
+    v = fields::read_positive_joint_values(lim, rad, deg, joints);
+    r.limits.source[kind].assign(joints, "scenario");
     return;
   }
-  for (int j = 0; j < 6; ++j) {
+  v.assign(joints, 0.0);
+  r.limits.source[kind].assign(joints, "");
+  for (int j = 0; j < joints; ++j) {
     const robot::JointDescription& jd = r.robot.joints[j];
     const auto m = moveit.find(jd.name);
     if (m != moveit.end() && m->second.limit[kind]) {
@@ -77,26 +81,28 @@ void read_kind(const YamlNode& lim, int kind, const char* rad, const char* deg, 
 }
 
 void read_torque(const YamlNode& lim, RobotSetup& r, bool torque_required) {
+  const int joints = r.joints();
   r.limits.has_torque = torque_required || lim.has("torque_N_m");
+  r.limits.torque_N_m.assign(joints, 0.0);
   if (!r.limits.has_torque) {
-    r.limits.source[3].fill("none");
+    r.limits.source[3].assign(joints, "none");
     return;
   }
   const YamlNode tn = lim["torque_N_m"];
   if (tn.raw().IsScalar() && tn.as_string() == "urdf") {  // each joint's <limit effort>
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < joints; ++j) {
       const robot::JointDescription& jd = r.robot.joints[j];
       if (!(jd.limits.effort_N_m > 0 && std::isfinite(jd.limits.effort_N_m)))
         throw tn.error("no effort limit for " + jd.name + " in " + r.robot.urdf_file);
       r.limits.torque_N_m[j] = jd.limits.effort_N_m;
     }
-    r.limits.source[3].fill("URDF " + r.robot.urdf_file);
+    r.limits.source[3].assign(joints, "URDF " + r.robot.urdf_file);
     return;
   }
-  r.limits.torque_N_m = fields::read_vec6(tn);
-  for (int j = 0; j < 6; ++j)
+  r.limits.torque_N_m = fields::read_joint_values(tn, joints);
+  for (int j = 0; j < joints; ++j)
     if (!(r.limits.torque_N_m[j] > 0)) throw tn.at(j).error("must be > 0");
-  r.limits.source[3].fill("scenario");
+  r.limits.source[3].assign(joints, "scenario");
 }
 
 void read_torque_speed(const YamlNode& lim, RobotSetup& r) {

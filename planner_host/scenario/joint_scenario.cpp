@@ -30,8 +30,9 @@ namespace {
 // Appends a waypoint after checking it: within the joint ranges, apart from the one before it.
 // `error(joint, message)` locates a refusal (joint -1: the whole waypoint).
 template <class Error>
-void add_waypoint(JointScenario& s, const Vec6& q, const Error& error) {
-  for (int j = 0; j < 6; ++j) {
+void add_waypoint(JointScenario& s, const JointValues& q, const Error& error) {
+  const int joints = s.robot.joints();
+  for (int j = 0; j < joints; ++j) {
     const auto& l = s.robot.robot.joints[j].limits;
     if (q[j] < l.lower_rad || q[j] > l.upper_rad)
       throw error(j, "outside the range of " + s.robot.robot.joints[j].name + ", " + io::shortest_text(l.lower_rad) +
@@ -39,7 +40,7 @@ void add_waypoint(JointScenario& s, const Vec6& q, const Error& error) {
   }
   if (!s.waypoints_rad.empty()) {
     double d2 = 0;
-    for (int j = 0; j < 6; ++j) d2 += (q[j] - s.waypoints_rad.back()[j]) * (q[j] - s.waypoints_rad.back()[j]);
+    for (int j = 0; j < joints; ++j) d2 += (q[j] - s.waypoints_rad.back()[j]) * (q[j] - s.waypoints_rad.back()[j]);
     if (!(std::sqrt(d2) >= 1e-6))  // the path's parameter runs along it: no length, no path
       throw error(
           -1, "the same configuration as waypoint " + std::to_string(s.waypoints_rad.size() - 1) + " (within 1 µrad)");
@@ -86,7 +87,7 @@ JointScenario load_joint_scenario(const YamlNode& root) {
     const YamlNode w = path[key];
     w.expect_sequence(2);
     for (std::size_t k = 0; k < w.size(); ++k) {
-      Vec6 q = fields::read_vec6(w.at(k));
+      JointValues q = fields::read_joint_values(w.at(k), s.robot.joints());
       if (key == std::string("waypoints_deg"))
         for (double& x : q) x *= M_PI / 180;
       add_waypoint(s, q,

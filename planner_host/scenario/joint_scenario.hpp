@@ -14,9 +14,9 @@ struct JointScenario {
   std::string name;
   Vec3 gravity_m_s2{0, 0, -9.81};
   RobotSetup robot;
-  std::string interpolation = "linear";  // linear (two waypoints) | quintic_spline
-  std::vector<Vec6> waypoints_rad;
-  double fit_tolerance_rad = 0;  // > 0: a fitted spline within it (dense paths), else through every waypoint
+  std::string interpolation = "linear";    // linear (two waypoints) | quintic_spline
+  std::vector<JointValues> waypoints_rad;  // one value per joint each
+  double fit_tolerance_rad = 0;            // > 0: a fitted spline within it (dense paths), else through every waypoint
   bool has_power = false;
   double power_min_W = 0, power_max_W = 0;
   PlannerSettings planner;

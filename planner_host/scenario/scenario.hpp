@@ -18,26 +18,32 @@ using Pose = model::Pose<Q>;
 using Vec3 = num::Vec3<double>;
 using Mat3 = num::Mat3<double>;
 using Vec6 = std::array<double, 6>;
+// One value per joint of a robot's chain: 6 for the cooperative grasp, 1 to kMaxArmJoints for a
+// joint-space path.
+using JointValues = std::vector<double>;
+inline constexpr int kMaxArmJoints = 7;
 
 struct JointLimits {
-  Vec6 velocity_rad_s{};
-  Vec6 acceleration_rad_s2{};
-  Vec6 jerk_rad_s3{};
+  JointValues velocity_rad_s;
+  JointValues acceleration_rad_s2;
+  JointValues jerk_rad_s3;
   bool has_torque = true;           // joint-space scenarios may leave the torque unconstrained
-  Vec6 torque_N_m{};                // at rest
+  JointValues torque_N_m;           // at rest
   bool torque_from_drives = false;  // the drive file's torque-speed curves, scaled to torque_N_m at rest
   // Where each limit came from (velocity, acceleration, jerk, torque; per joint): "scenario",
   // "<joint_limits.yaml>:<line>", "URDF <file>", or "none" (an unlimited torque).
-  std::array<std::array<std::string, 6>, 4> source;
+  std::array<std::vector<std::string>, 4> source;
 };
 
 struct RobotSetup {
   std::string name;
   robot::RobotDescription robot;  // with its drive file
   Pose base_in_world;
-  Pose tool_in_flange;   // contact frame in the tip link frame: x along the surface normal, away from the object
-  Vec6 initial_q_rad{};  // selects the inverse-kinematics branch
+  Pose tool_in_flange;        // contact frame in the tip link frame: x along the surface normal, away from the object
+  JointValues initial_q_rad;  // selects the inverse-kinematics branch (empty: not given)
   JointLimits limits;
+  int joints() const { return static_cast<int>(robot.joints.size()); }
+  robot::RobotDescription with_contact_tool() const;  // the chain's tool frame at the contact frame
 };
 
 struct Grasp {

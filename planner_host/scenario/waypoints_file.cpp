@@ -68,7 +68,7 @@ WaypointRows read_waypoints_file(const std::string& file, const robot::RobotDesc
     if (row.size() != joint_of.size())
       throw io::input_error(file, n, "",
                             std::to_string(row.size()) + " values, the header has " + std::to_string(joint_of.size()));
-    Vec6 q{};
+    JointValues q(robot.joints.size(), 0.0);
     for (std::size_t c = 0; c < row.size(); ++c) {
       io::ParsedNumber x;
       if (!io::parse_number(row[c], x))

@@ -12,8 +12,8 @@
 namespace cograsp::scenario {
 
 struct WaypointRows {
-  std::vector<Vec6> q_rad;  // in the robot's joint order
-  std::vector<int> line;    // of each row in the file
+  std::vector<JointValues> q_rad;  // in the robot's joint order
+  std::vector<int> line;           // of each row in the file
 };
 
 // Throws io::InputError.

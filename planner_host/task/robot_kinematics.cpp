@@ -64,9 +64,13 @@ Eigen::Matrix<double, 6, 1> pose_error(const scenario::Pose& target, const scena
 }  // namespace
 
 RobotKinematics::RobotKinematics(const scenario::RobotSetup& setup) : setup_(&setup) {
-  robot::RobotDescription r = setup.robot;
-  r.tool = model::compose(r.tool, setup.tool_in_flange);
-  chain_ = robot::make_chain<6>(r, robot::DriveModel::with_drives);
+  chain_ = robot::make_chain<6>(setup.with_contact_tool(), robot::DriveModel::with_drives);
+}
+
+Vec6d RobotKinematics::initial_q() const {
+  Vec6d q{};
+  std::copy_n(setup_->initial_q_rad.begin(), 6, q.begin());  // a grasping arm has 6 joints
+  return q;
 }
 
 scenario::Pose RobotKinematics::tool_in_world(const Vec6d& q) const {

@@ -42,6 +42,7 @@ class RobotKinematics {
 
   const Chain6& chain() const { return chain_; }  // rigid bodies + drives, tool = contact frame
   const scenario::RobotSetup& setup() const { return *setup_; }
+  Vec6d initial_q() const;  // the scenario's initial_q_rad
   scenario::Pose tool_in_world(const Vec6d& q) const;
   Mat66 jacobian_world(const Vec6d& q) const;  // rows vx vy vz wx wy wz, at the contact origin
   double condition_number(const Vec6d& q) const;

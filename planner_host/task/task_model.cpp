@@ -38,7 +38,7 @@ TaskModel::TaskModel(const scenario::Scenario& s) : scenario_(&s) {
     inertial_[r] = robots_[r]->chain();
     for (auto& d : inertial_[r].drives) d.viscous = d.coulomb_positive = d.coulomb_negative = 0.0;
   }
-  Configuration q{s.robots[0].initial_q_rad, s.robots[1].initial_q_rad};
+  Configuration q{robots_[0]->initial_q(), robots_[1]->initial_q()};
   Configuration dq{};
   for (int i = 0; i <= kWalkPoints; ++i) {
     const double si = static_cast<double>(i) / kWalkPoints;

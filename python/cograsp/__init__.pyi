@@ -115,7 +115,7 @@ class Plan:
     def sddd(self) -> npt.NDArray[np.float64]: ...
     @property
     def q(self) -> npt.NDArray[np.float64]:
-        """Joint positions [rad], samples x 6·robots."""
+        """Joint positions [rad], samples x joints·robots."""
     @property
     def qd(self) -> npt.NDArray[np.float64]:
         """[rad/s]"""

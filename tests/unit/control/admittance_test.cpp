@@ -30,7 +30,7 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
   const planner::PlanScenario scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
   const ControllerConfig<P> config = control_setup::double_config(scenario);
   const RobotConfig<P>& c = config.robots[0];
-  const task::Vec6d q0 = scenario.robot(0).setup().initial_q_rad;
+  const task::Vec6d q0 = scenario.robot(0).initial_q();
   model::ChainKinematics<Q, 6> k0{};
   model::forward_kinematics(c.chain, q0, k0);
   tables::RobotReferenceT<Q> ref{};

@@ -52,24 +52,39 @@ void expect_round_trip(const std::string& scenario, const std::string& dir, int 
 }
 
 TEST(TrajectoryColumns, AreWhereTheHeaderNamesThem) {
-  for (int robots : {1, 2}) {
-    const std::vector<std::string> h = trajectory_header(robots, robots == 2);
+  for (const TrajectoryLayout l : {TrajectoryLayout{1, 6, false}, TrajectoryLayout{2, 6, true},
+                                   TrajectoryLayout{1, 7, false}, TrajectoryLayout{1, 1, false}}) {
+    const int robots = l.robots;
+    const std::vector<std::string> h = l.header();
     const char* quantity[] = {"q", "qd", "qdd", "qddd", "tau"};
     for (int r = 0; r < robots; ++r)
       for (int q = 0; q < 5; ++q)
-        for (int j = 0; j < 6; ++j)
-          EXPECT_EQ(h[joint_column(r, q, j)], std::string("r")
-                                                  .append(std::to_string(r + 1))
-                                                  .append("_")
-                                                  .append(quantity[q])
-                                                  .append(std::to_string(j + 1)));
-    EXPECT_EQ(h[power_column(robots)], "power");
-    if (robots == 2) {
-      EXPECT_EQ(h[contact_column(2, 1, 0)], "r2_fN");
-      EXPECT_EQ(h[contact_column(2, 0, 1)], "r1_fT");
-      EXPECT_EQ(h.size(), contact_column(2, 1, 1) + 1);
+        for (int j = 0; j < l.joints; ++j)
+          EXPECT_EQ(h[l.joint_column(r, q, j)], std::string("r")
+                                                    .append(std::to_string(r + 1))
+                                                    .append("_")
+                                                    .append(quantity[q])
+                                                    .append(std::to_string(j + 1)));
+    EXPECT_EQ(h[l.power_column()], "power");
+    if (l.contacts) {
+      EXPECT_EQ(h[l.contact_column(1, 0)], "r2_fN");
+      EXPECT_EQ(h[l.contact_column(0, 1)], "r1_fT");
+      EXPECT_EQ(h.size(), l.contact_column(1, 1) + 1);
     } else {
-      EXPECT_EQ(h.size(), power_column(1) + 1);
+      EXPECT_EQ(h.size(), l.power_column() + 1);
+    }
+    // The reader finds the layout from the header, and names the first wrong column of one broken.
+    const TrajectoryLayout back = TrajectoryLayout::of_header("trajectory.csv", h);
+    EXPECT_EQ(back.robots, l.robots);
+    EXPECT_EQ(back.joints, l.joints);
+    EXPECT_EQ(back.contacts, l.contacts);
+    std::vector<std::string> broken = h;
+    broken.erase(broken.begin() + static_cast<long>(l.joint_column(0, 1, 0)));  // r1_qd1 missing
+    try {
+      (void)TrajectoryLayout::of_header("trajectory.csv", broken);
+      ADD_FAILURE() << "a header without r1_qd1 was read";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("where 'r1_qd1' was expected"), std::string::npos) << e.what();
     }
   }
 }

@@ -100,7 +100,9 @@ class Dp3 {
 
  private:
   // One thread's share of a stage: its own fan and its own copy of the next stage's slots.
-  struct StageWorker {
+  // Cache-line aligned: each thread writes its own worker all the time, and two workers sharing a
+  // line made a stage up to 30 % slower depending on where the vector happened to be allocated.
+  struct alignas(64) StageWorker {
     CubicFan fan;
     std::vector<Node> arrivals;
     long checked = 0;

@@ -21,7 +21,10 @@ std::vector<double> chord_lengths(const std::vector<scenario::JointValues>& w) {
 
 scenario::JointValues JointSpline::at(double s) const {
   scenario::JointValues q(joints);
-  for (int j = 0; j < joints; ++j) q[j] = groups[j / 3]->expand<0>(s)[j % 3].c[0];
+  for (int g = 0; 3 * g < joints; ++g) {
+    const auto e = groups[g]->expand<0>(s);
+    for (int j = 3 * g; j < std::min(joints, 3 * g + 3); ++j) q[j] = e[j % 3].c[0];
+  }
   return q;
 }
 

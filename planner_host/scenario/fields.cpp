@@ -113,7 +113,7 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   const std::string urdf = path_beside(n["urdf"], file);
   // Without a drive file (joint space only) the joints are rigid bodies with the URDF's <dynamics>.
   const std::string drives = grasping || n.has("drives") ? path_beside(n["drives"], file) : "";
-  r.robot = robot::load_robot(urdf, n["base_link"].as_string(), n["tip_link"].as_string(), drives);
+  r.robot = robot::load_urdf(urdf, n["base_link"].as_string(), n["tip_link"].as_string());
   const int joints = r.joints();
   if (grasping && joints != 6)  // the task model's inverse kinematics takes a square Jacobian
     throw n["tip_link"].error("the chain has " + std::to_string(joints) +
@@ -121,6 +121,7 @@ RobotSetup read_robot(const YamlNode& n, const std::string& file, bool torque_re
   if (joints < 1 || joints > kMaxArmJoints)
     throw n["tip_link"].error("the chain has " + std::to_string(joints) + " joints; 1 to " +
                               std::to_string(kMaxArmJoints) + " are supported");
+  if (!drives.empty()) robot::load_drive_file(drives, r.robot);  // its joints named as the chain's
   r.base_in_world = grasping || n.has("base_pose") ? read_pose(n["base_pose"]) : Pose{math::identity(), Vec3::zero()};
   r.tool_in_flange = grasping || n.has("tool_pose") ? read_pose(n["tool_pose"]) : Pose{math::identity(), Vec3::zero()};
   if (!grasping && !n.has("initial_q_rad") && !n.has("initial_q_deg")) {

@@ -469,3 +469,17 @@ cograsp_cli_test(table_verify_json_other_robots EXIT 1 OUTPUT "\"failure\": \"ma
 set_tests_properties(cli.table_verify_json_other_robots PROPERTIES FIXTURES_REQUIRED "table_fast;plan_joint")
 cograsp_cli_test(bus_budget_json EXIT 1 OUTPUT "\"fits\": false"
                  ARGS bus-budget ${bus}/one_classic_bus.yaml --json)
+
+# A 7-joint arm (the Panda, from its URDF and MoveIt limits): check shows its seven joints with the
+# limits' sources, it plans with the ROS export, and the controller's table refuses it (2 x 6).
+cograsp_cli_test(check_panda EXIT 0
+                 OUTPUT "panda_joint7 .*jerk_rad_s3 +10000 rad/s\\^3 from .*panda.joint_limits.yaml:38.*torque_N_m +12 N m +from URDF"
+                 ARGS check ${PROJECT_SOURCE_DIR}/examples/panda_joint_line.yaml)
+cograsp_cli_test(plan_panda EXIT 0 OUTPUT "panda_joint_line: t_e = "
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/panda_joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/panda
+                      --no-plots --N_s 52 --N_z 510 --export joint_trajectory)
+cograsp_cli_test(table_refuses_panda EXIT 2
+                 OUTPUT "panda_joint_line.yaml: robot: has 7 joints; the controller and its tables take robots of 6"
+                 ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/panda)
+set_tests_properties(cli.plan_panda PROPERTIES FIXTURES_SETUP plan_panda)
+set_tests_properties(cli.table_refuses_panda PROPERTIES FIXTURES_REQUIRED plan_panda)

@@ -220,3 +220,19 @@ def test_numpy_scalars_arrays_and_paths_are_taken(tmp_path):
     assert plan.sample(np.int64(0))["q"].shape == (6,) and plan.sample([0.0])["q"].shape == (1, 6)
     plan.write(tmp_path / "p", plots=False)
     assert cograsp.verify(pathlib.Path(tmp_path / "p"))["passed"]
+
+
+def test_a_seven_joint_arm_plans_with_seven_columns_and_a_six_value_limit_is_refused():
+    """The Panda (7 joints): arrays samples x 7, the path's waypoints at both ends; a limit list of
+    six values for it is refused naming the argument."""
+    panda = cograsp.Robot.from_urdf(example("robots", "panda.urdf"), "panda_link0", "panda_link8")
+    q0 = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
+    q1 = [1.2, 0.2, -0.8, -1.5, 0.9, 2.4, -0.6]
+    plan = cograsp.plan_joint_path(panda, [q0, q1], v_max=2.0, a_max=7.0, j_max=3000.0, grid=GRID)
+    assert plan.q.shape == (plan.t.shape[0], 7)
+    assert plan.tau.shape == plan.q.shape
+    np.testing.assert_allclose(plan.q[0], q0, atol=1e-12)
+    np.testing.assert_allclose(plan.q[-1], q1, atol=1e-12)
+    assert np.max(np.abs(plan.qd)) <= 2.0 * (1 + 1e-4)  # limits hold at checkpoints: ppm between them
+    with pytest.raises(ValueError, match="v_max"):
+        cograsp.plan_joint_path(panda, [q0, q1], v_max=[2.0] * 6, a_max=7.0, j_max=3000.0, grid=GRID)

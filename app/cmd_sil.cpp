@@ -7,8 +7,23 @@
 #include "app/plots.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "sim/bench/sil_bench.hpp"
+#include "sim/campaign/campaign.hpp"
 
 namespace cograsp::cli {
+namespace {
+
+// "S:I", the campaign seed and the run index, as the uncertainties of that run.
+sim::SilOptions sweep_run_options(const std::string& scenario, const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const auto whole = [](const std::string& s) {
+    return !s.empty() && s.size() < 20 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (colon == std::string::npos || !whole(text.substr(0, colon)) || !whole(text.substr(colon + 1)))
+    throw io::InputError("--sweep-run: '" + text + "': expected SEED:RUN, e.g. 1:17");
+  return campaign::sweep_run_options(scenario, std::stoull(text.substr(0, colon)), std::stoull(text.substr(colon + 1)));
+}
+
+}  // namespace
 
 void add_sil_command(CLI::App& app, Commands& commands) {
   struct Options {
@@ -22,6 +37,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     bool json = false;
     double friction = -1, mass = -1;
     std::vector<double> drive_fault;
+    std::string sweep_run;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -49,6 +65,12 @@ void add_sil_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--drive-fault", o->drive_fault,
                   "What if: drive ROBOT JOINT (1-based) reports a fault from T seconds of simulated time on")
       ->expected(3);
+  CLI::Option* sweep_run = cmd->add_option(
+      "--sweep-run", o->sweep_run,
+      "S:I: run I of the campaign of seed S (cograsp sweep), its uncertainties drawn from the scenario's sweep "
+      "block as the campaign drew them");
+  for (const char* other : {"--geometric-error", "--error-seed", "--friction", "--object-mass"})
+    sweep_run->excludes(cmd->get_option(other));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
@@ -61,10 +83,14 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     commands.action = [o] {
       const planner::PlanDirectory plan = planner::read_plan_directory(o->plan);
       sim::SilOptions opt;
+      if (!o->sweep_run.empty())
+        opt = sweep_run_options(o->scenario, o->sweep_run);
+      else {
+        opt.geometric_error_m = o->geometric_error;
+        opt.error_seed = static_cast<std::uint64_t>(o->error_seed);
+      }
       opt.hold_s = o->hold;
       opt.wall_time_limit_s = o->time_limit;
-      opt.geometric_error_m = o->geometric_error;
-      opt.error_seed = static_cast<std::uint64_t>(o->error_seed);
       opt.record_replay = o->record;
       if (o->friction >= 0) opt.friction_coefficient = o->friction;
       if (o->mass > 0) opt.object_mass_kg = o->mass;
@@ -82,7 +108,8 @@ void add_sil_command(CLI::App& app, Commands& commands) {
           {o->scenario, o->plan + "/plan.json", o->plan + "/trajectory.csv", o->plan + "/table.bin"});
       opt.progress = [](const std::string& m) { std::cerr << "sil: " << m << '\n'; };
       try {
-        const sim::SilResult r = sim::run_sil(plan, opt);
+        sim::SilResult r = sim::run_sil(plan, opt);
+        if (!o->sweep_run.empty()) r.summary["sweep_run"] = o->sweep_run;
         sim::write_sil(o->out, r);
         if (o->plots && !write_sil_plots(o->out)) std::cerr << "sil: warning: no plots (python3-matplotlib?)\n";
         std::cout << r.summary.dump(2) << '\n';

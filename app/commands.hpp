@@ -50,6 +50,7 @@ void add_plan_command(CLI::App& app, Commands& commands);
 void add_verify_command(CLI::App& app, Commands& commands);
 void add_table_command(CLI::App& app, Commands& commands);
 void add_sil_command(CLI::App& app, Commands& commands);
+void add_sweep_command(CLI::App& app, Commands& commands);
 void add_replay_command(CLI::App& app, Commands& commands);
 void add_bus_budget_command(CLI::App& app, Commands& commands);
 void add_can_sim_command(CLI::App& app, Commands& commands);

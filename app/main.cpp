@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cograsp::cli::add_verify_command(app, commands);
   cograsp::cli::add_table_command(app, commands);
   cograsp::cli::add_sil_command(app, commands);
+  cograsp::cli::add_sweep_command(app, commands);
   cograsp::cli::add_replay_command(app, commands);
   cograsp::cli::add_bus_budget_command(app, commands);
   cograsp::cli::add_can_sim_command(app, commands);

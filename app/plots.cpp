@@ -21,4 +21,8 @@ bool write_sil_plots(const std::string& sil_dir) {
   return run_plot_script("plot_sil.py", sil_dir);
 }
 
+bool write_sweep_plots(const std::string& sweep_dir) {
+  return run_plot_script("plot_sweep.py", sweep_dir);
+}
+
 }  // namespace cograsp::cli

@@ -12,4 +12,7 @@ bool write_plan_plots(const std::string& plan_dir);
 // sil.png by scripts/plot_sil.py; false when the script fails.
 bool write_sil_plots(const std::string& sil_dir);
 
+// sweep.png by scripts/plot_sweep.py; false when the script fails.
+bool write_sweep_plots(const std::string& sweep_dir);
+
 }  // namespace cograsp::cli

@@ -5,3 +5,9 @@ target_link_libraries(cograsp_sim_plant PUBLIC cograsp_firmware_headers SUNDIALS
                       PRIVATE cograsp_warnings)
 add_library(cograsp_sil STATIC bench/sil_bench.cpp bench/initial_state.cpp bench/sensor_models.cpp bench/sil_summary.cpp)
 target_link_libraries(cograsp_sil PUBLIC cograsp_sim_plant cograsp_controller_setup cograsp_firmware_replay PRIVATE cograsp_warnings)
+
+# Robustness campaigns: many seeded SIL runs of one plan, sharded, merged, summarised.
+find_package(Threads REQUIRED)
+add_library(cograsp_campaign STATIC campaign/uncertainties.cpp campaign/campaign.cpp campaign/campaign_files.cpp
+                                    campaign/campaign_summary.cpp)
+target_link_libraries(cograsp_campaign PUBLIC cograsp_sil Threads::Threads PRIVATE cograsp_warnings)

@@ -132,7 +132,7 @@ Scenario load_scenario(const std::string& file) {
 Scenario load_scenario(const YamlNode& root) {
   const std::string& file = root.file();
   root.expect_keys({"scenario", "mode", "description", "gravity_m_s2", "robots", "object", "contact", "path", "power_W",
-                    "planner", "admittance", "sil"});
+                    "planner", "admittance", "sil", "sweep"});
   Scenario s;
   s.file = file;
   s.name = root["scenario"].as_string();

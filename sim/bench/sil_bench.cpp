@@ -185,12 +185,19 @@ class ReplayRecorder {
   std::uint32_t cycles_ = 0;
 };
 
-// The drives' torque commands, motor side, as the plant's joint torques.
-std::array<std::array<double, 6>, 2> joint_torques(const Plant& plant, const Devices& devices) {
+// The drives' torque commands, motor side, as the plant's joint torques: as the drives deliver
+// them, with their scale error and ripple (SilOptions).
+std::array<std::array<double, 6>, 2> joint_torques(const Plant& plant, const double* y, const Devices& devices,
+                                                   const SilOptions& opt) {
   std::array<std::array<double, 6>, 2> tau{};
   for (int r = 0; r < 2; ++r)
-    for (int j = 0; j < 6; ++j)
-      tau[r][j] = num::to_double(devices.drives[r][j].last.torque) * plant.setup().robots[r].gear_ratio[j];
+    for (int j = 0; j < 6; ++j) {
+      const double G = plant.setup().robots[r].gear_ratio[j];
+      const double ripple =
+          opt.torque_ripple != 0 ? opt.torque_ripple * std::sin(G * y[r * Plant::kRobotStates + j]) : 0.0;
+      tau[r][j] =
+          num::to_double(devices.drives[r][j].last.torque) * G * (1 + opt.torque_scale_error[r][j]) * (1 + ripple);
+    }
   return tau;
 }
 
@@ -206,6 +213,14 @@ void vary(PlantSetup& setup, const SilOptions& opt) {
     for (auto& row : setup.object.inertia_kg_m2.m)
       for (double& x : row) x *= ratio;
     setup.object.mass_kg = *opt.object_mass_kg;
+  }
+  if (!(opt.object_inertia_scale > 0)) throw std::invalid_argument("sil: the object's inertia scale must be > 0");
+  if (opt.object_inertia_scale != 1)
+    for (auto& row : setup.object.inertia_kg_m2.m)
+      for (double& x : row) x *= opt.object_inertia_scale;
+  if (opt.contact_stiffness_N_m) {
+    if (!(*opt.contact_stiffness_N_m > 0)) throw std::invalid_argument("sil: the contact stiffness must be > 0 N/m");
+    setup.contact.stiffness_N_m = *opt.contact_stiffness_N_m;
   }
   const SilOptions::DriveFault& f = opt.drive_fault;
   if (f.robot >= 0 && (f.robot > 1 || f.joint < 0 || f.joint > 5 || !(f.at_s >= 0)))
@@ -256,8 +271,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
 
   Devices devices;
   SensorSettings sensors = opt.sensors;
-  sensors.ft_noise_N = grasp.sil.ft_noise_N;
+  sensors.ft_noise_N = opt.ft_noise_N ? *opt.ft_noise_N : grasp.sil.ft_noise_N;
   FtSensorModel ft(sensors, run.period_s);
+  EncoderModel encoders(sensors);
   Recorder recorder(plan, scenario);
   SilResult res;
   std::vector<RootEvent> events;
@@ -269,14 +285,14 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
     const double* y = integ.state();
     if (fault.robot >= 0 && integ.time() >= fault.at_s) devices.drives[fault.robot][fault.joint].fault = true;
     for (int r = 0; r < 2; ++r) {
-      sample_encoders(plant, r, y, sensors.encoder_counts_per_rev, devices.drives[r]);
+      encoders.sample(plant, r, y, devices.drives[r]);
       ft.sample(plant, r, y, n, devices.ft[r]);
     }
     app::run_cycle(devices.hardware, controller,
                    [&](const control::FixedCycleInputs& in, const control::FixedCycleOutputs& out) {
                      if (opt.record_replay) replay.record(in, out);
                    });
-    const std::array<std::array<double, 6>, 2> tau = joint_torques(plant, devices);
+    const std::array<std::array<double, 6>, 2> tau = joint_torques(plant, y, devices, opt);
     plant.set_joint_torques(tau);
 
     const control::Mode mode = controller.mode();

@@ -6,6 +6,7 @@
 // rests on a support until the controller starts following the table, then only the grasp holds it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -32,9 +33,16 @@ struct SilOptions {
   double geometric_error_m = -1;
   std::uint64_t error_seed = kDefaultErrorSeed;  // draws the errors' directions (perturb)
   SensorSettings sensors;                        // the F/T noise comes from the scenario's sil section
+  std::optional<double> ft_noise_N;              // instead of the scenario's sil.ft_noise_N
   // What-if variations of the plant against the plan's scenario (none when unset).
-  std::optional<double> friction_coefficient;  // the contacts' own μ
-  std::optional<double> object_mass_kg;        // the inertia scales with it (the same box, denser)
+  std::optional<double> friction_coefficient;   // the contacts' own μ
+  std::optional<double> object_mass_kg;         // the inertia scales with it (the same box, denser)
+  double object_inertia_scale = 1;              // and by this on top (another distribution of its mass)
+  std::optional<double> contact_stiffness_N_m;  // the pads' and sensors' compliance
+  // The drives' torque: the commanded one times (1 + scale error) per drive, times
+  // (1 + ripple sin(motor angle)): one ripple period per motor turn.
+  std::array<std::array<double, 6>, 2> torque_scale_error{};
+  double torque_ripple = 0;
   struct DriveFault {
     int robot = -1, joint = -1;  // robot < 0: none
     double at_s = 0;             // simulated time from which the drive reports a fault

@@ -13,14 +13,16 @@ namespace cograsp::cli {
 namespace {
 
 // "S:I", the campaign seed and the run index, as the uncertainties of that run.
-sim::SilOptions sweep_run_options(const std::string& scenario, const std::string& text) {
+// With --geometric-error, the run of a campaign made with that --geometric-error.
+sim::SilOptions sweep_run_options(const std::string& scenario, const std::string& text, double geometric_error_m) {
   const std::size_t colon = text.find(':');
   const auto whole = [](const std::string& s) {
     return !s.empty() && s.size() < 20 && s.find_first_not_of("0123456789") == std::string::npos;
   };
   if (colon == std::string::npos || !whole(text.substr(0, colon)) || !whole(text.substr(colon + 1)))
     throw io::InputError("--sweep-run: '" + text + "': expected SEED:RUN, e.g. 1:17");
-  return campaign::sweep_run_options(scenario, std::stoull(text.substr(0, colon)), std::stoull(text.substr(colon + 1)));
+  return campaign::sweep_run_options(scenario, std::stoull(text.substr(0, colon)), std::stoull(text.substr(colon + 1)),
+                                     geometric_error_m);
 }
 
 }  // namespace
@@ -69,8 +71,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       "--sweep-run", o->sweep_run,
       "S:I: run I of the campaign of seed S (cograsp sweep), its uncertainties drawn from the scenario's sweep "
       "block as the campaign drew them");
-  for (const char* other : {"--geometric-error", "--error-seed", "--friction", "--object-mass"})
-    sweep_run->excludes(cmd->get_option(other));
+  for (const char* other : {"--error-seed", "--friction", "--object-mass"}) sweep_run->excludes(cmd->get_option(other));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
@@ -84,7 +85,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       const planner::PlanDirectory plan = planner::read_plan_directory(o->plan);
       sim::SilOptions opt;
       if (!o->sweep_run.empty())
-        opt = sweep_run_options(o->scenario, o->sweep_run);
+        opt = sweep_run_options(o->scenario, o->sweep_run, o->geometric_error);
       else {
         opt.geometric_error_m = o->geometric_error;
         opt.error_seed = static_cast<std::uint64_t>(o->error_seed);

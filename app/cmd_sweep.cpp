@@ -66,7 +66,7 @@ void add_sweep_command(CLI::App& app, Commands& commands) {
     std::string scenario, plan, out, shard = "1/1";
     std::uint64_t runs = 0, seed = 1;
     int jobs = 0;
-    double hold = 0.3;
+    double hold = 0.3, geometric_error = -1;
     bool plots = true, json = false;
     std::vector<std::string> merge_dirs;
     std::string merge_out;
@@ -88,6 +88,10 @@ void add_sweep_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--hold", o->hold, "Seconds simulated after the table's end, every run")
       ->capture_default_str()
       ->check(non_negative());
+  cmd->add_option("--geometric-error", o->geometric_error,
+                  "Metres of geometric error in every run (directions still drawn per run); default: the sweep "
+                  "block's distribution")
+      ->check(non_negative());
   cmd->add_flag("!--no-plots", o->plots, "Skip sweep.png");
   cmd->add_flag("--json", o->json, "Print only the summary, as JSON");
   CLI::App* merge = cmd->add_subcommand("merge", "Join the shards of one campaign into what a single run gives");
@@ -108,7 +112,7 @@ void add_sweep_command(CLI::App& app, Commands& commands) {
         throw io::InputError("sweep: give SCENARIO, --plan, --runs and --out (or: sweep merge DIRS --out OUT)");
       campaign::CampaignSpec spec;
       spec.scenario_file = o->scenario, spec.plan_dir = o->plan, spec.runs = o->runs, spec.seed = o->seed;
-      spec.hold_s = o->hold;
+      spec.hold_s = o->hold, spec.geometric_error_m = o->geometric_error;
       spec.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       parse_shard(o->shard, spec);
       campaign::Campaign c = campaign::plan_campaign(spec);

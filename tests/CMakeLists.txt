@@ -38,8 +38,8 @@ cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp
   LIBS cograsp_controller_setup cograsp_table_compiler cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
-  SOURCES unit/sim/plant_test.cpp unit/sim/dense_lu_test.cpp
-  LIBS cograsp_sil LABELS unit)
+  SOURCES unit/sim/plant_test.cpp unit/sim/dense_lu_test.cpp unit/sim/campaign_test.cpp
+  LIBS cograsp_sil cograsp_campaign LABELS unit)
 cograsp_test(hal_test
   SOURCES unit/hal/bus_time_test.cpp unit/hal/cia402_test.cpp unit/hal/sdo_test.cpp unit/hal/pdo_test.cpp
           unit/hal/cia402_master_test.cpp unit/hal/can_ft_sensor_test.cpp unit/hal/cia301_wire_test.cpp
@@ -85,12 +85,12 @@ if(NOT COGRASP_SANITIZE)  # once is enough: in the release tree
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE} "-DARGS=${layering}|${CMAKE_CURRENT_SOURCE_DIR}/data/layering/${tree}"
                      -DEXPECT_EXIT=1 -DEXPECT_OUTPUT=may -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
   endforeach()
-  # Long algorithms are cut into named phases: no function of the planner, the SIL bench or the Python
-  # module is longer than 80 lines; the check refuses one of 85.
+  # Long algorithms are cut into named phases: no function of the planner, the SIL bench, its
+  # campaigns or the Python module is longer than 80 lines; the check refuses one of 85.
   set(length ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py)
   add_test(NAME layering.function_length
            COMMAND Python3::Interpreter ${length} --max-lines 80 ${PROJECT_SOURCE_DIR}/planner_host/planner
-                   ${PROJECT_SOURCE_DIR}/sim/bench ${PROJECT_SOURCE_DIR}/python)
+                   ${PROJECT_SOURCE_DIR}/sim/bench ${PROJECT_SOURCE_DIR}/sim/campaign ${PROJECT_SOURCE_DIR}/python)
   add_test(NAME layering.refuses_a_long_function
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${Python3_EXECUTABLE}
                    "-DARGS=${length}|--max-lines|80|${CMAKE_CURRENT_SOURCE_DIR}/data/function_length"

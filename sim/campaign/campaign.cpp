@@ -8,6 +8,7 @@
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/planner/plan_dir.hpp"
+#include "planner_host/scenario/joint_scenario.hpp"
 #include "tables/format/crc32.hpp"
 
 namespace cograsp::campaign {
@@ -75,12 +76,15 @@ Campaign plan_campaign(const CampaignSpec& spec) {
     throw io::InputError("--shard: " + std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
                          ": expected K/M with 1 <= K <= M");
   if (spec.runs < 1) throw io::InputError("--runs: at least one run");
+  if (scenario::scenario_mode(spec.scenario_file) != "cooperative_grasp")
+    throw io::input_error(spec.scenario_file, 0, "mode", "a sweep runs the SIL bench: a cooperative grasp is needed");
+  Campaign c;
+  const scenario::Scenario grasp = scenario::load_scenario(spec.scenario_file);
+  c.uncertainties = read_uncertainties(io::YamlNode::load_file(spec.scenario_file), grasp);  // before the plan
+  if (spec.geometric_error_m >= 0) fix(c.uncertainties, "geometric_error_m", spec.geometric_error_m);
   const planner::PlanDirectory plan = planner::read_plan_directory(spec.plan_dir);
   planner::require_plan_scenario(spec.scenario_file, plan);
   const planner::PlanScenario scenario(plan.scenario_file());
-  if (!scenario.grasp()) throw io::input_error(spec.scenario_file, 0, "mode", "a sweep needs a cooperative grasp");
-  Campaign c;
-  c.uncertainties = read_uncertainties(io::YamlNode::load_file(spec.scenario_file), *scenario.grasp());
   c.identity = {
       {"format", "cograsp sweep 1"},
       {"scenario", scenario.grasp()->name},
@@ -136,9 +140,11 @@ void run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progres
   for (const Envelope& e : envelopes) c.envelope.add(e);
 }
 
-sim::SilOptions sweep_run_options(const std::string& scenario_file, std::uint64_t seed, std::uint64_t run) {
+sim::SilOptions sweep_run_options(const std::string& scenario_file, std::uint64_t seed, std::uint64_t run,
+                                  double geometric_error_m) {
   const scenario::Scenario grasp = scenario::load_scenario(scenario_file);
-  const Uncertainties u = read_uncertainties(io::YamlNode::load_file(scenario_file), grasp);
+  Uncertainties u = read_uncertainties(io::YamlNode::load_file(scenario_file), grasp);
+  if (geometric_error_m >= 0) fix(u, "geometric_error_m", geometric_error_m);
   return sil_options(u, draw_run(u, seed, run));
 }
 

@@ -22,6 +22,7 @@ struct CampaignSpec {
   int shard = 1, shards = 1;  // this share: the indices i with i % shards == shard - 1
   int jobs = 1;               // runs at a time
   double hold_s = 0.3;
+  double geometric_error_m = -1;  // >= 0: every run's geometric error this large (the sweep block's otherwise)
 };
 
 // What one run found, from its SIL summary: every value a deterministic function of (seed, i).
@@ -58,6 +59,8 @@ using Progress = std::function<void(std::uint64_t done, std::uint64_t total, std
 void run_campaign(const CampaignSpec& spec, Campaign& campaign, const Progress& progress = {});
 
 // One run alone, as the campaign makes it (`cograsp sil ... --sweep-run S:i`).
-sim::SilOptions sweep_run_options(const std::string& scenario_file, std::uint64_t seed, std::uint64_t run);
+// geometric_error_m as in CampaignSpec.
+sim::SilOptions sweep_run_options(const std::string& scenario_file, std::uint64_t seed, std::uint64_t run,
+                                  double geometric_error_m = -1);
 
 }  // namespace cograsp::campaign

@@ -188,10 +188,11 @@ Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::vector
   std::sort(m.rows.begin(), m.rows.end(), [](const RunRow& a, const RunRow& b) { return a.draw.run < b.draw.run; });
   std::sort(m.timing.begin(), m.timing.end());
   const auto runs = m.identity.at("runs").get<std::uint64_t>();
+  for (std::size_t i = 1; i < m.rows.size(); ++i)
+    if (m.rows[i].draw.run == m.rows[i - 1].draw.run)
+      throw io::InputError("sweep merge: run " + std::to_string(m.rows[i].draw.run) + " is in two shards");
   for (std::uint64_t i = 0; i < m.rows.size(); ++i)
-    if (m.rows[i].draw.run != i)
-      throw io::InputError("sweep merge: run " + std::to_string(m.rows[i].draw.run < i ? m.rows[i].draw.run : i) +
-                           (m.rows[i].draw.run < i ? " is in two shards" : " is in no shard"));
+    if (m.rows[i].draw.run != i) throw io::InputError("sweep merge: run " + std::to_string(i) + " is in no shard");
   if (m.rows.size() != runs)
     throw io::InputError("sweep merge: " + std::to_string(m.rows.size()) + " of the campaign's " +
                          std::to_string(runs) + " runs (a shard is missing)");

@@ -115,6 +115,11 @@ Uncertainties read_uncertainties(const YamlNode& root, const scenario::Scenario&
   return u;
 }
 
+void fix(Uncertainties& u, const std::string& name, double value) {
+  for (Uncertainty& q : u.quantities)
+    if (q.name == name) q.distribution = {Kind::fixed, value, 0, q.distribution.floor};
+}
+
 RunDraw draw_run(const Uncertainties& u, std::uint64_t campaign_seed, std::uint64_t run) {
   RunRandom random(campaign_seed, run);
   RunDraw d;

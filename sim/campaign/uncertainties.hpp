@@ -43,6 +43,9 @@ struct Uncertainties {
 // naming the key for an unknown quantity or distribution, a negative spread or an empty range.
 Uncertainties read_uncertainties(const io::YamlNode& scenario_root, const scenario::Scenario& grasp);
 
+// The quantity `name` fixed at `value` (a campaign at one geometric error, say).
+void fix(Uncertainties& u, const std::string& name, double value);
+
 // Run i's values, in the order of `quantities`, and the seeds of its geometric errors and noise.
 struct RunDraw {
   std::uint64_t run = 0;

@@ -483,3 +483,11 @@ cograsp_cli_test(table_refuses_panda EXIT 2
                  ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/panda)
 set_tests_properties(cli.plan_panda PROPERTIES FIXTURES_SETUP plan_panda)
 set_tests_properties(cli.table_refuses_panda PROPERTIES FIXTURES_REQUIRED plan_panda)
+
+# Robustness campaigns: shards merge into the single run's bytes, a run reproduces alone, bad input
+# exits 2 (tests/cli/sweep_test.py).
+add_test(NAME cli.sweep_shards_and_runs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py $<TARGET_FILE:cograsp>
+                 ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties(cli.sweep_shards_and_runs PROPERTIES LABELS integration FIXTURES_REQUIRED table_moderate)

@@ -30,7 +30,11 @@ void parse_shard(const std::string& text, campaign::CampaignSpec& spec) {
 // One line on stderr, rewritten: runs done, held so far, the time left at the pace so far.
 campaign::Progress progress_line() {
   const auto t0 = std::chrono::steady_clock::now();
-  return [t0](std::uint64_t done, std::uint64_t total, std::uint64_t held) {
+  auto shown = std::make_shared<std::uint64_t>(0);  // per mille last shown: a log file is not flooded
+  return [t0, shown](std::uint64_t done, std::uint64_t total, std::uint64_t held) {
+    const std::uint64_t per_mille = 1000 * done / total;
+    if (done > 1 && done < total && per_mille == *shown) return;
+    *shown = per_mille;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double left = s / static_cast<double>(done) * static_cast<double>(total - done);
     std::fprintf(stderr, "\rsweep: %llu/%llu runs, %llu held (%.1f %%), %.0f s left   ",

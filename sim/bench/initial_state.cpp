@@ -81,7 +81,10 @@ std::vector<double> initial_state(const PlantSetup& setup, const planner::PlanSc
       throw std::runtime_error("sil: no touching start configuration for robot " + std::to_string(r + 1));
     for (int j = 0; j < 6; ++j) y0[r * Plant::kRobotStates + j] = q[j];
   }
-  for (int k = 0; k < 3; ++k) y0[Plant::kObject + k] = start.r[k];
+  // The faces where the plan has them: a centre of mass off the planned one (the plant's faces
+  // seen from it, SilOptions::com_offset_m) starts off the path by as much.
+  const Vec3 com = start.r + start.R * (grasp.object.grasps[0].r_SE_m - setup.object.faces[0].origin);
+  for (int k = 0; k < 3; ++k) y0[Plant::kObject + k] = com[k];
   const std::array<double, 4> w = quaternion(start.R);
   for (int k = 0; k < 4; ++k) y0[Plant::kObject + 3 + k] = w[k];
   return y0;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "firmware/app/control_cycle.hpp"
@@ -99,6 +100,40 @@ struct Devices {
   Devices& operator=(const Devices&) = delete;
 };
 
+// The readings of every device, to restore one whose frame is lost.
+struct Readings {
+  hal::DriveFeedback<hal::FixedFormats> drives[2][6];
+  hal::FtSample<hal::FixedFormats> ft[2];
+  explicit Readings(const Devices& d) {
+    for (int r = 0; r < 2; ++r) {
+      for (int j = 0; j < 6; ++j) drives[r][j] = d.drives[r][j].reading;
+      ft[r] = d.ft[r].reading;
+    }
+  }
+};
+
+// One lost frame every `every` cycles (SilOptions::lost_frame_every): the device, one of the 12
+// drives and 2 F/T sensors, drawn per loss; its reading stays the previous cycle's, a drive's marked
+// not fresh.
+class FrameLosses {
+ public:
+  FrameLosses(std::uint32_t every, std::uint64_t seed) : every_(every), rng_(seed) {}
+  void apply(std::uint32_t cycle, const Readings& before, Devices& d) {
+    if (every_ == 0 || cycle % every_ != every_ - 1) return;
+    const auto k = static_cast<int>(rng_() % 14);
+    if (k < 12) {
+      d.drives[k / 6][k % 6].reading = before.drives[k / 6][k % 6];
+      d.drives[k / 6][k % 6].reading.fresh = false;
+    } else {
+      d.ft[k - 12].reading = before.ft[k - 12];
+    }
+  }
+
+ private:
+  std::uint32_t every_;
+  std::mt19937_64 rng_;
+};
+
 // The pad point in the object frame: its drift from where the grasp began is the slip.
 Vec3 pad_in_object(const Plant& plant, int i, const double* y) {
   const Pose o = plant.object_pose(y);
@@ -113,8 +148,9 @@ double norm(const Vec3& v) {
 // mode, sample and measured force, the joints and their torques.
 class Recorder {
  public:
-  Recorder(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario)
-      : plan_s_(plan.trajectory.column("s")), path_(scenario.task_model()->object_path()) {}
+  // com_offset: the plant's centre of mass in the planned object frame (the planned one: zero).
+  Recorder(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const Vec3& com_offset)
+      : plan_s_(plan.trajectory.column("s")), path_(scenario.task_model()->object_path()), com_offset_(com_offset) {}
 
   // The support is removed: the slip is measured from here.
   void release(const Plant& plant, const double* y) {
@@ -131,7 +167,8 @@ class Recorder {
     const Pose obj = plant.object_pose(y);
     for (int k = 0; k < 3; ++k) x.object[k] = obj.origin[k];
     const auto planned = path_.kinematics(plan_s_[std::min<std::size_t>(x.sample, plan_s_.size() - 1)]);
-    x.object_error = released_ ? norm(obj.origin - planned.r) : 0.0;
+    const Vec3 planned_point = obj.origin - obj.rotation * com_offset_;  // where the plan's centre of mass is
+    x.object_error = released_ ? norm(planned_point - planned.r) : 0.0;
     for (int i = 0; i < 2; ++i) {
       const ContactState contact = plant.contact(i, y);
       x.fN[i] = contact.normal_force_N;
@@ -149,6 +186,7 @@ class Recorder {
  private:
   std::vector<double> plan_s_;
   const path::ObjectPath& path_;
+  Vec3 com_offset_;
   bool released_ = false;
   Vec3 slip_origin_[2]{};
 };
@@ -218,6 +256,7 @@ void vary(PlantSetup& setup, const SilOptions& opt) {
   if (opt.object_inertia_scale != 1)
     for (auto& row : setup.object.inertia_kg_m2.m)
       for (double& x : row) x *= opt.object_inertia_scale;
+  for (auto& face : setup.object.faces) face.origin = face.origin - opt.com_offset_m;  // faces seen from the COM
   if (opt.contact_stiffness_N_m) {
     if (!(*opt.contact_stiffness_N_m > 0)) throw std::invalid_argument("sil: the contact stiffness must be > 0 N/m");
     setup.contact.stiffness_N_m = *opt.contact_stiffness_N_m;
@@ -274,7 +313,8 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   sensors.ft_noise_N = opt.ft_noise_N ? *opt.ft_noise_N : grasp.sil.ft_noise_N;
   FtSensorModel ft(sensors, run.period_s);
   EncoderModel encoders(sensors);
-  Recorder recorder(plan, scenario);
+  FrameLosses losses(opt.lost_frame_every, opt.lost_frame_seed);
+  Recorder recorder(plan, scenario, opt.com_offset_m);
   SilResult res;
   std::vector<RootEvent> events;
   ReplayRecorder replay;
@@ -284,10 +324,12 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   for (std::uint32_t n = 0; integ.time() < opt.time_limit_s; ++n) {
     const double* y = integ.state();
     if (fault.robot >= 0 && integ.time() >= fault.at_s) devices.drives[fault.robot][fault.joint].fault = true;
+    const Readings before(devices);
     for (int r = 0; r < 2; ++r) {
       encoders.sample(plant, r, y, devices.drives[r]);
       ft.sample(plant, r, y, n, devices.ft[r]);
     }
+    losses.apply(n, before, devices);
     app::run_cycle(devices.hardware, controller,
                    [&](const control::FixedCycleInputs& in, const control::FixedCycleOutputs& out) {
                      if (opt.record_replay) replay.record(in, out);

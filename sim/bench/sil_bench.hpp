@@ -39,6 +39,11 @@ struct SilOptions {
   std::optional<double> object_mass_kg;         // the inertia scales with it (the same box, denser)
   double object_inertia_scale = 1;              // and by this on top (another distribution of its mass)
   std::optional<double> contact_stiffness_N_m;  // the pads' and sensors' compliance
+  num::Vec3<double> com_offset_m{};             // the true centre of mass off the one planned, object frame
+  // Every lost_frame_every cycles (0: never) one frame does not arrive: a drive's feedback or an F/T
+  // sample, which device drawn from lost_frame_seed; the controller sees the previous one again.
+  std::uint32_t lost_frame_every = 0;
+  std::uint64_t lost_frame_seed = 1;
   // The drives' torque: the commanded one times (1 + scale error) per drive, times
   // (1 + ripple sin(motor angle)): one ripple period per motor turn.
   std::array<std::array<double, 6>, 2> torque_scale_error{};

@@ -1,6 +1,7 @@
 #include "sim/campaign/uncertainties.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "planner_host/io/input_error.hpp"
@@ -19,6 +20,15 @@ Distribution normal(double mean, double sd, double floor) {
   return {Kind::normal, mean, sd, floor};
 }
 
+std::vector<std::string> per_drive() {
+  std::vector<std::string> out;
+  for (int i = 0; i < 12; ++i) {
+    std::string s = "_r";  // appended: GCC 12 reports a false -Wrestrict for chained operator+
+    out.push_back(s.append(std::to_string(i / 6 + 1)).append("_j").append(std::to_string(i % 6 + 1)));
+  }
+  return out;
+}
+
 // The defaults, around the scenario's own values (docs/sil.md gives the reasons).
 std::vector<Uncertainty> defaults(const scenario::Scenario& g) {
   const double mu = g.contact.physical_friction_coefficient, m = g.object.mass_kg;
@@ -32,8 +42,10 @@ std::vector<Uncertainty> defaults(const scenario::Scenario& g) {
           {"ft_noise_N", uniform(0.5 * noise, 1.5 * noise, 0)},
           {"ft_scale_error", normal(0, 0.01, -0.5)},
           {"encoder_noise_counts", uniform(0, 2, 0)},
-          {"torque_scale_error", normal(0, 0.02, -0.5), 12},
-          {"torque_ripple", uniform(0, 0.02, 0)}};
+          {"torque_scale_error", normal(0, 0.02, -0.5), per_drive()},
+          {"torque_ripple", uniform(0, 0.02, 0)},
+          {"com_offset_m", {Kind::fixed, 0, 0, -INFINITY}, {"_x", "_y", "_z"}},
+          {"lost_frame_every_cycles", {Kind::fixed, 0, 0, 0}}};
 }
 
 // A number (fixed), {uniform: [lo, hi]} with lo <= hi, or {normal: [mean, sd]} with sd >= 0.
@@ -81,12 +93,9 @@ std::string Distribution::text() const {
 }
 
 std::vector<std::string> Uncertainty::columns() const {
-  if (count == 1) return {name};
+  if (suffixes.empty()) return {name};
   std::vector<std::string> out;
-  for (int i = 0; i < count; ++i) {
-    std::string c = name;
-    out.push_back(c.append("_r").append(std::to_string(i / 6 + 1)).append("_j").append(std::to_string(i % 6 + 1)));
-  }
+  for (const std::string& s : suffixes) out.push_back(name + s);
   return out;
 }
 
@@ -109,7 +118,7 @@ Uncertainties read_uncertainties(const YamlNode& root, const scenario::Scenario&
   const YamlNode s = root["sweep"];
   s.expect_keys({"geometric_error_m", "friction_coefficient", "object_mass_kg", "object_inertia_scale",
                  "contact_stiffness_N_m", "ft_bias_N", "ft_noise_N", "ft_scale_error", "encoder_noise_counts",
-                 "torque_scale_error", "torque_ripple"});  // the quantities of defaults()
+                 "torque_scale_error", "torque_ripple", "com_offset_m", "lost_frame_every_cycles"});  // defaults()'s
   for (Uncertainty& q : u.quantities)
     if (s.has(q.name)) q.distribution = read_distribution(s[q.name], q.distribution.floor);
   return u;
@@ -127,14 +136,14 @@ RunDraw draw_run(const Uncertainties& u, std::uint64_t campaign_seed, std::uint6
   d.error_seed = random.bits();
   d.noise_seed = random.bits();
   for (const Uncertainty& q : u.quantities)
-    for (int i = 0; i < q.count; ++i) d.values.push_back(q.distribution.draw(random));
+    for (int i = 0; i < q.count(); ++i) d.values.push_back(q.distribution.draw(random));
   return d;
 }
 
 sim::SilOptions sil_options(const Uncertainties& u, const RunDraw& d) {
   std::map<std::string, const double*> at;
   std::size_t k = 0;
-  for (const Uncertainty& q : u.quantities) at[q.name] = &d.values[k], k += static_cast<std::size_t>(q.count);
+  for (const Uncertainty& q : u.quantities) at[q.name] = &d.values[k], k += static_cast<std::size_t>(q.count());
   sim::SilOptions o;
   o.error_seed = d.error_seed;
   o.sensors.noise_seed = d.noise_seed;
@@ -149,6 +158,10 @@ sim::SilOptions sil_options(const Uncertainties& u, const RunDraw& d) {
   o.sensors.encoder_noise_counts = *at["encoder_noise_counts"];
   for (int i = 0; i < 12; ++i) o.torque_scale_error[i / 6][i % 6] = at["torque_scale_error"][i];
   o.torque_ripple = *at["torque_ripple"];
+  o.com_offset_m = {at["com_offset_m"][0], at["com_offset_m"][1], at["com_offset_m"][2]};
+  // A whole number of cycles; the losses' devices drawn from the noise seed's neighbour.
+  o.lost_frame_every = static_cast<std::uint32_t>(std::min(std::round(*at["lost_frame_every_cycles"]), 1e9));
+  o.lost_frame_seed = d.noise_seed ^ 0x6c6f7374ULL;
   return o;
 }
 

@@ -29,7 +29,10 @@ struct Distribution {
 struct Uncertainty {
   std::string name;
   Distribution distribution;
-  int count = 1;  // independent draws: one per drive of both robots for the torque scale error
+  // Independent draws, each a column named with its suffix (one per drive of both robots for the
+  // torque scale error, per axis for the centre of mass); none: one draw, named as the quantity.
+  std::vector<std::string> suffixes{};
+  int count() const { return suffixes.empty() ? 1 : static_cast<int>(suffixes.size()); }
   std::vector<std::string> columns() const;
 };
 

@@ -3,6 +3,7 @@
 // worked values; the summary's correlations and worst runs; the merge's refusals and order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -64,6 +65,24 @@ TEST(Uncertainties, RunIDrawsTheSameValuesWhicheverRunsCameBefore) {
   EXPECT_EQ(*o.friction_coefficient, 0.4);
   EXPECT_EQ(o.geometric_error_m, alone.values[0]);
   EXPECT_EQ(o.torque_scale_error[1][5], alone.values[9 + 11]);  // robot 2, joint 6
+}
+
+TEST(Uncertainties, TheCentreOfMassAndLostFramesAreOffUnlessTheBlockDrawsThem) {
+  const Uncertainties none = read_uncertainties(with_sweep("  ft_bias_N: 0\n"), moderate());
+  const sim::SilOptions o0 = sil_options(none, draw_run(none, 1, 0));
+  EXPECT_EQ(o0.com_offset_m.x, 0.0);
+  EXPECT_EQ(o0.lost_frame_every, 0u);
+  const Uncertainties on = read_uncertainties(
+      with_sweep("  com_offset_m: {uniform: [0.001, 0.002]}\n  lost_frame_every_cycles: 99.6\n"), moderate());
+  const RunDraw d = draw_run(on, 1, 0);
+  const sim::SilOptions o = sil_options(on, d);
+  EXPECT_GE(o.com_offset_m.x, 0.001);
+  EXPECT_LE(o.com_offset_m.z, 0.002);
+  EXPECT_NE(o.com_offset_m.x, o.com_offset_m.y);  // one draw per axis
+  EXPECT_EQ(o.lost_frame_every, 100u);            // a whole number of cycles
+  const std::vector<std::string> c = on.columns();
+  EXPECT_NE(std::find(c.begin(), c.end(), "com_offset_m_z"), c.end());
+  EXPECT_EQ(c.size(), d.values.size());
 }
 
 TEST(Uncertainties, DrawsFollowTheirDistributionAndStopAtThePhysicalBound) {

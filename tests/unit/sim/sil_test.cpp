@@ -3,6 +3,8 @@
 // box is carried, slip stays below 0.5 mm, nothing drops.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "sim/bench/sil_bench.hpp"
@@ -45,6 +47,54 @@ TEST(Sil, ModeratePaperPlanHoldsTheGraspInsideTheForceBand) {
   EXPECT_LT(r.summary["slip_max_m"].get<double>(), 0.5e-3);
   EXPECT_FALSE(r.summary["dropped"].get<bool>());
   EXPECT_EQ(r.summary["final_mode"], "hold_end");
+}
+
+}  // namespace
+}  // namespace cograsp::sim
+
+namespace cograsp::sim {
+namespace {
+
+SilResult moderate_with(const SilOptions& o) {
+  return run_sil(planner::read_plan_directory(std::getenv("COGRASP_PLAN_DIR")), o);
+}
+
+double largest_torque_difference(const SilResult& a, const SilResult& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < std::min(a.samples.size(), b.samples.size()); ++i)
+    for (int r = 0; r < 2; ++r)
+      for (int j = 0; j < 6; ++j) d = std::max(d, std::abs(a.samples[i].tau[r][j] - b.samples[i].tau[r][j]));
+  return d;
+}
+
+// A centre of mass 5 mm off the planned one (along the faces, where it loads the grasp with a
+// moment): the robots carry a different load, and the object's error from its path is measured at
+// the planned centre, not counted 5 mm too high.
+TEST(SilVariations, ACentreOfMassOffTheGraspLoadsTheRobotsButIsNoPathError) {
+  if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  SilOptions o;
+  o.com_offset_m = {0, 0, 0.005};
+  const SilResult off = moderate_with(o);
+  EXPECT_TRUE(off.held);
+  EXPECT_GT(largest_torque_difference(off, moderate()), 0.01);  // N m: another load
+  const double e0 = moderate().summary["object_pose_error_max_m"].get<double>();
+  const double e1 = off.summary["object_pose_error_max_m"].get<double>();
+  EXPECT_LT(std::abs(e1 - e0), 0.001) << e0 << " m nominal, " << e1 << " m with the offset";
+}
+
+// One lost frame per 100 cycles: the controller sees a stale sample now and then and the grasp
+// holds; the same seed repeats the run, another seed loses other frames.
+TEST(SilVariations, LostFramesChangeTheRunRepeatablyAndTheGraspHolds) {
+  if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  SilOptions o;
+  o.lost_frame_every = 100;
+  const SilResult a = moderate_with(o), b = moderate_with(o);
+  o.lost_frame_seed = 2;
+  const SilResult c = moderate_with(o);
+  EXPECT_TRUE(a.held);
+  EXPECT_GT(largest_torque_difference(a, moderate()), 0.0);
+  EXPECT_EQ(largest_torque_difference(a, b), 0.0);
+  EXPECT_GT(largest_torque_difference(a, c), 0.0);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: the paper's cooperative-grasping task checked and planned (DP3, both jerk limits),
 # with plots, compiled into the controller's interpolation tables, and the moderate plan run on the
-# firmware controller against the simulated robots and box (SIL).
+# firmware controller against the simulated robots and box (SIL), then 200 times with the
+# uncertainties of the scenario's sweep block drawn per run (a robustness campaign).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/setup.sh
@@ -22,8 +23,11 @@ for case in moderate fast; do
 done
 echo "== paper_moderate: SIL run of the firmware controller (fixed point) on the simulated robots and box"
 "$cli" sil examples/paper_moderate.yaml --plan "$out/paper_moderate" --out "$out/sil_moderate" | head -n -1
+echo "== paper_moderate: 200 SIL runs with uncertain robots, object, contacts, sensors and drives"
+"$cli" sweep examples/paper_moderate.yaml --plan "$out/paper_moderate" --runs 200 --out "$out/sweep_moderate"
 echo
 echo "Plans, trajectories (400 us samples) and plots:"
-ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.* "$out"/sil_moderate/*
+ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.* "$out"/sil_moderate/* \
+  "$out"/sweep_moderate/summary.json "$out"/sweep_moderate/runs.csv "$out"/sweep_moderate/sweep.png
 echo
 echo "From Python (the module is built): PYTHONPATH=build/host/python python3 examples/python/paper.py"

@@ -7,6 +7,7 @@
 #include "planner_host/scenario/joint_scenario.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/check_report.hpp"
+#include "sim/campaign/uncertainties.hpp"
 
 namespace cograsp::cli {
 
@@ -33,6 +34,7 @@ void add_check_command(CLI::App& app, Commands& commands) {
         return report["ok"].get<bool>() ? 0 : 1;
       }
       const scenario::Scenario s = scenario::load_scenario(o->scenario);
+      (void)campaign::read_uncertainties(io::YamlNode::load_file(o->scenario), s);  // its sweep block too
       for (const scenario::RobotSetup& r : s.robots) warn(r.robot);
       const task::TaskModel model(s);
       const nlohmann::json report = task::check_report(model);

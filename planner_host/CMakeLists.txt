@@ -7,7 +7,7 @@ add_library(cograsp_robot STATIC robot/load_urdf.cpp robot/drive_file.cpp robot/
 target_link_libraries(cograsp_robot PUBLIC cograsp_io cograsp_firmware_headers nlohmann_json::nlohmann_json Eigen3::Eigen
                                     PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml cograsp_warnings)
 
-add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object_path.cpp scenario/load_scenario.cpp scenario/fields.cpp scenario/joint_scenario.cpp scenario/joint_limits.cpp scenario/waypoints_file.cpp
+add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object_path.cpp scenario/load_scenario.cpp scenario/fields.cpp scenario/robot_setup.cpp scenario/joint_scenario.cpp scenario/joint_limits.cpp scenario/waypoints_file.cpp
                                 task/grasp.cpp task/robot_kinematics.cpp task/coefficients.cpp task/task_model.cpp task/check_report.cpp)
 target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE cograsp_warnings)
 

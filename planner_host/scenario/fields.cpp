@@ -3,20 +3,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "firmware/model/kinematics.hpp"
 #include "planner_host/math/so3.hpp"
 #include "planner_host/robot/load_urdf.hpp"
 #include "planner_host/scenario/joint_limits.hpp"
-
-namespace cograsp::scenario {
-
-robot::RobotDescription RobotSetup::with_contact_tool() const {
-  robot::RobotDescription d = robot;
-  d.tool = model::compose(d.tool, tool_in_flange);
-  return d;
-}
-
-}  // namespace cograsp::scenario
 
 namespace cograsp::scenario::fields {
 

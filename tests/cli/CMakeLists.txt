@@ -491,3 +491,12 @@ add_test(NAME cli.sweep_shards_and_runs
                  ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 set_tests_properties(cli.sweep_shards_and_runs PROPERTIES LABELS integration FIXTURES_REQUIRED table_moderate)
+# check reads a scenario's sweep block as sweep does: a bad distribution exits 2 before any run.
+file(READ ${PROJECT_SOURCE_DIR}/examples/paper_moderate.yaml moderate_text)
+string(REPLACE "robots/" "${PROJECT_SOURCE_DIR}/examples/robots/" moderate_text "${moderate_text}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_sweep_block.yaml "${moderate_text}\nsweep:\n  friction_coefficient: {normal: [0.5, -0.1]}\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/good_sweep_block.yaml "${moderate_text}\nsweep:\n  friction_coefficient: {normal: [0.5, 0.1]}\n")
+cograsp_cli_test(check_bad_sweep_block EXIT 2 OUTPUT "bad_sweep_block.yaml:[0-9]+: sweep.friction_coefficient.normal.1.: a standard deviation must be >= 0"
+                 ARGS check ${CMAKE_CURRENT_BINARY_DIR}/bad_sweep_block.yaml)
+cograsp_cli_test(check_good_sweep_block EXIT 0 OUTPUT "paper_moderate"
+                 ARGS check ${CMAKE_CURRENT_BINARY_DIR}/good_sweep_block.yaml)

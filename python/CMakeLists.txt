@@ -13,11 +13,12 @@ set(COGRASP_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/cograsp)
 pybind11_add_module(_cograsp NO_EXTRAS module.cpp errors.cpp conversions.cpp robot_binding.cpp scenario_binding.cpp
                     plan_binding.cpp joint_path_document.cpp tools_binding.cpp)
 target_compile_definitions(_cograsp PRIVATE COGRASP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(_cograsp PRIVATE cograsp_planner cograsp_table_compiler cograsp_sil cograsp_warnings)
+target_link_libraries(_cograsp PRIVATE cograsp_planner cograsp_table_compiler cograsp_sil cograsp_campaign cograsp_warnings)
 set_target_properties(_cograsp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${COGRASP_PYTHON_PACKAGE})
 
 set(COGRASP_PYTHON_FILES cograsp/__init__.py cograsp/__init__.pyi cograsp/py.typed)
-set(COGRASP_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_plan.py ${PROJECT_SOURCE_DIR}/scripts/plot_sil.py)
+set(COGRASP_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_plan.py ${PROJECT_SOURCE_DIR}/scripts/plot_sil.py
+                         ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py)
 set(staged)
 foreach(f ${COGRASP_PYTHON_FILES})
   add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/python/${f}

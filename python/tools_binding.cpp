@@ -3,8 +3,11 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <thread>
+#include <utility>
 
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
@@ -14,6 +17,8 @@
 #include "python/plan_binding.hpp"
 #include "python/scenario_binding.hpp"
 #include "sim/bench/sil_bench.hpp"
+#include "sim/campaign/campaign_files.hpp"
+#include "sim/campaign/campaign_summary.hpp"
 #include "tables/compiler/table_compiler.hpp"
 
 namespace py = pybind11;
@@ -89,6 +94,37 @@ py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
   return summary;
 }
 
+// `cograsp sweep`: the Python thread keeps its GIL released while the runs go on and looks for
+// Ctrl-C every 0.1 s; the workers never touch Python.
+py::dict sweep(py::handle scenario, const std::filesystem::path& plan_dir, std::uint64_t runs,
+               const std::optional<std::filesystem::path>& out, std::uint64_t seed, int jobs, std::pair<int, int> shard,
+               double hold_s, std::optional<double> geometric_error_m, bool progress) {
+  const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir.string());
+  campaign::CampaignSpec spec;
+  spec.scenario_file = scenario_file_of(scenario, plan);
+  spec.plan_dir = plan_dir.string(), spec.runs = runs, spec.seed = seed;
+  spec.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  spec.shard = shard.first, spec.shards = shard.second, spec.hold_s = hold_s;
+  if (!(hold_s >= 0)) throw py::value_error("hold_s: must be >= 0");
+  if (geometric_error_m && !(*geometric_error_m >= 0)) throw py::value_error("geometric_error_m: must be >= 0");
+  spec.geometric_error_m = geometric_error_m.value_or(-1);
+  campaign::Campaign c = campaign::plan_campaign(spec);
+  const auto say = [progress](std::uint64_t done, std::uint64_t total, std::uint64_t held) {
+    if (progress)
+      std::fprintf(stderr, "sweep: %llu/%llu runs, %llu held\n", static_cast<unsigned long long>(done),
+                   static_cast<unsigned long long>(total), static_cast<unsigned long long>(held));
+  };
+  const bool complete = without_gil([&] {
+    return campaign::run_campaign(spec, c, say, [] {
+      py::gil_scoped_acquire gil;
+      return PyErr_CheckSignals() == 0;
+    });
+  });
+  if (!complete) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
+  if (out) campaign::write_campaign(out->string(), c);
+  return to_python(campaign::campaign_summary(c)).cast<py::dict>();
+}
+
 }  // namespace
 
 void bind_tools(py::module_& m) {
@@ -108,6 +144,13 @@ void bind_tools(py::module_& m) {
         "`cograsp sil`: the plan's table on the firmware controller against the simulated robots, box and "
         "contacts. scenario: the plan's (file name or Scenario); out: where sil.csv and summary.json go (None: "
         "nowhere). Returns summary.json's content as a dict, with 'held'.");
+  m.def("sweep", &sweep, py::arg("scenario"), py::arg("plan_dir"), py::arg("runs"), py::arg("out") = py::none(),
+        py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("shard") = std::pair<int, int>{1, 1}, py::arg("hold_s") = 0.3,
+        py::arg("geometric_error_m") = py::none(), py::arg("progress") = false,
+        "`cograsp sweep`: `runs` SIL runs of the plan, run i's uncertainties drawn from the scenario's sweep "
+        "block by (seed, i); jobs: runs at a time (0: every core); shard (K, M): only the indices i % M == K - 1. "
+        "out: where runs.csv, envelope.csv, campaign.json, timing.csv and summary.json go. Returns summary.json's "
+        "content as a dict.");
 }
 
 }  // namespace cograsp::python

@@ -29,10 +29,11 @@ from ._cograsp import (  # noqa: F401
     verify,
 )
 from ._cograsp import sil as _sil
+from ._cograsp import sweep as _sweep
 
 __all__ = [
     "CheckFailed", "Plan", "PlanInfeasible", "Robot", "Scenario", "compile_table", "load_scenario", "plan",
-    "plan_joint_path", "sil", "verify",
+    "plan_joint_path", "sil", "sweep", "verify",
 ]
 
 _PLOTS = _os.path.join(_os.path.dirname(__file__), "plots")
@@ -67,4 +68,16 @@ def sil(scenario, plan_dir, out=None, plots=True, **options):
     summary = _sil(scenario, plan_dir, out=out, **options)
     if out is not None and plots and not _plot("plot_sil.py", out):
         print("cograsp: warning: sil.png not written (python3-matplotlib?)", file=_sys.stderr)
+    return summary
+
+
+def sweep(scenario, plan_dir, runs, out=None, plots=True, **options):
+    """``cograsp sweep``: ``runs`` SIL runs of the plan, run i's uncertainties drawn from the scenario's
+    sweep block by (seed, i). Returns summary.json's content as a dict (held and in-band fractions with
+    95 % Wilson intervals, worst runs, correlations); with ``out`` also writes runs.csv, envelope.csv,
+    campaign.json, timing.csv, summary.json and (plots) sweep.png there. Options: seed, jobs, shard
+    (K, M), hold_s, geometric_error_m, progress. Ctrl-C stops it after the runs under way."""
+    summary = _sweep(scenario, plan_dir, runs, out=out, **options)
+    if out is not None and plots and not _plot("plot_sweep.py", out):
+        print("cograsp: warning: sweep.png not written (python3-matplotlib?)", file=_sys.stderr)
     return summary

@@ -1,6 +1,7 @@
 #include "sim/campaign/campaign.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <thread>
@@ -98,7 +99,8 @@ Campaign plan_campaign(const CampaignSpec& spec) {
   return c;
 }
 
-void run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progress) {
+bool run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progress,
+                  const std::function<bool()>& keep_going) {
   const planner::PlanDirectory plan = planner::read_plan_directory(spec.plan_dir);
   std::vector<std::uint64_t> mine;
   for (std::uint64_t i = static_cast<std::uint64_t>(spec.shard - 1); i < spec.runs;
@@ -108,10 +110,11 @@ void run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progres
   std::vector<Envelope> envelopes(mine.size());
   std::vector<std::array<double, 3>> timing(mine.size());
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
   std::mutex m;
   std::uint64_t done = 0, held = 0;
   const auto worker = [&] {
-    for (std::size_t k; (k = next++) < mine.size();) {
+    for (std::size_t k; !stop && (k = next++) < mine.size();) {
       const RunDraw draw = draw_run(c.uncertainties, spec.seed, mine[k]);
       sim::SilOptions opt = sil_options(c.uncertainties, draw);
       opt.hold_s = spec.hold_s;
@@ -134,10 +137,20 @@ void run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progres
   };
   std::vector<std::thread> threads;
   for (int t = 0; t < std::max(1, spec.jobs); ++t) threads.emplace_back(worker);
+  while (keep_going && !stop) {
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      if (done == mine.size()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!keep_going()) stop = true;
+  }
   for (std::thread& t : threads) t.join();
+  if (stop) return false;
   c.rows = std::move(rows);
   c.timing = std::move(timing);
   for (const Envelope& e : envelopes) c.envelope.add(e);
+  return true;
 }
 
 sim::SilOptions sweep_run_options(const std::string& scenario_file, std::uint64_t seed, std::uint64_t run,

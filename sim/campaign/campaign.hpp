@@ -54,9 +54,12 @@ struct Campaign {
 // io::InputError for a bad sweep block, a plan of another scenario or a shard outside 1..M.
 Campaign plan_campaign(const CampaignSpec& spec);
 
-// Every run of this shard; `progress(done, total, held)` after each.
+// Every run of this shard; `progress(done, total, held)` after each (from the worker threads, one
+// at a time). The calling thread asks `keep_going()` every 0.1 s while the runs go on: false stops
+// them after the runs under way, and run_campaign returns false (the campaign incomplete).
 using Progress = std::function<void(std::uint64_t done, std::uint64_t total, std::uint64_t held)>;
-void run_campaign(const CampaignSpec& spec, Campaign& campaign, const Progress& progress = {});
+bool run_campaign(const CampaignSpec& spec, Campaign& campaign, const Progress& progress = {},
+                  const std::function<bool()>& keep_going = {});
 
 // One run alone, as the campaign makes it (`cograsp sil ... --sweep-run S:i`).
 // geometric_error_m as in CampaignSpec.

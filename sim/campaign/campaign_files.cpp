@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "planner_host/io/files.hpp"
@@ -126,6 +127,8 @@ RunRow parse_row(const std::string& file, int line, const std::vector<std::strin
 }  // namespace
 
 void write_campaign(const std::string& dir, const Campaign& c) {
+  std::error_code e;
+  std::filesystem::create_directories(dir, e);  // a failure shows as the first file that cannot be written
   std::string timing = "run,wall_s,realtime_factor\n";
   for (const auto& t : c.timing)
     timing.append(std::to_string(static_cast<std::uint64_t>(t[0])))

@@ -11,7 +11,7 @@
 
 namespace cograsp::campaign {
 
-// Every file but the plot, atomically (all or none replaced).
+// Every file but the plot, atomically (all or none replaced), the directory made if need be.
 void write_campaign(const std::string& dir, const Campaign& c);
 
 // campaign.json, runs.csv, envelope.csv and timing.csv of `dir`; throws io::InputError naming the

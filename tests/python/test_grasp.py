@@ -109,3 +109,18 @@ def test_a_dict_scenarios_files_are_taken_from_base_dir_and_stay_found_beside_it
     assert run_cli("verify", tmp_path / "plan")[0] == 0  # the scenario beside the plan finds its files
     with pytest.raises(ValueError, match=r"robots/puma560.urdf: cannot open"):
         cograsp.load_scenario(d, base_dir=tmp_path)  # from elsewhere they are not there
+
+
+def test_a_sweep_from_python_is_the_cli_s_campaign_byte_for_byte(paper_plan, tmp_path):
+    """cograsp.sweep writes the files cograsp sweep writes for the same seed and runs (runs.csv and
+    summary.json byte for byte), returns the summary, and refuses a shard outside 1..M."""
+    plan = tmp_path / "plan"
+    paper_plan.write(plan, plots=False)
+    cograsp.compile_table(plan)
+    summary = cograsp.sweep(PAPER, plan, 3, out=tmp_path / "py", seed=4, plots=False)
+    run_cli("sweep", PAPER, "--plan", plan, "--runs", "3", "--seed", "4", "--out", tmp_path / "cli", "--no-plots")
+    for name in ("runs.csv", "summary.json", "envelope.csv"):
+        assert read(tmp_path / "py" / name) == read(tmp_path / "cli" / name), name
+    assert summary["runs"] == 3 and 0 <= summary["held"]["fraction"] <= 1
+    with pytest.raises(ValueError, match="--shard"):
+        cograsp.sweep(PAPER, plan, 3, shard=(3, 2))

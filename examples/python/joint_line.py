@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""A straight joint-space line of the Puma 560 planned by cograsp, against the closed-form double-S.
+"""A straight joint-space line of the Puma 560 (or the 7-joint Panda) planned by cograsp, against the
+closed-form double-S.
 
 On a straight line q(s) = q0 + s (q1 - q0) every joint limit is a limit on s: |ṡ| ≤ min v_j/|Δq_j|,
 and likewise for s̈ and s⃛. Without torque limits the time-optimal rest-to-rest motion is then the
@@ -7,7 +8,7 @@ double-S (jerk-limited, seven-segment) profile in s, whose duration has a closed
 Melchiorri, Trajectory Planning for Automatic Machines and Robots, sec. 3.4). The script prints both
 durations and plots the joint motion (joint_line.png, or a window with --show).
 
-    PYTHONPATH=build/host/python python3 examples/python/joint_line.py
+    PYTHONPATH=build/host/python python3 examples/python/joint_line.py [--robot panda]
 """
 import argparse
 import math
@@ -18,6 +19,16 @@ import numpy as np
 import cograsp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+# URDF, base and tip link, the line's ends [rad] and the limits [rad/s, rad/s², rad/s³]: the Panda's
+# from the Franka documentation (examples/robots/SOURCES.md).
+ROBOTS = {
+    "puma560": ("puma560.urdf", "base_link", "flange", [0.0, -0.3, 0.2, 0.0, 0.4, 0.0],
+                [1.2, 0.4, -0.6, 1.5, -0.4, 1.1], [2.0] * 6, [8.0] * 6, [60.0] * 6),
+    "panda": ("panda.urdf", "panda_link0", "panda_link8", [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785],
+              [1.2, 0.2, -0.8, -1.5, 0.9, 2.4, -0.6], [2.175] * 4 + [2.61] * 3, [15, 7.5, 10, 12.5, 15, 20, 20],
+              [7500, 3750, 5000, 6250, 7500, 10000, 10000]),
+}
 
 
 def double_s_duration(length, v, a, j):
@@ -40,12 +51,13 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--show", action="store_true", help="show the plot instead of writing joint_line.png")
     parser.add_argument("--out", default="joint_line.png", help="plot file (default: joint_line.png)")
+    parser.add_argument("--robot", choices=sorted(ROBOTS), default="puma560", help="which robot (default: puma560)")
     args = parser.parse_args()
 
-    robot = cograsp.Robot.from_urdf(os.path.join(HERE, "..", "robots", "puma560.urdf"), "base_link", "flange")
-    q0 = np.array([0.0, -0.3, 0.2, 0.0, 0.4, 0.0])
-    q1 = np.array([1.2, 0.4, -0.6, 1.5, -0.4, 1.1])
-    v_max, a_max, j_max = np.full(6, 2.0), np.full(6, 8.0), np.full(6, 60.0)
+    urdf, base, tip, q0, q1, v_max, a_max, j_max = ROBOTS[args.robot]
+    robot = cograsp.Robot.from_urdf(os.path.join(HERE, "..", "robots", urdf), base, tip)
+    q0, q1 = np.array(q0), np.array(q1)
+    v_max, a_max, j_max = np.array(v_max, float), np.array(a_max, float), np.array(j_max, float)
 
     plan = cograsp.plan_joint_path(robot, [q0, q1], v_max=v_max, a_max=a_max, j_max=j_max)
 
@@ -60,17 +72,18 @@ def main():
         matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    # Velocity, acceleration and jerk over each joint's own limit: ±1 is the limit for every joint.
     fig, axes = plt.subplots(4, 1, sharex=True, figsize=(8, 9))
-    for ax, (y, label, limit) in zip(axes, ((plan.q, "q [rad]", None), (plan.qd, "q̇ [rad/s]", v_max),
-                                             (plan.qdd, "q̈ [rad/s²]", a_max), (plan.qddd, "q⃛ [rad/s³]", j_max))):
-        ax.plot(plan.t, y)
+    for ax, (y, label, limit) in zip(axes, ((plan.q, "q [rad]", None), (plan.qd, "q̇ / q̇_max", v_max),
+                                             (plan.qdd, "q̈ / q̈_max", a_max), (plan.qddd, "q⃛ / q⃛_max", j_max))):
+        ax.plot(plan.t, y if limit is None else y / limit)
         if limit is not None:
-            ax.axhline(limit[0], color="k", linestyle=":", linewidth=0.8)
-            ax.axhline(-limit[0], color="k", linestyle=":", linewidth=0.8)
+            ax.axhline(1, color="k", linestyle=":", linewidth=0.8)
+            ax.axhline(-1, color="k", linestyle=":", linewidth=0.8)
         ax.set_ylabel(label)
         ax.grid(True)
-    axes[0].legend(robot.joint_names, ncol=6, fontsize="small")
-    axes[0].set_title(f"Puma 560 joint line: t_e {plan.duration:.4f} s, double-S {closed:.4f} s")
+    axes[0].legend(robot.joint_names, ncol=4, fontsize="x-small")
+    axes[0].set_title(f"{args.robot} joint line: t_e {plan.duration:.4f} s, double-S {closed:.4f} s")
     axes[-1].set_xlabel("t [s]")
     fig.tight_layout()
     if args.show:

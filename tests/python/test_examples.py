@@ -5,6 +5,8 @@ import re
 import subprocess
 import sys
 
+import pytest
+
 from conftest import ROOT
 
 EXAMPLES = os.path.join(ROOT, "examples", "python")
@@ -17,8 +19,9 @@ def run(script, *args, cwd):
     return done.stdout
 
 
-def test_joint_line_is_within_two_percent_of_the_double_s(tmp_path):
-    out = run("joint_line.py", cwd=tmp_path)
+@pytest.mark.parametrize("robot", ["puma560", "panda"])
+def test_joint_line_is_within_two_percent_of_the_double_s(tmp_path, robot):
+    out = run("joint_line.py", "--robot", robot, cwd=tmp_path)
     cograsp_t = float(re.search(r"cograsp  t_e = ([0-9.]+) s", out).group(1))
     closed_t = float(re.search(r"double-S t_e = ([0-9.]+) s", out).group(1))
     assert closed_t * (1 - 1e-3) <= cograsp_t <= closed_t * 1.02  # never faster than the optimum

@@ -16,6 +16,17 @@ namespace {
 const std::vector<std::string> kOutputs = {"campaign.json", "runs.csv",     "envelope.csv",
                                            "timing.csv",    "summary.json", "sweep.png"};
 
+// A whole number written as one (CLI11 would take "-1" for an unsigned option, as 2^64 - 1).
+CLI::Validator whole_number(std::uint64_t max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == text.npos;
+        if (digits && std::stoull(text) <= max) return {};
+        return text + ": must be a whole number from 0 to " + std::to_string(max);
+      },
+      "WHOLE NUMBER");
+}
+
 // "K/M" with 1 <= K <= M.
 void parse_shard(const std::string& text, campaign::CampaignSpec& spec) {
   const std::size_t slash = text.find('/');
@@ -82,10 +93,11 @@ void add_sweep_command(CLI::App& app, Commands& commands) {
                          "scenario's sweep block by (seed, run index)");
   cmd->add_option("SCENARIO", o->scenario, "Scenario file (must be the plan's)");
   cmd->add_option("--plan", o->plan, "Plan directory with table.bin");
-  cmd->add_option("--runs", o->runs, "Runs in the campaign (indices 0 .. N-1)");
+  cmd->add_option("--runs", o->runs, "Runs in the campaign (indices 0 .. N-1)")->check(whole_number(1ULL << 40));
   cmd->add_option("--out", o->out, "Output directory: runs.csv, summary.json, envelope.csv, sweep.png");
   cmd->add_option("--seed", o->seed, "Campaign seed: run i's uncertainties depend on (seed, i) only")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(~std::uint64_t{0} >> 1));
   cmd->add_option("--jobs", o->jobs, "Runs at a time (default: every core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", o->shard, "Only share K of M of the run indices (i % M == K - 1): K/M")
       ->capture_default_str();

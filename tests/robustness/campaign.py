@@ -37,6 +37,7 @@ ALLOWED = {
     "verify": {0, 1, 2},
     "table": {0, 1, 2},
     "sil": {0, 1, 2},
+    "sweep": {0, 2},
     "replay": {0, 1, 2},
     "bus-budget": {0, 1, 2},
     "can-sim": {2},
@@ -321,6 +322,14 @@ def argument_cases(base):
     table += [(["check", "{case}/fifo"], "fifo"), (["check", "{case}/examples"], "examples")]
     table += [(["bus-budget", "{case}/examples/bus/one_classic_bus.yaml", "--json-file", "{case}/examples"], "examples")]
     table += [(["can-sim", "--interface", "vcan0", "--drives", v], "--drives") for v in ("0", "128", "1,1", "", "x")]
+    sweep = ["sweep", moderate, "--plan", "{case}/plan", "--out", "{case}/sweep", "--no-plots", "--hold", "0"]
+    table += [(sweep + ["--runs", v], "--runs") for v in ("0", "-1", "abc", "2.5")]
+    table += [(sweep + ["--runs", "2", "--shard", v], "--shard") for v in ("0/2", "3/2", "1/0", "x", "1/2/3")]
+    table += [(sweep + ["--runs", "2", "--jobs", v], "--jobs") for v in ("0", "-2", "100000")]
+    table += [(sweep + ["--runs", "2", "--seed", v], "--seed") for v in ("-1", "abc")]
+    table += [(sweep + ["--runs", "2", "--geometric-error", v], "--geometric-error") for v in ("nan", "-1", "inf")]
+    table += [(["sweep", "merge", "{case}/nothere", "--out", "{case}/sweep"], "nothere")]
+    table += [(sil + ["--sweep-run", v], "--sweep-run") for v in ("x", "1:", ":2", "1:2:3", "-1:2")]
     cases = []
     for args, name in table:
         def setup(d):
@@ -330,7 +339,7 @@ def argument_cases(base):
             os.mkfifo(d / "fifo")
         cases.append(Case("arguments", " ".join(args[:1] + [a.replace("{case}/", "") for a in args[-2:]]), args, [name],
                           setup, ("out/plan.json", "out/trajectory.csv", "sil/summary.json", "sil/sil.csv"),
-                          ("out/plan.json", "sil/summary.json")))
+                          ("out/plan.json", "sil/summary.json", "sweep/summary.json", "sweep/runs.csv")))
     return cases
 
 

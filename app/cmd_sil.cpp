@@ -16,10 +16,7 @@ namespace {
 // With --geometric-error, the run of a campaign made with that --geometric-error.
 sim::SilOptions sweep_run_options(const std::string& scenario, const std::string& text, double geometric_error_m) {
   const std::size_t colon = text.find(':');
-  const auto whole = [](const std::string& s) {
-    return !s.empty() && s.size() < 20 && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (colon == std::string::npos || !whole(text.substr(0, colon)) || !whole(text.substr(colon + 1)))
+  if (colon == std::string::npos || !is_whole_number(text.substr(0, colon)) || !is_whole_number(text.substr(colon + 1)))
     throw io::InputError("--sweep-run: '" + text + "': expected SEED:RUN, e.g. 1:17");
   return campaign::sweep_run_options(scenario, std::stoull(text.substr(0, colon)), std::stoull(text.substr(colon + 1)),
                                      geometric_error_m);

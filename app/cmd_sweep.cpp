@@ -20,22 +20,19 @@ const std::vector<std::string> kOutputs = {"campaign.json", "runs.csv",     "env
 CLI::Validator whole_number(std::uint64_t max) {
   return CLI::Validator(
       [max](std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == text.npos;
-        if (digits && std::stoull(text) <= max) return {};
+        if (is_whole_number(text) && std::stoull(text) <= max) return {};
         return text + ": must be a whole number from 0 to " + std::to_string(max);
       },
       "WHOLE NUMBER");
 }
 
-// "K/M" with 1 <= K <= M.
+// "K/M", two whole numbers (campaign::plan_campaign holds them to 1 <= K <= M).
 void parse_shard(const std::string& text, campaign::CampaignSpec& spec) {
   const std::size_t slash = text.find('/');
-  const auto whole = [](const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == s.npos; };
-  if (slash == std::string::npos || !whole(text.substr(0, slash)) || !whole(text.substr(slash + 1)) || text.size() > 20)
+  if (slash == std::string::npos || text.size() > 20 || !is_whole_number(text.substr(0, slash)) ||
+      !is_whole_number(text.substr(slash + 1)))
     throw io::InputError("--shard: '" + text + "': expected K/M, e.g. 3/8");
   spec.shard = std::stoi(text.substr(0, slash)), spec.shards = std::stoi(text.substr(slash + 1));
-  if (spec.shards < 1 || spec.shard < 1 || spec.shard > spec.shards)
-    throw io::InputError("--shard: '" + text + "': expected K/M with 1 <= K <= M");
 }
 
 // One line on stderr, rewritten: runs done, held so far, the time left at the pace so far.

@@ -39,6 +39,11 @@ inline CLI::Validator positive() {
   return finite_number([](double x) { return x > 0; }, "> 0");
 }
 
+// Decimal digits only, at most 19 of them (any such number fits an int64).
+inline bool is_whole_number(const std::string& text) {
+  return !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+}
+
 // An output directory a command may write `outputs` into: not an existing file, and none of the
 // outputs one of its `inputs` (a plan must not overwrite its own scenario). Throws io::InputError.
 void require_output_directory(const std::string& dir, const std::vector<std::string>& outputs,

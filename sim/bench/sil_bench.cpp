@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -118,8 +119,8 @@ struct Readings {
 class FrameLosses {
  public:
   FrameLosses(std::uint32_t every, std::uint64_t seed) : every_(every), rng_(seed) {}
-  void apply(std::uint32_t cycle, const Readings& before, Devices& d) {
-    if (every_ == 0 || cycle % every_ != every_ - 1) return;
+  bool due(std::uint32_t cycle) const { return every_ != 0 && cycle % every_ == every_ - 1; }
+  void lose_one(const Readings& before, Devices& d) {
     const auto k = static_cast<int>(rng_() % 14);
     if (k < 12) {
       d.drives[k / 6][k % 6].reading = before.drives[k / 6][k % 6];
@@ -266,6 +267,18 @@ void vary(PlantSetup& setup, const SilOptions& opt) {
     throw std::invalid_argument("sil: an injected drive fault needs robot 1 or 2, joint 1 to 6 and a time >= 0");
 }
 
+// Cycle n's encoder and F/T readings into the devices, one frame lost if this cycle loses one.
+void sample_sensors(const Plant& plant, const double* y, std::uint32_t n, EncoderModel& encoders, FtSensorModel& ft,
+                    FrameLosses& losses, Devices& devices) {
+  std::optional<Readings> before;  // kept only in a cycle that loses a frame
+  if (losses.due(n)) before.emplace(devices);
+  for (int r = 0; r < 2; ++r) {
+    encoders.sample(plant, r, y, devices.drives[r]);
+    ft.sample(plant, r, y, n, devices.ft[r]);
+  }
+  if (before) losses.lose_one(*before, devices);
+}
+
 bool finished(control::Mode mode) {
   return mode == control::Mode::fault_hold || mode == control::Mode::quick_stop || mode == control::Mode::refused;
 }
@@ -324,12 +337,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   for (std::uint32_t n = 0; integ.time() < opt.time_limit_s; ++n) {
     const double* y = integ.state();
     if (fault.robot >= 0 && integ.time() >= fault.at_s) devices.drives[fault.robot][fault.joint].fault = true;
-    const Readings before(devices);
-    for (int r = 0; r < 2; ++r) {
-      encoders.sample(plant, r, y, devices.drives[r]);
-      ft.sample(plant, r, y, n, devices.ft[r]);
-    }
-    losses.apply(n, before, devices);
+    sample_sensors(plant, y, n, encoders, ft, losses, devices);
     app::run_cycle(devices.hardware, controller,
                    [&](const control::FixedCycleInputs& in, const control::FixedCycleOutputs& out) {
                      if (opt.record_replay) replay.record(in, out);

@@ -74,8 +74,8 @@ void Envelope::add(const Envelope& other) {
 
 Campaign plan_campaign(const CampaignSpec& spec) {
   if (spec.shards < 1 || spec.shard < 1 || spec.shard > spec.shards)
-    throw io::InputError("--shard: " + std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
-                         ": expected K/M with 1 <= K <= M");
+    throw io::InputError("--shard: '" + std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
+                         "': expected K/M with 1 <= K <= M");
   if (spec.runs < 1) throw io::InputError("--runs: at least one run");
   if (scenario::scenario_mode(spec.scenario_file) != "cooperative_grasp")
     throw io::input_error(spec.scenario_file, 0, "mode", "a sweep runs the SIL bench: a cooperative grasp is needed");
@@ -84,18 +84,16 @@ Campaign plan_campaign(const CampaignSpec& spec) {
   c.uncertainties = read_uncertainties(io::YamlNode::load_file(spec.scenario_file), grasp);  // before the plan
   if (spec.geometric_error_m >= 0) fix(c.uncertainties, "geometric_error_m", spec.geometric_error_m);
   const planner::PlanDirectory plan = planner::read_plan_directory(spec.plan_dir);
-  planner::require_plan_scenario(spec.scenario_file, plan);
-  const planner::PlanScenario scenario(plan.scenario_file());
-  c.identity = {
-      {"format", "cograsp sweep 1"},
-      {"scenario", scenario.grasp()->name},
-      {"scenario_crc32", crc_of_file(spec.scenario_file)},
-      {"table_crc32", crc_of_file(spec.plan_dir + "/table.bin")},
-      {"seed", spec.seed},
-      {"runs", spec.runs},
-      {"hold_s", spec.hold_s},
-      {"fN_band_N", {scenario.grasp()->contact.normal_force_min_N, scenario.grasp()->contact.normal_force_max_N}},
-      {"uncertainties", c.uncertainties.text()}};
+  planner::require_plan_scenario(spec.scenario_file, plan);  // the same bytes: `grasp` is the plan's
+  c.identity = {{"format", "cograsp sweep 1"},
+                {"scenario", grasp.name},
+                {"scenario_crc32", crc_of_file(spec.scenario_file)},
+                {"table_crc32", crc_of_file(spec.plan_dir + "/table.bin")},
+                {"seed", spec.seed},
+                {"runs", spec.runs},
+                {"hold_s", spec.hold_s},
+                {"fN_band_N", {grasp.contact.normal_force_min_N, grasp.contact.normal_force_max_N}},
+                {"uncertainties", c.uncertainties.text()}};
   return c;
 }
 

@@ -37,21 +37,23 @@ nlohmann::json failure_correlations(const Campaign& c) {
   const std::vector<std::string> names = c.uncertainties.columns();
   const double n = static_cast<double>(c.rows.size());
   std::vector<std::pair<double, std::string>> found;
-  nlohmann::json flat = nlohmann::json::array();
   for (std::size_t p = 0; p < names.size(); ++p) {
-    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, lo = INFINITY, hi = -INFINITY;
     for (const RunRow& r : c.rows) {
       const double x = r.draw.values[p], y = r.held ? 0.0 : 1.0;
       sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+      lo = std::min(lo, x), hi = std::max(hi, x);
     }
     const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
-    const double corr = vx > 1e-300 * n && vy > 0 ? (sxy - sx * sy / n) / std::sqrt(vx * vy) : NAN;
+    // A fixed quantity's sums leave a rounding residue in vx: its range says it does not vary.
+    const double corr = lo < hi && vx > 0 && vy > 0 ? (sxy - sx * sy / n) / std::sqrt(vx * vy) : NAN;
     found.emplace_back(corr, names[p]);
   }
   std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
     const double x = std::isnan(a.first) ? -1 : std::abs(a.first), y = std::isnan(b.first) ? -1 : std::abs(b.first);
     return x > y;
   });
+  nlohmann::json flat = nlohmann::json::array();
   for (const auto& [corr, name] : found)
     flat.push_back(
         {{"parameter", name}, {"correlation", std::isnan(corr) ? nlohmann::json(nullptr) : nlohmann::json(corr)}});

@@ -63,16 +63,11 @@ void load_drive_file(const std::string& drive_file, RobotDescription& robot) {
       throw name.error("drive file is for robot '" + name.as_string() + "', the URDF is '" + robot.name + "'");
   }
   const io::YamlNode joints = root["joints"];
-  std::set<std::string> known;
-  for (const JointDescription& j : robot.joints) known.insert(j.name);
+  // A robot's drive file also serves a chain of fewer of its joints (a joint-space path of the arm
+  // up to its wrist): only a key that is no joint of the URDF at all is refused.
+  const std::set<std::string> known(robot.urdf_joints.begin(), robot.urdf_joints.end());
   for (const std::string& key : joints.keys())  // first: a key that is no joint name (or no name)
-    if (!known.count(key))
-      throw joints[key].error(std::string("no such joint on the chain ")
-                                  .append(robot.base_link)
-                                  .append(" -> ")
-                                  .append(robot.tip_link)
-                                  .append(" of ")
-                                  .append(robot.urdf_file));
+    if (!known.count(key)) throw joints[key].error(std::string("no such joint in ").append(robot.urdf_file));
   for (JointDescription& j : robot.joints) {
     if (!joints.has(j.name))
       throw joints.error("no drive for joint '" + j.name + "' of " + robot.urdf_file + " (chain " + robot.base_link +

@@ -129,6 +129,7 @@ RobotDescription load_urdf(const std::string& urdf_file, const std::string& base
   robot.warnings = warnings;
   robot.base_link = base_link;
   robot.tip_link = tip_link;
+  for (const auto& [name, joint] : model->joints_) robot.urdf_joints.push_back(name);
 
   // Walk base -> tip. `at` is the current link's frame in the frame of the last moving joint (or the
   // base); fixed joints only extend it, and the links they carry join that joint's body.

@@ -54,8 +54,9 @@ struct RobotDescription {
   std::string base_link;
   std::string tip_link;
   std::vector<JointDescription> joints;
-  model::Pose<Q> tool;                // tip link frame in the frame of the last joint
-  std::vector<std::string> warnings;  // accepted, worth a word (file:line: what)
+  std::vector<std::string> urdf_joints;  // every joint of the URDF, on the chain or not
+  model::Pose<Q> tool;                   // tip link frame in the frame of the last joint
+  std::vector<std::string> warnings;     // accepted, worth a word (file:line: what)
 };
 
 // The largest |Q| (joint side) the drive of joint j gives at joint speed |qd|: the motor

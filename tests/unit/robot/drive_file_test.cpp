@@ -113,5 +113,17 @@ TEST(DriveFile, WrongTypesAndUnknownKeys) {
   expect_error("not_yaml.yaml", "joints: [unclosed\n", {"not valid YAML"});
 }
 
+// A robot's drive file serves a shorter chain of its joints (the drives of the joints beyond it are
+// not read); a key that is no joint of the URDF at all is still refused.
+TEST(DriveFile, ServesAShorterChainAndRefusesAJointTheUrdfLacks) {
+  const std::string file = write_temp("full.yaml", drive_file_with(kGood));
+  const robot::RobotDescription wrist = robot::load_robot(kUrdf, "base_link", "link_3", file);
+  ASSERT_EQ(wrist.joints.size(), 3u);
+  EXPECT_DOUBLE_EQ(wrist.joints[0].drive.gear_ratio, -62.6111);
+  EXPECT_DOUBLE_EQ(wrist.joints[2].drive.gear_ratio, 50);
+  expect_error("typo.yaml", drive_file_with(kGood) + "  joint_7: " + kGood + "\n",
+               {"joints.joint_7", "no such joint in", "puma560.urdf"});
+}
+
 }  // namespace
 }  // namespace cograsp::test

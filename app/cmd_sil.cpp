@@ -37,6 +37,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     double friction = -1, mass = -1;
     std::vector<double> drive_fault;
     std::string sweep_run;
+    std::string grasp_control;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -69,6 +70,10 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       "S:I: run I of the campaign of seed S (cograsp sweep), its uncertainties drawn from the scenario's sweep "
       "block as the campaign drew them");
   for (const char* other : {"--error-seed", "--friction", "--object-mass"}) sweep_run->excludes(cmd->get_option(other));
+  cmd->add_option("--grasp-control", o->grasp_control,
+                  "How the controller holds the grasp force: paper (constant virtual penetration) or regulated "
+                  "(default: the scenario's grasp_control)")
+      ->check(CLI::IsMember({"paper", "regulated"}));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
@@ -90,6 +95,9 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       opt.hold_s = o->hold;
       opt.wall_time_limit_s = o->time_limit;
       opt.record_replay = o->record;
+      if (!o->grasp_control.empty())
+        opt.grasp_control =
+            o->grasp_control == "paper" ? scenario::GraspControlLaw::paper : scenario::GraspControlLaw::regulated;
       if (o->friction >= 0) opt.friction_coefficient = o->friction;
       if (o->mass > 0) opt.object_mass_kg = o->mass;
       if (!o->drive_fault.empty()) {

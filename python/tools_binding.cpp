@@ -67,7 +67,7 @@ std::string scenario_file_of(py::handle scenario, const planner::PlanDirectory& 
 py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
              const std::optional<std::filesystem::path>& out, double hold_s, std::optional<double> geometric_error_m,
              std::uint64_t error_seed, std::optional<double> friction, std::optional<double> object_mass_kg,
-             bool record, double time_limit_s, bool progress) {
+             bool record, double time_limit_s, bool progress, const std::optional<std::string>& grasp_control) {
   const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir.string());
   planner::require_plan_scenario(scenario_file_of(scenario, plan), plan);
   if (!(hold_s >= 0)) throw py::value_error("hold_s: must be >= 0");
@@ -75,7 +75,12 @@ py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
   if (friction && !(*friction >= 0)) throw py::value_error("friction: must be >= 0");
   if (object_mass_kg && !(*object_mass_kg > 0)) throw py::value_error("object_mass_kg: must be > 0");
   if (!(time_limit_s > 0)) throw py::value_error("time_limit_s: must be > 0");
+  if (grasp_control && *grasp_control != "paper" && *grasp_control != "regulated")
+    throw py::value_error("grasp_control: '" + *grasp_control + "' is not paper or regulated");
   sim::SilOptions o;
+  if (grasp_control)
+    o.grasp_control =
+        *grasp_control == "paper" ? scenario::GraspControlLaw::paper : scenario::GraspControlLaw::regulated;
   o.hold_s = hold_s;
   o.wall_time_limit_s = time_limit_s;
   o.geometric_error_m = geometric_error_m.value_or(-1);
@@ -140,7 +145,7 @@ void bind_tools(py::module_& m) {
   m.def("sil", &sil, py::arg("scenario"), py::arg("plan_dir"), py::arg("out") = py::none(), py::arg("hold_s") = 0.3,
         py::arg("geometric_error_m") = py::none(), py::arg("error_seed") = sim::kDefaultErrorSeed,
         py::arg("friction") = py::none(), py::arg("object_mass_kg") = py::none(), py::arg("record") = false,
-        py::arg("time_limit_s") = 3600.0, py::arg("progress") = false,
+        py::arg("time_limit_s") = 3600.0, py::arg("progress") = false, py::arg("grasp_control") = py::none(),
         "`cograsp sil`: the plan's table on the firmware controller against the simulated robots, box and "
         "contacts. scenario: the plan's (file name or Scenario); out: where sil.csv and summary.json go (None: "
         "nowhere). Returns summary.json's content as a dict, with 'held'.");

@@ -17,7 +17,7 @@
 namespace cograsp::app {
 
 inline constexpr std::uint32_t kReplayMagic = 0x50524743u;  // "CGRP"
-inline constexpr std::uint32_t kReplayVersion = 1;
+inline constexpr std::uint32_t kReplayVersion = 2;
 inline constexpr std::size_t kReplayHeaderSize = 64;
 
 struct ReplayHeader {

@@ -64,11 +64,12 @@ constexpr num::Vec3<typename Q::Real> rotation_log(const num::Mat3<typename Q::R
 }  // namespace detail
 
 // One step of (10) for one robot. h is the wrench the tool exerts on the object, contact frame,
-// moment about the contact point (the measured one, bias removed).
+// moment about the contact point (the measured one, bias removed); δ deepens the virtual penetration
+// along the contact normal (grasp_force.hpp): the normal's stiffness term is k₁ (Δz_x − δ).
 template <class P>
 constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotReferenceT<typename P::Model>& ref,
                                const AdmittanceState<P>& s, const model::ToolWrench<typename P::Model>& h,
-                               AdmittanceResult<P>& out) {
+                               typename P::Model::Length penetration_correction, AdmittanceResult<P>& out) {
   using Q = typename P::Model;
   using Real = typename Q::Real;
   using Length = typename Q::Length;
@@ -109,6 +110,8 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
   // u = M_E^-1 (D_E ΔV + K_E Δz - h) in the contact frame, from σ (see the top of this file).
   num::Vec3<LinAcc> u_lin{};
   num::Vec3<AngAcc> u_ang{};
+  const num::Vec3<Length> stiffness_error{out.position_error[0] - penetration_correction, out.position_error[1],
+                                          out.position_error[2]};
   for (int i = 0; i < 3; ++i) {
     const auto s_lin = ref.inverse_root_mass[i], s_ang = ref.inverse_root_inertia[i];
     out.damping_rate_linear[i] = num::narrow<typename P::DampingRate>(c.damping_gain_linear[i] * s_lin);
@@ -117,7 +120,7 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
         c.inverse_k_M * num::narrow<typename P::InverseMassLinear>(s_lin * s_lin));
     out.inverse_mass_angular[i] = num::narrow<typename P::InverseMassAngular>(
         c.inverse_k_M * num::narrow<typename P::InverseMassAngular>(s_ang * s_ang));
-    const Force f = num::narrow<Force>(c.stiffness_linear[i] * out.position_error[i]) - h.force[i];
+    const Force f = num::narrow<Force>(c.stiffness_linear[i] * stiffness_error[i]) - h.force[i];
     const Torque m = num::narrow<Torque>(c.stiffness_angular[i] * out.rotation_error[i]) - h.moment[i];
     u_lin[i] =
         num::narrow<LinAcc>(out.damping_rate_linear[i] * dv[i]) + num::narrow<LinAcc>(out.inverse_mass_linear[i] * f);

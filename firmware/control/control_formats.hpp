@@ -21,16 +21,17 @@ struct FixedControl {
   using LinearStiffness = num::Fixed<14>;   // k_1..k_3, N/m, ±131072
   using AngularStiffness = num::Fixed<16>;  // k_4..k_6, N m/rad, ±32768
   // The admittance's coefficients (admittance.hpp): 2 ξ √k / √k_M (σ times it is d/m), 1/m, d/m.
-  using DampingGainLinear = num::Fixed<17>;   // kg^1/2 / s, ±16384 (ξ ≤ 10, k ≤ 6e5 N/m)
-  using DampingGainAngular = num::Fixed<20>;  // (kg m²)^1/2 / s, ±2048
-  using InverseMassLinear = num::Fixed<28>;   // 1/m_i, 1/kg, ±8 (m_i ≥ 1/8 kg)
-  using InverseMassAngular = num::Fixed<20>;  // 1/m_i, 1/(kg m²), ±2048 (m_i ≥ 1/2048 kg m²)
-  using DampingRate = num::Fixed<18>;         // d_i/m_i, 1/s, ±8192
-  using PositionGain = num::Fixed<12>;        // K_P, N m/rad, ±524288
-  using VelocityGain = num::Fixed<16>;        // K_D, N m s/rad, ±32768
-  using InverseGear = num::Fixed<30>;         // 1/G, |G| >= 1
-  using Seconds = num::Fixed<31>;             // the period, < 1 s
-  using Count = num::Fixed<0>;                // cycle counts as numbers
+  using DampingGainLinear = num::Fixed<17>;    // kg^1/2 / s, ±16384 (ξ ≤ 10, k ≤ 6e5 N/m)
+  using DampingGainAngular = num::Fixed<20>;   // (kg m²)^1/2 / s, ±2048
+  using InverseMassLinear = num::Fixed<28>;    // 1/m_i, 1/kg, ±8 (m_i ≥ 1/8 kg)
+  using InverseMassAngular = num::Fixed<20>;   // 1/m_i, 1/(kg m²), ±2048 (m_i ≥ 1/2048 kg m²)
+  using DampingRate = num::Fixed<18>;          // d_i/m_i, 1/s, ±8192
+  using PositionGain = num::Fixed<12>;         // K_P, N m/rad, ±524288
+  using VelocityGain = num::Fixed<16>;         // K_D, N m s/rad, ±32768
+  using InverseGear = num::Fixed<30>;          // 1/G, |G| >= 1
+  using ForceCorrectionGain = num::Fixed<31>;  // m/N per cycle, ±1 (ω_I Δt / k₁ ≈ 6e-7)
+  using Seconds = num::Fixed<31>;              // the period, < 1 s
+  using Count = num::Fixed<0>;                 // cycle counts as numbers
 };
 
 struct DoubleControl {
@@ -51,6 +52,7 @@ struct DoubleControl {
   using PositionGain = double;
   using VelocityGain = double;
   using InverseGear = double;
+  using ForceCorrectionGain = double;
   using Seconds = double;
   using Count = double;
 };

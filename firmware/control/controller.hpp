@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "firmware/control/faults.hpp"
+#include "firmware/control/grasp_force.hpp"
 #include "firmware/control/position_loop.hpp"
 #include "hal/cycle_clock.hpp"
 #include "hal/drive.hpp"
@@ -77,6 +78,7 @@ class Controller {
     supervise(in);
     tables::RobotReferenceT<Q> ref[kRobots];
     references_->at(sample_, ref);
+    regulate_grasp_force(ref);
     control(ref, out);
     ++cycle_;
   }
@@ -86,6 +88,7 @@ class Controller {
   std::uint32_t sample() const { return sample_; }
   std::uint32_t cycle() const { return cycle_; }
   const RobotState<P>& robot(int r) const { return robots_[r]; }
+  const GraspForceState<P>& grasp_force(int r) const { return grasp_force_[r]; }
 
  private:
   using Force = typename Q::Force;
@@ -160,6 +163,9 @@ class Controller {
         latch(Fault::singular, r, 0);
       if (carrying && s.normal_force < sc.grasp_force_min) latch(Fault::grasp_force_low, r, 0);
       if (carrying && s.normal_force > sc.grasp_force_max) latch(Fault::grasp_force_high, r, 0);
+      const typename Q::Length delta = grasp_force_[r].penetration_correction;
+      const typename Q::Length delta_max = config_->grasp_force.correction_max;
+      if (moving && (delta >= delta_max || delta <= -delta_max)) latch(Fault::grasp_correction_limit, r, 0);
     }
     if (running && mode_ != Mode::enabling && in.timing.overrun) latch(Fault::cycle_overrun, 0, 0);
 
@@ -176,10 +182,13 @@ class Controller {
         if (mode_cycles_ >= (1u << kTareCyclesLog2)) enter(Mode::press);
         break;
       case Mode::press: {
+        // In the band, and (with the regulation) on the planned force: f_N* − f_N of the last cycle.
+        const Force tolerance = config_->grasp_force.settle_tolerance;
         bool settled = true;
-        for (int r = 0; r < kRobots; ++r)
-          settled =
-              settled && robots_[r].normal_force > sc.press_force_min && robots_[r].normal_force < sc.press_force_max;
+        for (int r = 0; r < kRobots; ++r) {
+          const Force f = robots_[r].normal_force, e = grasp_force_[r].force_error;
+          settled = settled && f > sc.press_force_min && f < sc.press_force_max && e < tolerance && e > -tolerance;
+        }
         settled_cycles_ = settled ? settled_cycles_ + 1 : 0;
         if (settled_cycles_ >= sc.press_settle_cycles)
           enter(Mode::follow);
@@ -203,6 +212,15 @@ class Controller {
       sample_ = 0;
   }
 
+  // The penetration correction δ of both robots (grasp_force.hpp), towards the planned f_N of the
+  // sample in use.
+  void regulate_grasp_force(const tables::RobotReferenceT<Q> (&ref)[kRobots]) {
+    const Force planned[kRobots] = {ref[0].normal_force, ref[1].normal_force};
+    const Force measured[kRobots] = {robots_[0].normal_force, robots_[1].normal_force};
+    grasp_force_step(config_->grasp_force, mode_ == Mode::press, mode_ == Mode::follow || mode_ == Mode::hold_end,
+                     planned, measured, grasp_force_);
+  }
+
   void control(const tables::RobotReferenceT<Q> (&ref)[kRobots], CycleOutputs<P>& out) {
     const bool tracking = mode_ == Mode::enabling || mode_ == Mode::tare || mode_ == Mode::refused ||
                           mode_ == Mode::quick_stop;  // q_c follows the measured q
@@ -218,7 +236,7 @@ class Controller {
       // The wrench for the feed-forward: the measured one while the sensor is trusted.
       const bool sensor_ok = fault_.fault == Fault::none;
       s.feed_forward_wrench = sensor_ok ? s.wrench : s.feed_forward_wrench;
-      admittance_step(c, ref[r], s.admittance, s.feed_forward_wrench, s.result);
+      admittance_step(c, ref[r], s.admittance, s.feed_forward_wrench, grasp_force_[r].penetration_correction, s.result);
       // Integrated while pressing and following; frozen on a fault; the measured q while not yet
       // pressing (the compliant motion starts where the robot is).
       model::JointVector<typename Q::AngularAcceleration, kJoints> ddq{};
@@ -275,6 +293,7 @@ class Controller {
   const ControllerConfig<P>* config_;
   const R* references_;
   RobotState<P> robots_[kRobots]{};
+  GraspForceState<P> grasp_force_[kRobots]{};
   model::ToolWrench<Q> raw_wrench_[kRobots]{};
   Mode mode_ = Mode::refused;
   FaultRecord fault_{};

@@ -67,10 +67,21 @@ struct SupervisorConfig {
   typename Q::Real singular_pivot_min;  // J^-1's smallest pivot below it: singular
 };
 
+// The grasp-force regulation (grasp_force.hpp); gain 0 is the paper's law (constant Δx).
+template <class P>
+struct GraspForceConfig {
+  using Q = typename P::Model;
+  typename P::ForceCorrectionGain gain;  // ω_I Δt / k₁: δ per cycle per newton of force error, m/N
+  typename Q::Length step_max;           // the rate limit, per cycle
+  typename Q::Length correction_max;     // |δ| reaching it: fault grasp_correction_limit
+  typename Q::Force settle_tolerance;    // the press ends only with |f_N* − f_N| below it
+};
+
 template <class P>
 struct ControllerConfig {
   RobotConfig<P> robots[kRobots];
   SupervisorConfig<P> supervisor;
+  GraspForceConfig<P> grasp_force;
   typename P::Seconds period;  // 400 µs
   std::uint32_t period_us;
   std::uint64_t model_hash;  // tables::model_hash of the robots, checked against the table's

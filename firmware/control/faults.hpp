@@ -19,20 +19,21 @@ enum class Mode : std::uint8_t {
 
 enum class Fault : std::uint8_t {
   none = 0,
-  table_refused,     // the table check failed (the TableError is recorded too)
-  drive_fault,       // a drive reports fault
-  drive_timeout,     // a drive's feedback is not fresh for drive_timeout_cycles
-  enable_timeout,    // drives not all enabled within enable_timeout_cycles
-  ft_error,          // the F/T sensor reports an error
-  ft_saturated,      // an F/T axis at its range
-  ft_stale,          // the F/T sample counter stands still
-  ft_out_of_range,   // an F/T value beyond the sensor's range (also garbage bit patterns)
-  following_error,   // |q_c - q| beyond the limit
-  grasp_force_low,   // measured normal force below the safety band while carrying
-  grasp_force_high,  // above it
-  singular,          // J(q_c) close to singular
-  cycle_overrun,     // the previous cycle missed its deadline
-  press_timeout,     // the grasp force did not settle while pressing
+  table_refused,           // the table check failed (the TableError is recorded too)
+  drive_fault,             // a drive reports fault
+  drive_timeout,           // a drive's feedback is not fresh for drive_timeout_cycles
+  enable_timeout,          // drives not all enabled within enable_timeout_cycles
+  ft_error,                // the F/T sensor reports an error
+  ft_saturated,            // an F/T axis at its range
+  ft_stale,                // the F/T sample counter stands still
+  ft_out_of_range,         // an F/T value beyond the sensor's range (also garbage bit patterns)
+  following_error,         // |q_c - q| beyond the limit
+  grasp_force_low,         // measured normal force below the safety band while carrying
+  grasp_force_high,        // above it
+  singular,                // J(q_c) close to singular
+  cycle_overrun,           // the previous cycle missed its deadline
+  press_timeout,           // the grasp force did not settle while pressing
+  grasp_correction_limit,  // the grasp-force regulation's correction reached its limit
 };
 
 // Drive faults stop the drives; everything else holds the robots with limited torque.
@@ -91,6 +92,8 @@ constexpr const char* describe(Fault f) {
       return "cycle overrun";
     case Fault::press_timeout:
       return "grasp force did not settle while pressing";
+    case Fault::grasp_correction_limit:
+      return "grasp-force correction at its limit";
   }
   return "unknown";
 }

@@ -103,7 +103,8 @@ extern "C" int app_main() {
     model::RneaInput<Q, 6> rin{s.admittance.q_c, s.admittance.dq_c, s.result.ddq_c, c.gravity, s.wrench};
     model::rnea(c.chain, kinematics.local, rin, tau);
   });
-  part("admittance_step", [&] { control::admittance_step(c, refs[0], s.admittance, s.wrench, admittance); });
+  part("admittance_step",
+       [&] { control::admittance_step(c, refs[0], s.admittance, s.wrench, Q::Length{}, admittance); });
   part("position_loop", [&] {
     control::position_loop(c, s.admittance, s.result.ddq_c, s.result.kinematics, s.measured, s.wrench, 0, loop);
   });

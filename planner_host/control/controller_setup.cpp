@@ -94,6 +94,15 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   s.press_timeout_cycles = st.press_timeout_cycles;
   s.hold_torque_shift = st.hold_torque_shift;
   s.singular_pivot_min = st.singular_pivot_min;
+  // The grasp-force regulation: ω_I Δt / k₁ (k₁ bounds the series stiffness of admittance and pad
+  // from above, so the loop's true bandwidth is at most the configured one).
+  const scenario::GraspControlSettings& gc = grasp->grasp_control;
+  const bool regulated = st.grasp_control_law.value_or(gc.law) == scenario::GraspControlLaw::regulated;
+  const double dt = grasp->planner.period_s;
+  c.grasp_force.gain = regulated ? 2 * M_PI * gc.bandwidth_hz * dt / grasp->admittance.K_E[0] : 0.0;
+  c.grasp_force.step_max = gc.rate_limit_m_s * dt;
+  c.grasp_force.correction_max = gc.correction_limit_m;
+  c.grasp_force.settle_tolerance = regulated ? gc.settle_tolerance_N : st.ft_force_range_N;
   c.period = grasp->planner.period_s;
   c.period_us = static_cast<std::uint32_t>(std::lround(grasp->planner.period_s * 1e6));
   c.model_hash = scenario.model_hash();
@@ -133,6 +142,10 @@ control::ControllerConfig<control::FixedControl> fixed_config(
     b.damping_gain_angular = from_double_v<P::DampingGainAngular>(a.damping_gain_angular);
     b.inverse_k_M = from_double<Q::Ratio>(a.inverse_k_M);
   }
+  c.grasp_force.gain = from_double<P::ForceCorrectionGain>(d.grasp_force.gain);
+  c.grasp_force.step_max = from_double<Q::Length>(d.grasp_force.step_max);
+  c.grasp_force.correction_max = from_double<Q::Length>(d.grasp_force.correction_max);
+  c.grasp_force.settle_tolerance = from_double<Q::Force>(d.grasp_force.settle_tolerance);
   const auto& s = d.supervisor;
   auto& t = c.supervisor;
   t.following_error_limit = from_double<Q::Angle>(s.following_error_limit);

@@ -4,6 +4,8 @@
 // the firmware's formats (what a generated image configuration holds).
 #pragma once
 
+#include <optional>
+
 #include "firmware/control/controller_config.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 
@@ -29,6 +31,7 @@ struct ControllerSettings {
   double table_range_margin_rad = 0.01;
   double table_limit_factor = 1.05;
   double table_force_margin_fraction = 0.05;
+  std::optional<scenario::GraspControlLaw> grasp_control_law;  // instead of the scenario's
 };
 
 control::ControllerConfig<control::DoubleControl> double_config(const planner::PlanScenario& scenario,

@@ -123,6 +123,28 @@ PathSpec read_path(const YamlNode& n) {
   return p;
 }
 
+// `paper`, `regulated`, or a map with the law and the regulation's settings.
+GraspControlSettings read_grasp_control(const YamlNode& n) {
+  GraspControlSettings g;
+  auto law = [](const YamlNode& v) {
+    const std::string name = v.as_string();
+    if (name == "paper") return GraspControlLaw::paper;
+    if (name == "regulated") return GraspControlLaw::regulated;
+    throw v.error("unknown grasp-control law '" + name + "' (expected paper or regulated)");
+  };
+  if (!n.raw().IsMap()) {
+    g.law = law(n);
+    return g;
+  }
+  n.expect_keys({"law", "bandwidth_hz", "correction_limit_m", "rate_limit_m_s", "settle_tolerance_N"});
+  if (n.has("law")) g.law = law(n["law"]);
+  if (n.has("bandwidth_hz")) g.bandwidth_hz = positive(n["bandwidth_hz"]);
+  if (n.has("correction_limit_m")) g.correction_limit_m = positive(n["correction_limit_m"]);
+  if (n.has("rate_limit_m_s")) g.rate_limit_m_s = positive(n["rate_limit_m_s"]);
+  if (n.has("settle_tolerance_N")) g.settle_tolerance_N = positive(n["settle_tolerance_N"]);
+  return g;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& file) {
@@ -132,7 +154,7 @@ Scenario load_scenario(const std::string& file) {
 Scenario load_scenario(const YamlNode& root) {
   const std::string& file = root.file();
   root.expect_keys({"scenario", "mode", "description", "gravity_m_s2", "robots", "object", "contact", "path", "power_W",
-                    "planner", "admittance", "sil", "sweep"});
+                    "planner", "admittance", "grasp_control", "sil", "sweep"});
   Scenario s;
   s.file = file;
   s.name = root["scenario"].as_string();
@@ -171,6 +193,7 @@ Scenario load_scenario(const YamlNode& root) {
   if (!(s.power_min_W < 0 && s.power_max_W > 0)) throw power.error("expected min < 0 < max (rest must be feasible)");
 
   read_planner(root, s.planner);
+  if (root.has("grasp_control")) s.grasp_control = read_grasp_control(root["grasp_control"]);
 
   if (root.has("sil")) {
     const YamlNode n = root["sil"];

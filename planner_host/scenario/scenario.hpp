@@ -104,6 +104,17 @@ struct AdmittanceSettings {
   Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
 };
 
+// How the controller holds the grasp force (docs/controller.md): the paper's constant virtual
+// penetration, or regulated towards the planned f_N by a bounded correction of it.
+enum class GraspControlLaw { paper, regulated };
+struct GraspControlSettings {
+  GraspControlLaw law = GraspControlLaw::regulated;
+  double bandwidth_hz = 5;           // ω_I / 2π: a fifth of the 25 Hz position loop's
+  double correction_limit_m = 0.02;  // |δ| at it: fault (twice the paper's 10 mm errors)
+  double rate_limit_m_s = 0.25;      // |δ'| at most
+  double settle_tolerance_N = 5;     // the press ends with |f_N* − f_N| below it
+};
+
 // The SIL bench's plant and its verdict (docs/sil.md).
 struct SilSettings {
   double slip_threshold_m = 0.5e-3;    // the grasp held only if slip stays below it
@@ -125,6 +136,7 @@ struct Scenario {
   double power_max_W = 0;
   PlannerSettings planner;
   AdmittanceSettings admittance;
+  GraspControlSettings grasp_control;
   SilSettings sil;
 };
 

@@ -17,6 +17,12 @@ nlohmann::json check_report(const TaskModel& model) {
                     {"grasp_force_N", s.contact.grasp_force_N},
                     {"penetration_m", s.contact.penetration_m},
                     {"normal_force_N", {s.contact.normal_force_min_N, s.contact.normal_force_max_N}}};
+  const scenario::GraspControlSettings& gc = s.grasp_control;
+  out["grasp_control"] = {{"law", gc.law == scenario::GraspControlLaw::paper ? "paper" : "regulated"},
+                          {"bandwidth_hz", gc.bandwidth_hz},
+                          {"correction_limit_m", gc.correction_limit_m},
+                          {"rate_limit_m_s", gc.rate_limit_m_s},
+                          {"settle_tolerance_N", gc.settle_tolerance_N}};
   nlohmann::json robots = nlohmann::json::array();
   for (int r = 0; r < 2; ++r) {
     const RobotKinematics& rk = model.robot(r);
@@ -69,6 +75,17 @@ std::string format_check_report(const nlohmann::json& r) {
       c["friction_coefficient"].get<double>(), c["grasp_force_N"].get<double>(), 1e3 * c["penetration_m"].get<double>(),
       c["normal_force_N"][0].get<double>(), c["normal_force_N"][1].get<double>());
   t += line;
+  const auto& g = r["grasp_control"];
+  if (g["law"] == "paper")
+    t += "  grasp control: paper (constant virtual penetration)\n";
+  else {
+    std::snprintf(line, sizeof line,
+                  "  grasp control: regulated towards the planned f_N (%.1f Hz, correction within %.0f mm, at most "
+                  "%.2f m/s; the press ends within %.1f N)\n",
+                  g["bandwidth_hz"].get<double>(), 1e3 * g["correction_limit_m"].get<double>(),
+                  g["rate_limit_m_s"].get<double>(), g["settle_tolerance_N"].get<double>());
+    t += line;
+  }
   for (const auto& rb : r["robots"]) {
     std::snprintf(line, sizeof line,
                   "  robot %s: reachable along the whole path; min manipulability %.4f at s = %.3f, max condition "

@@ -1,6 +1,6 @@
 # Type stub of the cograsp package (the compiled part is cograsp._cograsp). Units: SI (rad, m, s, N, N m, W).
 import os
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Literal, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -159,7 +159,8 @@ def compile_table(plan_dir: PathLike, position_tol: float = 1e-6, velocity_tol: 
 def sil(scenario: Union[PathLike, Scenario], plan_dir: PathLike, out: Optional[PathLike] = None, plots: bool = True,
         *, hold_s: float = 0.3, geometric_error_m: Optional[float] = None, error_seed: int = 20261214,
         friction: Optional[float] = None, object_mass_kg: Optional[float] = None, record: bool = False,
-        time_limit_s: float = 3600.0, progress: bool = False) -> dict[str, Any]: ...
+        time_limit_s: float = 3600.0, progress: bool = False,
+        grasp_control: Optional[Literal["paper", "regulated"]] = None) -> dict[str, Any]: ...
 def sweep(scenario: Union[PathLike, Scenario], plan_dir: PathLike, runs: int, out: Optional[PathLike] = None,
           plots: bool = True, *, seed: int = 1, jobs: int = 0, shard: tuple[int, int] = (1, 1), hold_s: float = 0.3,
           geometric_error_m: Optional[float] = None, progress: bool = False) -> dict[str, Any]: ...

@@ -52,8 +52,9 @@ namespace {
 // The firmware controller on the plan's table, booted as the image boots it.
 class ControllerUnderTest {
  public:
-  ControllerUnderTest(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario)
-      : config_(control_setup::fixed_config(control_setup::double_config(scenario))),
+  ControllerUnderTest(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario,
+                      const control_setup::ControllerSettings& settings)
+      : config_(control_setup::fixed_config(control_setup::double_config(scenario, settings))),
         table_(io::read_bytes(plan.dir + "/table.bin")) {
     // A table older than the plan's trajectory was compiled from an earlier plan.
     std::error_code e;
@@ -151,7 +152,10 @@ class Recorder {
  public:
   // com_offset: the plant's centre of mass in the planned object frame (the planned one: zero).
   Recorder(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const Vec3& com_offset)
-      : plan_s_(plan.trajectory.column("s")), path_(scenario.task_model()->object_path()), com_offset_(com_offset) {}
+      : plan_s_(plan.trajectory.column("s")),
+        plan_fN_{plan.trajectory.column("r1_fN"), plan.trajectory.column("r2_fN")},
+        path_(scenario.task_model()->object_path()),
+        com_offset_(com_offset) {}
 
   // The support is removed: the slip is measured from here.
   void release(const Plant& plant, const double* y) {
@@ -167,7 +171,8 @@ class Recorder {
     x.sample = c.sample();
     const Pose obj = plant.object_pose(y);
     for (int k = 0; k < 3; ++k) x.object[k] = obj.origin[k];
-    const auto planned = path_.kinematics(plan_s_[std::min<std::size_t>(x.sample, plan_s_.size() - 1)]);
+    const std::size_t k = std::min<std::size_t>(x.sample, plan_s_.size() - 1);
+    const auto planned = path_.kinematics(plan_s_[k]);
     const Vec3 planned_point = obj.origin - obj.rotation * com_offset_;  // where the plan's centre of mass is
     x.object_error = released_ ? norm(planned_point - planned.r) : 0.0;
     for (int i = 0; i < 2; ++i) {
@@ -176,6 +181,8 @@ class Recorder {
       x.fT[i] = contact.tangential_force_N;
       x.penetration[i] = contact.penetration_m;
       x.fN_measured[i] = num::to_double(c.robot(i).normal_force);
+      x.fN_planned[i] = plan_fN_[i][k];
+      x.correction[i] = num::to_double(c.grasp_force(i).penetration_correction);
       const Vec3 d = pad_in_object(plant, i, y) - slip_origin_[i];
       const Vec3 normal = plant.setup().object.faces[i].rotation.col(0);
       x.slip[i] = released_ ? norm(d - num::scale(num::dot(d, normal), normal)) : 0.0;
@@ -186,6 +193,7 @@ class Recorder {
 
  private:
   std::vector<double> plan_s_;
+  std::vector<double> plan_fN_[2];
   const path::ObjectPath& path_;
   Vec3 com_offset_;
   bool released_ = false;
@@ -302,7 +310,9 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   const planner::PlanScenario scenario(plan.scenario_file());
   if (!scenario.grasp()) throw std::invalid_argument("sil needs a cooperative-grasping scenario");
   const scenario::Scenario& grasp = *scenario.grasp();
-  ControllerUnderTest cut(plan, scenario);
+  control_setup::ControllerSettings settings;
+  settings.grasp_control_law = opt.grasp_control;
+  ControllerUnderTest cut(plan, scenario, settings);
   control::FixedController& controller = cut.controller();
 
   RunFacts run;
@@ -310,6 +320,8 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   run.period_s = cut.config().period_us * 1e-6;
   PlantSetup setup = plant_setup(scenario);
   run.error_seed = opt.error_seed;
+  run.grasp_control =
+      opt.grasp_control.value_or(grasp.grasp_control.law) == scenario::GraspControlLaw::paper ? "paper" : "regulated";
   perturb(setup, run.geometric_error_m, opt.error_seed);
   vary(setup, opt);
   run.friction_coefficient = setup.contact.friction.mu, run.object_mass_kg = setup.object.mass_kg;

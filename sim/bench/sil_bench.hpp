@@ -52,6 +52,7 @@ struct SilOptions {
     int robot = -1, joint = -1;  // robot < 0: none
     double at_s = 0;             // simulated time from which the drive reports a fault
   } drive_fault;
+  std::optional<scenario::GraspControlLaw> grasp_control;  // instead of the scenario's grasp_control law
   bool record_replay = false;  // keep the controller's inputs and outputs (SilResult::replay)
   std::function<void(const std::string&)> progress;
 };
@@ -61,6 +62,8 @@ struct SilSample {
   int mode;
   unsigned sample;
   double fN[2], fN_measured[2], fT[2], penetration[2], slip[2];
+  double fN_planned[2];  // f_N* of the table sample in use
+  double correction[2];  // the grasp-force regulation's δ (m)
   double object[3];
   double object_error;
   double q[2][6], tau[2][6];

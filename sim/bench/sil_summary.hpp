@@ -21,6 +21,7 @@ struct RunFacts {
   double wall_s = 0;
   double friction_coefficient = 0, object_mass_kg = 0;  // the plant's
   std::string injected_drive_fault;                     // empty: none
+  std::string grasp_control;                            // the controller's law: paper or regulated
 };
 
 // The summary (summary.json) and whether the grasp held: released, no drop (contact lost or the

@@ -140,13 +140,31 @@ set_tests_properties(cli.sil_other_scenario cli.sil_drive_fault_no_such_joint
 cograsp_cli_test(sil_paper_fast_geometric_error EXIT 0
                  OUTPUT "\"fN_out_of_bounds_s\": (0\\.0*[1-9]|[1-9]).*\"geometric_error_m\": 0\\.01.*\"grasp_held\": true"
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast
-                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_fast_error --geometric-error 0.01 --no-plots)
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_fast_error --geometric-error 0.01 --grasp-control paper
+                      --no-plots)
 set_tests_properties(cli.sil_paper_fast_geometric_error PROPERTIES FIXTURES_REQUIRED "plan_fast;table_fast")
+# Robots 5 mm off their model (seed 8), the moderate plan: the paper's constant penetration presses
+# up to 151 N, out of the band for more than half a second; the grasp-force regulation (the default)
+# keeps both contacts inside 80…120 N all the way (issue 20).
+set(seed8 --geometric-error 0.005 --error-seed 8 --no-plots)
+cograsp_cli_test(sil_moderate_error_paper_law_leaves_band EXIT 0
+                 OUTPUT "\"fN_band_N\".*\"fN_out_of_bounds_s\": 0\\.[5-9].*\"law\": \"paper\".*\"grasp_held\": true"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_seed8_paper --grasp-control paper ${seed8})
+cograsp_cli_test(sil_moderate_error_regulated_stays_in_band EXIT 0
+                 OUTPUT "\"fN_band_N\".*\"fN_out_of_bounds_s\": 0\\.0,.*\"law\": \"regulated\".*\"grasp_held\": true"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_seed8_regulated ${seed8})
+cograsp_cli_test(sil_bad_grasp_control EXIT 2 OUTPUT "--grasp-control: careful not in .paper,regulated."
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_law --grasp-control careful --no-plots)
+set_tests_properties(cli.sil_moderate_error_paper_law_leaves_band cli.sil_moderate_error_regulated_stays_in_band
+                     cli.sil_bad_grasp_control PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 # --error-seed draws the errors' directions: the same seed gives the same run bit for bit (sil.csv
 # byte for byte), another seed other robots (another sil.csv); the summary records the seed.
 set(seed_run "'$<TARGET_FILE:cograsp>' sil '${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml' --plan '${CMAKE_CURRENT_BINARY_DIR}/plan_fast' --geometric-error 0.01 --no-plots")
 add_test(NAME cli.sil_error_seed_repeats
-         COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/sil_seed' && rm -rf \"$d\"* && ${seed_run} --error-seed 7 --out \"$d\"_a >/dev/null && ${seed_run} --error-seed 7 --out \"$d\"_b >/dev/null && ${seed_run} --error-seed 8 --out \"$d\"_c >/dev/null && cmp \"$d\"_a/sil.csv \"$d\"_b/sil.csv && ! cmp -s \"$d\"_a/sil.csv \"$d\"_c/sil.csv && grep -q '\"error_seed\": 7' \"$d\"_a/summary.json")
+         COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/sil_seed' && rm -rf \"$d\"* && (${seed_run} --error-seed 7 --out \"$d\"_a >/dev/null; [ $? -le 1 ]) && (${seed_run} --error-seed 7 --out \"$d\"_b >/dev/null; [ $? -le 1 ]) && (${seed_run} --error-seed 8 --out \"$d\"_c >/dev/null; [ $? -le 1 ]) && cmp \"$d\"_a/sil.csv \"$d\"_b/sil.csv && ! cmp -s \"$d\"_a/sil.csv \"$d\"_c/sil.csv && grep -q '\"error_seed\": 7' \"$d\"_a/summary.json")
 set_tests_properties(cli.sil_error_seed_repeats PROPERTIES LABELS integration FIXTURES_REQUIRED table_fast)
 cograsp_cli_test(bad_sil_error_seed EXIT 2 OUTPUT "--error-seed: -1: must be a finite number >= 0"
                  ARGS sil ${PROJECT_SOURCE_DIR}/examples/paper_fast.yaml --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_fast

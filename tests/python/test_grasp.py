@@ -81,6 +81,17 @@ def test_a_sil_run_that_drops_the_object_says_so(paper_plan, tmp_path):
     assert held["held"] and not slippery["held"]
 
 
+def test_sil_takes_the_grasp_control_law(paper_plan, tmp_path):
+    paper_plan.write(tmp_path, plots=False)
+    cograsp.compile_table(tmp_path)
+    paper = cograsp.sil(PAPER, tmp_path, geometric_error_m=0.005, error_seed=8, grasp_control="paper")
+    regulated = cograsp.sil(PAPER, tmp_path, geometric_error_m=0.005, error_seed=8)
+    assert paper["grasp_control"]["law"] == "paper" and regulated["grasp_control"]["law"] == "regulated"
+    assert paper["fN_out_of_bounds_s"] > 0.5 and regulated["fN_out_of_bounds_s"] == 0
+    with pytest.raises(ValueError, match=r"grasp_control: 'careful' is not paper or regulated"):
+        cograsp.sil(PAPER, tmp_path, grasp_control="careful")
+
+
 def test_bad_dict_scenarios_name_the_key():
     d = paper_dict()
     d["robots"][1]["limits"]["jerk_deg_s3"][4] = 0

@@ -55,7 +55,7 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
     double x = 0, v = 0;  // the same semi-implicit Euler on the scalar equation
     int steps = 1;
     for (int n = 0; n <= steps; ++n) {
-      admittance_step(c, ref, s, h, a);
+      admittance_step(c, ref, s, h, Q::Length{}, a);
       if (n == 0) {
         // The controller's own 1/m and d/m agree with them.
         const double inverse_m = axis < 3 ? a.inverse_mass_linear[axis] : a.inverse_mass_angular[axis - 3];

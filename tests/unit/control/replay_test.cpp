@@ -58,7 +58,7 @@ TEST(Replay, RefusesMalformedRecordings) {
   auto bad = good;
   bad[0] ^= 1;
   EXPECT_EQ(v.open(bad.data(), bad.size()), ReplayError::bad_magic);
-  bad = good, bad[4] = 2;
+  bad = good, bad[4] = static_cast<std::uint8_t>(kReplayVersion + 1);
   EXPECT_EQ(v.open(bad.data(), bad.size()), ReplayError::bad_version);
   for (std::size_t field : {8u, 12u, 16u}) {  // each struct size
     bad = good, bad[field] += 4;

@@ -231,7 +231,9 @@ TEST_F(Supervisor, CycleOverrunHolds) {
   expect(Mode::fault_hold, Fault::cycle_overrun);
 }
 
+// The paper's law (no regulation): only the press timeout ends a press that does not settle.
 TEST_F(Supervisor, PressThatNeverReachesTheGraspForce) {
+  config_.grasp_force.gain = control::FixedControl::ForceCorrectionGain{0};
   run_until(Mode::press);
   for (std::uint32_t n = 1; n < config_.supervisor.press_timeout_cycles; ++n) {
     inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
@@ -239,6 +241,31 @@ TEST_F(Supervisor, PressThatNeverReachesTheGraspForce) {
   }
   inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
   expect(Mode::fault_hold, Fault::press_timeout);
+}
+
+// With the regulation the same press deepens the penetration step by step (each step g e, at most
+// the rate limit, recomputed here) until the correction reaches its bound; the next cycle holds.
+TEST_F(Supervisor, PressThatNeverReachesTheGraspForceEndsAtTheCorrectionLimit) {
+  const auto& g = config_.grasp_force;
+  ASSERT_GT(g.gain.raw, 0);
+  run_until(Mode::press);
+  const double limit = num::to_double(g.correction_max), step_max = num::to_double(g.step_max);
+  double delta = num::to_double(controller_->grasp_force(0).penetration_correction);
+  int cycles = 0;
+  while (delta < limit) {
+    ASSERT_EQ(controller_->mode(), Mode::press) << cycles;
+    inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
+    const double e = num::to_double(controller_->grasp_force(0).force_error);
+    const double expected = std::min(limit, delta + std::min(num::to_double(g.gain) * e, step_max));
+    const double now = num::to_double(controller_->grasp_force(0).penetration_correction);
+    ASSERT_NEAR(now, expected, 1e-8) << cycles;
+    delta = now;
+    ++cycles;
+  }
+  EXPECT_EQ(controller_->fault().fault, Fault::none) << "at the bound, not yet beyond";
+  EXPECT_GT(cycles, 100);  // 20 mm at most 0.1 mm per cycle
+  inject([](auto& in) { in.ft[0].force.x = num::to_fixed_as<FixedForce>(40.0); });
+  expect(Mode::fault_hold, Fault::grasp_correction_limit, 0, 0);
 }
 
 TEST_F(Supervisor, SingularJacobianHolds) {

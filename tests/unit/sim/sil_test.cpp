@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "sim/bench/sil_bench.hpp"
 #include "sim/plant/plant.hpp"
@@ -13,25 +14,50 @@
 namespace cograsp::sim {
 namespace {
 
+SilResult run(std::optional<scenario::GraspControlLaw> law) {
+  const char* d = std::getenv("COGRASP_PLAN_DIR");
+  SilOptions o;
+  o.grasp_control = law;
+  return d ? run_sil(planner::read_plan_directory(d), o) : SilResult{};
+}
+
 const SilResult& moderate() {
-  static const SilResult r = [] {
-    const char* d = std::getenv("COGRASP_PLAN_DIR");
-    return d ? run_sil(planner::read_plan_directory(d), SilOptions{}) : SilResult{};
-  }();
+  static const SilResult r = run(std::nullopt);
   return r;
 }
 
+const SilSample* last_press(const SilResult& r) {
+  const SilSample* last = nullptr;
+  for (const SilSample& x : r.samples)
+    if (x.mode == 3) last = &x;
+  return last;
+}
+
+// The paper's law: at the last cycle of the press, the admittance (k_1 = 1e4 N/m, Δx = 10 mm) in
+// series with the pad (2e5 N/m), f_N = k_1 Δx / (1 + k_1 / k_c) = 95.2 N.
 TEST(Sil, StaticGraspSettlesAtTheForceOfPenetrationAndStiffness) {
   if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
-  const SilResult& r = moderate();
-  // The last cycle of the press: the admittance (k_1 = 1e4 N/m, Δx = 10 mm) in series with the pad
-  // (2e5 N/m): f_N = k_1 Δx / (1 + k_1 / k_c).
-  const SilSample* last_press = nullptr;
-  for (const SilSample& x : r.samples)
-    if (x.mode == 3) last_press = &x;
-  ASSERT_NE(last_press, nullptr);
+  const SilResult r = run(scenario::GraspControlLaw::paper);
+  const SilSample* last = last_press(r);
+  ASSERT_NE(last, nullptr);
   const double predicted = 1e4 * 0.010 / (1 + 1e4 / ContactModel{}.stiffness_N_m);
-  for (int i = 0; i < 2; ++i) EXPECT_NEAR(last_press->fN[i], predicted, 0.01 * predicted) << "contact " << i + 1;
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(last->fN[i], predicted, 0.01 * predicted) << "contact " << i + 1;
+  EXPECT_EQ(r.summary["grasp_control"]["law"], "paper");
+}
+
+// The regulated law (the scenario's default) removes the pad's share: the press ends on the planned
+// 100 N, within a newton, 4.8 N above the paper law's (so the two runs differ where they must).
+TEST(Sil, RegulatedPressSettlesOnThePlannedForce) {
+  if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  const SilSample* last = last_press(moderate());
+  ASSERT_NE(last, nullptr);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(last->fN[i], last->fN_planned[i], 1.0) << "contact " << i + 1;
+    EXPECT_NEAR(last->fN_planned[i], 100.0, 1e-6);
+    // δ ≈ Δx k_1 / k_c: the pad's compression, 0.5 mm.
+    EXPECT_NEAR(last->correction[i], 0.010 * 1e4 / ContactModel{}.stiffness_N_m, 0.1e-3) << "contact " << i + 1;
+  }
+  EXPECT_EQ(moderate().summary["grasp_control"]["law"], "regulated");
 }
 
 TEST(Sil, ModeratePaperPlanHoldsTheGraspInsideTheForceBand) {

@@ -55,6 +55,26 @@ TEST(ScenarioErrors, TheShippedScenariosLoad) {
   EXPECT_NO_THROW(load_scenario(variant("unchanged", "", "")));
 }
 
+// grasp_control: the law by name or a map of it and its settings; the default is the regulation.
+TEST(ScenarioErrors, GraspControlLawAndSettings) {
+  EXPECT_EQ(load_scenario(variant("law_default", "", "")).grasp_control.law, GraspControlLaw::regulated);
+  EXPECT_EQ(load_scenario(variant("law_paper", "admittance:", "grasp_control: paper\nadmittance:")).grasp_control.law,
+            GraspControlLaw::paper);
+  const Scenario s = load_scenario(variant(
+      "law_map",
+      "admittance:", "grasp_control: {law: regulated, bandwidth_hz: 3, correction_limit_m: 0.01}\nadmittance:"));
+  EXPECT_EQ(s.grasp_control.law, GraspControlLaw::regulated);
+  EXPECT_EQ(s.grasp_control.bandwidth_hz, 3.0);
+  EXPECT_EQ(s.grasp_control.correction_limit_m, 0.01);
+  EXPECT_EQ(s.grasp_control.rate_limit_m_s, GraspControlSettings{}.rate_limit_m_s);
+  expect_error(variant("law_unknown", "admittance:", "grasp_control: careful\nadmittance:"),
+               {R"(:\d+: grasp_control: unknown grasp-control law 'careful' \(expected paper or regulated\))"});
+  expect_error(variant("law_key", "admittance:", "grasp_control: {law: paper, gain: 2}\nadmittance:"),
+               {R"(grasp_control\.gain: unknown key)"});
+  expect_error(variant("law_negative", "admittance:", "grasp_control: {bandwidth_hz: -1}\nadmittance:"),
+               {R"(grasp_control\.bandwidth_hz: .*> 0)"});
+}
+
 TEST(ScenarioErrors, UnknownKey) {
   expect_error(variant("unknown", "  mass_kg: 1.6", "  mass_kg: 1.6\n  colour: red"),
                {R"(:\d+: object\.colour: unknown key)"});

@@ -38,6 +38,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     std::vector<double> drive_fault;
     std::string sweep_run;
     std::string grasp_control;
+    std::string plant;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -74,6 +75,10 @@ void add_sil_command(CLI::App& app, Commands& commands) {
                   "How the controller holds the grasp force: paper (constant virtual penetration) or regulated "
                   "(default: the scenario's grasp_control)")
       ->check(CLI::IsMember({"paper", "regulated"}));
+  cmd->add_option("--plant", o->plant,
+                  "The simulated robots: ideal (commands applied at once, rigid joints) or realistic (a cycle of "
+                  "latency, the drives' torque loops, elastic gears; default: the scenario's sil.plant)")
+      ->check(CLI::IsMember({"ideal", "realistic"}));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
@@ -98,6 +103,8 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       if (!o->grasp_control.empty())
         opt.grasp_control =
             o->grasp_control == "paper" ? scenario::GraspControlLaw::paper : scenario::GraspControlLaw::regulated;
+      if (!o->plant.empty())
+        opt.plant = o->plant == "ideal" ? scenario::PlantModel::ideal : scenario::PlantModel::realistic;
       if (o->friction >= 0) opt.friction_coefficient = o->friction;
       if (o->mass > 0) opt.object_mass_kg = o->mass;
       if (!o->drive_fault.empty()) {

@@ -23,11 +23,20 @@ for case in moderate fast; do
 done
 echo "== paper_moderate: SIL run of the firmware controller (fixed point) on the simulated robots and box"
 "$cli" sil examples/paper_moderate.yaml --plan "$out/paper_moderate" --out "$out/sil_moderate" | head -n -1
+echo "== paper_fast: robots 10 mm off their model (the paper's Fig. 7), the paper's grasp law and the regulated one"
+for law in paper regulated; do
+  "$cli" sil examples/paper_fast.yaml --plan "$out/paper_fast" --out "$out/sil_fast_10mm_$law" --geometric-error 0.01 \
+    --grasp-control "$law" --no-plots --json |
+    /usr/bin/python3 -c "import json, sys; d = json.load(sys.stdin); print('  $law law: f_N %.1f...%.1f N, out of band %.3f s, slip %.2f mm, held %s' % (min(c['fN_min'] for c in d['contacts']), max(c['fN_max'] for c in d['contacts']), d['fN_out_of_bounds_s'], 1e3 * d['slip_max_m'], d['grasp_held']))" ||
+    [ "${PIPESTATUS[0]}" -eq 1 ]
+done
+/usr/bin/python3 scripts/plot_grasp_laws.py "$out/sil_fast_10mm_paper" "$out/sil_fast_10mm_regulated" "$out/grasp_laws_fast_10mm.png"
 echo "== paper_moderate: 200 SIL runs with uncertain robots, object, contacts, sensors and drives"
 "$cli" sweep examples/paper_moderate.yaml --plan "$out/paper_moderate" --runs 200 --out "$out/sweep_moderate"
 echo
 echo "Plans, trajectories (400 us samples) and plots:"
 ls -1 "$out"/paper_*/plan.json "$out"/paper_*/trajectory.csv "$out"/paper_*/*.png "$out"/paper_*/table.* "$out"/sil_moderate/* \
-  "$out"/sweep_moderate/summary.json "$out"/sweep_moderate/runs.csv "$out"/sweep_moderate/sweep.png
+  "$out"/sweep_moderate/summary.json "$out"/sweep_moderate/runs.csv "$out"/sweep_moderate/sweep.png \
+  "$out"/grasp_laws_fast_10mm.png
 echo
 echo "From Python (the module is built): PYTHONPATH=build/host/python python3 examples/python/paper.py"

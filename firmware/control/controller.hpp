@@ -186,7 +186,7 @@ class Controller {
         const Force tolerance = config_->grasp_force.settle_tolerance;
         bool settled = true;
         for (int r = 0; r < kRobots; ++r) {
-          const Force f = robots_[r].normal_force, e = grasp_force_[r].force_error;
+          const Force f = robots_[r].normal_force, e = grasp_force_[r].settle_error;
           settled = settled && f > sc.press_force_min && f < sc.press_force_max && e < tolerance && e > -tolerance;
         }
         settled_cycles_ = settled ? settled_cycles_ + 1 : 0;

@@ -32,9 +32,12 @@ struct RobotConfig {
   num::Vec3<typename P::DampingGainLinear> damping_gain_linear;
   num::Vec3<typename P::DampingGainAngular> damping_gain_angular;
   typename Q::Ratio inverse_k_M;
-  // Position loop: joint-side PD gains.
+  // Position loop: joint-side PD gains, and the lead by the gears' deflection (position_loop.hpp):
+  // a = K_P/K + K_D/(K Δt) on this cycle's τ, b = K_D/(K Δt) on the last one's; zero for rigid gears.
   model::Array<typename P::PositionGain, kJoints> kp;
   model::Array<typename P::VelocityGain, kJoints> kd;
+  model::Array<typename Q::Ratio, kJoints> lead_now;
+  model::Array<typename Q::Ratio, kJoints> lead_before;
   // The table's envelope, checked at boot (tables/reader/table_envelope.hpp): the joint ranges and
   // the velocity and acceleration limits, each widened by the controller's margin.
   model::Array<typename Q::Angle, kJoints> q_min, q_max;
@@ -74,7 +77,8 @@ struct GraspForceConfig {
   typename P::ForceCorrectionGain gain;  // ω_I Δt / k₁: δ per cycle per newton of force error, m/N
   typename Q::Length step_max;           // the rate limit, per cycle
   typename Q::Length correction_max;     // |δ| reaching it: fault grasp_correction_limit
-  typename Q::Force settle_tolerance;    // the press ends only with |f_N* − f_N| below it
+  typename Q::Force settle_tolerance;    // the press ends only with |f_N* − f_N| (low-passed) below it
+  typename Q::Real settle_filter;        // 1 − e^(−2π f Δt): that low-pass (ringing of a real plant)
 };
 
 template <class P>

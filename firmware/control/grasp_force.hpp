@@ -23,6 +23,7 @@ template <class P>
 struct GraspForceState {
   using Q = typename P::Model;
   typename Q::Force force_error;              // f_N* − f_N of this cycle
+  typename Q::Force settle_error;             // the same low-passed: what the press's end is judged on
   typename Q::Length penetration_correction;  // δ, along the contact normal into the object
 };
 
@@ -36,7 +37,10 @@ constexpr void grasp_force_step(const GraspForceConfig<P>& c, bool pressing, boo
   using Q = typename P::Model;
   using Force = typename Q::Force;
   using Length = typename Q::Length;
-  for (int r = 0; r < kRobots; ++r) s[r].force_error = planned[r] - measured[r];
+  for (int r = 0; r < kRobots; ++r) {
+    s[r].force_error = planned[r] - measured[r];
+    s[r].settle_error += num::narrow<Force>(c.settle_filter * (s[r].force_error - s[r].settle_error));
+  }
   const Force internal = num::half(s[0].force_error) + num::half(s[1].force_error);
   for (int r = 0; r < kRobots; ++r) {
     const Force e = num::select(carrying, internal, s[r].force_error);

@@ -1,6 +1,10 @@
 // The joint position loop of one robot (section III): inverse dynamics at (q_c, q'_c, q''_c) with the
-// measured contact wrench as feed-forward (eq. 8, Q = M w + g - Q_E), plus PD on (q_c - q, q'_c - q'),
-// through 1/G to motor torques, saturated to the drive limit (reduced by 2^shift when holding).
+// measured contact wrench as feed-forward τ (eq. 8, Q = M w + g - Q_E), plus PD on (q_c + τ/K - q,
+// q'_c + τ'/K - q'), through 1/G to motor torques, saturated to the drive limit (reduced by 2^shift
+// when holding). q is the motor side's (the encoders are on the motors): with elastic gears the link
+// sits τ/K behind it, so the motor is led by that deflection, τ' by the difference over a cycle. The
+// lead enters as torques, K_P τ/K + K_D (τ − τ_prev)/(K Δt) = a τ − b τ_prev: two products, one
+// rounding.
 #pragma once
 
 #include "firmware/control/admittance.hpp"
@@ -25,7 +29,8 @@ struct PositionLoopOutput {
   using Q = typename P::Model;
   model::JointVector<typename Q::Torque, kJoints> joint_torque;  // before the gear, unsaturated
   model::Array<typename P::Hal::MotorTorque, kJoints> motor_torque;
-  std::uint8_t saturated;  // bit j: joint j's motor torque hit its limit
+  model::JointVector<typename P::Model::Torque, kJoints> feed_forward;  // τ of this cycle (the next one's τ_prev)
+  std::uint8_t saturated;                                               // bit j: joint j's motor torque hit its limit
 };
 
 template <class P>
@@ -41,8 +46,11 @@ constexpr void position_loop(const RobotConfig<P>& c, const AdmittanceState<P>& 
   model::rnea(c.chain, k_c.local, in, out.joint_torque);
   out.saturated = 0;
   for (int j = 0; j < kJoints; ++j) {
-    const Torque tau = out.joint_torque[j] + num::narrow<Torque>(c.kp[j] * (s.q_c[j] - m.q[j])) +
-                       num::narrow<Torque>(c.kd[j] * (s.dq_c[j] - m.dq[j]));
+    const Torque ff = out.joint_torque[j];
+    const Torque lead = num::narrow<Torque>(c.lead_now[j] * ff - c.lead_before[j] * out.feed_forward[j]);
+    out.feed_forward[j] = ff;
+    const Torque tau = ff + num::narrow<Torque>(c.kp[j] * (s.q_c[j] - m.q[j])) +
+                       num::narrow<Torque>(c.kd[j] * (s.dq_c[j] - m.dq[j])) + lead;
     out.joint_torque[j] = tau;
     const MotorTorque motor = num::narrow<MotorTorque>(tau * c.inverse_gear[j]);
     const MotorTorque limit = num::shift_down(c.motor_torque_limit[j], limit_shift);

@@ -58,6 +58,10 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
       rc.motor_torque_limit[j] = k.setup().limits.torque_N_m[j] / std::abs(G);
       rc.kp[j] = w * w * M[j][j];
       rc.kd[j] = 2 * w * M[j][j];
+      const double K = k.setup().robot.joints[static_cast<std::size_t>(j)].drive.gear_stiffness_N_m_per_rad;
+      const bool lead = st.gear_deflection && K > 0;
+      rc.lead_before[j] = lead ? rc.kd[j] / (K * grasp->planner.period_s) : 0.0;
+      rc.lead_now[j] = lead ? rc.kp[j] / K + rc.lead_before[j] : 0.0;
       const robot::JointLimits& range = k.setup().robot.joints[static_cast<std::size_t>(j)].limits;
       rc.q_min[j] = range.lower_rad - st.table_range_margin_rad;
       rc.q_max[j] = range.upper_rad + st.table_range_margin_rad;
@@ -103,6 +107,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   c.grasp_force.step_max = gc.rate_limit_m_s * dt;
   c.grasp_force.correction_max = gc.correction_limit_m;
   c.grasp_force.settle_tolerance = regulated ? gc.settle_tolerance_N : st.ft_force_range_N;
+  c.grasp_force.settle_filter = 1 - std::exp(-2 * M_PI * st.settle_filter_hz * dt);
   c.period = grasp->planner.period_s;
   c.period_us = static_cast<std::uint32_t>(std::lround(grasp->planner.period_s * 1e6));
   c.model_hash = scenario.model_hash();
@@ -124,6 +129,8 @@ control::ControllerConfig<control::FixedControl> fixed_config(
       b.motor_torque_limit[j] = from_double<P::Hal::MotorTorque>(a.motor_torque_limit[j]);
       b.kp[j] = from_double<P::PositionGain>(a.kp[j]);
       b.kd[j] = from_double<P::VelocityGain>(a.kd[j]);
+      b.lead_now[j] = from_double<Q::Ratio>(a.lead_now[j]);
+      b.lead_before[j] = from_double<Q::Ratio>(a.lead_before[j]);
       b.q_min[j] = from_double<Q::Angle>(a.q_min[j]);
       b.q_max[j] = from_double<Q::Angle>(a.q_max[j]);
       b.qd_max[j] = from_double<Q::AngularVelocity>(a.qd_max[j]);
@@ -146,6 +153,7 @@ control::ControllerConfig<control::FixedControl> fixed_config(
   c.grasp_force.step_max = from_double<Q::Length>(d.grasp_force.step_max);
   c.grasp_force.correction_max = from_double<Q::Length>(d.grasp_force.correction_max);
   c.grasp_force.settle_tolerance = from_double<Q::Force>(d.grasp_force.settle_tolerance);
+  c.grasp_force.settle_filter = from_double<Q::Real>(d.grasp_force.settle_filter);
   const auto& s = d.supervisor;
   auto& t = c.supervisor;
   t.following_error_limit = from_double<Q::Angle>(s.following_error_limit);

@@ -32,6 +32,10 @@ struct ControllerSettings {
   double table_limit_factor = 1.05;
   double table_force_margin_fraction = 0.05;
   std::optional<scenario::GraspControlLaw> grasp_control_law;  // instead of the scenario's
+  // Lead the motors by the gears' deflection (drive files' gear stiffness); off for a robot taken
+  // as rigid (the SIL's ideal plant).
+  bool gear_deflection = true;
+  double settle_filter_hz = 10;  // the press's force error low-passed: below a real arm's contact ringing
 };
 
 control::ControllerConfig<control::DoubleControl> double_config(const planner::PlanScenario& scenario,

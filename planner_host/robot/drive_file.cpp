@@ -23,7 +23,8 @@ double non_negative(const io::YamlNode& n) {
 
 DriveData read_drive(const io::YamlNode& n) {
   n.expect_keys({"gear_ratio", "rotor_inertia_kg_m2", "viscous_friction_N_m_s_per_rad", "coulomb_friction_N_m",
-                 "torque_speed_curve"});
+                 "torque_speed_curve", "torque_bandwidth_hz", "gear_stiffness_N_m_per_rad",
+                 "gear_damping_N_m_s_per_rad"});
   DriveData d;
   const io::YamlNode g = n["gear_ratio"];
   d.gear_ratio = g.as_double();
@@ -36,6 +37,9 @@ DriveData read_drive(const io::YamlNode& n) {
   if (tc[0] < 0 || tc[1] > 0) throw c.error("expected [positive >= 0, negative <= 0]");
   d.coulomb_positive_N_m = tc[0];
   d.coulomb_negative_N_m = tc[1];
+  if (n.has("torque_bandwidth_hz")) d.torque_bandwidth_hz = positive(n["torque_bandwidth_hz"]);
+  if (n.has("gear_stiffness_N_m_per_rad")) d.gear_stiffness_N_m_per_rad = positive(n["gear_stiffness_N_m_per_rad"]);
+  if (n.has("gear_damping_N_m_s_per_rad")) d.gear_damping_N_m_s_per_rad = non_negative(n["gear_damping_N_m_s_per_rad"]);
   if (n.has("torque_speed_curve")) {
     const io::YamlNode curve = n["torque_speed_curve"];
     curve.expect_sequence(1);

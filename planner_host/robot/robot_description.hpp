@@ -34,6 +34,10 @@ struct DriveData {
   double coulomb_positive_N_m = 0;             // T_c+ (>= 0)
   double coulomb_negative_N_m = 0;             // T_c- (<= 0)
   std::vector<TorqueSpeedPoint> torque_speed;  // joint side; empty: constant effort limit
+  // What the SIL's realistic plant adds between command and joint (docs/sil.md); 0: not given.
+  double torque_bandwidth_hz = 0;         // the drive's torque loop, first order
+  double gear_stiffness_N_m_per_rad = 0;  // joint side, motor to link
+  double gear_damping_N_m_s_per_rad = 0;
 };
 
 struct JointDescription {

@@ -197,8 +197,15 @@ Scenario load_scenario(const YamlNode& root) {
 
   if (root.has("sil")) {
     const YamlNode n = root["sil"];
-    n.expect_keys(
-        {"slip_threshold_m", "contact_stiffness_N_m", "contact_damping_N_s_m", "geometric_error_m", "ft_noise_N"});
+    n.expect_keys({"plant", "slip_threshold_m", "contact_stiffness_N_m", "contact_damping_N_s_m", "geometric_error_m",
+                   "ft_noise_N"});
+    if (n.has("plant")) {
+      const YamlNode p = n["plant"];
+      const std::string name = p.as_string();
+      if (name != "ideal" && name != "realistic")
+        throw p.error("unknown plant '" + name + "' (expected ideal or realistic)");
+      s.sil.plant = name == "ideal" ? PlantModel::ideal : PlantModel::realistic;
+    }
     if (n.has("slip_threshold_m")) s.sil.slip_threshold_m = positive(n["slip_threshold_m"]);
     if (n.has("contact_stiffness_N_m")) s.sil.contact_stiffness_N_m = positive(n["contact_stiffness_N_m"]);
     if (n.has("contact_damping_N_s_m")) s.sil.contact_damping_N_s_m = positive(n["contact_damping_N_s_m"]);

@@ -115,8 +115,12 @@ struct GraspControlSettings {
   double settle_tolerance_N = 5;     // the press ends with |f_N* − f_N| below it
 };
 
-// The SIL bench's plant and its verdict (docs/sil.md).
+// The SIL bench's plant and its verdict (docs/sil.md). The ideal plant applies each command at once
+// to rigid joints; the realistic one adds what real drives put between command and contact: a cycle
+// of latency, the drives' torque loop and the gears' elasticity (from the drive files).
+enum class PlantModel { ideal, realistic };
 struct SilSettings {
+  PlantModel plant = PlantModel::ideal;
   double slip_threshold_m = 0.5e-3;    // the grasp held only if slip stays below it
   double contact_stiffness_N_m = 2e5;  // pad and sensor compliance
   double contact_damping_N_s_m = 400;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "firmware/model/jacobian.hpp"
+#include "firmware/model/rnea.hpp"
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/lu_solve.hpp"
 #include "planner_host/math/so3.hpp"
@@ -68,7 +69,8 @@ void perturb(PlantSetup& p, double e, std::uint64_t seed) {
 std::vector<double> initial_state(const PlantSetup& setup, const planner::PlanScenario& scenario,
                                   const tables::TableInterpolator& table) {
   const scenario::Scenario& grasp = *scenario.grasp();
-  std::vector<double> y0(Plant::kStates, 0.0);
+  std::vector<double> y0(static_cast<std::size_t>(setup.elastic_joints ? Plant::kElasticStates : Plant::kRigidStates),
+                         0.0);
   const auto start = scenario.task_model()->object_path().kinematics(0);
   tables::RobotReference first[2];
   table.at(0, first);
@@ -87,7 +89,31 @@ std::vector<double> initial_state(const PlantSetup& setup, const planner::PlanSc
   for (int k = 0; k < 3; ++k) y0[Plant::kObject + k] = com[k];
   const std::array<double, 4> w = quaternion(start.R);
   for (int k = 0; k < 4; ++k) y0[Plant::kObject + 3 + k] = w[k];
+  if (setup.elastic_joints) {
+    const Plant plant(setup);
+    const auto tau = holding_torques(plant, y0.data());
+    for (int r = 0; r < 2; ++r)
+      for (int j = 0; j < 6; ++j)
+        y0[Plant::kMotors + r * Plant::kRobotStates + j] =
+            y0[r * Plant::kRobotStates + j] + tau[r][j] / setup.robots[r].gear_stiffness_N_m_per_rad[j];
+  }
   return y0;
+}
+
+std::array<std::array<double, 6>, 2> holding_torques(const Plant& plant, const double* y) {
+  std::array<std::array<double, 6>, 2> tau{};
+  for (int r = 0; r < 2; ++r) {
+    const PlantRobot& pr = plant.setup().robots[r];
+    model::RneaInput<Q, 6> in{};
+    for (int j = 0; j < 6; ++j) in.q[j] = y[r * Plant::kRobotStates + j];
+    in.gravity = num::transpose_times(pr.base_in_world.rotation, plant.setup().gravity);
+    model::ChainKinematics<Q, 6> k{};
+    model::forward_kinematics(pr.chain, in.q, k);
+    model::JointVector<double, 6> g{};
+    model::rnea(pr.chain, k.local, in, g);
+    for (int j = 0; j < 6; ++j) tau[r][j] = g[j];
+  }
+  return tau;
 }
 
 }  // namespace cograsp::sim

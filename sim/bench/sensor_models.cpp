@@ -25,8 +25,8 @@ void EncoderModel::sample(const Plant& plant, int r, const double* y, hal::sim::
     const double G = pr.gear_ratio[j];
     // Without noise nothing is drawn: a run without it is the run it always was.
     const double noise = settings_.encoder_noise_counts > 0 ? settings_.encoder_noise_counts * noise_(rng_) : 0.0;
-    const double angle = quantize(G * y[r * Plant::kRobotStates + j] + noise * count_rad, count_rad);
-    const double speed = G * y[r * Plant::kRobotStates + 6 + j];
+    const double angle = quantize(G * plant.motor_angle(r, j, y) + noise * count_rad, count_rad);
+    const double speed = G * plant.motor_velocity(r, j, y);
     drives[j].reading = {num::to_fixed_as<H::MotorAngle>(angle), num::to_fixed_as<H::MotorVelocity>(speed),
                          hal::DriveStatus::disabled, true, 0};
   }

@@ -25,7 +25,27 @@
 
 namespace cograsp::sim {
 
-PlantSetup plant_setup(const planner::PlanScenario& s) {
+namespace {
+
+// The realistic plant's drives of one robot, from its drive file.
+void realistic_drives(const scenario::RobotSetup& robot, PlantRobot& p) {
+  for (int j = 0; j < 6; ++j) {
+    const robot::JointDescription& joint = robot.robot.joints[static_cast<std::size_t>(j)];
+    const robot::DriveData& d = joint.drive;
+    if (!joint.has_drive || !(d.gear_stiffness_N_m_per_rad > 0))
+      throw io::input_error(robot.robot.drive_file.empty() ? robot.robot.urdf_file : robot.robot.drive_file, 0,
+                            "joints." + joint.name + ".gear_stiffness_N_m_per_rad",
+                            "the realistic SIL plant needs every joint's gear stiffness (or the scenario's "
+                            "sil.plant: ideal)");
+    p.torque_bandwidth_hz[j] = d.torque_bandwidth_hz > 0 ? d.torque_bandwidth_hz : kDefaultTorqueBandwidthHz;
+    p.gear_stiffness_N_m_per_rad[j] = d.gear_stiffness_N_m_per_rad;
+    p.gear_damping_N_m_s_per_rad[j] = d.gear_damping_N_m_s_per_rad;
+  }
+}
+
+}  // namespace
+
+PlantSetup plant_setup(const planner::PlanScenario& s, scenario::PlantModel model) {
   PlantSetup p;
   for (int r = 0; r < 2; ++r) {
     const task::RobotKinematics& k = s.robot(r);
@@ -44,6 +64,10 @@ PlantSetup plant_setup(const planner::PlanScenario& s) {
   p.contact.stiffness_N_m = g.sil.contact_stiffness_N_m;
   p.contact.damping_N_s_m = g.sil.contact_damping_N_s_m;
   p.gravity = s.gravity_m_s2();
+  if (model == scenario::PlantModel::realistic) {
+    for (int r = 0; r < 2; ++r) realistic_drives(g.robots[r], p.robots[r]);
+    p.elastic_joints = true;
+  }
   return p;
 }
 
@@ -240,8 +264,7 @@ std::array<std::array<double, 6>, 2> joint_torques(const Plant& plant, const dou
   for (int r = 0; r < 2; ++r)
     for (int j = 0; j < 6; ++j) {
       const double G = plant.setup().robots[r].gear_ratio[j];
-      const double ripple =
-          opt.torque_ripple != 0 ? opt.torque_ripple * std::sin(G * y[r * Plant::kRobotStates + j]) : 0.0;
+      const double ripple = opt.torque_ripple != 0 ? opt.torque_ripple * std::sin(G * plant.motor_angle(r, j, y)) : 0.0;
       tau[r][j] =
           num::to_double(devices.drives[r][j].last.torque) * G * (1 + opt.torque_scale_error[r][j]) * (1 + ripple);
     }
@@ -298,6 +321,26 @@ void require_within_time_limit(std::chrono::steady_clock::time_point wall0, doub
                          " s of simulated time");
 }
 
+// The plant as it truly is in this run (geometric errors, what-if variations), recorded in `run`.
+PlantSetup true_plant(const planner::PlanScenario& scenario, const SilOptions& opt, scenario::PlantModel model,
+                      RunFacts& run) {
+  const scenario::Scenario& grasp = *scenario.grasp();
+  run.geometric_error_m = opt.geometric_error_m >= 0 ? opt.geometric_error_m : grasp.sil.geometric_error_m;
+  run.plant = model == scenario::PlantModel::realistic ? "realistic" : "ideal";
+  run.error_seed = opt.error_seed;
+  run.grasp_control =
+      opt.grasp_control.value_or(grasp.grasp_control.law) == scenario::GraspControlLaw::paper ? "paper" : "regulated";
+  PlantSetup setup = plant_setup(scenario, model);
+  perturb(setup, run.geometric_error_m, opt.error_seed);
+  vary(setup, opt);
+  run.friction_coefficient = setup.contact.friction.mu, run.object_mass_kg = setup.object.mass_kg;
+  const SilOptions::DriveFault& fault = opt.drive_fault;
+  if (fault.robot >= 0)
+    run.injected_drive_fault = "robot " + std::to_string(fault.robot + 1) + " joint " +
+                               std::to_string(fault.joint + 1) + " from t = " + std::to_string(fault.at_s) + " s";
+  return setup;
+}
+
 }  // namespace
 
 // Lockstep: at every 400 µs tick the sensors sampled, one controller cycle through the hal devices,
@@ -310,28 +353,26 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   const planner::PlanScenario scenario(plan.scenario_file());
   if (!scenario.grasp()) throw std::invalid_argument("sil needs a cooperative-grasping scenario");
   const scenario::Scenario& grasp = *scenario.grasp();
+  const scenario::PlantModel model = opt.plant.value_or(grasp.sil.plant);
   control_setup::ControllerSettings settings;
   settings.grasp_control_law = opt.grasp_control;
+  settings.gear_deflection = model == scenario::PlantModel::realistic;  // a rigid plant has none to lead
   ControllerUnderTest cut(plan, scenario, settings);
   control::FixedController& controller = cut.controller();
 
   RunFacts run;
-  run.geometric_error_m = opt.geometric_error_m >= 0 ? opt.geometric_error_m : grasp.sil.geometric_error_m;
   run.period_s = cut.config().period_us * 1e-6;
-  PlantSetup setup = plant_setup(scenario);
-  run.error_seed = opt.error_seed;
-  run.grasp_control =
-      opt.grasp_control.value_or(grasp.grasp_control.law) == scenario::GraspControlLaw::paper ? "paper" : "regulated";
-  perturb(setup, run.geometric_error_m, opt.error_seed);
-  vary(setup, opt);
-  run.friction_coefficient = setup.contact.friction.mu, run.object_mass_kg = setup.object.mass_kg;
+  const PlantSetup setup = true_plant(scenario, opt, model, run);
   const SilOptions::DriveFault& fault = opt.drive_fault;
-  if (fault.robot >= 0)
-    run.injected_drive_fault = "robot " + std::to_string(fault.robot + 1) + " joint " +
-                               std::to_string(fault.joint + 1) + " from t = " + std::to_string(fault.at_s) + " s";
   Plant plant(setup);
   plant.set_object_supported(true);
-  Integrator integ(plant, initial_state(setup, scenario, cut.table()));
+  const std::vector<double> y0 = initial_state(setup, scenario, cut.table());
+  // The robots hold themselves against gravity when the run begins; the realistic plant's commands
+  // reach the drives a cycle late (the bus exchange), so the first one applies from the second tick.
+  std::array<std::array<double, 6>, 2> pending = holding_torques(plant, y0.data());
+  plant.set_applied_torques(pending, 0);
+  const bool late = model == scenario::PlantModel::realistic;
+  Integrator integ(plant, y0);
 
   Devices devices;
   SensorSettings sensors = opt.sensors;
@@ -355,7 +396,8 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
                      if (opt.record_replay) replay.record(in, out);
                    });
     const std::array<std::array<double, 6>, 2> tau = joint_torques(plant, y, devices, opt);
-    plant.set_joint_torques(tau);
+    plant.set_joint_torques(late ? pending : tau, integ.time());
+    pending = tau;
 
     const control::Mode mode = controller.mode();
     if (static_cast<int>(mode) != last_mode) {

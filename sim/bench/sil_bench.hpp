@@ -53,6 +53,7 @@ struct SilOptions {
     double at_s = 0;             // simulated time from which the drive reports a fault
   } drive_fault;
   std::optional<scenario::GraspControlLaw> grasp_control;  // instead of the scenario's grasp_control law
+  std::optional<scenario::PlantModel> plant;               // instead of the scenario's sil.plant
   bool record_replay = false;  // keep the controller's inputs and outputs (SilResult::replay)
   std::function<void(const std::string&)> progress;
 };
@@ -77,8 +78,12 @@ struct SilResult {
 };
 
 // The plant of a cooperative-grasping scenario: its robots as the model has them (drive torque
-// limits from the scenario), the box and its faces, the contact of the scenario's `sil` section.
-PlantSetup plant_setup(const planner::PlanScenario& scenario);
+// limits from the scenario), the box and its faces, the contact of the scenario's `sil` section; the
+// realistic plant also the drives' torque loops (800 Hz where the drive file gives none) and the
+// gears' elasticity from the drive files (io::InputError naming the file when a joint has none).
+PlantSetup plant_setup(const planner::PlanScenario& scenario, scenario::PlantModel model);
+// The default bandwidth of a drive's torque loop where its drive file gives none.
+constexpr double kDefaultTorqueBandwidthHz = 800;
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 

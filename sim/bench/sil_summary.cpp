@@ -87,7 +87,8 @@ nlohmann::json summarize(const std::vector<SilSample>& samples, const scenario::
       {"cvode_factorizations", integ.setups()},
       {"contact_events", contact_events},
       {"plant",
-       {{"friction_coefficient", run.friction_coefficient},
+       {{"model", run.plant},
+        {"friction_coefficient", run.friction_coefficient},
         {"object_mass_kg", run.object_mass_kg},
         {"injected_drive_fault", run.injected_drive_fault}}}};
   held = run.released && !dropped && forces.slip_max_m < slip_threshold && f.fault == control::Fault::none &&

@@ -22,6 +22,7 @@ struct RunFacts {
   double friction_coefficient = 0, object_mass_kg = 0;  // the plant's
   std::string injected_drive_fault;                     // empty: none
   std::string grasp_control;                            // the controller's law: paper or regulated
+  std::string plant;                                    // ideal or realistic
 };
 
 // The summary (summary.json) and whether the grasp held: released, no drop (contact lost or the

@@ -84,6 +84,7 @@ SUNLinearSolver make_dense_lu_solver(SUNContext context) {
   return s;
 }
 
-template SUNLinearSolver make_dense_lu_solver<Plant::kStates>(SUNContext);
+template SUNLinearSolver make_dense_lu_solver<Plant::kRigidStates>(SUNContext);
+template SUNLinearSolver make_dense_lu_solver<Plant::kElasticStates>(SUNContext);
 
 }  // namespace cograsp::sim

@@ -21,29 +21,30 @@ namespace {
 // convergence failure) or after kJacobianReuse setups, it is rebuilt.
 struct JacobianCache {
   const Plant* plant = nullptr;
-  std::vector<double> J;  // column-major, kStates²
+  int n = 0;              // the plant's state count
+  std::vector<double> J;  // column-major, n²
   double t_last_call = -1;
   long uses = 0;
   long evaluations = 0;  // of the plant, by CVODE and by the differences here
 };
 constexpr long kJacobianReuse = 25;
 
-int rhs(realtype, N_Vector y, N_Vector ydot, void* user) {
+int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* c = static_cast<JacobianCache*>(user);
   ++c->evaluations;
-  c->plant->derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  c->plant->derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return 0;
 }
 
-void update_jacobian(JacobianCache& c, double* y, const double* f0, double* f1) {
-  constexpr int n = Plant::kStates;
+void update_jacobian(JacobianCache& c, double t, double* y, const double* f0, double* f1) {
+  const int n = c.n;
   c.J.assign(n * n, 0.0);
   for (int j = 0; j < n; ++j) {
     const double scale = j >= Plant::kBristles ? 1e-4 : 1.0;
     const double d = 1.5e-8 * std::max(std::abs(y[j]), scale);
     const double keep = y[j];
     y[j] = keep + d;
-    c.plant->derivatives(y, f1);
+    c.plant->derivatives(t, y, f1);
     ++c.evaluations;
     y[j] = keep;
     for (int i = 0; i < n; ++i) c.J[j * n + i] = (f1[i] - f0[i]) / d;
@@ -61,10 +62,10 @@ int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype 
     const bool again = t == c->t_last_call;
     c->t_last_call = t;
     if (c->J.empty() || again || ++c->uses > kJacobianReuse)
-      update_jacobian(*c, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), N_VGetArrayPointer(tmp1));
+      update_jacobian(*c, t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), N_VGetArrayPointer(tmp1));
   }
   *jcur = !jok;
-  constexpr int n = Plant::kStates;
+  const int n = c->n;
   double* a = SUNDenseMatrix_Data(A);  // column-major, like J
   for (int k = 0; k < n * n; ++k) a[k] = -gamma * c->J[k];
   for (int i = 0; i < n; ++i) a[i * n + i] += 1.0;
@@ -83,31 +84,37 @@ void check(int flag, const char* what) {
 }  // namespace
 
 Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double rtol) : plant_(&plant) {
-  if (y0.size() != static_cast<std::size_t>(Plant::kStates)) throw std::invalid_argument("plant state size");
+  const int n = plant.state_count();
+  if (y0.size() != static_cast<std::size_t>(n)) throw std::invalid_argument("plant state size");
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   context_ = ctx;
-  N_Vector y = N_VNew_Serial(Plant::kStates, ctx);
-  for (int i = 0; i < Plant::kStates; ++i) NV_Ith_S(y, i) = y0[i];
+  N_Vector y = N_VNew_Serial(n, ctx);
+  for (int i = 0; i < n; ++i) NV_Ith_S(y, i) = y0[i];
   y_ = y;
   void* mem = CVodeCreate(CV_BDF, ctx);
   if (!mem) throw std::runtime_error("CVODE: CVodeCreate failed");
   cvode_ = mem;
   check(CVodeInit(mem, rhs, 0.0, y), "CVodeInit");
-  // Absolute tolerances: 1e-9 m and rad for positions, 1e-7 for velocities, 1e-10 m for bristles.
-  N_Vector atol = N_VNew_Serial(Plant::kStates, ctx);
-  for (int i = 0; i < Plant::kStates; ++i) NV_Ith_S(atol, i) = 1e-6;
+  // Absolute tolerances: 1e-8 rad for joint and motor angles and the object's pose, 1e-6 for
+  // velocities, 1e-9 m for bristles.
+  N_Vector atol = N_VNew_Serial(n, ctx);
+  for (int i = 0; i < n; ++i) NV_Ith_S(atol, i) = 1e-6;
   for (int r = 0; r < 2; ++r)
-    for (int j = 0; j < 6; ++j) NV_Ith_S(atol, r * Plant::kRobotStates + j) = 1e-8;
+    for (int j = 0; j < 6; ++j) {
+      NV_Ith_S(atol, r * Plant::kRobotStates + j) = 1e-8;
+      if (n == Plant::kElasticStates) NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + j) = 1e-8;
+    }
   for (int k = 0; k < 7; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8;
   for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
   check(CVodeSVtolerances(mem, rtol, atol), "CVodeSVtolerances");
   N_VDestroy(atol);
-  jacobian_ = new JacobianCache{plant_, {}, -1, 0, 0};
+  jacobian_ = new JacobianCache{plant_, n, {}, -1, 0, 0};
   check(CVodeSetUserData(mem, jacobian_), "CVodeSetUserData");
-  SUNMatrix A = SUNDenseMatrix(Plant::kStates, Plant::kStates, ctx);
+  SUNMatrix A = SUNDenseMatrix(n, n, ctx);
   matrix_ = A;
-  SUNLinearSolver LS = make_dense_lu_solver<Plant::kStates>(ctx);
+  SUNLinearSolver LS = n == Plant::kElasticStates ? make_dense_lu_solver<Plant::kElasticStates>(ctx)
+                                                  : make_dense_lu_solver<Plant::kRigidStates>(ctx);
   solver_ = LS;
   check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
   check(CVodeSetLinSysFn(mem, linear_system), "CVodeSetLinSysFn");

@@ -56,16 +56,40 @@ RobotMotion robot_motion(const PlantRobot& r, const double* y) {
 Plant::Plant(const PlantSetup& setup) : setup_(setup) {
   for (int r = 0; r < 2; ++r) {
     frictionless_[r] = setup.robots[r].chain;
-    for (auto& d : frictionless_[r].drives) d.coulomb_positive = d.coulomb_negative = 0;
+    for (auto& d : frictionless_[r].drives) {
+      d.coulomb_positive = d.coulomb_negative = 0;
+      if (setup.elastic_joints) d.rotor_inertia = d.viscous = 0;
+    }
   }
 }
 
-void Plant::set_joint_torques(const std::array<std::array<double, 6>, 2>& tau) {
+void Plant::set_joint_torques(const std::array<std::array<double, 6>, 2>& tau, double t) {
   for (int r = 0; r < 2; ++r)
     for (int j = 0; j < 6; ++j) {
       const double lim = setup_.robots[r].joint_torque_limit[j];
+      tau_start_[r][j] = applied_torque(r, j, t);
       tau_[r][j] = std::clamp(tau[r][j], -lim, lim);
     }
+  t_command_ = t;
+}
+
+void Plant::set_applied_torques(const std::array<std::array<double, 6>, 2>& tau, double t) {
+  set_joint_torques(tau, t);
+  tau_start_ = tau_;
+}
+
+double Plant::applied_torque(int r, int j, double t) const {
+  const double f = setup_.robots[r].torque_bandwidth_hz[j];
+  if (!(f > 0)) return tau_[r][j];
+  return tau_[r][j] + (tau_start_[r][j] - tau_[r][j]) * std::exp(-2 * M_PI * f * (t - t_command_));
+}
+
+double Plant::motor_angle(int robot, int joint, const double* y) const {
+  return setup_.elastic_joints ? y[kMotors + robot * kRobotStates + joint] : y[robot * kRobotStates + joint];
+}
+
+double Plant::motor_velocity(int robot, int joint, const double* y) const {
+  return setup_.elastic_joints ? y[kMotors + robot * kRobotStates + 6 + joint] : y[robot * kRobotStates + 6 + joint];
 }
 
 Pose Plant::pad_pose(int robot, const double* y) const {
@@ -124,38 +148,54 @@ void Plant::pad_wrench(int i, const double* y, Vec3& force, Vec3& moment) const 
   moment = num::transpose_times(pad.rotation, c.moment_on_pad);
 }
 
-void Plant::derivatives(const double* y, double* ydot) const {
+// One robot's q'' (and with elastic joints θ''): the link side from the frictionless chain's inverse
+// dynamics and mass matrix, driven by the applied torque directly or through the gears.
+void Plant::robot_accelerations(int r, double t, const double* y, const RobotMotion& rm, const ContactState& c,
+                                double* ydot) const {
+  const PlantRobot& pr = setup_.robots[r];
+  const model::Chain<Q, 6>& chain = frictionless_[r];
+  const double* x = y + r * kRobotStates;
+  double* dx = ydot + r * kRobotStates;
+  // The wrench the tool exerts on the object, tool frame, about the contact point.
+  const Mat3 R_tool = num::mul<double>(pr.base_in_world.rotation, rm.kinematics.tool.rotation);
+  model::RneaInput<Q, 6> in{};
+  for (int j = 0; j < 6; ++j) in.q[j] = x[j], in.qd[j] = x[6 + j];
+  in.gravity = num::transpose_times(pr.base_in_world.rotation, setup_.gravity);
+  in.tool_wrench = {num::transpose_times(R_tool, -c.force_on_pad), num::transpose_times(R_tool, -c.moment_on_pad)};
+  model::JointVector<double, 6> bias{};
+  model::rnea(chain, rm.kinematics.local, in, bias);
+  model::JointMatrix<double, 6> M{};
+  model::mass_matrix(chain, rm.kinematics.local, M);
+  num::Matrix<double, 6, 6> A{};
+  num::Matrix<double, 6, 1> b{};
+  for (int i = 0; i < 6; ++i) {
+    const auto& d = pr.chain.drives[i];
+    const double tau = applied_torque(r, i, t);
+    // Drive friction acts where the rotor turns: on the motor side with elastic joints.
+    const double turn = motor_velocity(r, i, y);
+    const double coulomb =
+        (turn >= 0 ? d.coulomb_positive : -d.coulomb_negative) * std::tanh(turn / pr.coulomb_velocity_scale);
+    if (setup_.elastic_joints) {
+      const double* m = y + kMotors + r * kRobotStates;
+      const double gear =
+          pr.gear_stiffness_N_m_per_rad[i] * (m[i] - x[i]) + pr.gear_damping_N_m_s_per_rad[i] * (m[6 + i] - x[6 + i]);
+      double* dm = ydot + kMotors + r * kRobotStates;
+      dm[i] = m[6 + i];
+      dm[6 + i] = (tau - gear - d.viscous * m[6 + i] - coulomb) / d.rotor_inertia;
+      b(i, 0) = gear - bias[i];
+    } else {
+      b(i, 0) = tau - bias[i] - coulomb;
+    }
+    for (int k = 0; k < 6; ++k) A(i, k) = M[i][k];
+  }
+  num::lu_solve(A, b);
+  for (int j = 0; j < 6; ++j) dx[j] = x[6 + j], dx[6 + j] = b(j, 0);
+}
+
+void Plant::derivatives(double t, const double* y, double* ydot) const {
   const RobotMotion motion[2] = {robot_motion(setup_.robots[0], y), robot_motion(setup_.robots[1], y + kRobotStates)};
   const ContactState c[2] = {contact_with(0, motion[0], y), contact_with(1, motion[1], y)};
-  for (int r = 0; r < 2; ++r) {
-    const PlantRobot& pr = setup_.robots[r];
-    const double* x = y + r * kRobotStates;
-    double* dx = ydot + r * kRobotStates;
-    const RobotMotion& rm = motion[r];
-    // The wrench the tool exerts on the object, tool frame, about the contact point.
-    const Mat3 R_tool = num::mul<double>(pr.base_in_world.rotation, rm.kinematics.tool.rotation);
-    model::RneaInput<Q, 6> in{};
-    for (int j = 0; j < 6; ++j) in.q[j] = x[j], in.qd[j] = x[6 + j];
-    in.gravity = num::transpose_times(pr.base_in_world.rotation, setup_.gravity);
-    in.tool_wrench = {num::transpose_times(R_tool, -c[r].force_on_pad),
-                      num::transpose_times(R_tool, -c[r].moment_on_pad)};
-    model::JointVector<double, 6> bias{};
-    model::rnea(frictionless_[r], rm.kinematics.local, in, bias);
-    model::JointMatrix<double, 6> M{};
-    model::mass_matrix(pr.chain, rm.kinematics.local, M);
-    num::Matrix<double, 6, 6> A{};
-    num::Matrix<double, 6, 1> b{};
-    for (int i = 0; i < 6; ++i) {
-      const auto& d = pr.chain.drives[i];
-      const double qd = x[6 + i];
-      const double coulomb =
-          (qd >= 0 ? d.coulomb_positive : -d.coulomb_negative) * std::tanh(qd / pr.coulomb_velocity_scale);
-      b(i, 0) = tau_[r][i] - bias[i] - coulomb;
-      for (int k = 0; k < 6; ++k) A(i, k) = M[i][k];
-    }
-    num::lu_solve(A, b);
-    for (int j = 0; j < 6; ++j) dx[j] = x[6 + j], dx[6 + j] = b(j, 0);
-  }
+  for (int r = 0; r < 2; ++r) robot_accelerations(r, t, y, motion[r], c[r], ydot);
 
   // The object: Newton–Euler in the world frame; q' = ½ (0, ω) ⊗ q.
   const double* o = y + kObject;
@@ -206,9 +246,15 @@ double Plant::energy(const double* y) const {
     const double* x = y + r * kRobotStates;
     const RobotMotion rm = robot_motion(pr, x);
     model::JointMatrix<double, 6> M{};
-    model::mass_matrix(pr.chain, rm.kinematics.local, M);
+    model::mass_matrix(frictionless_[r], rm.kinematics.local, M);
     for (int i = 0; i < 6; ++i)
       for (int k = 0; k < 6; ++k) e += 0.5 * x[6 + i] * M[i][k] * x[6 + k];
+    if (setup_.elastic_joints) {  // the rotors' motion and the gears' strain
+      const double* m = y + kMotors + r * kRobotStates;
+      for (int i = 0; i < 6; ++i)
+        e += 0.5 * pr.chain.drives[i].rotor_inertia * m[6 + i] * m[6 + i] +
+             0.5 * pr.gear_stiffness_N_m_per_rad[i] * (m[i] - x[i]) * (m[i] - x[i]);
+    }
     for (int i = 0; i < 6; ++i) {
       const Pose& f = rm.kinematics.frame[i];
       const Vec3 com =

@@ -6,7 +6,14 @@
 //
 // State y: per robot q (6), q' (6); the object's position (3), quaternion (w, x, y, z), velocity (3)
 // and angular velocity (3), both in the world; per contact the bristle deflections along the face's
-// y and z axes and the torsional bristle (3).
+// y and z axes and the torsional bristle (3); with elastic joints, per robot the motor angles θ (6)
+// and rates θ' (6), joint side.
+//
+// Elastic joints (the realistic plant): the link side M(q) q'' + c + g = τ_s − Q_E with the gear
+// torque τ_s = K (θ − q) + D (θ' − q'), the motor side B θ'' = τ_a − τ_s − friction(θ'), B = G² J_m
+// (Spong's model: the rotor's gyroscopic coupling to the links neglected). The drive's torque loop
+// is first order with bandwidth ω: over a tick the command τ_c is constant, so the applied torque
+// τ_a = τ_c + (τ_a(t₀) − τ_c) e^{−ω (t − t₀)} is exact without a state of its own.
 #pragma once
 
 #include <array>
@@ -28,6 +35,11 @@ struct PlantRobot {
   std::array<double, 6> gear_ratio{};
   std::array<double, 6> joint_torque_limit{};  // N m joint side: the drives saturate here
   double coulomb_velocity_scale = 0.01;        // rad/s: the drives' Coulomb friction as tanh(q'/this)
+  // The realistic plant's drives (PlantSetup::elastic_joints): torque-loop bandwidth (0: the command
+  // at once) and the gears' stiffness and damping, joint side.
+  std::array<double, 6> torque_bandwidth_hz{};
+  std::array<double, 6> gear_stiffness_N_m_per_rad{};
+  std::array<double, 6> gear_damping_N_m_s_per_rad{};
 };
 
 // The penalty normal force and the friction (lugre.hpp) of a pad on a face.
@@ -53,6 +65,7 @@ struct PlantSetup {
   PlantObject object;
   ContactModel contact;
   Vec3 gravity{0, 0, -9.81};
+  bool elastic_joints = false;  // motor and link apart, coupled by the gears (both robots)
 };
 
 struct ContactState {
@@ -73,18 +86,30 @@ class Plant {
   static constexpr int kRobotStates = 12;
   static constexpr int kObject = 2 * kRobotStates;  // p 3, quat 4, v 3, w 3
   static constexpr int kBristles = kObject + 13;
-  static constexpr int kStates = kBristles + 6;
+  static constexpr int kRigidStates = kBristles + 6;
+  static constexpr int kMotors = kRigidStates;  // with elastic joints: per robot θ (6), θ' (6)
+  static constexpr int kElasticStates = kMotors + 2 * kRobotStates;
 
   explicit Plant(const PlantSetup& setup);
   const PlantSetup& setup() const { return setup_; }
+  int state_count() const { return setup_.elastic_joints ? kElasticStates : kRigidStates; }
 
-  // Joint torques (joint side) held until the next call; saturated at the drive limits.
-  void set_joint_torques(const std::array<std::array<double, 6>, 2>& tau);
+  // Joint torque commands (joint side) from time t on, saturated at the drive limits; the torque
+  // loops start from what they apply at t.
+  void set_joint_torques(const std::array<std::array<double, 6>, 2>& tau, double t = 0);
+  // The torque the drives apply at time t (after the last set_joint_torques), and the torques
+  // they apply from the start (a robot holding itself before the run).
+  double applied_torque(int robot, int joint, double t) const;
+  void set_applied_torques(const std::array<std::array<double, 6>, 2>& tau, double t);
+  // The motor side of joint j (what an encoder on the motor reads, joint side): θ and θ' with
+  // elastic joints, q and q' otherwise.
+  double motor_angle(int robot, int joint, const double* y) const;
+  double motor_velocity(int robot, int joint, const double* y) const;
   // While supported the object does not move (it rests on a support removed when the motion starts).
   void set_object_supported(bool s) { supported_ = s; }
   bool object_supported() const { return supported_; }
 
-  void derivatives(const double* y, double* ydot) const;
+  void derivatives(double t, const double* y, double* ydot) const;
   // Root functions: the penetration of each contact (onset and loss).
   void roots(const double* y, double* g) const;
 
@@ -98,10 +123,16 @@ class Plant {
 
  private:
   ContactState contact_with(int i, const RobotMotion& motion, const double* y) const;
+  void robot_accelerations(int r, double t, const double* y, const RobotMotion& rm, const ContactState& c,
+                           double* ydot) const;
 
   PlantSetup setup_;
-  std::array<model::Chain<Q, 6>, 2> frictionless_;  // the chains without Coulomb friction
-  std::array<std::array<double, 6>, 2> tau_{};
+  // The chains the dynamics use: without Coulomb friction (the plant adds it smoothed), and with
+  // elastic joints without the drives at all (rotor and friction are on the motor side).
+  std::array<model::Chain<Q, 6>, 2> frictionless_;
+  std::array<std::array<double, 6>, 2> tau_{};        // commanded, saturated
+  std::array<std::array<double, 6>, 2> tau_start_{};  // applied when the command came
+  double t_command_ = 0;
   bool supported_ = false;
 };
 

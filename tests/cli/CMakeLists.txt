@@ -158,6 +158,17 @@ cograsp_cli_test(sil_moderate_error_regulated_stays_in_band EXIT 0
 cograsp_cli_test(sil_bad_grasp_control EXIT 2 OUTPUT "--grasp-control: careful not in .paper,regulated."
                  ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_law --grasp-control careful --no-plots)
+# The realistic plant (a cycle of latency, 800 Hz torque loops, elastic gears): the moderate plan
+# still holds; an unknown plant is refused.
+cograsp_cli_test(sil_moderate_realistic_plant EXIT 0
+                 OUTPUT "\"grasp_held\": true.*\"model\": \"realistic\""
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_realistic --plant realistic --no-plots)
+cograsp_cli_test(sil_bad_plant EXIT 2 OUTPUT "--plant: rigid not in .ideal,realistic."
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_plant --plant rigid --no-plots)
+set_tests_properties(cli.sil_moderate_realistic_plant cli.sil_bad_plant
+                     PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 set_tests_properties(cli.sil_moderate_error_paper_law_leaves_band cli.sil_moderate_error_regulated_stays_in_band
                      cli.sil_bad_grasp_control PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 # --error-seed draws the errors' directions: the same seed gives the same run bit for bit (sil.csv

@@ -25,6 +25,7 @@ GraspForceConfig<D> double_config() {
   c.step_max = 0.25 * 400e-6;
   c.correction_max = 0.02;
   c.settle_tolerance = 5;
+  c.settle_filter = 1 - std::exp(-2 * M_PI * 10 * 400e-6);
   return c;
 }
 
@@ -34,6 +35,7 @@ GraspForceConfig<F> fixed_config(const GraspForceConfig<D>& d) {
   c.step_max = num::to_fixed_as<F::Model::Length>(d.step_max);
   c.correction_max = num::to_fixed_as<F::Model::Length>(d.correction_max);
   c.settle_tolerance = num::to_fixed_as<F::Model::Force>(d.settle_tolerance);
+  c.settle_filter = num::to_fixed_as<F::Model::Real>(d.settle_filter);
   return c;
 }
 
@@ -50,6 +52,9 @@ TEST(GraspForce, AConstantErrorIntegratesAtTheGain) {
   EXPECT_NEAR(s[0].penetration_correction, 100 * c.gain * 5, 1e-12);
   EXPECT_NEAR(s[1].penetration_correction, -100 * c.gain * 4, 1e-12);
   EXPECT_DOUBLE_EQ(s[0].force_error, 5);
+  // The press is judged on the error low-passed at 10 Hz: after 100 cycles (40 ms) 1 − e^(−2.51).
+  EXPECT_NEAR(s[0].settle_error, 5 * (1 - std::pow(1 - c.settle_filter, 100)), 1e-9);
+  EXPECT_LT(s[0].settle_error, 5 * 0.95);
 }
 
 TEST(GraspForce, TheRateLimitBoundsEveryStep) {

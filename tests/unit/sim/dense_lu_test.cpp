@@ -17,7 +17,7 @@
 namespace cograsp::sim {
 namespace {
 
-constexpr int n = Plant::kStates;
+constexpr int n = Plant::kRigidStates;
 
 // A Newton-matrix-like system: I − γJ with a random J whose entries span twelve decades, as the
 // plant's do (contact stiffness against joint inertia).

@@ -1,11 +1,17 @@
-// The plant on its own: free fall, conservation of energy without friction and damping, and a slip
-// that starts exactly where the friction cone says.
+// The plant on its own: free fall, conservation of energy without friction and damping (rigid and
+// elastic joints), a robot holding itself on strained gears, the drives' torque lag, and a slip that
+// starts exactly where the friction cone says.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "planner_host/io/input_error.hpp"
 #include "planner_host/planner/plan_dir.hpp"
+#include "sim/bench/initial_state.hpp"
 #include "sim/bench/sil_bench.hpp"
 #include "sim/plant/integrator.hpp"
 
@@ -14,16 +20,19 @@ namespace {
 
 // The paper's robots from the moderate scenario as the SIL bench builds them, at their initial
 // configuration, and the box far from the pads (no contact) unless placed.
-PlantSetup paper_setup(const planner::PlanScenario& s) {
-  PlantSetup p = plant_setup(s);
+PlantSetup paper_setup(const planner::PlanScenario& s, scenario::PlantModel model = scenario::PlantModel::ideal) {
+  PlantSetup p = plant_setup(s, model);
   for (auto& r : p.robots) r.joint_torque_limit.fill(1e6);  // zero torque is commanded anyway
   return p;
 }
 
-std::vector<double> initial_state(const planner::PlanScenario& s, Vec3 object_at) {
-  std::vector<double> y(Plant::kStates, 0.0);
+std::vector<double> initial_state(const planner::PlanScenario& s, Vec3 object_at, bool elastic = false) {
+  std::vector<double> y(elastic ? Plant::kElasticStates : Plant::kRigidStates, 0.0);
   for (int r = 0; r < 2; ++r)
-    for (int j = 0; j < 6; ++j) y[r * Plant::kRobotStates + j] = s.robot(r).setup().initial_q_rad[j];
+    for (int j = 0; j < 6; ++j) {
+      y[r * Plant::kRobotStates + j] = s.robot(r).setup().initial_q_rad[j];
+      if (elastic) y[Plant::kMotors + r * Plant::kRobotStates + j] = s.robot(r).setup().initial_q_rad[j];
+    }
   for (int k = 0; k < 3; ++k) y[Plant::kObject + k] = object_at[k];
   y[Plant::kObject + 3] = 1;  // identity quaternion
   return y;
@@ -64,6 +73,122 @@ TEST(Plant, EnergyIsConservedWithoutFrictionAndDamping) {
     worst = std::max(worst, std::abs(plant.energy(integ.state()) - e0));
   }
   EXPECT_LT(worst, 1e-5 * std::abs(e0) + 1e-4) << "E0 = " << e0;
+}
+
+// The same with elastic joints: the rotors' kinetic energy and the gears' strain join the sum.
+TEST(Plant, EnergyIsConservedWithElasticJoints) {
+  PlantSetup setup = paper_setup(scenario(), scenario::PlantModel::realistic);
+  for (auto& r : setup.robots) {
+    for (auto& d : r.chain.drives) d.viscous = d.coulomb_positive = d.coulomb_negative = 0;
+    r.gear_damping_N_m_s_per_rad.fill(0);
+  }
+  Plant plant(setup);
+  ASSERT_EQ(plant.state_count(), Plant::kElasticStates);
+  std::vector<double> y0 = initial_state(scenario(), {0, 2.0, 1.0}, true);
+  for (int j = 0; j < 6; ++j) y0[Plant::kMotors + j] += 1e-3;  // gears strained: the joints ring
+  Integrator integ(plant, y0, 1e-10);
+  const double e0 = plant.energy(integ.state());
+  std::vector<RootEvent> events;
+  double worst = 0, swing = 0;
+  for (int n = 1; n <= 100; ++n) {
+    integ.advance_to(0.002 * n, events);
+    worst = std::max(worst, std::abs(plant.energy(integ.state()) - e0));
+    swing = std::max(swing, std::abs(integ.state()[Plant::kMotors] - integ.state()[0] - 1e-3));
+  }
+  EXPECT_LT(worst, 1e-5 * std::abs(e0) + 1e-4) << "E0 = " << e0;
+  EXPECT_GT(swing, 1e-4) << "the gear strain must move";
+}
+
+// On strained gears (θ − q = g(q) / K) and with the holding torques applied, the robots stay where
+// they are; with unstrained gears they sag by about g(q) / K before the damping settles them.
+TEST(Plant, ElasticRobotsHoldOnStrainedGears) {
+  const PlantSetup setup = paper_setup(scenario(), scenario::PlantModel::realistic);
+  const Plant plant(setup);
+  std::vector<double> y0 = initial_state(scenario(), {0, 2.0, 1.0}, true);
+  const auto tau = holding_torques(plant, y0.data());
+  std::vector<double> strained = y0;
+  double sag = 0;
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) {
+      const double d = tau[r][j] / setup.robots[r].gear_stiffness_N_m_per_rad[j];
+      strained[Plant::kMotors + r * Plant::kRobotStates + j] += d;
+      sag = std::max(sag, std::abs(d));
+    }
+  ASSERT_GT(sag, 1e-4);  // 30 N m on 4e4 N m/rad
+  for (const auto* start : {&strained, &y0}) {
+    Plant p(setup);
+    p.set_applied_torques(tau, 0);
+    Integrator integ(p, *start);
+    std::vector<RootEvent> events;
+    integ.advance_to(0.05, events);
+    double moved = 0;
+    for (int r = 0; r < 2; ++r)
+      for (int j = 0; j < 6; ++j)
+        moved = std::max(moved, std::abs(integ.state()[r * Plant::kRobotStates + j] - y0[r * Plant::kRobotStates + j]));
+    if (start == &strained)
+      EXPECT_LT(moved, 1e-7);
+    else
+      EXPECT_GT(moved, 0.2 * sag);
+  }
+}
+
+// The drive's first-order torque loop: a step of the command reaches 1 − 1/e of it after 1/ω, and
+// the joint acceleration does not jump with the command as on the ideal plant.
+TEST(Plant, DrivesApplyAStepThroughTheirTorqueLoop) {
+  const PlantSetup setup = paper_setup(scenario(), scenario::PlantModel::realistic);
+  const double w = 2 * M_PI * setup.robots[0].torque_bandwidth_hz[0];
+  ASSERT_EQ(setup.robots[0].torque_bandwidth_hz[0], 800.0);
+  Plant plant(setup);
+  std::array<std::array<double, 6>, 2> zero{}, step{};
+  step[0][0] = 10;
+  plant.set_applied_torques(zero, 0.1);
+  plant.set_joint_torques(step, 0.1);
+  EXPECT_NEAR(plant.applied_torque(0, 0, 0.1), 0.0, 1e-12);
+  EXPECT_NEAR(plant.applied_torque(0, 0, 0.1 + 1 / w), 10 * (1 - std::exp(-1.0)), 1e-9);
+  EXPECT_NEAR(plant.applied_torque(0, 0, 0.2), 10.0, 1e-9);
+  const std::vector<double> y = initial_state(scenario(), {0, 2.0, 1.0}, true);
+  std::vector<double> before(y.size()), after(y.size());
+  Plant held(setup);
+  held.set_applied_torques(zero, 0.1);
+  held.derivatives(0.1, y.data(), before.data());
+  plant.derivatives(0.1, y.data(), after.data());
+  EXPECT_EQ(after[Plant::kMotors + 6], before[Plant::kMotors + 6]) << "no jump at the step";
+  plant.derivatives(0.1 + 5 / w, y.data(), after.data());
+  EXPECT_GT(after[Plant::kMotors + 6] - before[Plant::kMotors + 6],
+            0.99 * 10 / setup.robots[0].chain.drives[0].rotor_inertia);
+}
+
+// The realistic plant takes the gears from the drive files: a file without a joint's stiffness is
+// refused naming the key, and the same scenario still makes an ideal plant.
+TEST(Plant, TheRealisticPlantNeedsEveryGearStiffness) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "cograsp_plant_gears").string();
+  std::filesystem::create_directories(dir);
+  std::ifstream drives_in(COGRASP_SOURCE_DIR "/examples/robots/racer3.drives.yaml");
+  std::ofstream drives_out(dir + "/racer3.drives.yaml");
+  for (std::string line; std::getline(drives_in, line);)
+    if (line.find("gear_stiffness_N_m_per_rad") == std::string::npos) drives_out << line << "\n";
+  drives_out.close();
+  std::ifstream scenario_in(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  std::ofstream scenario_out(dir + "/scenario.yaml");
+  for (std::string line; std::getline(scenario_in, line);) {
+    if (const std::size_t p = line.find(" robots/racer3.urdf"); p != std::string::npos)
+      line.replace(p, 19, " " COGRASP_SOURCE_DIR "/examples/robots/racer3.urdf");
+    if (const std::size_t p = line.find(" robots/racer3.drives.yaml"); p != std::string::npos)
+      line.replace(p, 26, " " + dir + "/racer3.drives.yaml");
+    scenario_out << line << "\n";
+  }
+  scenario_out.close();
+  const planner::PlanScenario s(dir + "/scenario.yaml");
+  EXPECT_NO_THROW(plant_setup(s, scenario::PlantModel::ideal));
+  try {
+    plant_setup(s, scenario::PlantModel::realistic);
+    FAIL() << "a realistic plant without gear stiffness";
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("racer3.drives.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("joints.joint_1.gear_stiffness_N_m_per_rad"), std::string::npos) << what;
+  }
+  EXPECT_TRUE(plant_setup(scenario(), scenario::PlantModel::realistic).elastic_joints);
 }
 
 // A block pressed on a plane with f_N, pulled by a tangential load that grows slowly: it sticks

@@ -75,6 +75,14 @@ TEST(ScenarioErrors, GraspControlLawAndSettings) {
                {R"(grasp_control\.bandwidth_hz: .*> 0)"});
 }
 
+TEST(ScenarioErrors, SilPlant) {
+  EXPECT_EQ(load_scenario(variant("plant_default", "", "")).sil.plant, PlantModel::ideal);
+  EXPECT_EQ(load_scenario(variant("plant_realistic", "admittance:", "sil: {plant: realistic}\nadmittance:")).sil.plant,
+            PlantModel::realistic);
+  expect_error(variant("plant_unknown", "admittance:", "sil: {plant: rigid}\nadmittance:"),
+               {R"(sil\.plant: unknown plant 'rigid' \(expected ideal or realistic\))"});
+}
+
 TEST(ScenarioErrors, UnknownKey) {
   expect_error(variant("unknown", "  mass_kg: 1.6", "  mass_kg: 1.6\n  colour: red"),
                {R"(:\d+: object\.colour: unknown key)"});

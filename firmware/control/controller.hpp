@@ -182,7 +182,8 @@ class Controller {
         if (mode_cycles_ >= (1u << kTareCyclesLog2)) enter(Mode::press);
         break;
       case Mode::press: {
-        // In the band, and (with the regulation) on the planned force: f_N* − f_N of the last cycle.
+        // In the band, and (with the regulation) on the planned force: f_N* − f_N of the last cycle,
+        // low-passed.
         const Force tolerance = config_->grasp_force.settle_tolerance;
         bool settled = true;
         for (int r = 0; r < kRobots; ++r) {

@@ -90,6 +90,10 @@ def test_sil_takes_the_grasp_control_law(paper_plan, tmp_path):
     assert paper["fN_out_of_bounds_s"] > 0.5 and regulated["fN_out_of_bounds_s"] == 0
     with pytest.raises(ValueError, match=r"grasp_control: 'careful' is not paper or regulated"):
         cograsp.sil(PAPER, tmp_path, grasp_control="careful")
+    realistic = cograsp.sil(PAPER, tmp_path, plant="realistic")
+    assert realistic["plant"]["model"] == "realistic" and regulated["plant"]["model"] == "ideal"
+    with pytest.raises(ValueError, match=r"plant: 'rigid' is not ideal or realistic"):
+        cograsp.sil(PAPER, tmp_path, plant="rigid")
 
 
 def test_bad_dict_scenarios_name_the_key():

@@ -98,6 +98,28 @@ TEST(DriveFile, NonPositiveValues) {
       {"joints.joint_1.torque_speed_curve[1]", "torque_N_m > 0"});
 }
 
+// The realistic SIL plant's keys: read where given (the rest stay 0, "not given"), refused when
+// not physical.
+TEST(DriveFile, TorqueLoopAndGearElasticity) {
+  const std::string with =
+      "{gear_ratio: 10, rotor_inertia_kg_m2: 1e-4, viscous_friction_N_m_s_per_rad: 0, coulomb_friction_N_m: [0, 0], "
+      "torque_bandwidth_hz: 650, gear_stiffness_N_m_per_rad: 2.5e4, gear_damping_N_m_s_per_rad: 3}";
+  const robot::RobotDescription r =
+      robot::load_robot(kUrdf, "base_link", "flange", write_temp("gears.yaml", drive_file_with(with)));
+  EXPECT_EQ(r.joints[0].drive.torque_bandwidth_hz, 650.0);
+  EXPECT_EQ(r.joints[0].drive.gear_stiffness_N_m_per_rad, 2.5e4);
+  EXPECT_EQ(r.joints[0].drive.gear_damping_N_m_s_per_rad, 3.0);
+  EXPECT_EQ(r.joints[1].drive.gear_stiffness_N_m_per_rad, 0.0);
+  const std::string base =
+      "{gear_ratio: 10, rotor_inertia_kg_m2: 1e-4, viscous_friction_N_m_s_per_rad: 0, coulomb_friction_N_m: [0, 0], ";
+  expect_error("zero_stiffness.yaml", drive_file_with(base + "gear_stiffness_N_m_per_rad: 0}"),
+               {"joints.joint_1.gear_stiffness_N_m_per_rad", "must be > 0"});
+  expect_error("negative_damping.yaml", drive_file_with(base + "gear_damping_N_m_s_per_rad: -1}"),
+               {"joints.joint_1.gear_damping_N_m_s_per_rad", "must be >= 0"});
+  expect_error("zero_bandwidth.yaml", drive_file_with(base + "torque_bandwidth_hz: 0}"),
+               {"joints.joint_1.torque_bandwidth_hz", "must be > 0"});
+}
+
 TEST(DriveFile, WrongTypesAndUnknownKeys) {
   expect_error("wrong_type.yaml",
                drive_file_with("{gear_ratio: fast, rotor_inertia_kg_m2: 1e-4, viscous_friction_N_m_s_per_rad: 0, "

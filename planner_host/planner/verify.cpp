@@ -55,7 +55,7 @@ TorqueCurve torque_curve(const nlohmann::json& j) {
   return {j["torque_speed_rad_s"].get<std::vector<double>>(), j["torque_N_m"].get<std::vector<double>>()};
 }
 
-// plan.json's limits before anything is computed with them: one entry of positive numbers per joint
+// plan.json's limits before anything is computed with them: one named entry of positive numbers per joint
 // of the scenario's robots, torque curves of matching lengths, a power band around zero, a positive
 // jerk scale. Errors name the key.
 void check_limits(const nlohmann::json& plan, const std::string& file, int scenario_joints) {
@@ -73,6 +73,8 @@ void check_limits(const nlohmann::json& plan, const std::string& file, int scena
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const std::string at = "limits.joints[" + std::to_string(k) + "]";
     const nlohmann::json& l = joints[k];
+    for (const char* key : {"robot", "joint"})
+      if (!l.contains(key) || !l[key].is_string()) fail(at + "." + key, "must be a name (a string)");
     for (const char* key : {"velocity_rad_s", "acceleration_rad_s2", "jerk_rad_s3"})
       if (!l.contains(key) || !positive_number(l[key])) fail(at + "." + key, "must be a positive number");
     for (const char* key : {"torque_speed_rad_s", "torque_N_m"})

@@ -1,4 +1,4 @@
-// The software-in-the-loop run: the plant (sim/plant) integrated by CVODE between 400 µs ticks, and
+// The software-in-the-loop run: the plant (sim/plant) integrated by ARKODE between 400 µs ticks, and
 // at every tick the sensors sampled, the very firmware controller (fixed point, FixedController)
 // run through the simulation backend of hal/, and its torques held until the next tick.
 //

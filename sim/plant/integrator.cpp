@@ -1,6 +1,6 @@
 #include "sim/plant/integrator.hpp"
 
-#include <cvode/cvode.h>
+#include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -10,59 +10,69 @@
 #include <string>
 #include <vector>
 
-#include "sim/plant/dense_lu_solver.hpp"
+#include "sim/plant/reduced_newton_solver.hpp"
 
 namespace cograsp::sim {
 namespace {
 
-// The Jacobian by forward differences, reused across ticks: CVODE restarts at every tick (the
-// torques jump) and would otherwise rebuild it each time, 43 plant evaluations for one tick's 20.
-// A stale Jacobian only slows Newton's convergence; when CVODE asks again within the same tick (a
-// convergence failure) or after kJacobianReuse setups, it is rebuilt.
-struct JacobianCache {
+// The implicit part's Jacobian by forward differences, kept while Newton converges with it: ARKODE
+// asks again (jok false) after a convergence failure or every few steps, and it is rebuilt then only
+// when it has served kJacobianReuse setups or when the same step asks twice.
+struct PlantCallbacks {
   const Plant* plant = nullptr;
-  int n = 0;              // the plant's state count
-  std::vector<double> J;  // column-major, n²
+  int n = 0;
+  std::vector<double> J, f0;  // J column-major, n²
   double t_last_call = -1;
   long uses = 0;
-  long evaluations = 0;  // of the plant, by CVODE and by the differences here
+  long evaluations = 0;  // of f or f_E
 };
-constexpr long kJacobianReuse = 25;
+constexpr long kJacobianReuse = 5;
 
-int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* c = static_cast<JacobianCache*>(user);
+int rhs_whole(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* c = static_cast<PlantCallbacks*>(user);
   ++c->evaluations;
   c->plant->derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return 0;
 }
 
-void update_jacobian(JacobianCache& c, double t, double* y, const double* f0, double* f1) {
+int rhs_explicit(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* c = static_cast<PlantCallbacks*>(user);
+  ++c->evaluations;
+  c->plant->explicit_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int rhs_implicit(realtype, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<PlantCallbacks*>(user)->plant->implicit_derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+void update_jacobian(PlantCallbacks& c, double* y, double* f1) {
   const int n = c.n;
-  c.J.assign(n * n, 0.0);
+  c.J.assign(static_cast<std::size_t>(n) * n, 0.0);
+  c.f0.resize(n);
+  c.plant->implicit_derivatives(y, c.f0.data());
   for (int j = 0; j < n; ++j) {
-    const double scale = j >= Plant::kBristles ? 1e-4 : 1.0;
+    const double scale = j >= Plant::kBristles && j < Plant::kRigidStates ? 1e-4 : 1.0;
     const double d = 1.5e-8 * std::max(std::abs(y[j]), scale);
     const double keep = y[j];
     y[j] = keep + d;
-    c.plant->derivatives(t, y, f1);
-    ++c.evaluations;
+    c.plant->implicit_derivatives(y, f1);
     y[j] = keep;
-    for (int i = 0; i < n; ++i) c.J[j * n + i] = (f1[i] - f0[i]) / d;
+    for (int i = 0; i < n; ++i) c.J[j * n + i] = (f1[i] - c.f0[i]) / d;
   }
   c.uses = 0;
 }
 
-// The Newton matrix A = I − γJ, written directly: CVODE's default keeps its own copy of J and scales
-// it into A in two more passes (docs/sil.md has what that cost). jok false: CVODE holds J to be
-// stale, and it is rebuilt unless it has served fewer than kJacobianReuse setups.
-int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok, booleantype* jcur, realtype gamma,
-                  void* user, N_Vector tmp1, N_Vector, N_Vector) {
-  auto* c = static_cast<JacobianCache*>(user);
+// The Newton matrix A = I − γJ, written directly.
+int linear_system(realtype t, N_Vector y, N_Vector, SUNMatrix A, SUNMatrix, booleantype jok, booleantype* jcur,
+                  realtype gamma, void* user, N_Vector tmp1, N_Vector, N_Vector) {
+  auto* c = static_cast<PlantCallbacks*>(user);
   if (!jok) {
     const bool again = t == c->t_last_call;
     c->t_last_call = t;
     if (c->J.empty() || again || ++c->uses > kJacobianReuse)
-      update_jacobian(*c, t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), N_VGetArrayPointer(tmp1));
+      update_jacobian(*c, N_VGetArrayPointer(y), N_VGetArrayPointer(tmp1));
   }
   *jcur = !jok;
   const int n = c->n;
@@ -73,12 +83,38 @@ int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype 
 }
 
 int root(realtype, N_Vector y, realtype* g, void* user) {
-  static_cast<const JacobianCache*>(user)->plant->roots(N_VGetArrayPointer(y), g);
+  static_cast<const PlantCallbacks*>(user)->plant->roots(N_VGetArrayPointer(y), g);
   return 0;
 }
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")");
+  if (flag < 0) throw std::runtime_error(std::string("ARKODE: ") + what + " failed (" + std::to_string(flag) + ")");
+}
+
+// Absolute tolerances at the default relative one (1e-6), scaled with it: 1e-8 rad (m) for joint and
+// motor angles and the object's pose, 1e-9 m for bristles, 1e-6 for the object's velocities, and for
+// joint and motor rates the angle's tolerance over one 400 µs controller cycle, 2.5e-5 rad/s: tighter
+// would resolve the light wrist links' transients after every torque step far below what they move
+// the pads (docs/sil.md).
+void set_tolerances(void* mem, int n, double rtol, SUNContext ctx) {
+  N_Vector atol = N_VNew_Serial(n, ctx);
+  const double scale = rtol / 1e-6;
+  for (int i = 0; i < n; ++i) NV_Ith_S(atol, i) = 1e-6;
+  const bool elastic = n == Plant::kElasticStates;
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 6; ++j) {
+      NV_Ith_S(atol, r * Plant::kRobotStates + j) = 1e-8;
+      NV_Ith_S(atol, r * Plant::kRobotStates + 6 + j) = 2.5e-5;
+      if (!elastic) continue;
+      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + j) = 1e-8;
+      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + 6 + j) = 2.5e-5;
+    }
+  for (int k = 0; k < 7; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8;
+  for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
+  N_VScale(scale, atol, atol);
+  const int flag = ARKStepSVtolerances(mem, rtol, atol);
+  N_VDestroy(atol);
+  check(flag, "ARKStepSVtolerances");
 }
 
 }  // namespace
@@ -86,51 +122,51 @@ void check(int flag, const char* what) {
 Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double rtol) : plant_(&plant) {
   const int n = plant.state_count();
   if (y0.size() != static_cast<std::size_t>(n)) throw std::invalid_argument("plant state size");
+  const bool imex = n == Plant::kElasticStates;
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   context_ = ctx;
   N_Vector y = N_VNew_Serial(n, ctx);
   for (int i = 0; i < n; ++i) NV_Ith_S(y, i) = y0[i];
   y_ = y;
-  void* mem = CVodeCreate(CV_BDF, ctx);
-  if (!mem) throw std::runtime_error("CVODE: CVodeCreate failed");
-  cvode_ = mem;
-  check(CVodeInit(mem, rhs, 0.0, y), "CVodeInit");
-  // Absolute tolerances: 1e-8 rad for joint and motor angles and the object's pose, 1e-6 for
-  // velocities, 1e-9 m for bristles.
-  N_Vector atol = N_VNew_Serial(n, ctx);
-  for (int i = 0; i < n; ++i) NV_Ith_S(atol, i) = 1e-6;
-  for (int r = 0; r < 2; ++r)
-    for (int j = 0; j < 6; ++j) {
-      NV_Ith_S(atol, r * Plant::kRobotStates + j) = 1e-8;
-      if (n == Plant::kElasticStates) NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + j) = 1e-8;
-    }
-  for (int k = 0; k < 7; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8;
-  for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
-  check(CVodeSVtolerances(mem, rtol, atol), "CVodeSVtolerances");
-  N_VDestroy(atol);
-  jacobian_ = new JacobianCache{plant_, n, {}, -1, 0, 0};
-  check(CVodeSetUserData(mem, jacobian_), "CVodeSetUserData");
-  SUNMatrix A = SUNDenseMatrix(n, n, ctx);
-  matrix_ = A;
-  SUNLinearSolver LS = n == Plant::kElasticStates ? make_dense_lu_solver<Plant::kElasticStates>(ctx)
-                                                  : make_dense_lu_solver<Plant::kRigidStates>(ctx);
-  solver_ = LS;
-  check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
-  check(CVodeSetLinSysFn(mem, linear_system), "CVodeSetLinSysFn");
-  // The step size ramps up after every restart; refactorising the Newton matrix at every 30 %
-  // change of γ (the default) would cost more than the plant itself.
-  check(CVodeSetDeltaGammaMaxLSetup(mem, 2.0), "CVodeSetDeltaGammaMaxLSetup");
-  check(CVodeRootInit(mem, 2, root), "CVodeRootInit");
-  check(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps");
+  void* mem =
+      imex ? ARKStepCreate(rhs_explicit, rhs_implicit, 0.0, y, ctx) : ARKStepCreate(rhs_whole, nullptr, 0.0, y, ctx);
+  if (!mem) throw std::runtime_error("ARKODE: ARKStepCreate failed");
+  arkode_ = mem;
+  set_tolerances(mem, n, rtol, ctx);
+  jacobian_ = new PlantCallbacks{plant_, n, {}, {}, -1, 0, 0};
+  check(ARKStepSetUserData(mem, jacobian_), "ARKStepSetUserData");
+  if (imex) {
+    check(ARKStepSetTableNum(mem, ARKODE_ARK436L2SA_DIRK_6_3_4, ARKODE_ARK436L2SA_ERK_6_3_4), "ARKStepSetTableNum");
+    SUNMatrix A = SUNDenseMatrix(n, n, ctx);
+    matrix_ = A;
+    SUNLinearSolver LS = make_reduced_newton_solver(ctx, n);
+    solver_ = LS;
+    check(ARKStepSetLinearSolver(mem, LS, A), "ARKStepSetLinearSolver");
+    check(ARKStepSetLinSysFn(mem, linear_system), "ARKStepSetLinSysFn");
+    // The contacts' and Coulomb friction's kinks cost Newton iterations: five allowed, and a looser
+    // convergence test than ARKODE's 0.1 (fewer rejected steps, the same results; docs/sil.md).
+    check(ARKStepSetMaxNonlinIters(mem, 5), "ARKStepSetMaxNonlinIters");
+    check(ARKStepSetNonlinConvCoef(mem, 0.3), "ARKStepSetNonlinConvCoef");
+  } else {
+    check(ARKStepSetTableNum(mem, ARKODE_DIRK_NONE, ARKODE_CASH_KARP_6_4_5), "ARKStepSetTableNum");
+  }
+  // A PI step controller without ARKODE's default 1.5 bias on the error estimate: fewer rejected
+  // steps where every tick ends a step (docs/sil.md has the comparison).
+  check(ARKStepSetAdaptivityMethod(mem, 1, SUNTRUE, SUNFALSE, nullptr), "ARKStepSetAdaptivityMethod");
+  check(ARKStepSetErrorBias(mem, 1.0), "ARKStepSetErrorBias");
+  // Lagrange interpolation for the root search needs no extra right-hand side at each step's end.
+  check(ARKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType");
+  check(ARKStepRootInit(mem, 2, root), "ARKStepRootInit");
+  check(ARKStepSetMaxNumSteps(mem, 100000), "ARKStepSetMaxNumSteps");
 }
 
 Integrator::~Integrator() {
-  delete static_cast<JacobianCache*>(jacobian_);
-  void* mem = cvode_;
-  CVodeFree(&mem);
-  SUNLinSolFree(static_cast<SUNLinearSolver>(solver_));
-  SUNMatDestroy(static_cast<SUNMatrix>(matrix_));
+  delete static_cast<PlantCallbacks*>(jacobian_);
+  void* mem = arkode_;
+  ARKStepFree(&mem);
+  if (solver_) SUNLinSolFree(static_cast<SUNLinearSolver>(solver_));
+  if (matrix_) SUNMatDestroy(static_cast<SUNMatrix>(matrix_));
   N_VDestroy(static_cast<N_Vector>(y_));
   SUNContext ctx = static_cast<SUNContext>(context_);
   SUNContext_Free(&ctx);
@@ -140,49 +176,45 @@ const double* Integrator::state() const {
   return N_VGetArrayPointer(static_cast<N_Vector>(y_));
 }
 
-void Integrator::restart() {
-  check(CVodeReInit(cvode_, t_, static_cast<N_Vector>(y_)), "CVodeReInit");
-}
-
 long Integrator::rhs_evaluations() const {
-  return static_cast<const JacobianCache*>(jacobian_)->evaluations;
+  return static_cast<const PlantCallbacks*>(jacobian_)->evaluations;
 }
 
 long Integrator::steps() const {
   long n = 0;
-  CVodeGetNumSteps(cvode_, &n);
-  return total_steps_ + n;
+  ARKStepGetNumSteps(arkode_, &n);
+  return n;
 }
 
 long Integrator::setups() const {
   long n = 0;
-  CVodeGetNumLinSolvSetups(cvode_, &n);
-  return total_setups_ + n;
+  if (solver_) ARKStepGetNumLinSolvSetups(arkode_, &n);
+  return n;
 }
 
 void Integrator::advance_to(double t_end, std::vector<RootEvent>& events) {
-  long n = 0, ls = 0;
-  CVodeGetNumSteps(cvode_, &n);
-  CVodeGetNumLinSolvSetups(cvode_, &ls);
-  total_steps_ += n, total_setups_ += ls;
-  restart();
-  // The first step after a restart: a twentieth of the tick instead of CVODE's own, much smaller
-  // estimate (a quarter of the tick is too long and is rejected).
-  check(CVodeSetInitStep(cvode_, 0.05 * (t_end - t_)), "CVodeSetInitStep");
-  check(CVodeSetStopTime(cvode_, t_end), "CVodeSetStopTime");
+  // The torques jump here: a fresh start at the jump, with the step size the last tick ended on
+  // (carried on without a reset, ARKODE would begin each tick with the step that stopped at the last).
+  if (t_ > 0) {
+    realtype h = 0;
+    ARKStepGetCurrentStep(arkode_, &h);
+    check(ARKStepReset(arkode_, t_, static_cast<N_Vector>(y_)), "ARKStepReset");
+    if (h > 0) check(ARKStepSetInitStep(arkode_, h), "ARKStepSetInitStep");
+  }
+  check(ARKStepSetStopTime(arkode_, t_end), "ARKStepSetStopTime");
   N_Vector y = static_cast<N_Vector>(y_);
   while (t_ < t_end) {
     realtype t = t_;
-    const int flag = CVode(cvode_, t_end, y, &t, CV_NORMAL);
-    check(flag, "CVode");
+    const int flag = ARKStepEvolve(arkode_, t_end, y, &t, ARK_NORMAL);
+    check(flag, "ARKStepEvolve");
     t_ = t;
-    if (flag == CV_ROOT_RETURN) {
+    if (flag == ARK_ROOT_RETURN) {
       int found[2] = {0, 0};
-      CVodeGetRootInfo(cvode_, found);
+      ARKStepGetRootInfo(arkode_, found);
       for (int i = 0; i < 2; ++i)
         if (found[i]) events.push_back({t_, i, found[i] > 0});  // penetration rising through zero: onset
     }
-    if (flag == CV_TSTOP_RETURN) break;
+    if (flag == ARK_TSTOP_RETURN) break;
   }
   t_ = t_end;
 }

@@ -11,13 +11,6 @@
 
 namespace cograsp::sim {
 
-// A robot's kinematics at one state, computed once per evaluation of the plant.
-struct RobotMotion {
-  model::ChainKinematics<Q, 6> kinematics;
-  Pose pad;                                 // world
-  Vec3 pad_velocity, pad_angular_velocity;  // world
-};
-
 namespace {
 
 Vec3 load3(const double* y) {
@@ -34,21 +27,6 @@ Mat3 rotation_of_quaternion(const double* q) {
 
 Pose compose(const Pose& a, const Pose& b) {
   return {num::mul<double>(a.rotation, b.rotation), a.origin + a.rotation * b.origin};
-}
-
-RobotMotion robot_motion(const PlantRobot& r, const double* y) {
-  RobotMotion m{};
-  model::JointVector<double, 6> q{}, dq{};
-  for (int j = 0; j < 6; ++j) q[j] = y[j], dq[j] = y[6 + j];
-  model::forward_kinematics(r.chain, q, m.kinematics);
-  m.pad = compose(r.base_in_world, m.kinematics.tool);
-  model::Jacobian<Q, 6> J{};
-  model::jacobian(r.chain, m.kinematics, J);
-  Vec3 v{}, w{};
-  for (int j = 0; j < 6; ++j) v += num::scale(dq[j], J.linear[j]), w += num::scale(dq[j], J.angular[j]);
-  m.pad_velocity = r.base_in_world.rotation * v;
-  m.pad_angular_velocity = r.base_in_world.rotation * w;
-  return m;
 }
 
 }  // namespace
@@ -92,8 +70,50 @@ double Plant::motor_velocity(int robot, int joint, const double* y) const {
   return setup_.elastic_joints ? y[kMotors + robot * kRobotStates + 6 + joint] : y[robot * kRobotStates + 6 + joint];
 }
 
+const RobotGeometry& Plant::geometry(int r, const double* y) const {
+  const double* x = y + r * kRobotStates;
+  RobotGeometry& g = geometry_[r];
+  bool same = g.valid;
+  for (int j = 0; j < 6; ++j) same = same && g.q[j] == x[j];
+  if (same) return g;
+  const PlantRobot& pr = setup_.robots[r];
+  model::JointVector<double, 6> q{};
+  for (int j = 0; j < 6; ++j) q[j] = g.q[j] = x[j];
+  model::forward_kinematics(pr.chain, q, g.kinematics);
+  g.pad = compose(pr.base_in_world, g.kinematics.tool);
+  model::Jacobian<Q, 6> J{};
+  model::jacobian(pr.chain, g.kinematics, J);
+  for (int j = 0; j < 6; ++j)
+    g.pad_linear[j] = pr.base_in_world.rotation * J.linear[j],
+    g.pad_angular[j] = pr.base_in_world.rotation * J.angular[j];
+  g.has_mass = false;
+  g.valid = true;
+  return g;
+}
+
+const RobotGeometry& Plant::dynamics_geometry(int r, const double* y) const {
+  const RobotGeometry& g = geometry(r, y);
+  if (g.has_mass) return g;
+  RobotGeometry& m = geometry_[r];
+  model::JointMatrix<double, 6> M{};
+  model::mass_matrix(frictionless_[r], m.kinematics.local, M);
+  // M is positive definite for any real chain; if rounding ever said otherwise, NaN accelerations
+  // make the integrator reject the step rather than go on with a wrong one.
+  m.has_mass = m.mass.factor(M);
+  return m;
+}
+
+RobotMotion Plant::motion(int r, const double* y) const {
+  RobotMotion m{&geometry(r, y), {}, {}};
+  const double* qd = y + r * kRobotStates + 6;
+  for (int j = 0; j < 6; ++j)
+    m.pad_velocity += num::scale(qd[j], m.geometry->pad_linear[j]),
+        m.pad_angular_velocity += num::scale(qd[j], m.geometry->pad_angular[j]);
+  return m;
+}
+
 Pose Plant::pad_pose(int robot, const double* y) const {
-  return robot_motion(setup_.robots[robot], y + robot * kRobotStates).pad;
+  return geometry(robot, y).pad;
 }
 
 Pose Plant::object_pose(const double* y) const {
@@ -101,8 +121,7 @@ Pose Plant::object_pose(const double* y) const {
 }
 
 ContactState Plant::contact(int i, const double* y) const {
-  const RobotMotion rm = robot_motion(setup_.robots[i], y + i * kRobotStates);
-  return contact_with(i, rm, y);
+  return contact_with(i, motion(i, y), y);
 }
 
 ContactState Plant::contact_with(int i, const RobotMotion& rm, const double* y) const {
@@ -112,7 +131,7 @@ ContactState Plant::contact_with(int i, const RobotMotion& rm, const double* y) 
   const Pose face = compose(obj, setup_.object.faces[i]);
   const Vec3 n = face.rotation.col(0), t1 = face.rotation.col(1), t2 = face.rotation.col(2);
   ContactState c;
-  c.point = rm.pad.origin;
+  c.point = rm.geometry->pad.origin;
   c.penetration_m = num::dot(face.origin - c.point, n);
   const Vec3 v_rel = rm.pad_velocity - (v_o + num::cross(w_o, c.point - obj.origin));
   const double rate = -num::dot(v_rel, n);
@@ -148,89 +167,6 @@ void Plant::pad_wrench(int i, const double* y, Vec3& force, Vec3& moment) const 
   moment = num::transpose_times(pad.rotation, c.moment_on_pad);
 }
 
-// One robot's q'' (and with elastic joints θ''): the link side from the frictionless chain's inverse
-// dynamics and mass matrix, driven by the applied torque directly or through the gears.
-void Plant::robot_accelerations(int r, double t, const double* y, const RobotMotion& rm, const ContactState& c,
-                                double* ydot) const {
-  const PlantRobot& pr = setup_.robots[r];
-  const model::Chain<Q, 6>& chain = frictionless_[r];
-  const double* x = y + r * kRobotStates;
-  double* dx = ydot + r * kRobotStates;
-  // The wrench the tool exerts on the object, tool frame, about the contact point.
-  const Mat3 R_tool = num::mul<double>(pr.base_in_world.rotation, rm.kinematics.tool.rotation);
-  model::RneaInput<Q, 6> in{};
-  for (int j = 0; j < 6; ++j) in.q[j] = x[j], in.qd[j] = x[6 + j];
-  in.gravity = num::transpose_times(pr.base_in_world.rotation, setup_.gravity);
-  in.tool_wrench = {num::transpose_times(R_tool, -c.force_on_pad), num::transpose_times(R_tool, -c.moment_on_pad)};
-  model::JointVector<double, 6> bias{};
-  model::rnea(chain, rm.kinematics.local, in, bias);
-  model::JointMatrix<double, 6> M{};
-  model::mass_matrix(chain, rm.kinematics.local, M);
-  num::Matrix<double, 6, 6> A{};
-  num::Matrix<double, 6, 1> b{};
-  for (int i = 0; i < 6; ++i) {
-    const auto& d = pr.chain.drives[i];
-    const double tau = applied_torque(r, i, t);
-    // Drive friction acts where the rotor turns: on the motor side with elastic joints.
-    const double turn = motor_velocity(r, i, y);
-    const double coulomb =
-        (turn >= 0 ? d.coulomb_positive : -d.coulomb_negative) * std::tanh(turn / pr.coulomb_velocity_scale);
-    if (setup_.elastic_joints) {
-      const double* m = y + kMotors + r * kRobotStates;
-      const double gear =
-          pr.gear_stiffness_N_m_per_rad[i] * (m[i] - x[i]) + pr.gear_damping_N_m_s_per_rad[i] * (m[6 + i] - x[6 + i]);
-      double* dm = ydot + kMotors + r * kRobotStates;
-      dm[i] = m[6 + i];
-      dm[6 + i] = (tau - gear - d.viscous * m[6 + i] - coulomb) / d.rotor_inertia;
-      b(i, 0) = gear - bias[i];
-    } else {
-      b(i, 0) = tau - bias[i] - coulomb;
-    }
-    for (int k = 0; k < 6; ++k) A(i, k) = M[i][k];
-  }
-  num::lu_solve(A, b);
-  for (int j = 0; j < 6; ++j) dx[j] = x[6 + j], dx[6 + j] = b(j, 0);
-}
-
-void Plant::derivatives(double t, const double* y, double* ydot) const {
-  const RobotMotion motion[2] = {robot_motion(setup_.robots[0], y), robot_motion(setup_.robots[1], y + kRobotStates)};
-  const ContactState c[2] = {contact_with(0, motion[0], y), contact_with(1, motion[1], y)};
-  for (int r = 0; r < 2; ++r) robot_accelerations(r, t, y, motion[r], c[r], ydot);
-
-  // The object: Newton–Euler in the world frame; q' = ½ (0, ω) ⊗ q.
-  const double* o = y + kObject;
-  double* d = ydot + kObject;
-  for (int k = 0; k < 13; ++k) d[k] = 0;
-  if (!supported_) {
-    const Pose obj = object_pose(y);
-    const Vec3 v = load3(o + 7), w = load3(o + 10);
-    Vec3 F = num::scale(setup_.object.mass_kg, setup_.gravity), T{};
-    for (int i = 0; i < 2; ++i) {
-      const Vec3 f = -c[i].force_on_pad;
-      F += f;
-      T += num::cross(c[i].point - obj.origin, f) - c[i].moment_on_pad;
-    }
-    const Mat3 Th =
-        num::mul<double>(num::mul<double>(obj.rotation, setup_.object.inertia_kg_m2), num::transpose(obj.rotation));
-    num::Matrix<double, 3, 3> A{};
-    num::Matrix<double, 3, 1> b{};
-    const Vec3 rhs = T - num::cross(w, Th * w);
-    for (int i = 0; i < 3; ++i) {
-      b(i, 0) = rhs[i];
-      for (int k = 0; k < 3; ++k) A(i, k) = Th.m[i][k];
-    }
-    num::lu_solve(A, b);
-    for (int k = 0; k < 3; ++k) d[k] = v[k], d[7 + k] = F[k] / setup_.object.mass_kg, d[10 + k] = b(k, 0);
-    const double qw = o[3], qx = o[4], qy = o[5], qz = o[6];
-    d[3] = 0.5 * (-w.x * qx - w.y * qy - w.z * qz);
-    d[4] = 0.5 * (w.x * qw + w.y * qz - w.z * qy);
-    d[5] = 0.5 * (-w.x * qz + w.y * qw + w.z * qx);
-    d[6] = 0.5 * (w.x * qy - w.y * qx + w.z * qw);
-  }
-  for (int i = 0; i < 2; ++i)
-    for (int k = 0; k < 3; ++k) ydot[kBristles + 3 * i + k] = c[i].bristle_rate[k];
-}
-
 void Plant::roots(const double* y, double* g) const {
   // Over the face: the penetration; elsewhere a negative constant (no contact can start there).
   for (int i = 0; i < 2; ++i) {
@@ -244,9 +180,9 @@ double Plant::energy(const double* y) const {
   for (int r = 0; r < 2; ++r) {
     const PlantRobot& pr = setup_.robots[r];
     const double* x = y + r * kRobotStates;
-    const RobotMotion rm = robot_motion(pr, x);
+    const RobotGeometry& g = geometry(r, y);
     model::JointMatrix<double, 6> M{};
-    model::mass_matrix(frictionless_[r], rm.kinematics.local, M);
+    model::mass_matrix(frictionless_[r], g.kinematics.local, M);
     for (int i = 0; i < 6; ++i)
       for (int k = 0; k < 6; ++k) e += 0.5 * x[6 + i] * M[i][k] * x[6 + k];
     if (setup_.elastic_joints) {  // the rotors' motion and the gears' strain
@@ -256,7 +192,7 @@ double Plant::energy(const double* y) const {
              0.5 * pr.gear_stiffness_N_m_per_rad[i] * (m[i] - x[i]) * (m[i] - x[i]);
     }
     for (int i = 0; i < 6; ++i) {
-      const Pose& f = rm.kinematics.frame[i];
+      const Pose& f = g.kinematics.frame[i];
       const Vec3 com =
           pr.base_in_world.origin + pr.base_in_world.rotation * (f.origin + f.rotation * pr.chain.bodies[i].com);
       e -= pr.chain.bodies[i].mass * num::dot(setup_.gravity, com);

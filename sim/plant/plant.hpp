@@ -2,7 +2,7 @@
 // viscous and Coulomb friction, drive torque saturation), the object as a free rigid body (unit
 // quaternion), and two surface contacts between the pads and the object's faces: a penalty normal
 // force with damping, LuGre bristle friction in the contact plane that really sticks, and LuGre
-// torsional friction over the contact patch. Gravity. Integrated by CVODE (integrator.hpp).
+// torsional friction over the contact patch. Gravity. Integrated by ARKODE (integrator.hpp).
 //
 // State y: per robot q (6), q' (6); the object's position (3), quaternion (w, x, y, z), velocity (3)
 // and angular velocity (3), both in the world; per contact the bristle deflections along the face's
@@ -19,7 +19,9 @@
 #include <array>
 
 #include "firmware/model/chain.hpp"
+#include "firmware/model/kinematics.hpp"
 #include "firmware/model/quantities.hpp"
+#include "sim/plant/cholesky.hpp"
 #include "sim/plant/lugre.hpp"
 
 namespace cograsp::sim {
@@ -79,7 +81,23 @@ struct ContactState {
   double tangential_force_N = 0;
 };
 
-struct RobotMotion;  // plant.cpp
+// What depends on a robot's joint angles alone: its kinematics, the pad's pose and Jacobian (world)
+// and, when the dynamics ask, the factorised M(q) of the frictionless chain; kept for the last q (an
+// implicit stage holds q while Newton moves the velocities, so each stage computes them once).
+struct RobotGeometry {
+  bool valid = false, has_mass = false;
+  std::array<double, 6> q{};
+  model::ChainKinematics<Q, 6> kinematics{};
+  Pose pad{};
+  std::array<Vec3, 6> pad_linear{}, pad_angular{};  // ∂v/∂q'_j, ∂ω/∂q'_j of the pad, world
+  Cholesky<6> mass;
+};
+
+// A robot's geometry and the pad's velocity at one state.
+struct RobotMotion {
+  const RobotGeometry* geometry = nullptr;
+  Vec3 pad_velocity{}, pad_angular_velocity{};  // world
+};
 
 class Plant {
  public:
@@ -109,7 +127,14 @@ class Plant {
   void set_object_supported(bool s) { supported_ = s; }
   bool object_supported() const { return supported_; }
 
+  // y' = f(t, y) = f_E(t, y) + f_I(y), split for an implicit–explicit method: f_I is all that the
+  // contacts, the gears and the drives' Coulomb friction do (stiff: the pads' and the bristles'
+  // damping behind the wrist's light links, the gears' strain), f_E the free rigid bodies under the
+  // applied torques and gravity. f_I has no position rows, so positions stay fixed while an implicit
+  // stage iterates.
   void derivatives(double t, const double* y, double* ydot) const;
+  void explicit_derivatives(double t, const double* y, double* ydot) const;
+  void implicit_derivatives(const double* y, double* ydot) const;
   // Root functions: the penetration of each contact (onset and loss).
   void roots(const double* y, double* g) const;
 
@@ -122,9 +147,13 @@ class Plant {
   double energy(const double* y) const;
 
  private:
+  const RobotGeometry& geometry(int r, const double* y) const;
+  const RobotGeometry& dynamics_geometry(int r, const double* y) const;  // with M factorised
+  RobotMotion motion(int r, const double* y) const;
   ContactState contact_with(int i, const RobotMotion& motion, const double* y) const;
-  void robot_accelerations(int r, double t, const double* y, const RobotMotion& rm, const ContactState& c,
-                           double* ydot) const;
+  void free_robot_accelerations(int r, double t, const double* y, double* ydot) const;
+  void coupled_robot_accelerations(int r, const double* y, const ContactState& c, double* ydot) const;
+  void object_accelerations(const double* y, const ContactState* c, double* ydot) const;
 
   PlantSetup setup_;
   // The chains the dynamics use: without Coulomb friction (the plant adds it smoothed), and with
@@ -134,6 +163,7 @@ class Plant {
   std::array<std::array<double, 6>, 2> tau_start_{};  // applied when the command came
   double t_command_ = 0;
   bool supported_ = false;
+  mutable std::array<RobotGeometry, 2> geometry_{};  // a plant belongs to one run, on one thread
 };
 
 }  // namespace cograsp::sim

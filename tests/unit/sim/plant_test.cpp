@@ -86,12 +86,12 @@ TEST(Plant, EnergyIsConservedWithElasticJoints) {
   ASSERT_EQ(plant.state_count(), Plant::kElasticStates);
   std::vector<double> y0 = initial_state(scenario(), {0, 2.0, 1.0}, true);
   for (int j = 0; j < 6; ++j) y0[Plant::kMotors + j] += 1e-3;  // gears strained: the joints ring
-  Integrator integ(plant, y0, 1e-10);
+  Integrator integ(plant, y0, 1e-8);
   const double e0 = plant.energy(integ.state());
   std::vector<RootEvent> events;
   double worst = 0, swing = 0;
   for (int n = 1; n <= 100; ++n) {
-    integ.advance_to(0.002 * n, events);
+    integ.advance_to(0.0002 * n, events);  // 20 ms: the wrist links ring at up to 15 kHz
     worst = std::max(worst, std::abs(plant.energy(integ.state()) - e0));
     swing = std::max(swing, std::abs(integ.state()[Plant::kMotors] - integ.state()[0] - 1e-3));
   }

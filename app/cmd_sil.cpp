@@ -29,6 +29,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
     std::string scenario, plan, out;
     double hold = 0.3;
     double time_limit = 3600;
+    double integration_tolerance = 1e-6;
     double geometric_error = -1;
     std::int64_t error_seed = static_cast<std::int64_t>(sim::kDefaultErrorSeed);
     bool plots = true;
@@ -79,6 +80,11 @@ void add_sil_command(CLI::App& app, Commands& commands) {
                   "The simulated robots: ideal (commands applied at once, rigid joints) or realistic (a cycle of "
                   "latency, the drives' torque loops, elastic gears; default: the scenario's sil.plant)")
       ->check(CLI::IsMember({"ideal", "realistic"}));
+  cmd->add_option("--integration-tolerance", o->integration_tolerance,
+                  "The integrator's relative tolerance; its absolute ones scale with it (smaller: a reference run "
+                  "to check that results have converged)")
+      ->capture_default_str()
+      ->check(finite_number([](double x) { return x >= 1e-12 && x <= 1e-4; }, "from 1e-12 to 1e-4"));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());
@@ -99,6 +105,7 @@ void add_sil_command(CLI::App& app, Commands& commands) {
       }
       opt.hold_s = o->hold;
       opt.wall_time_limit_s = o->time_limit;
+      opt.integration_tolerance = o->integration_tolerance;
       opt.record_replay = o->record;
       if (!o->grasp_control.empty())
         opt.grasp_control =

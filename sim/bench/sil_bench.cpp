@@ -372,7 +372,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
   std::array<std::array<double, 6>, 2> pending = holding_torques(plant, y0.data());
   plant.set_applied_torques(pending, 0);
   const bool late = model == scenario::PlantModel::realistic;
-  Integrator integ(plant, y0);
+  Integrator integ(plant, y0, opt.integration_tolerance);
 
   Devices devices;
   SensorSettings sensors = opt.sensors;

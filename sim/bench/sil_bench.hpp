@@ -24,9 +24,10 @@ namespace cograsp::sim {
 constexpr std::uint64_t kDefaultErrorSeed = 20261214;
 
 struct SilOptions {
-  double hold_s = 0.3;              // simulated after the table's end
-  double time_limit_s = 10;         // the whole run at most
-  double wall_time_limit_s = 3600;  // wall clock: beyond it io::InputError names --time-limit
+  double hold_s = 0.3;                  // simulated after the table's end
+  double time_limit_s = 10;             // the whole run at most
+  double wall_time_limit_s = 3600;      // wall clock: beyond it io::InputError names --time-limit
+  double integration_tolerance = 1e-6;  // relative; the absolute ones scale with it (integrator.hpp)
   // Geometric errors of the plant's robots against the controller's model (initial_state.hpp:
   // perturb); negative: the scenario's sil.geometric_error_m. The paper's robots were off by up
   // to 10 mm.

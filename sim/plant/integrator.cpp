@@ -92,10 +92,10 @@ void check(int flag, const char* what) {
 }
 
 // Absolute tolerances at the default relative one (1e-6), scaled with it: 1e-8 rad (m) for joint and
-// motor angles and the object's pose, 1e-9 m for bristles, 1e-6 for the object's velocities, and for
-// joint and motor rates the angle's tolerance over one 400 µs controller cycle, 2.5e-5 rad/s: tighter
-// would resolve the light wrist links' transients after every torque step far below what they move
-// the pads (docs/sil.md).
+// motor angles and the object's pose, 1e-9 m for bristles, and for every rate (joints, motors, the
+// object) its coordinate's tolerance over one 400 µs controller cycle, 2.5e-5 rad/s (m/s): tighter
+// would resolve the transients after every torque step far below what they move the pads
+// (docs/sil.md: against a reference 1e4 times tighter).
 void set_tolerances(void* mem, int n, double rtol, SUNContext ctx) {
   N_Vector atol = N_VNew_Serial(n, ctx);
   const double scale = rtol / 1e-6;
@@ -110,6 +110,7 @@ void set_tolerances(void* mem, int n, double rtol, SUNContext ctx) {
       NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + 6 + j) = 2.5e-5;
     }
   for (int k = 0; k < 7; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8;
+  for (int k = 7; k < 13; ++k) NV_Ith_S(atol, Plant::kObject + k) = 2.5e-5;
   for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
   N_VScale(scale, atol, atol);
   const int flag = ARKStepSVtolerances(mem, rtol, atol);

@@ -167,7 +167,10 @@ cograsp_cli_test(sil_moderate_realistic_plant EXIT 0
 cograsp_cli_test(sil_bad_plant EXIT 2 OUTPUT "--plant: rigid not in .ideal,realistic."
                  ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
                       --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_plant --plant rigid --no-plots)
-set_tests_properties(cli.sil_moderate_realistic_plant cli.sil_bad_plant
+cograsp_cli_test(sil_bad_integration_tolerance EXIT 2 OUTPUT "--integration-tolerance: 0.01: must be a finite number from 1e-12 to 1e-4"
+                 ARGS sil ${moderate} --plan ${CMAKE_CURRENT_BINARY_DIR}/plan_moderate
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/sil_bad_tolerance --integration-tolerance 0.01 --no-plots)
+set_tests_properties(cli.sil_moderate_realistic_plant cli.sil_bad_plant cli.sil_bad_integration_tolerance
                      PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")
 set_tests_properties(cli.sil_moderate_error_paper_law_leaves_band cli.sil_moderate_error_regulated_stays_in_band
                      cli.sil_bad_grasp_control PROPERTIES FIXTURES_REQUIRED "plan_moderate;table_moderate")

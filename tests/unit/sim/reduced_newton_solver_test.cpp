@@ -71,7 +71,8 @@ TEST(ReducedNewtonSolver, AgreesWithTheDenseLuOnThePlantsShape) {
     return (i - Plant::kMotors) % Plant::kRobotStates >= 6;
   };
   for (int trial = 0; trial < 20; ++trial) {
-    const std::vector<double> a = trial % 2 ? newton_matrix(rng, plant_rows) : newton_matrix(rng, [](int) { return true; });
+    const std::vector<double> a =
+        trial % 2 ? newton_matrix(rng, plant_rows) : newton_matrix(rng, [](int) { return true; });
     std::vector<double> b(n);
     for (double& v : b) v = u(rng);
     const std::vector<double> x = solve_with(reduced, ctx, a, b), x_dense = solve_with(dense, ctx, a, b);

@@ -75,6 +75,23 @@ TEST(Sil, ModeratePaperPlanHoldsTheGraspInsideTheForceBand) {
   EXPECT_EQ(r.summary["final_mode"], "hold_end");
 }
 
+// The integrator's default tolerance is converged where the summary looks: a run 1000 times tighter
+// (absolute tolerances too) moves the force extremes by less than 0.02 N and the slip by less than
+// 1 µm (docs/sil.md, Speed: 0.005 N and 0.6 µm measured), and it takes more steps for it.
+TEST(Sil, TheDefaultIntegrationToleranceIsConverged) {
+  if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  SilOptions o;
+  o.integration_tolerance = 1e-9;
+  const SilResult tight = run_sil(planner::read_plan_directory(std::getenv("COGRASP_PLAN_DIR")), o);
+  const SilResult& r = moderate();
+  for (int i = 0; i < 2; ++i)
+    for (const char* k : {"fN_min", "fN_max"})
+      EXPECT_NEAR(r.summary["contacts"][i][k].get<double>(), tight.summary["contacts"][i][k].get<double>(), 0.02)
+          << k << " contact " << i + 1;
+  EXPECT_NEAR(r.summary["slip_max_m"].get<double>(), tight.summary["slip_max_m"].get<double>(), 1e-6);
+  EXPECT_GT(tight.summary["integrator_steps"].get<long>(), 2 * r.summary["integrator_steps"].get<long>());
+}
+
 }  // namespace
 }  // namespace cograsp::sim
 

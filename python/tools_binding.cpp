@@ -68,7 +68,7 @@ py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
              const std::optional<std::filesystem::path>& out, double hold_s, std::optional<double> geometric_error_m,
              std::uint64_t error_seed, std::optional<double> friction, std::optional<double> object_mass_kg,
              bool record, double time_limit_s, bool progress, const std::optional<std::string>& grasp_control,
-             const std::optional<std::string>& plant) {
+             const std::optional<std::string>& plant, double integration_tolerance) {
   const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir.string());
   planner::require_plan_scenario(scenario_file_of(scenario, plan), plan);
   if (!(hold_s >= 0)) throw py::value_error("hold_s: must be >= 0");
@@ -80,7 +80,10 @@ py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
     throw py::value_error("grasp_control: '" + *grasp_control + "' is not paper or regulated");
   if (plant && *plant != "ideal" && *plant != "realistic")
     throw py::value_error("plant: '" + *plant + "' is not ideal or realistic");
+  if (!(integration_tolerance >= 1e-12 && integration_tolerance <= 1e-4))
+    throw py::value_error("integration_tolerance: must be from 1e-12 to 1e-4");
   sim::SilOptions o;
+  o.integration_tolerance = integration_tolerance;
   if (plant) o.plant = *plant == "ideal" ? scenario::PlantModel::ideal : scenario::PlantModel::realistic;
   if (grasp_control)
     o.grasp_control =
@@ -150,7 +153,7 @@ void bind_tools(py::module_& m) {
         py::arg("geometric_error_m") = py::none(), py::arg("error_seed") = sim::kDefaultErrorSeed,
         py::arg("friction") = py::none(), py::arg("object_mass_kg") = py::none(), py::arg("record") = false,
         py::arg("time_limit_s") = 3600.0, py::arg("progress") = false, py::arg("grasp_control") = py::none(),
-        py::arg("plant") = py::none(),
+        py::arg("plant") = py::none(), py::arg("integration_tolerance") = 1e-6,
         "`cograsp sil`: the plan's table on the firmware controller against the simulated robots, box and "
         "contacts. scenario: the plan's (file name or Scenario); out: where sil.csv and summary.json go (None: "
         "nowhere). Returns summary.json's content as a dict, with 'held'.");

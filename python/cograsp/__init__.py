@@ -65,7 +65,8 @@ def sil(scenario, plan_dir, out=None, plots=True, **options):
     contacts. Returns summary.json's content as a dict (with ``held``); with ``out`` also writes sil.csv,
     summary.json and (plots) sil.png there. Options: hold_s, geometric_error_m, error_seed, friction,
     object_mass_kg, record, time_limit_s, progress, grasp_control ("paper" or "regulated") and plant
-    ("ideal" or "realistic"), instead of the scenario's."""
+    ("ideal" or "realistic"), instead of the scenario's, and integration_tolerance (relative, default
+    1e-6; the absolute tolerances scale with it)."""
     summary = _sil(scenario, plan_dir, out=out, **options)
     if out is not None and plots and not _plot("plot_sil.py", out):
         print("cograsp: warning: sil.png not written (python3-matplotlib?)", file=_sys.stderr)

@@ -161,7 +161,8 @@ def sil(scenario: Union[PathLike, Scenario], plan_dir: PathLike, out: Optional[P
         friction: Optional[float] = None, object_mass_kg: Optional[float] = None, record: bool = False,
         time_limit_s: float = 3600.0, progress: bool = False,
         grasp_control: Optional[Literal["paper", "regulated"]] = None,
-        plant: Optional[Literal["ideal", "realistic"]] = None) -> dict[str, Any]: ...
+        plant: Optional[Literal["ideal", "realistic"]] = None,
+        integration_tolerance: float = 1e-6) -> dict[str, Any]: ...
 def sweep(scenario: Union[PathLike, Scenario], plan_dir: PathLike, runs: int, out: Optional[PathLike] = None,
           plots: bool = True, *, seed: int = 1, jobs: int = 0, shard: tuple[int, int] = (1, 1), hold_s: float = 0.3,
           geometric_error_m: Optional[float] = None, progress: bool = False) -> dict[str, Any]: ...

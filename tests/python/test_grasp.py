@@ -94,6 +94,13 @@ def test_sil_takes_the_grasp_control_law(paper_plan, tmp_path):
     assert realistic["plant"]["model"] == "realistic" and regulated["plant"]["model"] == "ideal"
     with pytest.raises(ValueError, match=r"plant: 'rigid' is not ideal or realistic"):
         cograsp.sil(PAPER, tmp_path, plant="rigid")
+    # A run 1000 times more accurate reports the same forces (the default tolerance is converged).
+    tight = cograsp.sil(PAPER, tmp_path, integration_tolerance=1e-9)
+    for a, b in zip(tight["contacts"], cograsp.sil(PAPER, tmp_path)["contacts"]):
+        assert abs(a["fN_max"] - b["fN_max"]) < 0.02 and abs(a["fN_min"] - b["fN_min"]) < 0.02
+    assert tight["integrator_steps"] > 2 * regulated["integrator_steps"]
+    with pytest.raises(ValueError, match=r"integration_tolerance: must be from 1e-12 to 1e-4"):
+        cograsp.sil(PAPER, tmp_path, integration_tolerance=0.01)
 
 
 def test_bad_dict_scenarios_name_the_key():

@@ -35,7 +35,7 @@ cograsp_test(tables_test
           unit/tables/table_envelope_test.cpp
   LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(control_test
-  SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp unit/control/grasp_force_test.cpp
+  SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp unit/control/grasp_force_test.cpp unit/control/position_loop_test.cpp
   LIBS cograsp_controller_setup cograsp_table_compiler cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
   SOURCES unit/sim/plant_test.cpp unit/sim/reduced_newton_solver_test.cpp unit/sim/campaign_test.cpp

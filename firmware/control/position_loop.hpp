@@ -4,7 +4,8 @@
 // when holding). q is the motor side's (the encoders are on the motors): with elastic gears the link
 // sits τ/K behind it, so the motor is led by that deflection, τ' by the difference over a cycle. The
 // lead enters as torques, K_P τ/K + K_D (τ − τ_prev)/(K Δt) = a τ − b τ_prev: two products, one
-// rounding.
+// rounding. Without the lead (kLead false) while q_c follows the measured q: leading the motor then
+// would only push it, q_c after it.
 #pragma once
 
 #include "firmware/control/admittance.hpp"
@@ -33,7 +34,7 @@ struct PositionLoopOutput {
   std::uint8_t saturated;                                               // bit j: joint j's motor torque hit its limit
 };
 
-template <class P>
+template <class P, bool kLead = true>
 constexpr void position_loop(const RobotConfig<P>& c, const AdmittanceState<P>& s,
                              const model::JointVector<typename P::Model::AngularAcceleration, kJoints>& ddq_c,
                              const model::ChainKinematics<typename P::Model, kJoints>& k_c,
@@ -47,7 +48,8 @@ constexpr void position_loop(const RobotConfig<P>& c, const AdmittanceState<P>& 
   out.saturated = 0;
   for (int j = 0; j < kJoints; ++j) {
     const Torque ff = out.joint_torque[j];
-    const Torque lead = num::narrow<Torque>(c.lead_now[j] * ff - c.lead_before[j] * out.feed_forward[j]);
+    const Torque lead =
+        kLead ? num::narrow<Torque>(c.lead_now[j] * ff - c.lead_before[j] * out.feed_forward[j]) : num::zero<Torque>();
     out.feed_forward[j] = ff;
     const Torque tau = ff + num::narrow<Torque>(c.kp[j] * (s.q_c[j] - m.q[j])) +
                        num::narrow<Torque>(c.kd[j] * (s.dq_c[j] - m.dq[j])) + lead;

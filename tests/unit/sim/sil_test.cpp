@@ -75,6 +75,24 @@ TEST(Sil, ModeratePaperPlanHoldsTheGraspInsideTheForceBand) {
   EXPECT_EQ(r.summary["final_mode"], "hold_end");
 }
 
+// The realistic plant's gears: while the controller only follows the measured q (enabling, tare)
+// it does not lead the motors by the gears' deflection, so the pads stand still and the tare sees no
+// contact force (with the lead on, the motors drove the pads 10.6 N into the box during the tare).
+TEST(Sil, TheTareOnTheRealisticPlantSeesNoContactForce) {
+  if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
+  SilOptions o;
+  o.plant = scenario::PlantModel::realistic;
+  o.time_limit_s = 0.03;  // past the tare (0.4 … 26 ms)
+  const SilResult r = run_sil(planner::read_plan_directory(std::getenv("COGRASP_PLAN_DIR")), o);
+  int taring = 0;
+  for (const SilSample& x : r.samples) {
+    if (x.mode != 2) continue;
+    ++taring;
+    for (int i = 0; i < 2; ++i) EXPECT_LT(std::abs(x.fN[i]), 1.0) << "t = " << x.t << " s, contact " << i + 1;
+  }
+  EXPECT_GT(taring, 50);
+}
+
 // The integrator's default tolerance is converged where the summary looks: a run 1000 times tighter
 // (absolute tolerances too) moves the force extremes by less than 0.02 N and the slip by less than
 // 1 µm (docs/sil.md, Speed: 0.005 N and 0.6 µm measured), and it takes more steps for it.

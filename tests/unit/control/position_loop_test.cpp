@@ -1,0 +1,57 @@
+// The position loop's lead by the gears' deflection (position_loop.hpp), from the drive file's gear
+// stiffness and the loop's own gains: standing still under gravity, the loop with the lead adds
+// K_P τ/K to the inverse dynamics τ (the motor must sit τ/K ahead of the link), without it (while
+// q_c follows the measured q, when leading would only push the motor) it gives τ alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "firmware/control/position_loop.hpp"
+#include "firmware/num/scalar_double.hpp"
+#include "planner_host/control/controller_setup.hpp"
+
+namespace cograsp::control {
+namespace {
+
+using P = DoubleControl;
+using Q = P::Model;
+
+template <bool kLead>
+PositionLoopOutput<P> stand_still(const RobotConfig<P>& c, const model::JointVector<double, kJoints>& q0) {
+  AdmittanceState<P> s{};
+  s.q_c = q0;
+  JointMeasurement<P> m{};
+  m.q = q0;
+  model::ChainKinematics<Q, kJoints> k{};
+  model::forward_kinematics(c.chain, q0, k);
+  PositionLoopOutput<P> out{};
+  for (int n = 0; n < 2; ++n)  // the second cycle has the first's τ as τ_prev: a steady lead
+    position_loop<P, kLead>(c, s, {}, k, m, {}, 0, out);
+  return out;
+}
+
+TEST(PositionLoop, TheGearLeadIsKpTauOverKStandingStillAndNothingWithout) {
+  const planner::PlanScenario scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  const ControllerConfig<P> config = control_setup::double_config(scenario);
+  const RobotConfig<P>& c = config.robots[0];
+  const model::JointVector<double, kJoints> q0 = scenario.robot(0).initial_q();
+  model::JointVector<double, kJoints> gravity{};
+  model::ChainKinematics<Q, kJoints> k{};
+  model::forward_kinematics(c.chain, q0, k);
+  model::rnea(c.chain, k.local, model::RneaInput<Q, kJoints>{q0, {}, {}, c.gravity, {}}, gravity);
+  const PositionLoopOutput<P> led = stand_still<true>(c, q0), plain = stand_still<false>(c, q0);
+  int lifted = 0;
+  for (int j = 0; j < kJoints; ++j) {
+    const double K =
+        scenario.robot(0).setup().robot.joints[static_cast<std::size_t>(j)].drive.gear_stiffness_N_m_per_rad;
+    ASSERT_GT(K, 0) << "the Racer 3 drive file gives every gear's stiffness";
+    EXPECT_NEAR(plain.joint_torque[j], gravity[j], 1e-9) << "joint " << j + 1;
+    EXPECT_NEAR(led.joint_torque[j], gravity[j] * (1 + c.kp[j] / K), 1e-9 * (1 + std::abs(gravity[j])))
+        << "joint " << j + 1;
+    lifted += std::abs(led.joint_torque[j] - plain.joint_torque[j]) > 1e-3;
+  }
+  EXPECT_GE(lifted, 2) << "the shoulder and elbow carry gravity: their lead is not zero";
+}
+
+}  // namespace
+}  // namespace cograsp::control

@@ -347,10 +347,13 @@ PlantSetup true_plant(const planner::PlanScenario& scenario, const SilOptions& o
 // its torques held on the plant until the next tick; the object released from its support once the
 // controller follows the table. Ends after hold_s holding at the end, at a fault or the time limit.
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
+  return run_sil(plan, planner::PlanScenario(plan.scenario_file()), opt);
+}
+
+SilResult run_sil(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const SilOptions& opt) {
   auto say = [&](const std::string& m) {
     if (opt.progress) opt.progress(m);
   };
-  const planner::PlanScenario scenario(plan.scenario_file());
   if (!scenario.grasp()) throw std::invalid_argument("sil needs a cooperative-grasping scenario");
   const scenario::Scenario& grasp = *scenario.grasp();
   const scenario::PlantModel model = opt.plant.value_or(grasp.sil.plant);

@@ -87,6 +87,9 @@ PlantSetup plant_setup(const planner::PlanScenario& scenario, scenario::PlantMod
 constexpr double kDefaultTorqueBandwidthHz = 800;
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
+// The same with the plan's scenario already read (a campaign reads it once for all its runs: a
+// fifth of a moderate run's time went to reading it).
+SilResult run_sil(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const SilOptions& options);
 
 // sil.csv and summary.json into dir, atomically; replay.bin too when recorded.
 void write_sil(const std::string& dir, const SilResult& result);

@@ -100,6 +100,7 @@ Campaign plan_campaign(const CampaignSpec& spec) {
 bool run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progress,
                   const std::function<bool()>& keep_going) {
   const planner::PlanDirectory plan = planner::read_plan_directory(spec.plan_dir);
+  const planner::PlanScenario scenario(plan.scenario_file());  // read once, shared (read-only) by the workers
   std::vector<std::uint64_t> mine;
   for (std::uint64_t i = static_cast<std::uint64_t>(spec.shard - 1); i < spec.runs;
        i += static_cast<std::uint64_t>(spec.shards))
@@ -117,7 +118,7 @@ bool run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progres
       sim::SilOptions opt = sil_options(c.uncertainties, draw);
       opt.hold_s = spec.hold_s;
       try {
-        const sim::SilResult r = sim::run_sil(plan, opt);
+        const sim::SilResult r = sim::run_sil(plan, scenario, opt);
         rows[k] = row_of(draw, r);
         envelopes[k] = envelope_of(r.samples);
         timing[k] = {static_cast<double>(mine[k]), r.summary.at("wall_s").get<double>(),

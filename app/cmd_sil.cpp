@@ -84,7 +84,9 @@ void add_sil_command(CLI::App& app, Commands& commands) {
                   "The integrator's relative tolerance; its absolute ones scale with it (smaller: a reference run "
                   "to check that results have converged)")
       ->capture_default_str()
-      ->check(finite_number([](double x) { return x >= 1e-12 && x <= 1e-4; }, "from 1e-12 to 1e-4"));
+      ->check(finite_number(
+          [](double x) { return x >= sim::kIntegrationToleranceMin && x <= sim::kIntegrationToleranceMax; },
+          "from 1e-12 to 1e-4"));
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock seconds the run may take before it gives up (exit 2)")
       ->capture_default_str()
       ->check(positive());

@@ -80,7 +80,8 @@ py::dict sil(py::handle scenario, const std::filesystem::path& plan_dir,
     throw py::value_error("grasp_control: '" + *grasp_control + "' is not paper or regulated");
   if (plant && *plant != "ideal" && *plant != "realistic")
     throw py::value_error("plant: '" + *plant + "' is not ideal or realistic");
-  if (!(integration_tolerance >= 1e-12 && integration_tolerance <= 1e-4))
+  if (!(integration_tolerance >= sim::kIntegrationToleranceMin &&
+        integration_tolerance <= sim::kIntegrationToleranceMax))
     throw py::value_error("integration_tolerance: must be from 1e-12 to 1e-4");
   sim::SilOptions o;
   o.integration_tolerance = integration_tolerance;

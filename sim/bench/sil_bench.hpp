@@ -22,6 +22,9 @@ namespace cograsp::sim {
 
 // The seed of the geometric errors when none is given: that of every run before seeds could be.
 constexpr std::uint64_t kDefaultErrorSeed = 20261214;
+// SilOptions::integration_tolerance taken from a user: below, double's rounding decides; above, the
+// run is no longer converged where the summary looks (docs/sil.md, Speed).
+constexpr double kIntegrationToleranceMin = 1e-12, kIntegrationToleranceMax = 1e-4;
 
 struct SilOptions {
   double hold_s = 0.3;                  // simulated after the table's end

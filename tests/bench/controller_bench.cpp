@@ -4,11 +4,10 @@
 // temporary directory, or taken from COGRASP_PLAN_DIR.
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <memory>
+#include <type_traits>
+#include <vector>
 
-#include "planner_host/planner/plan.hpp"
+#include "tests/support/bench_plan.hpp"
 #include "tests/support/control_replay.hpp"
 #include "tests/support/robots.hpp"
 
@@ -16,20 +15,8 @@ namespace cograsp::test {
 namespace {
 
 const ControlReplay& replay() {
-  static std::unique_ptr<ControlReplay> r;
-  if (!r) {
-    std::string dir = std::getenv("COGRASP_PLAN_DIR") ? std::getenv("COGRASP_PLAN_DIR") : "";
-    if (dir.empty()) {
-      dir = (std::filesystem::temp_directory_path() / "cograsp_controller_bench").string();
-      auto task = planner::load_plan_task(source_path("examples/paper_moderate.yaml"));
-      planner::PlanOptions o;
-      const planner::PlanResult p = planner::make_plan(*task, o);
-      planner::write_plan(dir, *task, p, o);
-      tables::compile_plan_directory(dir, {}, nullptr);
-    }
-    r = std::make_unique<ControlReplay>(dir);
-  }
-  return *r;
+  static const ControlReplay r(bench_plan_dir("cograsp_controller_bench"));
+  return r;
 }
 
 // The inputs of a fixed-point run from boot: warm_up cycles up to following, then 400 following.

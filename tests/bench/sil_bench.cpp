@@ -4,42 +4,26 @@
 // COGRASP_PLAN_DIR.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
-#include <cstdlib>
-#include <filesystem>
-
-#include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "sim/bench/sil_bench.hpp"
-#include "tables/compiler/table_compiler.hpp"
-#include "tests/support/robots.hpp"
+#include "tests/support/bench_plan.hpp"
 
 namespace cograsp::test {
 namespace {
 
 const planner::PlanDirectory& plan() {
-  static const planner::PlanDirectory p = [] {
-    std::string dir = std::getenv("COGRASP_PLAN_DIR") ? std::getenv("COGRASP_PLAN_DIR") : "";
-    if (dir.empty()) {
-      dir = (std::filesystem::temp_directory_path() / "cograsp_sil_bench").string();
-      auto task = planner::load_plan_task(source_path("examples/paper_moderate.yaml"));
-      planner::PlanOptions o;
-      const planner::PlanResult r = planner::make_plan(*task, o);
-      planner::write_plan(dir, *task, r, o);
-      tables::compile_plan_directory(dir, {}, nullptr);
-    }
-    return planner::read_plan_directory(dir);
-  }();
+  static const planner::PlanDirectory p = planner::read_plan_directory(bench_plan_dir("cograsp_sil_bench"));
   return p;
 }
 
 void BM_SilRun(benchmark::State& st, scenario::PlantModel model) {
+  const planner::PlanDirectory& p = plan();  // made before the timing starts
   sim::SilOptions o;
   o.plant = model;
   double simulated = 0, wall = 0;
   long steps = 0;
   for (auto _ : st) {
-    const sim::SilResult r = sim::run_sil(plan(), o);
+    const sim::SilResult r = sim::run_sil(p, o);
     simulated += r.summary.at("simulated_s").get<double>();
     wall += r.summary.at("wall_s").get<double>();
     steps = r.summary.at("integrator_steps").get<long>();

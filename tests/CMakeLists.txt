@@ -24,6 +24,7 @@ cograsp_test(num_test
   LIBS cograsp_firmware_headers LABELS unit)
 cograsp_test(task_test
   SOURCES unit/task/grasp_test.cpp unit/task/path_test.cpp unit/task/task_model_test.cpp unit/task/scenario_errors_test.cpp
+          unit/task/grasp_force_profile_test.cpp
   LIBS cograsp_task LABELS unit)
 cograsp_test(planner_test
   SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp unit/planner/cubic_fan_test.cpp

@@ -237,7 +237,11 @@ class Controller {
       // The wrench for the feed-forward: the measured one while the sensor is trusted.
       const bool sensor_ok = fault_.fault == Fault::none;
       s.feed_forward_wrench = sensor_ok ? s.wrench : s.feed_forward_wrench;
-      admittance_step(c, ref[r], s.admittance, s.feed_forward_wrench, grasp_force_[r].penetration_correction, s.result);
+      // The penetration beyond the table's constant Δx0: the plan's motion-aware offset and δ.
+      const typename Q::Length offset = num::select(config_->grasp_force.penetration_profile, ref[r].penetration_offset,
+                                                    num::zero<typename Q::Length>());
+      admittance_step(c, ref[r], s.admittance, s.feed_forward_wrench, grasp_force_[r].penetration_correction + offset,
+                      s.result);
       // Integrated while pressing and following; frozen on a fault; the measured q while not yet
       // pressing (the compliant motion starts where the robot is).
       model::JointVector<typename Q::AngularAcceleration, kJoints> ddq{};

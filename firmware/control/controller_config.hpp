@@ -79,6 +79,7 @@ struct GraspForceConfig {
   typename Q::Length correction_max;     // |δ| reaching it: fault grasp_correction_limit
   typename Q::Force settle_tolerance;    // the press ends only with |f_N* − f_N| (low-passed) below it
   typename Q::Real settle_filter;        // 1 − e^(−2π f Δt): that low-pass (ringing of a real plant)
+  bool penetration_profile;              // the table's Δx(t) − Δx0 deepens the penetration (not the paper's)
 };
 
 template <class P>

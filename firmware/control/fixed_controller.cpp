@@ -20,6 +20,7 @@ tables::TableEnvelope table_envelope(const FixedControllerConfig& config) {
     }
   e.normal_force_min = config.supervisor.planned_force_min.raw;
   e.normal_force_max = config.supervisor.planned_force_max.raw;
+  e.penetration_offset_max = config.grasp_force.correction_max.raw;
   return e;
 }
 

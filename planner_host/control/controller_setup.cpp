@@ -108,6 +108,7 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
   c.grasp_force.correction_max = gc.correction_limit_m;
   c.grasp_force.settle_tolerance = regulated ? gc.settle_tolerance_N : st.ft_force_range_N;
   c.grasp_force.settle_filter = 1 - std::exp(-2 * M_PI * st.settle_filter_hz * dt);
+  c.grasp_force.penetration_profile = regulated;
   c.period = grasp->planner.period_s;
   c.period_us = static_cast<std::uint32_t>(std::lround(grasp->planner.period_s * 1e6));
   c.model_hash = scenario.model_hash();
@@ -154,6 +155,7 @@ control::ControllerConfig<control::FixedControl> fixed_config(
   c.grasp_force.correction_max = from_double<Q::Length>(d.grasp_force.correction_max);
   c.grasp_force.settle_tolerance = from_double<Q::Force>(d.grasp_force.settle_tolerance);
   c.grasp_force.settle_filter = from_double<Q::Real>(d.grasp_force.settle_filter);
+  c.grasp_force.penetration_profile = d.grasp_force.penetration_profile;
   const auto& s = d.supervisor;
   auto& t = c.supervisor;
   t.following_error_limit = from_double<Q::Angle>(s.following_error_limit);

@@ -1,6 +1,7 @@
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/io/finite_json.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/joint_trajectory_export.hpp"
 #include "planner_host/planner/plan_dir.hpp"
+#include "planner_host/planner/plan_grasp_force.hpp"
 #include "planner_host/planner/smoothness.hpp"
 
 namespace cograsp::planner {
@@ -143,7 +145,8 @@ struct Closeness {
 // trajectory.csv: one row per controller sample, the joints' motion and torques, the power and the
 // contact forces; written atomically.
 Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem& p,
-                           const std::vector<ProfileSample>& samples, bool export_joint_trajectory) {
+                           const std::vector<ProfileSample>& samples, bool export_joint_trajectory,
+                           nlohmann::json& grasp_force) {
   Closeness close;
   const TrajectoryTable table = sample_trajectory(task, samples, [&](const Sample& c, const ProfileSample& x) {
     if (x.z <= 0) return;
@@ -152,6 +155,17 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
     close.min_active = std::min(close.min_active, w);
     close.above_90 += (w >= 0.9);
   });
+  if (const task::TaskModel* model = task.task_model()) {
+    const auto start = std::chrono::steady_clock::now();
+    const task::GraspForceProfile g = plan_grasp_force(*model, task.settings().period_s, [&](const std::string& name) {
+      const std::size_t c =
+          static_cast<std::size_t>(std::find(table.header.begin(), table.header.end(), name) - table.header.begin());
+      std::vector<double> v(table.samples());
+      for (std::size_t i = 0; i < v.size(); ++i) v[i] = table.values[i * table.header.size() + c];
+      return v;
+    });
+    grasp_force = grasp_force_json(g, seconds_since(start));
+  }
   io::write_file_atomically(dir + "/trajectory.csv", trajectory_csv(table));
   if (export_joint_trajectory)
     io::write_file_atomically(dir + "/trajectory.json",
@@ -193,7 +207,8 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
     throw io::input_error(task.scenario_file(), 0, "", m);
   }
   const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
-  const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory);
+  nlohmann::json grasp_force;
+  const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory, grasp_force);
   nlohmann::json plan;
   plan["scenario"] = task.name();
   plan["scenario_file"] =
@@ -226,6 +241,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                           {"path_jerk_sign_changes", m.path_jerk_sign_changes}};
   };
   plan["smoothness"] = {{"dp3", smoothness(r.dp3_profile)}, {"plan", smoothness(r.profile)}};
+  if (!grasp_force.is_null()) plan["grasp_force"] = grasp_force;
   plan["limits"] = limits_json(p);
   plan["segments"] = segments;
   io::write_file_atomically(dir + "/plan.json", io::finite_dump(plan, dir + "/plan.json"));

@@ -26,6 +26,7 @@ class GraspTask : public PlanTask {
   }
   PathState state_at(double s) const override { return state(model_.at(s)); }
   void restart() override { near_ = model_.configuration(0.0); }
+  const task::TaskModel* task_model() const override { return &model_; }
 
  private:
   PathState state(const task::PathPoint& p) const {

@@ -11,6 +11,7 @@
 #include "planner_host/planner/problem.hpp"
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/robot_kinematics.hpp"
+#include "planner_host/task/task_model.hpp"
 
 namespace cograsp::planner {
 
@@ -36,6 +37,8 @@ class PlanTask {
   virtual PathState state_at(double s) const = 0;
   // at() starts over from s = 0, as on a task just loaded.
   virtual void restart() {}
+  // The grasp's task model (null for a joint-space path): the grasp-force profile needs it.
+  virtual const task::TaskModel* task_model() const { return nullptr; }
 };
 
 // Loads a scenario file of either mode; throws io::InputError.

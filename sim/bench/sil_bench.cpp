@@ -19,6 +19,7 @@
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
+#include "planner_host/planner/plan_grasp_force.hpp"
 #include "sim/bench/initial_state.hpp"
 #include "sim/bench/sil_summary.hpp"
 #include "sim/plant/integrator.hpp"
@@ -170,14 +171,25 @@ double norm(const Vec3& v) {
   return std::sqrt(num::dot(v, v));
 }
 
+// The normal force the controller aims at: the plan's (made with the constant f_I0) under the paper's
+// law, the grasp-force profile's f_N* under the regulation (planner/plan_grasp_force.hpp).
+std::array<std::vector<double>, 2> planned_normal_forces(const planner::PlanDirectory& plan,
+                                                         const planner::PlanScenario& scenario, bool regulated) {
+  if (!regulated) return {plan.trajectory.column("r1_fN"), plan.trajectory.column("r2_fN")};
+  return planner::plan_grasp_force(*scenario.task_model(), plan.period_s,
+                                   [&](const std::string& name) { return plan.trajectory.column(name); })
+      .normal_N;
+}
+
 // One row of sil.csv: the plant's contact forces, slip and object against the plan, the controller's
 // mode, sample and measured force, the joints and their torques.
 class Recorder {
  public:
   // com_offset: the plant's centre of mass in the planned object frame (the planned one: zero).
-  Recorder(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const Vec3& com_offset)
+  Recorder(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const Vec3& com_offset,
+           bool regulated)
       : plan_s_(plan.trajectory.column("s")),
-        plan_fN_{plan.trajectory.column("r1_fN"), plan.trajectory.column("r2_fN")},
+        plan_fN_(planned_normal_forces(plan, scenario, regulated)),
         path_(scenario.task_model()->object_path()),
         com_offset_(com_offset) {}
 
@@ -217,7 +229,7 @@ class Recorder {
 
  private:
   std::vector<double> plan_s_;
-  std::vector<double> plan_fN_[2];
+  std::array<std::vector<double>, 2> plan_fN_;
   const path::ObjectPath& path_;
   Vec3 com_offset_;
   bool released_ = false;
@@ -383,7 +395,7 @@ SilResult run_sil(const planner::PlanDirectory& plan, const planner::PlanScenari
   FtSensorModel ft(sensors, run.period_s);
   EncoderModel encoders(sensors);
   FrameLosses losses(opt.lost_frame_every, opt.lost_frame_seed);
-  Recorder recorder(plan, scenario, opt.com_offset_m);
+  Recorder recorder(plan, scenario, opt.com_offset_m, run.grasp_control == "regulated");
   SilResult res;
   std::vector<RootEvent> events;
   ReplayRecorder replay;

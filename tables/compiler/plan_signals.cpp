@@ -2,12 +2,13 @@
 
 #include <cmath>
 
-#include "firmware/model/task_space.hpp"
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/plan_grasp_force.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
+#include "planner_host/task/task_inertia.hpp"
 #include "tables/format/model_hash.hpp"
 
 namespace cograsp::tables {
@@ -21,30 +22,6 @@ std::string column_name(int robot, const char* what, int joint) {
 }
 
 }  // namespace
-
-std::array<double, 6> inverse_root_task_inertia(const model::Chain<model::DoubleQuantities, 6>& chain,
-                                                const task::Vec6d& q) {
-  model::JointVector<double, 6> qv{};
-  for (int j = 0; j < 6; ++j) qv[j] = q[j];
-  model::ChainKinematics<model::DoubleQuantities, 6> k{};
-  model::forward_kinematics(chain, qv, k);
-  model::Jacobian<model::DoubleQuantities, 6> J{};
-  model::jacobian(chain, k, J);
-  num::Matrix<double, 6, 6> Jinv{};
-  model::inverse_jacobian(model::jacobian_matrix<double>(J), Jinv);
-  const num::Mat3<double>& R = k.tool.rotation;
-  num::Matrix<double, 6, 6> JEinv{};
-  for (int i = 0; i < 6; ++i)
-    for (int b = 0; b < 2; ++b)
-      for (int col = 0; col < 3; ++col)
-        for (int m = 0; m < 3; ++m) JEinv(i, 3 * b + col) += Jinv(i, 3 * b + m) * R.m[m][col];
-  model::JointMatrix<double, 6> M{};
-  model::mass_matrix(chain, k.local, M);
-  const auto d = model::task_space_mass_diagonal<double, double, double, double>(JEinv, M);
-  std::array<double, 6> out{};
-  for (int i = 0; i < 3; ++i) out[i] = 1 / std::sqrt(d.linear[i]), out[i + 3] = 1 / std::sqrt(d.angular[i]);
-  return out;
-}
 
 void PlanSignals::extend_at_rest(std::size_t count) {
   if (samples.empty()) return;
@@ -68,12 +45,16 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
   const std::size_t n = csv.samples();
   out.plan_samples = n;
   out.samples.assign(n, std::vector<RobotSample>(static_cast<std::size_t>(out.robots)));
+  // The grasp-force profile: f_N* and the penetration that makes it (plan_grasp_force.hpp).
+  task::GraspForceProfile force;
+  if (out.contact)
+    force = planner::plan_grasp_force(*scenario.task_model(), plan.period_s,
+                                      [&](const std::string& name) { return csv.column(name); });
   static const char* const kJointColumns[4] = {"q", "qd", "qdd", "qddd"};
   for (int r = 0; r < out.robots; ++r) {
     std::array<std::array<int, 6>, 4> col{};
     for (int o = 0; o < 4; ++o)
       for (int j = 0; j < 6; ++j) col[o][j] = csv.column_index(column_name(r, kJointColumns[o], j + 1));
-    const int fN = out.contact ? csv.column_index(column_name(r, "fN", 0)) : -1;
     const task::RobotKinematics& robot = scenario.robot(r);
     for (std::size_t i = 0; i < n; ++i) {
       RobotSample& x = out.samples[i][r];
@@ -88,9 +69,10 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
           for (int b = 0; b < 3; ++b) x[2][o][3 * a + b] = m.rotation[o].m[a][b];
       for (int o = 0; o < 3; ++o)
         for (int c = 0; c < 3; ++c) x[3][o][c] = m.angular_velocity[o][c];
-      x[4][0][0] = fN >= 0 ? csv.rows[i][fN] : 0.0;
       if (out.contact) {
-        const std::array<double, 6> sigma = inverse_root_task_inertia(robot.chain(), q[0]);
+        x[4][0][0] = force.normal_N[r][i];
+        x[7][0][0] = force.penetration_m[r][i] - scenario.grasp()->contact.penetration_m;
+        const std::array<double, 6> sigma = task::inverse_root_task_inertia(robot.chain(), q[0]);
         for (int c = 0; c < 3; ++c) x[5][0][c] = sigma[c], x[6][0][c] = sigma[c + 3];
       }
     }

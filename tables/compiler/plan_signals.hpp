@@ -1,8 +1,9 @@
 // The values a table stores, at every controller sample of a plan, in double: per robot and signal
 // (table_format.hpp) the orders 0..3 of every component. Joint values come from trajectory.csv; the
 // tool's motion in the base frame from the generic forward kinematics on Taylor series in time; the
-// planned normal force from the csv; the admittance's task inertia 1/√diag Λ_E from the generic
-// model at q_d. Samples past the plan's end hold its final state at rest.
+// planned normal force f_N* and the penetration offset Δx − Δx0 from the grasp-force profile
+// (planner/plan_grasp_force.hpp); the admittance's task inertia 1/√diag Λ_E from the generic model
+// at q_d. Samples past the plan's end hold its final state at rest.
 #pragma once
 
 #include <array>
@@ -27,11 +28,6 @@ struct PlanSignals {
 };
 
 PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario);
-
-// 1/√diag Λ_E at q, Λ_E the task inertia in the contact frame (eq. 5 with J_E = diag(Rᵀ, Rᵀ) J, so
-// J_E⁻¹ = J⁻¹ diag(R, R)): what the admittance's M_E = k_M diag Λ_E (38) needs, rows 1-3 linear.
-std::array<double, 6> inverse_root_task_inertia(const model::Chain<model::DoubleQuantities, 6>& chain,
-                                                const std::array<double, 6>& q);
 
 // FNV-1a of the scenario file's bytes.
 std::uint64_t file_hash(const std::string& file);

@@ -22,10 +22,11 @@ const char* const kOrderNames[kSignalsPerRobot][3] = {
     {"force", "", ""},
     {"value", "", ""},
     {"value", "", ""},
+    {"value", "", ""},
 };
 const char* const kUnits[kSignalsPerRobot][3] = {{"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"}, {"", "", ""},
                                                  {"rad/s", "rad/s2", ""},    {"N", "", ""},        {"kg^-.5", "", ""},
-                                                 {"(kgm2)^-.5", "", ""}};
+                                                 {"(kgm2)^-.5", "", ""},     {"m", "", ""}};
 
 // The interpolated reference as [signal][order][component] doubles, like RobotSample.
 RobotSample to_sample(const RobotReference& r) {
@@ -45,6 +46,7 @@ RobotSample to_sample(const RobotReference& r) {
     x[5][0][c] = num::to_double(r.inverse_root_mass[c]);
     x[6][0][c] = num::to_double(r.inverse_root_inertia[c]);
   }
+  x[7][0][0] = num::to_double(r.penetration_offset);
   return x;
 }
 

@@ -14,7 +14,7 @@
 namespace cograsp::tables {
 
 inline constexpr std::array<std::uint8_t, 4> kMagic{'C', 'G', 'T', 'B'};
-inline constexpr std::uint16_t kVersion = 2;
+inline constexpr std::uint16_t kVersion = 3;
 inline constexpr std::uint32_t kHeaderSize = 64;
 inline constexpr std::uint32_t kDirectoryEntrySize = 12;
 inline constexpr std::uint32_t kCrcSize = 4;
@@ -59,6 +59,9 @@ enum class SignalKind : std::uint8_t {
   // without k_M): linear rows in kg^-1/2, angular rows in (kg m²)^-1/2; reads the value.
   inverse_root_mass = 6,
   inverse_root_inertia = 7,
+  // The motion-aware virtual penetration (issue 20): Δx(t) − Δx0 along the contact normal, m, whose
+  // closed-loop f_N is the planned normal force; reads the value.
+  penetration_offset = 8,
 };
 
 // What the reader expects of a signal: components, orders it reads, whether one more order may be
@@ -76,7 +79,7 @@ struct SignalSpec {
 // Real Q1.30, Force Q16.15, InverseRootMass Q4.28, InverseRootInertia Q6.26) plus two for jerks,
 // stored only for the interpolation: Q17.14 rad/s³
 // (±131072) and Q18.13 m/s³ (±262144).
-inline constexpr int kSignalsPerRobot = 7;
+inline constexpr int kSignalsPerRobot = 8;
 inline constexpr int kMotionSignals = 4;  // the first four; the rest only in tables with contacts
 inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::joint_position, 6, 3, 1, {25, 24, 18, 14}},
@@ -86,6 +89,7 @@ inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::normal_force, 1, 1, 0, {15, 0, 0, 0}},
     {SignalKind::inverse_root_mass, 3, 1, 0, {28, 0, 0, 0}},
     {SignalKind::inverse_root_inertia, 3, 1, 0, {26, 0, 0, 0}},
+    {SignalKind::penetration_offset, 1, 1, 0, {28, 0, 0, 0}},
 }};
 
 constexpr const SignalSpec& spec_of(SignalKind k) {
@@ -109,6 +113,8 @@ constexpr const char* signal_name(SignalKind k) {
       return "inverse_root_mass";
     case SignalKind::inverse_root_inertia:
       return "inverse_root_inertia";
+    case SignalKind::penetration_offset:
+      return "penetration_offset";
   }
   return "unknown";
 }

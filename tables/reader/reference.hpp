@@ -26,6 +26,9 @@ struct RobotReferenceT {
   // contact), so that the cycle needs neither M(q) nor Λ, nor a root or a division for them.
   num::Vec3<typename Q::InverseRootMass> inverse_root_mass;        // rows 1-3
   num::Vec3<typename Q::InverseRootInertia> inverse_root_inertia;  // rows 4-6
+  // Δx(t) − Δx0 along the contact normal: the motion-aware virtual penetration beyond the constant
+  // one q_d and r_E,d hold (zero without contact).
+  typename Q::Length penetration_offset;
 };
 
 // What the table reader produces.

@@ -12,6 +12,7 @@ constexpr int kAngularVelocitySignal = 3;
 constexpr int kForceSignal = 4;
 constexpr int kInverseRootMassSignal = 5;
 constexpr int kInverseRootInertiaSignal = 6;
+constexpr int kPenetrationOffsetSignal = 7;
 
 // Rotation entries in Q1.30 may exceed 1 by the compiler's rounding, not more.
 constexpr std::int64_t kUnitQ30 = std::int64_t{1} << 30;
@@ -111,6 +112,8 @@ class Checker {
     const std::int32_t f = view_.raw(k, r, kForceSignal, 0, 0);
     if (f < envelope_.normal_force_min || f > envelope_.normal_force_max)
       return found(TableError::force_outside_band, SignalKind::normal_force, k, r, 0);
+    if (distance(view_.raw(k, r, kPenetrationOffsetSignal, 0, 0), 0) > envelope_.penetration_offset_max)
+      return found(TableError::penetration_out_of_range, SignalKind::penetration_offset, k, r, 0);
     for (int c = 0; c < 3; ++c) {
       if (view_.raw(k, r, kInverseRootMassSignal, 0, c) <= 0)
         return found(TableError::not_positive, SignalKind::inverse_root_mass, k, r, c);

@@ -32,6 +32,7 @@ struct TableEnvelope {
   JointEnvelope joints[kMaxRobots][kJoints];
   ToolEnvelope tools[kMaxRobots];
   std::int32_t normal_force_min = 0, normal_force_max = 0;
+  std::int32_t penetration_offset_max = 0;  // |Δx − Δx0|, Q3.28 m
 };
 
 // Where a table left its envelope: the signal, robot (from 0), component (the joint for the joint
@@ -47,7 +48,7 @@ class TableView;
 
 // Every knot of an open view against the envelope: joint positions inside their range, velocities
 // and accelerations inside their limits, the tool's position and motion inside its bounds, the
-// planned normal force inside its band, rotations of
+// planned normal force inside its band, the penetration offset inside its bound, rotations of
 // unit size, positive task inertias, and continuity: from one knot to the next a joint moves no
 // farther than its velocity limit allows over the knot interval (mean value theorem), and its
 // velocity changes no more than the acceleration limit allows. On a finding, `where` says where.

@@ -27,14 +27,15 @@ enum class TableError : std::uint8_t {
   knot_not_monotonic,  // a knot's sample index is not knot * spacing
   not_at_rest,         // first or last knot moves: the motion must start and end at rest
   // The values against the robots the controller drives (table_envelope.hpp):
-  joint_out_of_range,       // a joint position outside the joint's range
-  velocity_over_limit,      // a joint velocity beyond its limit
-  acceleration_over_limit,  // a joint acceleration beyond its limit
-  discontinuous,            // a joint jumps between knots farther than its limits allow
-  not_a_rotation,           // a tool rotation entry beyond 1
-  tool_beyond_reach,        // a tool position or motion no motion inside the joint limits makes
-  force_outside_band,       // the planned normal force outside the grasp-force band
-  not_positive,             // a task inertia signal (1/sqrt of a mass or inertia) not positive
+  joint_out_of_range,        // a joint position outside the joint's range
+  velocity_over_limit,       // a joint velocity beyond its limit
+  acceleration_over_limit,   // a joint acceleration beyond its limit
+  discontinuous,             // a joint jumps between knots farther than its limits allow
+  not_a_rotation,            // a tool rotation entry beyond 1
+  tool_beyond_reach,         // a tool position or motion no motion inside the joint limits makes
+  force_outside_band,        // the planned normal force outside the grasp-force band
+  not_positive,              // a task inertia signal (1/sqrt of a mass or inertia) not positive
+  penetration_out_of_range,  // the penetration offset beyond the grasp-force correction's limit
 };
 
 constexpr const char* describe(TableError e) {
@@ -95,6 +96,8 @@ constexpr const char* describe(TableError e) {
       return "the planned normal force outside the grasp-force band";
     case TableError::not_positive:
       return "a task inertia (1/sqrt of a mass or inertia) not positive";
+    case TableError::penetration_out_of_range:
+      return "the penetration offset beyond the grasp-force correction's limit";
   }
   return "unknown error";
 }

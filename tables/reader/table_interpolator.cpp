@@ -39,6 +39,7 @@ static_assert(FQ::AngularAcceleration::fraction_bits == kSignalSpecs[3].frac_bit
 static_assert(FQ::Force::fraction_bits == kSignalSpecs[4].frac_bits[0]);
 static_assert(FQ::InverseRootMass::fraction_bits == kSignalSpecs[5].frac_bits[0]);
 static_assert(FQ::InverseRootInertia::fraction_bits == kSignalSpecs[6].frac_bits[0]);
+static_assert(FQ::Length::fraction_bits == kSignalSpecs[7].frac_bits[0]);
 
 // One signal of one robot between knots `knot` and `knot + 1`: out[k][c] in order k's format.
 void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeights& w, std::uint32_t knot, int robot,
@@ -131,6 +132,7 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
     ref.normal_force = FQ::Force::from_raw(0);
     ref.inverse_root_mass = num::Vec3<FQ::InverseRootMass>::zero();
     ref.inverse_root_inertia = num::Vec3<FQ::InverseRootInertia>::zero();
+    ref.penetration_offset = FQ::Length::from_raw(0);
     if (hd.contact) {
       evaluate(r, 4, x);
       ref.normal_force = as<FQ::Force>(x[0][0]);
@@ -140,6 +142,8 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
       evaluate(r, 6, x);
       ref.inverse_root_inertia = {as<FQ::InverseRootInertia>(x[0][0]), as<FQ::InverseRootInertia>(x[0][1]),
                                   as<FQ::InverseRootInertia>(x[0][2])};
+      evaluate(r, 7, x);
+      ref.penetration_offset = as<FQ::Length>(x[0][0]);
     }
   }
 }

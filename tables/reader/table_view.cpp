@@ -21,6 +21,7 @@ constexpr bool is_rate(SignalKind k, int order) {
     case SignalKind::normal_force:
     case SignalKind::inverse_root_mass:
     case SignalKind::inverse_root_inertia:
+    case SignalKind::penetration_offset:
       return false;
   }
   return false;

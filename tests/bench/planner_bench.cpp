@@ -4,10 +4,14 @@
 // Target (issue 5): N_s = 102, N_z = 1020, N_ch = 10 with every constraint of both robots in <= 1 s.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <map>
 
 #include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/dp3.hpp"
+#include "planner_host/planner/plan.hpp"
+#include "planner_host/planner/plan_dir.hpp"
+#include "planner_host/planner/plan_grasp_force.hpp"
 #include "planner_host/planner/plan_task.hpp"
 #include "planner_host/planner/refine.hpp"
 #include "tests/support/robots.hpp"
@@ -109,6 +113,29 @@ void BM_CubicFanAim(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CubicFanAim);
+
+// The grasp-force profile of a paper plan (issue 20: target 10 ms): from the trajectory's columns to
+// f_I*, f_N* and Δx of both contacts, the task inertia at every sample included, as `plan`,
+// `table compile` and `sil` compute it.
+void BM_GraspForceProfile(benchmark::State& state, const std::string& name) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("cograsp_bench_gf_" + name)).string();
+  auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
+  const PlanOptions o;
+  write_plan(dir, *task, make_plan(*task, o), o);
+  const PlanDirectory plan = read_plan_directory(dir);
+  const PlanScenario scenario(plan.scenario_file());
+  double blend = 0;
+  for (auto _ : state) {
+    const task::GraspForceProfile g = plan_grasp_force(*scenario.task_model(), plan.period_s,
+                                                       [&](const std::string& c) { return plan.trajectory.column(c); });
+    blend = g.blend;
+  }
+  state.counters["samples"] = static_cast<double>(plan.trajectory.samples());
+  state.counters["blend"] = blend;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_moderate, std::string("paper_moderate"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_fast, std::string("paper_fast"))->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
 BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);

@@ -29,6 +29,7 @@ void exercise(const std::uint8_t* data, std::size_t size) {
     for (auto& j : robot) j = {-3 << 25, 3 << 25, 4 << 24, 40 << 18};
   e.normal_force_min = 50 << 15;
   e.normal_force_max = 150 << 15;
+  e.penetration_offset_max = 1 << 26;  // 0.25 m
   TableFinding where;
   if (check_table_values(v, e, where) != TableError::ok && where.sample >= h.sample_count) __builtin_trap();
 }

@@ -46,6 +46,7 @@ class DoubleReferences {
         d.inverse_root_mass[i] = num::to_double(f[r].inverse_root_mass[i]);
         d.inverse_root_inertia[i] = num::to_double(f[r].inverse_root_inertia[i]);
       }
+      d.penetration_offset = num::to_double(f[r].penetration_offset);
     }
   }
 

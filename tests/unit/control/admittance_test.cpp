@@ -11,6 +11,7 @@
 #include "firmware/control/admittance.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/control/controller_setup.hpp"
+#include "planner_host/task/task_inertia.hpp"
 #include "tables/compiler/plan_signals.hpp"
 
 namespace cograsp::control {
@@ -36,7 +37,7 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
   tables::RobotReferenceT<Q> ref{};
   ref.position = k0.tool.origin;
   ref.rotation = k0.tool.rotation;
-  const std::array<double, 6> sigma = tables::inverse_root_task_inertia(scenario.robot(0).chain(), q0);
+  const std::array<double, 6> sigma = task::inverse_root_task_inertia(scenario.robot(0).chain(), q0);
   for (int i = 0; i < 3; ++i) ref.inverse_root_mass[i] = sigma[i], ref.inverse_root_inertia[i] = sigma[i + 3];
 
   const double dt = config.period;

@@ -45,8 +45,10 @@ TEST(Sil, StaticGraspSettlesAtTheForceOfPenetrationAndStiffness) {
   EXPECT_EQ(r.summary["grasp_control"]["law"], "paper");
 }
 
-// The regulated law (the scenario's default) removes the pad's share: the press ends on the planned
-// 100 N, within a newton, 4.8 N above the paper law's (so the two runs differ where they must).
+// The regulated law (the scenario's default) presses with the grasp-force profile's penetration,
+// which holds the pad's compression: the press ends on the planned 100 N, within a newton, 4.8 N above
+// the paper law's (so the two runs differ where they must), and the regulation's δ has nothing left
+// to correct on the nominal plant (the 0.5 mm compression, Δx k_1 / k_c, is the profile's).
 TEST(Sil, RegulatedPressSettlesOnThePlannedForce) {
   if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
   const SilSample* last = last_press(moderate());
@@ -54,8 +56,7 @@ TEST(Sil, RegulatedPressSettlesOnThePlannedForce) {
   for (int i = 0; i < 2; ++i) {
     EXPECT_NEAR(last->fN[i], last->fN_planned[i], 1.0) << "contact " << i + 1;
     EXPECT_NEAR(last->fN_planned[i], 100.0, 1e-6);
-    // δ ≈ Δx k_1 / k_c: the pad's compression, 0.5 mm.
-    EXPECT_NEAR(last->correction[i], 0.010 * 1e4 / ContactModel{}.stiffness_N_m, 0.1e-3) << "contact " << i + 1;
+    EXPECT_NEAR(last->correction[i], 0.0, 0.05e-3) << "contact " << i + 1;
   }
   EXPECT_EQ(moderate().summary["grasp_control"]["law"], "regulated");
 }

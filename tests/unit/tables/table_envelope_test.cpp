@@ -79,6 +79,9 @@ Fixture make_fixture() {
   }
   f.envelope.normal_force_min = 99 << 15;
   f.envelope.normal_force_max = 101 << 15;
+  for (int r = 0; r < 2; ++r)
+    for (std::uint32_t k = 0; k < f.header.knot_count; ++k)
+      f.envelope.penetration_offset_max = std::max(f.envelope.penetration_offset_max, std::abs(v.raw(k, r, 7, 0, 0)));
   return f;
 }
 
@@ -133,6 +136,10 @@ TEST(TableEnvelope, EachCheckCatchesItsOwnEditAndSaysWhere) {
        SignalKind::normal_force},
       {"task inertia 0", 0, 5, 0, 1, 0, true, TableError::not_positive, SignalKind::inverse_root_mass},
       {"task inertia negative", 1, 6, 0, 2, -5, true, TableError::not_positive, SignalKind::inverse_root_inertia},
+      {"penetration offset one LSB beyond", 1, 7, 0, 0, f.envelope.penetration_offset_max + 1, true,
+       TableError::penetration_out_of_range, SignalKind::penetration_offset},
+      {"penetration offset one LSB below", 0, 7, 0, 0, -f.envelope.penetration_offset_max - 1, true,
+       TableError::penetration_out_of_range, SignalKind::penetration_offset},
   };
   for (const Case& c : cases) {
     std::vector<std::uint8_t> b = f.bytes;

@@ -118,7 +118,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
       {"knot spacing", offset::knot_spacing, 65, TableError::bad_knot_spacing},
       {"knot count", offset::knot_count, 1, TableError::bad_knot_count},
       {"sample count", offset::sample_count, 7, TableError::bad_sample_count},
-      {"payload offset", offset::payload_offset, 0, TableError::bad_payload_layout},
+      {"payload offset", offset::payload_offset, 1, TableError::bad_payload_layout},
       {"knot stride", offset::knot_stride, 0, TableError::bad_payload_layout},
       {"flags", offset::flags + 1, 1, TableError::bad_flags},
       {"signal kind", kHeaderSize + 0, 2, TableError::signal_mismatch},
@@ -137,7 +137,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
 }
 
 TEST(TableReader, EveryErrorHasAReason) {
-  for (int e = 0; e <= static_cast<int>(TableError::not_positive); ++e)
+  for (int e = 0; e <= static_cast<int>(TableError::penetration_out_of_range); ++e)
     EXPECT_STRNE(describe(static_cast<TableError>(e)), "unknown error") << e;
 }
 
@@ -206,13 +206,15 @@ double output(const RobotReference& r, int s, int k, int c) {
       return num::to_double(r.normal_force);
     case 5:
       return num::to_double(r.inverse_root_mass[c]);
-    default:
+    case 6:
       return num::to_double(r.inverse_root_inertia[c]);
+    default:
+      return num::to_double(r.penetration_offset);
   }
 }
 
 // Every signal the controller reads (joints, tool position, rotation, angular velocity, normal force,
-// task inertia), both robots, at knot spacings 4 and 16 with and without the extra order: between
+// task inertia, penetration offset), both robots, at knot spacings 4 and 16 with and without the extra order: between
 // knots each output stays within the Hermite remainder bound of its own n = stored orders - k plus
 // the rounding of its format (a few LSB). The synthetic motion is x0 + A S(t/T) per component (the
 // angular velocity its rate), so max|f^(m)| is max|A| max|S^(m)| / T^m, zero beyond degree 7.
@@ -237,7 +239,7 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
             const int K = stored_orders(sp, extra), rate = s == 3 ? 1 : 0;
             for (int k = 0; k < sp.outputs; ++k)
               for (int c = 0; c < sp.components; ++c) {
-                const double A = (s == 2 ? 0.3 : 1.0) * (0.5 + 0.1 * c + 0.05 * r);
+                const double A = (s == 2 ? 0.3 : s == 7 ? 0.01 : 1.0) * (0.5 + 0.1 * c + 0.05 * r);
                 const int n = K - k, m = k + 2 * n + rate;  // the derivative of S in the remainder
                 double f = 1;
                 for (int q = 2; q <= 2 * n; ++q) f *= q;

@@ -113,7 +113,8 @@ gtest_discover_tests(control_replay_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUE
 
 # verify held against the moderate plan with one limit tightened at a time, and the model hash
 # against edited scenarios (the plan and its table made by the CLI tests' fixtures).
-add_executable(plan_checks_test unit/planner/verify_limits_test.cpp unit/tables/model_hash_test.cpp)
+add_executable(plan_checks_test unit/planner/verify_limits_test.cpp unit/tables/model_hash_test.cpp
+                                unit/tables/gear_deflection_test.cpp)
 target_link_libraries(plan_checks_test PRIVATE cograsp_planner cograsp_table_compiler cograsp_controller_setup
                       cograsp_test_support GTest::gtest_main cograsp_warnings)
 gtest_discover_tests(plan_checks_test DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES

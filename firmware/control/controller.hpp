@@ -253,13 +253,8 @@ class Controller {
       integrate(s.admittance, ddq, config_->period);
       for (int j = 0; j < kJoints; ++j)
         s.admittance.q_c[j] = num::select(tracking, s.measured.q[j], s.admittance.q_c[j]);
-      // Two instances of the same work, the lead's two products apart.
-      if (tracking)
-        position_loop<P, false>(c, s.admittance, ddq, s.result.kinematics, s.measured, s.feed_forward_wrench, shift,
-                                s.loop);
-      else
-        position_loop<P, true>(c, s.admittance, ddq, s.result.kinematics, s.measured, s.feed_forward_wrench, shift,
-                               s.loop);
+      position_loop<P>(c, s.admittance, ddq, s.result.kinematics, s.measured, s.feed_forward_wrench, ref[r], !tracking,
+                       shift, s.loop);
       for (int j = 0; j < kJoints; ++j) {
         hal::DriveCommand<H>& d = out.drives[r][j];
         d.enable = powered;

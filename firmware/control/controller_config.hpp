@@ -32,12 +32,13 @@ struct RobotConfig {
   num::Vec3<typename P::DampingGainLinear> damping_gain_linear;
   num::Vec3<typename P::DampingGainAngular> damping_gain_angular;
   typename Q::Ratio inverse_k_M;
-  // Position loop: joint-side PD gains, and the lead by the gears' deflection (position_loop.hpp):
-  // a = K_P/K + K_D/(K Δt) on this cycle's τ, b = K_D/(K Δt) on the last one's; zero for rigid gears.
+  // Position loop: joint-side PD gains, and whether the motors lead the links by the table's planned
+  // gear deflection (position_loop.hpp; false for a robot taken as rigid), whose size the table check
+  // bounds by the torque limit over the gear stiffness (0 for a rigid drive).
   model::Array<typename P::PositionGain, kJoints> kp;
   model::Array<typename P::VelocityGain, kJoints> kd;
-  model::Array<typename Q::Ratio, kJoints> lead_now;
-  model::Array<typename Q::Ratio, kJoints> lead_before;
+  bool lead_gear_deflection;
+  model::Array<typename Q::Angle, kJoints> gear_deflection_max;
   // The table's envelope, checked at boot (tables/reader/table_envelope.hpp): the joint ranges and
   // the velocity and acceleration limits, each widened by the controller's margin.
   model::Array<typename Q::Angle, kJoints> q_min, q_max;

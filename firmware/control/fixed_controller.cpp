@@ -14,7 +14,8 @@ tables::TableEnvelope table_envelope(const FixedControllerConfig& config) {
   for (int r = 0; r < kRobots; ++r)
     for (int j = 0; j < kJoints; ++j) {
       const RobotConfig<FixedControl>& c = config.robots[r];
-      e.joints[r][j] = {c.q_min[j].raw, c.q_max[j].raw, c.qd_max[j].raw, c.qdd_max[j].raw};
+      e.joints[r][j] = {c.q_min[j].raw, c.q_max[j].raw, c.qd_max[j].raw, c.qdd_max[j].raw,
+                        c.gear_deflection_max[j].raw};
       e.tools[r] = {c.tool_reach.raw, c.tool_speed_max.raw, c.tool_acceleration_max.raw, c.tool_angular_speed_max.raw,
                     c.tool_angular_acceleration_max.raw};
     }

@@ -106,7 +106,8 @@ extern "C" int app_main() {
   part("admittance_step",
        [&] { control::admittance_step(c, refs[0], s.admittance, s.wrench, Q::Length{}, admittance); });
   part("position_loop", [&] {
-    control::position_loop(c, s.admittance, s.result.ddq_c, s.result.kinematics, s.measured, s.wrench, 0, loop);
+    control::position_loop(c, s.admittance, s.result.ddq_c, s.result.kinematics, s.measured, s.wrench, refs[0], true, 0,
+                           loop);
   });
   part("table_both_robots", [&] { interpolator.at(controller.sample(), refs); });
   recording.inputs(n, in);

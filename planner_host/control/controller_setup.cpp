@@ -59,9 +59,9 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
       rc.kp[j] = w * w * M[j][j];
       rc.kd[j] = 2 * w * M[j][j];
       const double K = k.setup().robot.joints[static_cast<std::size_t>(j)].drive.gear_stiffness_N_m_per_rad;
-      const bool lead = st.gear_deflection && K > 0;
-      rc.lead_before[j] = lead ? rc.kd[j] / (K * grasp->planner.period_s) : 0.0;
-      rc.lead_now[j] = lead ? rc.kp[j] / K + rc.lead_before[j] : 0.0;
+      rc.lead_gear_deflection = rc.lead_gear_deflection || (st.gear_deflection && K > 0);
+      // The table's deflection may reach the torque limit's over K, with the table's limit factor.
+      rc.gear_deflection_max[j] = K > 0 ? k.setup().limits.torque_N_m[j] / K * st.table_limit_factor : 0.0;
       const robot::JointLimits& range = k.setup().robot.joints[static_cast<std::size_t>(j)].limits;
       rc.q_min[j] = range.lower_rad - st.table_range_margin_rad;
       rc.q_max[j] = range.upper_rad + st.table_range_margin_rad;
@@ -130,8 +130,7 @@ control::ControllerConfig<control::FixedControl> fixed_config(
       b.motor_torque_limit[j] = from_double<P::Hal::MotorTorque>(a.motor_torque_limit[j]);
       b.kp[j] = from_double<P::PositionGain>(a.kp[j]);
       b.kd[j] = from_double<P::VelocityGain>(a.kd[j]);
-      b.lead_now[j] = from_double<Q::Ratio>(a.lead_now[j]);
-      b.lead_before[j] = from_double<Q::Ratio>(a.lead_before[j]);
+      b.gear_deflection_max[j] = from_double<Q::Angle>(a.gear_deflection_max[j]);
       b.q_min[j] = from_double<Q::Angle>(a.q_min[j]);
       b.q_max[j] = from_double<Q::Angle>(a.q_max[j]);
       b.qd_max[j] = from_double<Q::AngularVelocity>(a.qd_max[j]);
@@ -149,6 +148,7 @@ control::ControllerConfig<control::FixedControl> fixed_config(
     b.damping_gain_linear = from_double_v<P::DampingGainLinear>(a.damping_gain_linear);
     b.damping_gain_angular = from_double_v<P::DampingGainAngular>(a.damping_gain_angular);
     b.inverse_k_M = from_double<Q::Ratio>(a.inverse_k_M);
+    b.lead_gear_deflection = a.lead_gear_deflection;
   }
   c.grasp_force.gain = from_double<P::ForceCorrectionGain>(d.grasp_force.gain);
   c.grasp_force.step_max = from_double<Q::Length>(d.grasp_force.step_max);

@@ -1,7 +1,9 @@
 #include "tables/compiler/plan_signals.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "firmware/model/rnea.hpp"
 #include "firmware/num/fixed_host.hpp"
 #include "firmware/num/scalar_double.hpp"
 #include "planner_host/io/files.hpp"
@@ -21,6 +23,28 @@ std::string column_name(int robot, const char* what, int joint) {
   return n;
 }
 
+// The gears' deflection τ_s/K and its rate at every sample. The gear carries the link side of the
+// plan's joint torque: the csv's τ less the rotor's inertia and the drive's friction (both act on the
+// motor side of the gear, as in the plant). The rate by central differences, and zero at the first
+// and last sample: the controller holds those while pressing and holding, at rest.
+void gear_deflection(const planner::Trajectory& csv, int r, const task::RobotKinematics& robot,
+                     const scenario::RobotSetup& setup, double period_s, std::vector<std::vector<RobotSample>>& out) {
+  const std::size_t n = csv.samples();
+  for (int j = 0; j < 6; ++j) {
+    const double K = setup.robot.joints[static_cast<std::size_t>(j)].drive.gear_stiffness_N_m_per_rad;
+    const auto& drive = robot.chain().drives[j];
+    const int tau = csv.column_index(column_name(r, "tau", j + 1)), qd = csv.column_index(column_name(r, "qd", j + 1)),
+              qdd = csv.column_index(column_name(r, "qdd", j + 1));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double link = csv.rows[i][tau] - drive.rotor_inertia * csv.rows[i][qdd] -
+                          model::drive_friction<model::DoubleQuantities>(drive, csv.rows[i][qd]);
+      out[i][r][8][0][j] = K > 0 ? link / K : 0.0;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      out[i][r][8][1][j] = (out[i + 1][r][8][0][j] - out[i - 1][r][8][0][j]) / (2 * period_s);
+  }
+}
+
 }  // namespace
 
 void PlanSignals::extend_at_rest(std::size_t count) {
@@ -31,6 +55,8 @@ void PlanSignals::extend_at_rest(std::size_t count) {
       for (int o = 0; o < kMaxOrders; ++o)
         for (double& v : r[s][o])
           if (o > 0 || kSignalSpecs[s].kind == SignalKind::tool_angular_velocity) v = 0;  // rates
+  for (RobotSample& r : rest)  // at rest the gear carries its last load: the deflection holds, its rate is 0
+    for (double& v : r[8][1]) v = 0;
   while (samples.size() < count) samples.push_back(rest);
 }
 
@@ -76,6 +102,7 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
         for (int c = 0; c < 3; ++c) x[5][0][c] = sigma[c], x[6][0][c] = sigma[c + 3];
       }
     }
+    if (out.contact) gear_deflection(csv, r, robot, scenario.setup(r), plan.period_s, out.samples);
   }
   return out;
 }

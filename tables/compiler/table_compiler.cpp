@@ -23,10 +23,11 @@ const char* const kOrderNames[kSignalsPerRobot][3] = {
     {"value", "", ""},
     {"value", "", ""},
     {"value", "", ""},
+    {"deflection", "rate", ""},
 };
-const char* const kUnits[kSignalsPerRobot][3] = {{"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"}, {"", "", ""},
-                                                 {"rad/s", "rad/s2", ""},    {"N", "", ""},        {"kg^-.5", "", ""},
-                                                 {"(kgm2)^-.5", "", ""},     {"m", "", ""}};
+const char* const kUnits[kSignalsPerRobot][3] = {
+    {"rad", "rad/s", "rad/s2"}, {"m", "m/s", "m/s2"},   {"", "", ""},  {"rad/s", "rad/s2", ""}, {"N", "", ""},
+    {"kg^-.5", "", ""},         {"(kgm2)^-.5", "", ""}, {"m", "", ""}, {"rad", "rad/s", ""}};
 
 // The interpolated reference as [signal][order][component] doubles, like RobotSample.
 RobotSample to_sample(const RobotReference& r) {
@@ -47,6 +48,8 @@ RobotSample to_sample(const RobotReference& r) {
     x[6][0][c] = num::to_double(r.inverse_root_inertia[c]);
   }
   x[7][0][0] = num::to_double(r.penetration_offset);
+  for (int j = 0; j < 6; ++j)
+    x[8][0][j] = num::to_double(r.gear_deflection[j]), x[8][1][j] = num::to_double(r.gear_deflection_rate[j]);
   return x;
 }
 

@@ -28,6 +28,7 @@ struct Tolerances {
       {1e-5, 0, 0},        // 1/√kg of 1/√diag Λ_E, linear rows (about 1e-5 relative)
       {1e-4, 0, 0},        // 1/√(kg m²), angular rows
       {1e-6, 0, 0},        // m, the penetration offset
+      {1e-7, 1e-5, 0},     // rad, rad/s: the gears' deflection and its rate
   }};
 };
 

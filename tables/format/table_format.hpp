@@ -62,6 +62,9 @@ enum class SignalKind : std::uint8_t {
   // The motion-aware virtual penetration (issue 20): Δx(t) − Δx0 along the contact normal, m, whose
   // closed-loop f_N is the planned normal force; reads the value.
   penetration_offset = 8,
+  // The gears' planned deflection τ/K (the link-side torque of the plan over the gear stiffness; zero
+  // for rigid drives) and its rate, rad and rad/s: how far the motors lead the links; reads both.
+  gear_deflection = 9,
 };
 
 // What the reader expects of a signal: components, orders it reads, whether one more order may be
@@ -79,7 +82,7 @@ struct SignalSpec {
 // Real Q1.30, Force Q16.15, InverseRootMass Q4.28, InverseRootInertia Q6.26) plus two for jerks,
 // stored only for the interpolation: Q17.14 rad/s³
 // (±131072) and Q18.13 m/s³ (±262144).
-inline constexpr int kSignalsPerRobot = 8;
+inline constexpr int kSignalsPerRobot = 9;
 inline constexpr int kMotionSignals = 4;  // the first four; the rest only in tables with contacts
 inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::joint_position, 6, 3, 1, {25, 24, 18, 14}},
@@ -90,6 +93,7 @@ inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::inverse_root_mass, 3, 1, 0, {28, 0, 0, 0}},
     {SignalKind::inverse_root_inertia, 3, 1, 0, {26, 0, 0, 0}},
     {SignalKind::penetration_offset, 1, 1, 0, {28, 0, 0, 0}},
+    {SignalKind::gear_deflection, 6, 2, 0, {25, 24, 0, 0}},
 }};
 
 constexpr const SignalSpec& spec_of(SignalKind k) {
@@ -115,6 +119,8 @@ constexpr const char* signal_name(SignalKind k) {
       return "inverse_root_inertia";
     case SignalKind::penetration_offset:
       return "penetration_offset";
+    case SignalKind::gear_deflection:
+      return "gear_deflection";
   }
   return "unknown";
 }

@@ -29,6 +29,9 @@ struct RobotReferenceT {
   // Δx(t) − Δx0 along the contact normal: the motion-aware virtual penetration beyond the constant
   // one q_d and r_E,d hold (zero without contact).
   typename Q::Length penetration_offset;
+  // The gears' planned deflection τ/K and its rate (zero for rigid drives and without contact).
+  model::JointVector<typename Q::Angle, 6> gear_deflection;
+  model::JointVector<typename Q::AngularVelocity, 6> gear_deflection_rate;
 };
 
 // What the table reader produces.

@@ -13,6 +13,7 @@ constexpr int kForceSignal = 4;
 constexpr int kInverseRootMassSignal = 5;
 constexpr int kInverseRootInertiaSignal = 6;
 constexpr int kPenetrationOffsetSignal = 7;
+constexpr int kGearDeflectionSignal = 8;
 
 // Rotation entries in Q1.30 may exceed 1 by the compiler's rounding, not more.
 constexpr std::int64_t kUnitQ30 = std::int64_t{1} << 30;
@@ -114,6 +115,12 @@ class Checker {
       return found(TableError::force_outside_band, SignalKind::normal_force, k, r, 0);
     if (distance(view_.raw(k, r, kPenetrationOffsetSignal, 0, 0), 0) > envelope_.penetration_offset_max)
       return found(TableError::penetration_out_of_range, SignalKind::penetration_offset, k, r, 0);
+    for (int j = 0; j < kJoints; ++j) {
+      const JointEnvelope& lim = envelope_.joints[r][j];
+      if (distance(view_.raw(k, r, kGearDeflectionSignal, 0, j), 0) > lim.deflection_max ||
+          distance(view_.raw(k, r, kGearDeflectionSignal, 1, j), 0) > lim.qd_max)
+        return found(TableError::deflection_out_of_range, SignalKind::gear_deflection, k, r, j);
+    }
     for (int c = 0; c < 3; ++c) {
       if (view_.raw(k, r, kInverseRootMassSignal, 0, c) <= 0)
         return found(TableError::not_positive, SignalKind::inverse_root_mass, k, r, c);

@@ -17,6 +17,7 @@ struct JointEnvelope {
   std::int32_t q_min = 0, q_max = 0;
   std::int32_t qd_max = 0;
   std::int32_t qdd_max = 0;
+  std::int32_t deflection_max = 0;  // |τ/K| of the gear, Q6.25 rad (0: a rigid drive); its rate ≤ qd_max
 };
 
 // Bounds of the tool signals that any motion inside the joint limits keeps (per component, in the

@@ -36,6 +36,7 @@ enum class TableError : std::uint8_t {
   force_outside_band,        // the planned normal force outside the grasp-force band
   not_positive,              // a task inertia signal (1/sqrt of a mass or inertia) not positive
   penetration_out_of_range,  // the penetration offset beyond the grasp-force correction's limit
+  deflection_out_of_range,   // a gear's deflection beyond its torque limit's, or its rate beyond q̇_max
 };
 
 constexpr const char* describe(TableError e) {
@@ -98,6 +99,8 @@ constexpr const char* describe(TableError e) {
       return "a task inertia (1/sqrt of a mass or inertia) not positive";
     case TableError::penetration_out_of_range:
       return "the penetration offset beyond the grasp-force correction's limit";
+    case TableError::deflection_out_of_range:
+      return "a gear's deflection beyond what its torque limit gives, or its rate beyond the velocity limit";
   }
   return "unknown error";
 }

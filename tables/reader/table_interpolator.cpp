@@ -40,6 +40,8 @@ static_assert(FQ::Force::fraction_bits == kSignalSpecs[4].frac_bits[0]);
 static_assert(FQ::InverseRootMass::fraction_bits == kSignalSpecs[5].frac_bits[0]);
 static_assert(FQ::InverseRootInertia::fraction_bits == kSignalSpecs[6].frac_bits[0]);
 static_assert(FQ::Length::fraction_bits == kSignalSpecs[7].frac_bits[0]);
+static_assert(FQ::Angle::fraction_bits == kSignalSpecs[8].frac_bits[0]);
+static_assert(FQ::AngularVelocity::fraction_bits == kSignalSpecs[8].frac_bits[1]);
 
 // One signal of one robot between knots `knot` and `knot + 1`: out[k][c] in order k's format.
 void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeights& w, std::uint32_t knot, int robot,
@@ -70,6 +72,42 @@ void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeig
   }
 }
 
+// One robot's reference from its signals' values, `value(signal, order, component)` in the formats
+// of the table: the stored ones at a knot, or the interpolated ones between knots.
+template <class Values>
+void fill_reference(bool contact, const Values& value, RobotReference& ref) {
+  for (int j = 0; j < 6; ++j) {
+    ref.q[j] = as<FQ::Angle>(value(0, 0, j));
+    ref.dq[j] = as<FQ::AngularVelocity>(value(0, 1, j));
+    ref.ddq[j] = as<FQ::AngularAcceleration>(value(0, 2, j));
+  }
+  for (int c = 0; c < 3; ++c) {
+    ref.position[c] = as<FQ::Length>(value(1, 0, c));
+    ref.velocity[c] = as<FQ::LinearVelocity>(value(1, 1, c));
+    ref.acceleration[c] = as<FQ::LinearAcceleration>(value(1, 2, c));
+    for (int d = 0; d < 3; ++d) ref.rotation.m[c][d] = as<FQ::Real>(value(2, 0, 3 * c + d));
+    ref.angular_velocity[c] = as<FQ::AngularVelocity>(value(3, 0, c));
+    ref.angular_acceleration[c] = as<FQ::AngularAcceleration>(value(3, 1, c));
+  }
+  ref.normal_force = FQ::Force::from_raw(0);
+  ref.inverse_root_mass = num::Vec3<FQ::InverseRootMass>::zero();
+  ref.inverse_root_inertia = num::Vec3<FQ::InverseRootInertia>::zero();
+  ref.penetration_offset = FQ::Length::from_raw(0);
+  ref.gear_deflection = {};
+  ref.gear_deflection_rate = {};
+  if (!contact) return;
+  ref.normal_force = as<FQ::Force>(value(4, 0, 0));
+  for (int c = 0; c < 3; ++c) {
+    ref.inverse_root_mass[c] = as<FQ::InverseRootMass>(value(5, 0, c));
+    ref.inverse_root_inertia[c] = as<FQ::InverseRootInertia>(value(6, 0, c));
+  }
+  ref.penetration_offset = as<FQ::Length>(value(7, 0, 0));
+  for (int j = 0; j < 6; ++j) {
+    ref.gear_deflection[j] = as<FQ::Angle>(value(8, 0, j));
+    ref.gear_deflection_rate[j] = as<FQ::AngularVelocity>(value(8, 1, j));
+  }
+}
+
 }  // namespace
 
 TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
@@ -94,57 +132,28 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
   const std::uint32_t knot = std::min(s / hd.knot_spacing, hd.knot_count - 2);
   const std::uint32_t phase = s - knot * hd.knot_spacing;  // 0..spacing
   // With a knot at every sample the stored values are the reference (what the Hermite gives at
-  // τ = 0, bit for bit); the choice is the table's, not the sample's: every cycle does the same.
-  const bool every_sample = hd.knot_spacing == 1;
-  const HermiteWeights w = every_sample ? HermiteWeights{} : hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
-  auto evaluate = [&](int r, int signal, std::int32_t(&x)[kMaxOrders][kMaxComponents]) {
-    if (every_sample) {
-      const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(signal)];
-      const std::uint8_t* data = view_->signal_data(s, r, signal);
-      for (int k = 0; k < sp.outputs; ++k)
-        for (int c = 0; c < sp.components; ++c) x[k][c] = load_value(data, k * sp.components + c);
-    } else {
-      interpolate_signal(*view_, h_, w, knot, r, signal, x);
+  // τ = 0, bit for bit), read in place; the choice is the table's, not the sample's: every cycle does
+  // the same.
+  if (hd.knot_spacing == 1) {
+    const int present = signals_per_robot(hd.contact);
+    for (int r = 0; r < hd.robots; ++r) {
+      const std::uint8_t* data[kSignalsPerRobot];
+      for (int i = 0; i < kSignalsPerRobot; ++i) data[i] = view_->signal_data(s, r, i < present ? i : 0);
+      fill_reference(
+          hd.contact,
+          [&](int signal, int order, int c) {
+            return load_value(data[signal], order * kSignalSpecs[static_cast<std::size_t>(signal)].components + c);
+          },
+          out[r]);
     }
-  };
+    return;
+  }
+  const HermiteWeights w = hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
   for (int r = 0; r < hd.robots; ++r) {
-    RobotReference& ref = out[r];
-    std::int32_t x[kMaxOrders][kMaxComponents];
-    evaluate(r, 0, x);
-    for (int j = 0; j < 6; ++j) {
-      ref.q[j] = as<FQ::Angle>(x[0][j]);
-      ref.dq[j] = as<FQ::AngularVelocity>(x[1][j]);
-      ref.ddq[j] = as<FQ::AngularAcceleration>(x[2][j]);
-    }
-    evaluate(r, 1, x);
-    ref.position = {as<FQ::Length>(x[0][0]), as<FQ::Length>(x[0][1]), as<FQ::Length>(x[0][2])};
-    ref.velocity = {as<FQ::LinearVelocity>(x[1][0]), as<FQ::LinearVelocity>(x[1][1]), as<FQ::LinearVelocity>(x[1][2])};
-    ref.acceleration = {as<FQ::LinearAcceleration>(x[2][0]), as<FQ::LinearAcceleration>(x[2][1]),
-                        as<FQ::LinearAcceleration>(x[2][2])};
-    evaluate(r, 2, x);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) ref.rotation.m[i][j] = as<FQ::Real>(x[0][3 * i + j]);
-    evaluate(r, 3, x);
-    ref.angular_velocity = {as<FQ::AngularVelocity>(x[0][0]), as<FQ::AngularVelocity>(x[0][1]),
-                            as<FQ::AngularVelocity>(x[0][2])};
-    ref.angular_acceleration = {as<FQ::AngularAcceleration>(x[1][0]), as<FQ::AngularAcceleration>(x[1][1]),
-                                as<FQ::AngularAcceleration>(x[1][2])};
-    ref.normal_force = FQ::Force::from_raw(0);
-    ref.inverse_root_mass = num::Vec3<FQ::InverseRootMass>::zero();
-    ref.inverse_root_inertia = num::Vec3<FQ::InverseRootInertia>::zero();
-    ref.penetration_offset = FQ::Length::from_raw(0);
-    if (hd.contact) {
-      evaluate(r, 4, x);
-      ref.normal_force = as<FQ::Force>(x[0][0]);
-      evaluate(r, 5, x);
-      ref.inverse_root_mass = {as<FQ::InverseRootMass>(x[0][0]), as<FQ::InverseRootMass>(x[0][1]),
-                               as<FQ::InverseRootMass>(x[0][2])};
-      evaluate(r, 6, x);
-      ref.inverse_root_inertia = {as<FQ::InverseRootInertia>(x[0][0]), as<FQ::InverseRootInertia>(x[0][1]),
-                                  as<FQ::InverseRootInertia>(x[0][2])};
-      evaluate(r, 7, x);
-      ref.penetration_offset = as<FQ::Length>(x[0][0]);
-    }
+    std::int32_t x[kSignalsPerRobot][kMaxOrders][kMaxComponents] = {};
+    for (int i = 0; i < signals_per_robot(hd.contact); ++i) interpolate_signal(*view_, h_, w, knot, r, i, x[i]);
+    fill_reference(
+        hd.contact, [&](int signal, int order, int c) { return x[signal][order][c]; }, out[r]);
   }
 }
 

@@ -18,6 +18,8 @@ constexpr bool is_rate(SignalKind k, int order) {
       return order == 1;
     case SignalKind::tool_angular_velocity:
       return order == 0 || order == 1;
+    case SignalKind::gear_deflection:
+      return order == 1;
     case SignalKind::normal_force:
     case SignalKind::inverse_root_mass:
     case SignalKind::inverse_root_inertia:

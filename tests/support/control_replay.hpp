@@ -47,6 +47,10 @@ class DoubleReferences {
         d.inverse_root_inertia[i] = num::to_double(f[r].inverse_root_inertia[i]);
       }
       d.penetration_offset = num::to_double(f[r].penetration_offset);
+      for (int j = 0; j < 6; ++j) {
+        d.gear_deflection[j] = num::to_double(f[r].gear_deflection[j]);
+        d.gear_deflection_rate[j] = num::to_double(f[r].gear_deflection_rate[j]);
+      }
     }
   }
 

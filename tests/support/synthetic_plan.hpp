@@ -38,10 +38,15 @@ inline tables::PlanSignals synthetic_signals(int robots, bool contact, double du
     for (int r = 0; r < robots; ++r)
       for (int s = 0; s < tables::kSignalsPerRobot; ++s)
         for (int c = 0; c < 9; ++c) {
-          const double A = (s == 2 ? 0.3 : s == 7 ? 0.01 : 1.0) * (0.5 + 0.1 * c + 0.05 * r) * (c % 2 ? -1 : 1);
-          // Rotation entries stay inside ±1, task inertias positive, penetration offsets millimetres,
-          // as the controller requires.
-          const double x0 = s == 4 ? 100.0 : s == 2 ? 0.05 * c : s == 7 ? 0.0 : s >= 5 ? 1.0 + 0.2 * c : 0.2 * c;
+          const double A = (s == 2 ? 0.3 : s >= 7 ? 0.01 : 1.0) * (0.5 + 0.1 * c + 0.05 * r) * (c % 2 ? -1 : 1);
+          // Rotation entries stay inside ±1, task inertias positive, penetration offsets millimetres and
+          // gear deflections milliradians, as the controller requires.
+          const double x0 = s == 4   ? 100.0
+                            : s == 2 ? 0.05 * c
+                            : s == 7 ? 0.0
+                            : s == 8 ? 0.001 * c
+                            : s >= 5 ? 1.0 + 0.2 * c
+                                     : 0.2 * c;
           const bool rate = s == 3;  // the angular velocity is zero at rest
           for (int k = 0; k < tables::kMaxOrders; ++k) {
             const int d = k + (rate ? 1 : 0);

@@ -59,12 +59,13 @@ Fixture make_fixture() {
   for (int r = 0; r < 2; ++r)
     for (int j = 0; j < kJoints; ++j) {
       JointEnvelope& e = f.envelope.joints[r][j];
-      e = {INT32_MAX, INT32_MIN, 0, 0};
+      e = {INT32_MAX, INT32_MIN, 0, 0, 0};
       for (std::uint32_t k = 0; k < f.header.knot_count; ++k) {
         e.q_min = std::min(e.q_min, v.raw(k, r, 0, 0, j));
         e.q_max = std::max(e.q_max, v.raw(k, r, 0, 0, j));
         e.qd_max = std::max(e.qd_max, std::abs(v.raw(k, r, 0, 1, j)));
         e.qdd_max = std::max(e.qdd_max, std::abs(v.raw(k, r, 0, 2, j)));
+        e.deflection_max = std::max(e.deflection_max, std::abs(v.raw(k, r, 8, 0, j)));
       }
     }
   for (int r = 0; r < 2; ++r) {
@@ -140,6 +141,10 @@ TEST(TableEnvelope, EachCheckCatchesItsOwnEditAndSaysWhere) {
        TableError::penetration_out_of_range, SignalKind::penetration_offset},
       {"penetration offset one LSB below", 0, 7, 0, 0, -f.envelope.penetration_offset_max - 1, true,
        TableError::penetration_out_of_range, SignalKind::penetration_offset},
+      {"gear deflection one LSB beyond", 1, 8, 0, 2, f.envelope.joints[1][2].deflection_max + 1, true,
+       TableError::deflection_out_of_range, SignalKind::gear_deflection},
+      {"gear deflection rate beyond q̇_max", 1, 8, 1, 2, -j3.qd_max - 1, true, TableError::deflection_out_of_range,
+       SignalKind::gear_deflection},
   };
   for (const Case& c : cases) {
     std::vector<std::uint8_t> b = f.bytes;

@@ -137,7 +137,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
 }
 
 TEST(TableReader, EveryErrorHasAReason) {
-  for (int e = 0; e <= static_cast<int>(TableError::penetration_out_of_range); ++e)
+  for (int e = 0; e <= static_cast<int>(TableError::deflection_out_of_range); ++e)
     EXPECT_STRNE(describe(static_cast<TableError>(e)), "unknown error") << e;
 }
 
@@ -208,16 +208,18 @@ double output(const RobotReference& r, int s, int k, int c) {
       return num::to_double(r.inverse_root_mass[c]);
     case 6:
       return num::to_double(r.inverse_root_inertia[c]);
-    default:
+    case 7:
       return num::to_double(r.penetration_offset);
+    default:
+      return k == 0 ? num::to_double(r.gear_deflection[c]) : num::to_double(r.gear_deflection_rate[c]);
   }
 }
 
 // Every signal the controller reads (joints, tool position, rotation, angular velocity, normal force,
-// task inertia, penetration offset), both robots, at knot spacings 4 and 16 with and without the extra order: between
-// knots each output stays within the Hermite remainder bound of its own n = stored orders - k plus
-// the rounding of its format (a few LSB). The synthetic motion is x0 + A S(t/T) per component (the
-// angular velocity its rate), so max|f^(m)| is max|A| max|S^(m)| / T^m, zero beyond degree 7.
+// task inertia, penetration offset, gear deflection), both robots, at knot spacings 4 and 16 with and without the extra
+// order: between knots each output stays within the Hermite remainder bound of its own n = stored orders - k plus the
+// rounding of its format (a few LSB). The synthetic motion is x0 + A S(t/T) per component (the angular velocity its
+// rate), so max|f^(m)| is max|A| max|S^(m)| / T^m, zero beyond degree 7.
 TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
   double max_S[9] = {};
   for (int m = 0; m <= 8; ++m)
@@ -239,7 +241,7 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
             const int K = stored_orders(sp, extra), rate = s == 3 ? 1 : 0;
             for (int k = 0; k < sp.outputs; ++k)
               for (int c = 0; c < sp.components; ++c) {
-                const double A = (s == 2 ? 0.3 : s == 7 ? 0.01 : 1.0) * (0.5 + 0.1 * c + 0.05 * r);
+                const double A = (s == 2 ? 0.3 : s >= 7 ? 0.01 : 1.0) * (0.5 + 0.1 * c + 0.05 * r);
                 const int n = K - k, m = k + 2 * n + rate;  // the derivative of S in the remainder
                 double f = 1;
                 for (int q = 2; q <= 2 * n; ++q) f *= q;

@@ -109,7 +109,7 @@ struct AdmittanceSettings {
 enum class GraspControlLaw { paper, regulated };
 struct GraspControlSettings {
   GraspControlLaw law = GraspControlLaw::regulated;
-  double bandwidth_hz = 5;           // ω_I / 2π: a fifth of the 25 Hz position loop's
+  double bandwidth_hz = 20;          // ω_I / 2π (docs/controller.md: measured 5…80 Hz)
   double correction_limit_m = 0.02;  // |δ| at it: fault (twice the paper's 10 mm errors)
   double rate_limit_m_s = 0.25;      // |δ'| at most
   double settle_tolerance_N = 5;     // the press ends with |f_N* − f_N| below it

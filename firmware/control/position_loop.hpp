@@ -48,8 +48,8 @@ constexpr void position_loop(const RobotConfig<P>& c, const AdmittanceState<P>& 
   model::RneaInput<Q, kJoints> in{s.q_c, s.dq_c, ddq_c, c.gravity, h};
   model::rnea(c.chain, k_c.local, in, out.joint_torque);
   out.saturated = 0;
+  const bool lead = leading && c.lead_gear_deflection;
   for (int j = 0; j < kJoints; ++j) {
-    const bool lead = leading && c.lead_gear_deflection;
     const Angle deflection = num::select(lead, ref.gear_deflection[j], num::zero<Angle>());
     const AngVel deflection_rate = num::select(lead, ref.gear_deflection_rate[j], num::zero<AngVel>());
     const Torque tau = out.joint_torque[j] + num::narrow<Torque>(c.kp[j] * (s.q_c[j] + deflection - m.q[j])) +

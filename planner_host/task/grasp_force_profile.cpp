@@ -130,7 +130,6 @@ std::vector<double> penetration_for(const GraspForceModel& m, double h, const st
 GraspForceModel grasp_force_model(const scenario::Scenario& s) {
   GraspForceModel m;
   m.internal_force_N = s.contact.grasp_force_N;
-  m.penetration_m = s.contact.penetration_m;
   m.normal_force_min_N = s.contact.normal_force_min_N;
   m.normal_force_max_N = s.contact.normal_force_max_N;
   m.friction_coefficient = s.contact.friction_coefficient;

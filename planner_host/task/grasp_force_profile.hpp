@@ -23,7 +23,6 @@ namespace cograsp::task {
 // the pad's compliance (the sil block's contact stiffness and damping).
 struct GraspForceModel {
   double internal_force_N = 0;  // f_I0, the plan's
-  double penetration_m = 0;     // Δx0 = f_I0 / k₁, the paper's constant penetration
   double normal_force_min_N = 0, normal_force_max_N = 0;
   double friction_coefficient = 0;
   double stiffness_N_m = 0, damping_ratio = 0, k_M = 1;

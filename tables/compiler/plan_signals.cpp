@@ -55,8 +55,6 @@ void PlanSignals::extend_at_rest(std::size_t count) {
       for (int o = 0; o < kMaxOrders; ++o)
         for (double& v : r[s][o])
           if (o > 0 || kSignalSpecs[s].kind == SignalKind::tool_angular_velocity) v = 0;  // rates
-  for (RobotSample& r : rest)  // at rest the gear carries its last load: the deflection holds, its rate is 0
-    for (double& v : r[8][1]) v = 0;
   while (samples.size() < count) samples.push_back(rest);
 }
 

@@ -121,8 +121,9 @@ TEST(GraspForceProfile, ThePapersConstantPenetrationMissesIt) {
   const GraspForceModel m = paper_model();
   const auto plan = smooth_plan(m);
   const GraspForceProfile g = grasp_force_profile(m, kPeriod, plan);
-  const std::array<std::vector<double>, 2> constant{std::vector<double>(plan[0].normal_N.size(), m.penetration_m),
-                                                    std::vector<double>(plan[0].normal_N.size(), m.penetration_m)};
+  const double dx0 = scenario::load_scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml").contact.penetration_m;
+  const std::array<std::vector<double>, 2> constant{std::vector<double>(plan[0].normal_N.size(), dx0),
+                                                    std::vector<double>(plan[0].normal_N.size(), dx0)};
   // Δx0 = f_I0 / k₁ ignores the pad's compression (f / k_c): the force settles below f_N*.
   EXPECT_GT(worst_difference(simulate(m, plan, constant), g.normal_N), 1.0);
 }

@@ -120,7 +120,7 @@ struct GraspControlSettings {
 // of latency, the drives' torque loop and the gears' elasticity (from the drive files).
 enum class PlantModel { ideal, realistic };
 struct SilSettings {
-  PlantModel plant = PlantModel::ideal;
+  PlantModel plant = PlantModel::realistic;
   double slip_threshold_m = 0.5e-3;    // the grasp held only if slip stays below it
   double contact_stiffness_N_m = 2e5;  // pad and sensor compliance
   double contact_damping_N_s_m = 400;

@@ -90,15 +90,16 @@ def test_sil_takes_the_grasp_control_law(paper_plan, tmp_path):
     assert paper["fN_out_of_bounds_s"] > 0.5 and regulated["fN_out_of_bounds_s"] == 0
     with pytest.raises(ValueError, match=r"grasp_control: 'careful' is not paper or regulated"):
         cograsp.sil(PAPER, tmp_path, grasp_control="careful")
-    realistic = cograsp.sil(PAPER, tmp_path, plant="realistic")
-    assert realistic["plant"]["model"] == "realistic" and regulated["plant"]["model"] == "ideal"
+    ideal = cograsp.sil(PAPER, tmp_path, plant="ideal")
+    assert ideal["plant"]["model"] == "ideal" and regulated["plant"]["model"] == "realistic"  # the default
     with pytest.raises(ValueError, match=r"plant: 'rigid' is not ideal or realistic"):
         cograsp.sil(PAPER, tmp_path, plant="rigid")
-    # A run 1000 times more accurate reports the same forces (the default tolerance is converged).
-    tight = cograsp.sil(PAPER, tmp_path, integration_tolerance=1e-9)
-    for a, b in zip(tight["contacts"], cograsp.sil(PAPER, tmp_path)["contacts"]):
+    # A run 1000 times more accurate reports the same forces (the default tolerance is converged); on
+    # the ideal plant, as the realistic one's quantised closed loop is converged by no tolerance.
+    tight = cograsp.sil(PAPER, tmp_path, plant="ideal", integration_tolerance=1e-9)
+    for a, b in zip(tight["contacts"], ideal["contacts"]):
         assert abs(a["fN_max"] - b["fN_max"]) < 0.02 and abs(a["fN_min"] - b["fN_min"]) < 0.02
-    assert tight["integrator_steps"] > 2 * regulated["integrator_steps"]
+    assert tight["integrator_steps"] > 2 * ideal["integrator_steps"]
     with pytest.raises(ValueError, match=r"integration_tolerance: must be from 1e-12 to 1e-4"):
         cograsp.sil(PAPER, tmp_path, integration_tolerance=0.01)
 

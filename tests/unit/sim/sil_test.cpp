@@ -14,15 +14,21 @@
 namespace cograsp::sim {
 namespace {
 
-SilResult run(std::optional<scenario::GraspControlLaw> law) {
+SilResult run(std::optional<scenario::GraspControlLaw> law, std::optional<scenario::PlantModel> plant = {}) {
   const char* d = std::getenv("COGRASP_PLAN_DIR");
   SilOptions o;
   o.grasp_control = law;
+  o.plant = plant;
   return d ? run_sil(planner::read_plan_directory(d), o) : SilResult{};
 }
 
-const SilResult& moderate() {
+const SilResult& moderate() {  // on the default, realistic plant
   static const SilResult r = run(std::nullopt);
+  return r;
+}
+
+const SilResult& moderate_on_the_ideal_plant() {
+  static const SilResult r = run(std::nullopt, scenario::PlantModel::ideal);
   return r;
 }
 
@@ -48,17 +54,17 @@ TEST(Sil, StaticGraspSettlesAtTheForceOfPenetrationAndStiffness) {
 // The regulated law (the scenario's default) presses with the grasp-force profile's penetration,
 // which holds the pad's compression: the press ends on the planned 100 N, within a newton, 4.8 N above
 // the paper law's (so the two runs differ where they must), and the regulation's δ has nothing left
-// to correct on the nominal plant (the 0.5 mm compression, Δx k_1 / k_c, is the profile's).
+// to correct on the nominal, ideal plant (the 0.5 mm compression, Δx k_1 / k_c, is the profile's).
 TEST(Sil, RegulatedPressSettlesOnThePlannedForce) {
   if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
-  const SilSample* last = last_press(moderate());
+  const SilSample* last = last_press(moderate_on_the_ideal_plant());
   ASSERT_NE(last, nullptr);
   for (int i = 0; i < 2; ++i) {
     EXPECT_NEAR(last->fN[i], last->fN_planned[i], 1.0) << "contact " << i + 1;
     EXPECT_NEAR(last->fN_planned[i], 100.0, 1e-6);
     EXPECT_NEAR(last->correction[i], 0.0, 0.05e-3) << "contact " << i + 1;
   }
-  EXPECT_EQ(moderate().summary["grasp_control"]["law"], "regulated");
+  EXPECT_EQ(moderate_on_the_ideal_plant().summary["grasp_control"]["law"], "regulated");
 }
 
 TEST(Sil, ModeratePaperPlanHoldsTheGraspInsideTheForceBand) {
@@ -96,13 +102,18 @@ TEST(Sil, TheTareOnTheRealisticPlantSeesNoContactForce) {
 
 // The integrator's default tolerance is converged where the summary looks: a run 1000 times tighter
 // (absolute tolerances too) moves the force extremes by less than 0.02 N and the slip by less than
-// 1 µm (docs/sil.md, Speed: 0.005 N and 0.6 µm measured), and it takes more steps for it.
+// 1 µm (docs/sil.md, Speed: 0.005 N and 0.6 µm measured), and it takes more steps for it. On the
+// ideal plant. On the realistic one the closed loop's extremes move by 0.06 N between 1e-6 and 1e-10,
+// and by up to 0.16 N when one state's tolerance alone is made ten times tighter: a last-bit
+// difference flips a count of the quantised sensing and the fixed-point controller carries it on
+// (docs/sil.md).
 TEST(Sil, TheDefaultIntegrationToleranceIsConverged) {
   if (!std::getenv("COGRASP_PLAN_DIR")) GTEST_SKIP() << "COGRASP_PLAN_DIR not set (ctest sets it)";
   SilOptions o;
+  o.plant = scenario::PlantModel::ideal;
   o.integration_tolerance = 1e-9;
   const SilResult tight = run_sil(planner::read_plan_directory(std::getenv("COGRASP_PLAN_DIR")), o);
-  const SilResult& r = moderate();
+  const SilResult& r = moderate_on_the_ideal_plant();
   for (int i = 0; i < 2; ++i)
     for (const char* k : {"fN_min", "fN_max"})
       EXPECT_NEAR(r.summary["contacts"][i][k].get<double>(), tight.summary["contacts"][i][k].get<double>(), 0.02)

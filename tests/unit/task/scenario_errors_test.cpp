@@ -76,9 +76,9 @@ TEST(ScenarioErrors, GraspControlLawAndSettings) {
 }
 
 TEST(ScenarioErrors, SilPlant) {
-  EXPECT_EQ(load_scenario(variant("plant_default", "", "")).sil.plant, PlantModel::ideal);
-  EXPECT_EQ(load_scenario(variant("plant_realistic", "admittance:", "sil: {plant: realistic}\nadmittance:")).sil.plant,
-            PlantModel::realistic);
+  EXPECT_EQ(load_scenario(variant("plant_default", "", "")).sil.plant, PlantModel::realistic);
+  EXPECT_EQ(load_scenario(variant("plant_ideal", "admittance:", "sil: {plant: ideal}\nadmittance:")).sil.plant,
+            PlantModel::ideal);
   expect_error(variant("plant_unknown", "admittance:", "sil: {plant: rigid}\nadmittance:"),
                {R"(sil\.plant: unknown plant 'rigid' \(expected ideal or realistic\))"});
 }

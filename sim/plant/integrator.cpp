@@ -91,26 +91,30 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("ARKODE: ") + what + " failed (" + std::to_string(flag) + ")");
 }
 
-// Absolute tolerances at the default relative one (1e-6), scaled with it: 1e-8 rad (m) for joint and
-// motor angles and the object's pose, 1e-9 m for bristles, and for every rate (joints, motors, the
-// object) its coordinate's tolerance over one 400 µs controller cycle, 2.5e-5 rad/s (m/s): tighter
-// would resolve the transients after every torque step far below what they move the pads
-// (docs/sil.md: against a reference 1e4 times tighter).
-void set_tolerances(void* mem, int n, double rtol, SUNContext ctx) {
+// Absolute tolerances at the default relative one (1e-6), scaled with it: 1e-8 m where the pads touch
+// the object, so 1e-8 m over its lever arm at the start for a joint's angle (and its motor's), 1e-8
+// for the object's pose, 1e-9 m for bristles, and for every rate (joints, motors, the object) its
+// coordinate's tolerance over one 400 µs controller cycle: tighter would resolve the transients
+// after every torque step far below what they move the pads (docs/sil.md: against a reference 1e4
+// times tighter). The wrist's light links behind their gears are why the arm matters: a tolerance
+// of 1e-8 rad on link 6 (15 mm from the patch's rim) made its rate decide three steps of four.
+void set_tolerances(void* mem, const Plant& plant, const double* y0, double rtol, SUNContext ctx) {
+  const int n = plant.state_count();
   N_Vector atol = N_VNew_Serial(n, ctx);
-  const double scale = rtol / 1e-6;
+  const double scale = rtol / 1e-6, at_pad_m = 1e-8, cycle_s = 4e-4;
   for (int i = 0; i < n; ++i) NV_Ith_S(atol, i) = 1e-6;
   const bool elastic = n == Plant::kElasticStates;
   for (int r = 0; r < 2; ++r)
     for (int j = 0; j < 6; ++j) {
-      NV_Ith_S(atol, r * Plant::kRobotStates + j) = 1e-8;
-      NV_Ith_S(atol, r * Plant::kRobotStates + 6 + j) = 2.5e-5;
+      const double angle = at_pad_m / plant.lever_arm_m(r, j, y0);
+      NV_Ith_S(atol, r * Plant::kRobotStates + j) = angle;
+      NV_Ith_S(atol, r * Plant::kRobotStates + 6 + j) = angle / cycle_s;
       if (!elastic) continue;
-      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + j) = 1e-8;
-      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + 6 + j) = 2.5e-5;
+      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + j) = angle;
+      NV_Ith_S(atol, Plant::kMotors + r * Plant::kRobotStates + 6 + j) = angle / cycle_s;
     }
   for (int k = 0; k < 7; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8;
-  for (int k = 7; k < 13; ++k) NV_Ith_S(atol, Plant::kObject + k) = 2.5e-5;
+  for (int k = 7; k < 13; ++k) NV_Ith_S(atol, Plant::kObject + k) = 1e-8 / cycle_s;
   for (int k = 0; k < 6; ++k) NV_Ith_S(atol, Plant::kBristles + k) = 1e-9;
   N_VScale(scale, atol, atol);
   const int flag = ARKStepSVtolerances(mem, rtol, atol);
@@ -134,7 +138,7 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
       imex ? ARKStepCreate(rhs_explicit, rhs_implicit, 0.0, y, ctx) : ARKStepCreate(rhs_whole, nullptr, 0.0, y, ctx);
   if (!mem) throw std::runtime_error("ARKODE: ARKStepCreate failed");
   arkode_ = mem;
-  set_tolerances(mem, n, rtol, ctx);
+  set_tolerances(mem, plant, y0.data(), rtol, ctx);
   jacobian_ = new PlantCallbacks{plant_, n, {}, {}, -1, 0, 0};
   check(ARKStepSetUserData(mem, jacobian_), "ARKStepSetUserData");
   if (imex) {

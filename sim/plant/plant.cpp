@@ -116,6 +116,11 @@ Pose Plant::pad_pose(int robot, const double* y) const {
   return geometry(robot, y).pad;
 }
 
+double Plant::lever_arm_m(int robot, int joint, const double* y) const {
+  const Vec3& v = geometry(robot, y).pad_linear[joint];
+  return std::sqrt(num::dot(v, v)) + setup_.contact.patch_radius_m;
+}
+
 Pose Plant::object_pose(const double* y) const {
   return {rotation_of_quaternion(y + kObject + 3), load3(y + kObject)};
 }

@@ -139,6 +139,9 @@ class Plant {
   void roots(const double* y, double* g) const;
 
   Pose pad_pose(int robot, const double* y) const;  // world
+  // How far a point of the pad's contact patch moves per radian of joint j at most (m/rad),
+  // |∂p/∂q_j| + the patch radius: what an error of that joint's angle costs at the contact.
+  double lever_arm_m(int robot, int joint, const double* y) const;
   Pose object_pose(const double* y) const;
   ContactState contact(int i, const double* y) const;
   // The wrench the object exerts on pad i, in the pad (contact) frame: what its F/T sensor reads.

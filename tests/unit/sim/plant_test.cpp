@@ -86,7 +86,7 @@ TEST(Plant, EnergyIsConservedWithElasticJoints) {
   ASSERT_EQ(plant.state_count(), Plant::kElasticStates);
   std::vector<double> y0 = initial_state(scenario(), {0, 2.0, 1.0}, true);
   for (int j = 0; j < 6; ++j) y0[Plant::kMotors + j] += 1e-3;  // gears strained: the joints ring
-  Integrator integ(plant, y0, 1e-8);
+  Integrator integ(plant, y0, 1e-9);
   const double e0 = plant.energy(integ.state());
   std::vector<RootEvent> events;
   double worst = 0, swing = 0;

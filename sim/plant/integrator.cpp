@@ -26,7 +26,7 @@ struct PlantCallbacks {
   long uses = 0;
   long evaluations = 0;  // of f or f_E
 };
-constexpr long kJacobianReuse = 5;
+constexpr long kJacobianReuse = 20;
 
 int rhs_whole(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* c = static_cast<PlantCallbacks*>(user);
@@ -149,10 +149,10 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
     solver_ = LS;
     check(ARKStepSetLinearSolver(mem, LS, A), "ARKStepSetLinearSolver");
     check(ARKStepSetLinSysFn(mem, linear_system), "ARKStepSetLinSysFn");
-    // The contacts' and Coulomb friction's kinks cost Newton iterations: five allowed, and a looser
-    // convergence test than ARKODE's 0.1 (fewer rejected steps, the same results; docs/sil.md).
+    // The contacts' and Coulomb friction's kinks cost Newton iterations: five allowed. ARKODE's
+    // convergence test (0.1) stays: a looser one leaves the stiff rates' stages unconverged, and their
+    // error estimate then asks for smaller steps (docs/sil.md).
     check(ARKStepSetMaxNonlinIters(mem, 5), "ARKStepSetMaxNonlinIters");
-    check(ARKStepSetNonlinConvCoef(mem, 0.3), "ARKStepSetNonlinConvCoef");
   } else {
     check(ARKStepSetTableNum(mem, ARKODE_DIRK_NONE, ARKODE_CASH_KARP_6_4_5), "ARKStepSetTableNum");
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/plant/reduced_newton_solver.hpp"
+#include "sim/plant/state_vector_ops.hpp"
 
 namespace cograsp::sim {
 namespace {
@@ -132,6 +133,7 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   context_ = ctx;
   N_Vector y = N_VNew_Serial(n, ctx);
+  use_plain_vector_ops(y);
   for (int i = 0; i < n; ++i) NV_Ith_S(y, i) = y0[i];
   y_ = y;
   void* mem =

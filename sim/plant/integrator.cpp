@@ -25,7 +25,8 @@ struct PlantCallbacks {
   std::vector<double> J, f0;  // J column-major, n²
   double t_last_call = -1;
   long uses = 0;
-  long evaluations = 0;  // of f or f_E
+  long evaluations = 0;              // of f or f_E
+  SUNLinearSolver solver = nullptr;  // the Newton matrix's (elastic joints), handed every new J
 };
 constexpr long kJacobianReuse = 20;
 
@@ -65,21 +66,21 @@ void update_jacobian(PlantCallbacks& c, double* y, double* f1) {
   c.uses = 0;
 }
 
-// The Newton matrix A = I − γJ, written directly.
-int linear_system(realtype t, N_Vector y, N_Vector, SUNMatrix A, SUNMatrix, booleantype jok, booleantype* jcur,
+// The Newton matrix A = I − γJ: J and γ go to the reduced solver, which factors it from them (the
+// dense SUNMatrix ARKODE holds stays unused).
+int linear_system(realtype t, N_Vector y, N_Vector, SUNMatrix, SUNMatrix, booleantype jok, booleantype* jcur,
                   realtype gamma, void* user, N_Vector tmp1, N_Vector, N_Vector) {
   auto* c = static_cast<PlantCallbacks*>(user);
   if (!jok) {
     const bool again = t == c->t_last_call;
     c->t_last_call = t;
-    if (c->J.empty() || again || ++c->uses > kJacobianReuse)
+    if (c->J.empty() || again || ++c->uses > kJacobianReuse) {
       update_jacobian(*c, N_VGetArrayPointer(y), N_VGetArrayPointer(tmp1));
+      set_newton_jacobian(c->solver, c->J.data());
+    }
   }
   *jcur = !jok;
-  const int n = c->n;
-  double* a = SUNDenseMatrix_Data(A);  // column-major, like J
-  for (int k = 0; k < n * n; ++k) a[k] = -gamma * c->J[k];
-  for (int i = 0; i < n; ++i) a[i * n + i] += 1.0;
+  set_newton_gamma(c->solver, gamma);
   return 0;
 }
 
@@ -149,6 +150,7 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
     matrix_ = A;
     SUNLinearSolver LS = make_reduced_newton_solver(ctx, n);
     solver_ = LS;
+    static_cast<PlantCallbacks*>(jacobian_)->solver = LS;
     check(ARKStepSetLinearSolver(mem, LS, A), "ARKStepSetLinearSolver");
     check(ARKStepSetLinSysFn(mem, linear_system), "ARKStepSetLinSysFn");
     // The contacts' and Coulomb friction's kinks cost Newton iterations: five allowed. ARKODE's

@@ -1,7 +1,6 @@
 #include "sim/plant/reduced_newton_solver.hpp"
 
 #include <nvector/nvector_serial.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
 #include <new>
@@ -11,29 +10,31 @@
 namespace cograsp::sim {
 namespace {
 
-// A row of A_SS that couples to one other row's unknown at most (the rotors: B θ'' sees θ' and q').
+// A row of S that couples to one other row's unknown at most, that one in the core.
 struct ChainRow {
-  int row = 0;          // in A
-  int partner = -1;     // index into Content::core, or -1
-  double diagonal = 0;  // a_ii
-  double coupling = 0;  // a_{i, partner}
+  int row = 0;       // in A
+  int partner = -1;  // index into Content::core, or -1
+  double J_diagonal = 0, J_coupling = 0;
 };
 
 struct Content {
   int n = 0;
-  std::vector<int> identity;          // S̄: x_i = b_i
-  std::vector<int> core;              // the rows of S factorised densely
-  std::vector<ChainRow> chain;        // the rows of S eliminated ahead of it
-  std::vector<double> chain_in_core;  // A_{core, chain}, column-major, |core| × |chain|
-  std::vector<double> lu;             // the Schur complement of the chain rows, factored, |core|²
+  // What J gives, sorted once per J (set_newton_jacobian).
+  std::vector<int> identity;    // rows x_i = b_i
+  std::vector<int> core;        // rows factorised densely
+  std::vector<ChainRow> chain;  // rows eliminated ahead of the core
+  std::vector<double> J_core;   // J_{core, core}, column-major, |core|²
+  std::vector<double> J_chain;  // J_{core, chain}, column-major, |core| × |chain|
+  std::vector<int> off_row;     // J_{S, identity}'s nonzeros by column: the row into [core, chain]
+  std::vector<double> off_J;    // and the value
+  std::vector<int> off_start;   // identity column k is off[off_start[k] … off_start[k + 1])
+  // The factorisation for γ (setup).
+  double gamma = 0, gamma_factored = 0;
+  std::vector<double> chain_in_core;  // −γ J_chain
+  std::vector<double> chain_diagonal, chain_coupling;
+  std::vector<double> lu;  // the Schur complement of the chain rows, factored, |core|²
   std::vector<int> pivot;
-  struct Entry {
-    int row;  // A_{S,S̄}'s nonzeros by column of S̄: the row into S (core first, then chain)
-    double a;
-  };
-  std::vector<Entry> off;
-  std::vector<int> off_start;  // column k of A_{S,S̄} is off[off_start[k] … off_start[k + 1])
-  std::vector<double> y;       // core then chain
+  std::vector<double> y;  // core then chain
   sunindextype last_flag = 0;
 };
 
@@ -53,92 +54,105 @@ int initialize(SUNLinearSolver) {
   return SUNLS_SUCCESS;
 }
 
-bool identity_row(const double* a, int n, int i) {
-  for (int c = 0; c < n; ++c)
-    if (a[c * n + i] != (c == i ? 1.0 : 0.0)) return false;
-  return true;
-}
-
-// Splits the rows into S̄ (identity), the chain rows and the core of S, and copies what each needs.
-void partition(Content& c, const double* a) {
+// Identity rows, chain rows (one nonzero of J within S besides the diagonal, in a row that is not a
+// chain row itself) and the core.
+void sort_rows(Content& c, const double* J) {
   const int n = c.n;
   c.identity.clear(), c.core.clear(), c.chain.clear();
   std::vector<int> coupled;
-  for (int i = 0; i < n; ++i) (identity_row(a, n, i) ? c.identity : coupled).push_back(i);
-  // A chain row has one nonzero within S besides its diagonal, and no other chain row needs it.
-  std::vector<int> other(n, -2);  // -2: not a chain candidate, -1: none, else the other column
+  for (int i = 0; i < n; ++i) {
+    bool zero = true;
+    for (int k = 0; k < n && zero; ++k) zero = J[k * n + i] == 0.0;
+    (zero ? c.identity : coupled).push_back(i);
+  }
+  std::vector<int> other(n, -2);  // -2: not a chain candidate, -1: no other column, else that column
   for (int i : coupled) {
     int count = 0, col = -1;
     for (int k : coupled)
-      if (k != i && a[k * n + i] != 0.0) ++count, col = k;
-    if (count <= 1 && a[i * n + i] != 0.0) other[i] = col;
+      if (k != i && J[k * n + i] != 0.0) ++count, col = k;
+    if (count <= 1) other[i] = col;
   }
   std::vector<int> core_index(n, -1);
-  for (int i : coupled) {
-    const bool chain = other[i] != -2 && (other[i] < 0 || other[other[i]] == -2);
-    if (!chain) core_index[i] = static_cast<int>(c.core.size()), c.core.push_back(i);
-  }
   for (int i : coupled)
-    if (core_index[i] < 0) {
-      // A chain row's own column is needed by core rows only: no other chain row refers to it.
+    if (!(other[i] != -2 && (other[i] < 0 || other[other[i]] == -2)))
+      core_index[i] = static_cast<int>(c.core.size()), c.core.push_back(i);
+  for (int i : coupled)
+    if (core_index[i] < 0)
       c.chain.push_back(
-          {i, other[i] < 0 ? -1 : core_index[other[i]], a[i * n + i], other[i] < 0 ? 0.0 : a[other[i] * n + i]});
-    }
+          {i, other[i] < 0 ? -1 : core_index[other[i]], J[i * n + i], other[i] < 0 ? 0.0 : J[other[i] * n + i]});
 }
 
-// A_SS = [core, chain] ordered; the chain rows' unknowns are eliminated first (their block of A is
-// diagonal), which leaves the Schur complement A_cc − A_{c,h} D⁻¹ A_{h,c} of the core to factor
-// with partial pivoting.
-int setup(SUNLinearSolver s, SUNMatrix A) {
-  Content& c = content(s);
-  const int n = c.n;
-  if (SUNDenseMatrix_Rows(A) != n || SUNDenseMatrix_Columns(A) != n) return SUNLS_ILL_INPUT;
-  const double* a = SUNDenseMatrix_Data(A);
-  partition(c, a);
-  const int m = static_cast<int>(c.core.size()), h = static_cast<int>(c.chain.size());
-  c.lu.assign(static_cast<std::size_t>(m) * m, 0.0), c.chain_in_core.assign(static_cast<std::size_t>(m) * h, 0.0);
-  c.pivot.resize(m), c.y.resize(m + h);
+void gather(Content& c, const double* J) {
+  const int n = c.n, m = static_cast<int>(c.core.size()), h = static_cast<int>(c.chain.size());
+  c.J_core.resize(static_cast<std::size_t>(m) * m), c.J_chain.resize(static_cast<std::size_t>(m) * h);
   for (int col = 0; col < m; ++col)
-    for (int row = 0; row < m; ++row) c.lu[col * m + row] = a[c.core[col] * n + c.core[row]];
-  for (int e = 0; e < h; ++e) {
-    const ChainRow& r = c.chain[e];
-    double* column = &c.chain_in_core[e * m];
-    for (int row = 0; row < m; ++row) column[row] = a[r.row * n + c.core[row]];
-    if (r.partner < 0) continue;
-    double* target = &c.lu[r.partner * m];
-    const double f = r.coupling / r.diagonal;
-    for (int row = 0; row < m; ++row) target[row] -= column[row] * f;
-  }
-  c.off.clear(), c.off_start.assign(1, 0);
+    for (int row = 0; row < m; ++row) c.J_core[col * m + row] = J[c.core[col] * n + c.core[row]];
+  for (int e = 0; e < h; ++e)
+    for (int row = 0; row < m; ++row) c.J_chain[e * m + row] = J[c.chain[e].row * n + c.core[row]];
+  c.off_row.clear(), c.off_J.clear(), c.off_start.assign(1, 0);
   for (int col : c.identity) {
-    const double* ac = &a[col * n];
-    for (int row = 0; row < m; ++row)
-      if (ac[c.core[row]] != 0.0) c.off.push_back({row, ac[c.core[row]]});
-    for (int e = 0; e < h; ++e)
-      if (ac[c.chain[e].row] != 0.0) c.off.push_back({m + e, ac[c.chain[e].row]});
-    c.off_start.push_back(static_cast<int>(c.off.size()));
+    const double* Jc = &J[col * n];
+    for (int row = 0; row < m + h; ++row) {
+      const double v = Jc[row < m ? c.core[row] : c.chain[row - m].row];
+      if (v != 0.0) c.off_row.push_back(row), c.off_J.push_back(v);
+    }
+    c.off_start.push_back(static_cast<int>(c.off_row.size()));
   }
-  c.last_flag = 0;
+  c.lu.resize(static_cast<std::size_t>(m) * m), c.chain_in_core.resize(c.J_chain.size());
+  c.chain_diagonal.resize(h), c.chain_coupling.resize(h);
+  c.pivot.resize(m), c.y.resize(m + h);
+}
+
+// LU with partial pivoting of the m×m column-major matrix in place; false if a pivot is zero.
+bool factor(std::vector<double>& lu, std::vector<int>& pivot, int m, sunindextype& failed_at) {
   for (int j = 0; j < m; ++j) {
-    double* cj = &c.lu[j * m];
+    double* cj = &lu[j * m];
     int p = j;
     for (int r = j + 1; r < m; ++r) p = std::abs(cj[r]) > std::abs(cj[p]) ? r : p;
-    c.pivot[j] = p;
+    pivot[j] = p;
     if (p != j)
-      for (int col = 0; col < m; ++col) std::swap(c.lu[col * m + j], c.lu[col * m + p]);
+      for (int col = 0; col < m; ++col) std::swap(lu[col * m + j], lu[col * m + p]);
     if (cj[j] == 0.0) {
-      c.last_flag = j + 1;
-      return SUNLS_LUFACT_FAIL;  // recoverable: ARKODE retries a smaller step
+      failed_at = j + 1;
+      return false;
     }
     const double inv = 1 / cj[j];
     for (int r = j + 1; r < m; ++r) cj[r] *= inv;
     for (int col = j + 1; col < m; ++col) {
-      double* cc = &c.lu[col * m];
+      double* cc = &lu[col * m];
       const double f = cc[j];
       for (int r = j + 1; r < m; ++r) cc[r] -= f * cj[r];
     }
   }
-  return SUNLS_SUCCESS;
+  return true;
+}
+
+// A = I − γJ: the chain rows' unknowns eliminated (their block of A is diagonal), the core's Schur
+// complement A_cc − A_{c,h} D⁻¹ A_{h,c} factored.
+int setup(SUNLinearSolver s, SUNMatrix) {
+  Content& c = content(s);
+  const int m = static_cast<int>(c.core.size()), h = static_cast<int>(c.chain.size());
+  const double g = c.gamma;
+  c.gamma_factored = g;
+  c.last_flag = 0;
+  for (int k = 0; k < m * m; ++k) c.lu[k] = -g * c.J_core[k];
+  for (int j = 0; j < m; ++j) c.lu[j * m + j] += 1.0;
+  for (int e = 0; e < h; ++e) {
+    const ChainRow& r = c.chain[e];
+    c.chain_diagonal[e] = 1.0 - g * r.J_diagonal;
+    c.chain_coupling[e] = -g * r.J_coupling;
+    if (c.chain_diagonal[e] == 0.0) {
+      c.last_flag = m + e + 1;
+      return SUNLS_LUFACT_FAIL;  // recoverable: ARKODE retries a smaller step
+    }
+    double* column = &c.chain_in_core[e * m];
+    for (int row = 0; row < m; ++row) column[row] = -g * c.J_chain[e * m + row];
+    if (r.partner < 0) continue;
+    double* target = &c.lu[r.partner * m];
+    const double f = c.chain_coupling[e] / c.chain_diagonal[e];
+    for (int row = 0; row < m; ++row) target[row] -= column[row] * f;
+  }
+  return factor(c.lu, c.pivot, m, c.last_flag) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
@@ -150,13 +164,13 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   double* y = c.y.data();
   for (int row = 0; row < m; ++row) y[row] = bv[c.core[row]];
   for (int e = 0; e < h; ++e) y[m + e] = bv[c.chain[e].row];
-  for (std::size_t k = 0; k < c.identity.size(); ++k) {
-    const double v = bv[c.identity[k]];  // zero once a stage's positions are set (plant.hpp)
+  for (std::size_t k = 0; k < c.identity.size(); ++k) {  // A_{S,S̄} b_S̄ = −γ J_{S,S̄} b_S̄
+    const double v = c.gamma_factored * bv[c.identity[k]];
     if (v == 0.0) continue;
-    for (int e = c.off_start[k]; e < c.off_start[k + 1]; ++e) y[c.off[e].row] -= c.off[e].a * v;
+    for (int e = c.off_start[k]; e < c.off_start[k + 1]; ++e) y[c.off_row[e]] += c.off_J[e] * v;
   }
   for (int e = 0; e < h; ++e) {  // the chain rows' unknowns out of the core's rows
-    const double f = y[m + e] / c.chain[e].diagonal;
+    const double f = y[m + e] / c.chain_diagonal[e];
     const double* column = &c.chain_in_core[e * m];
     for (int row = 0; row < m; ++row) y[row] -= column[row] * f;
   }
@@ -172,9 +186,9 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   }
   for (int e = 0; e < h; ++e) {  // back into the chain rows
     const ChainRow& r = c.chain[e];
-    y[m + e] = (y[m + e] - (r.partner < 0 ? 0.0 : r.coupling * y[r.partner])) / r.diagonal;
+    y[m + e] = (y[m + e] - (r.partner < 0 ? 0.0 : c.chain_coupling[e] * y[r.partner])) / c.chain_diagonal[e];
   }
-  for (int col = 0; col < static_cast<int>(c.identity.size()); ++col) xv[c.identity[col]] = bv[c.identity[col]];
+  for (int col : c.identity) xv[col] = bv[col];
   for (int row = 0; row < m; ++row) xv[c.core[row]] = y[row];
   for (int e = 0; e < h; ++e) xv[c.chain[e].row] = y[m + e];
   return SUNLS_SUCCESS;
@@ -204,9 +218,22 @@ SUNLinearSolver make_reduced_newton_solver(SUNContext context, int n) {
   s->ops->solve = solve;
   s->ops->lastflag = last_flag;
   s->ops->free = free_solver;
-  s->content = new Content{};
-  static_cast<Content*>(s->content)->n = n;
+  auto* c = new Content{};
+  c->n = n;
+  s->content = c;
+  const std::vector<double> zero(static_cast<std::size_t>(n) * n, 0.0);
+  set_newton_jacobian(s, zero.data());  // A = I until a Jacobian comes
   return s;
+}
+
+void set_newton_jacobian(SUNLinearSolver s, const double* J) {
+  Content& c = content(s);
+  sort_rows(c, J);
+  gather(c, J);
+}
+
+void set_newton_gamma(SUNLinearSolver s, double gamma) {
+  content(s).gamma = gamma;
 }
 
 }  // namespace cograsp::sim

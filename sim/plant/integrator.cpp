@@ -202,13 +202,12 @@ long Integrator::setups() const {
 }
 
 void Integrator::advance_to(double t_end, std::vector<RootEvent>& events) {
-  // The torques jump here: a fresh start at the jump, with the step size the last tick ended on
-  // (carried on without a reset, ARKODE would begin each tick with the step that stopped at the last).
+  // The torques jump here: a fresh start at the jump, first trying the whole tick in one step (the
+  // error test shortens it where a tick needs more; carried on without a reset, ARKODE would begin
+  // each tick with the step that stopped at the last).
   if (t_ > 0) {
-    realtype h = 0;
-    ARKStepGetCurrentStep(arkode_, &h);
     check(ARKStepReset(arkode_, t_, static_cast<N_Vector>(y_)), "ARKStepReset");
-    if (h > 0) check(ARKStepSetInitStep(arkode_, h), "ARKStepSetInitStep");
+    check(ARKStepSetInitStep(arkode_, t_end - t_), "ARKStepSetInitStep");
   }
   check(ARKStepSetStopTime(arkode_, t_end), "ARKStepSetStopTime");
   N_Vector y = static_cast<N_Vector>(y_);

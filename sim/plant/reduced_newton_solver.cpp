@@ -28,8 +28,10 @@ struct Content {
   std::vector<int> off_row;     // J_{S, identity}'s nonzeros by column: the row into [core, chain]
   std::vector<double> off_J;    // and the value
   std::vector<int> off_start;   // identity column k is off[off_start[k] … off_start[k + 1])
-  // The factorisation for γ (setup).
+  // The factorisation for γ (setup); kept while neither J nor γ changes (a tick done in one step
+  // asks for the same matrix as the last).
   double gamma = 0, gamma_factored = 0;
+  bool factored = false;
   std::vector<double> chain_in_core;  // −γ J_chain
   std::vector<double> chain_diagonal, chain_coupling;
   std::vector<double> lu;  // the Schur complement of the chain rows, factored, |core|²
@@ -131,10 +133,12 @@ bool factor(std::vector<double>& lu, std::vector<int>& pivot, int m, sunindextyp
 // complement A_cc − A_{c,h} D⁻¹ A_{h,c} factored.
 int setup(SUNLinearSolver s, SUNMatrix) {
   Content& c = content(s);
+  if (c.factored && c.gamma == c.gamma_factored) return SUNLS_SUCCESS;
   const int m = static_cast<int>(c.core.size()), h = static_cast<int>(c.chain.size());
   const double g = c.gamma;
   c.gamma_factored = g;
   c.last_flag = 0;
+  c.factored = false;
   for (int k = 0; k < m * m; ++k) c.lu[k] = -g * c.J_core[k];
   for (int j = 0; j < m; ++j) c.lu[j * m + j] += 1.0;
   for (int e = 0; e < h; ++e) {
@@ -152,7 +156,8 @@ int setup(SUNLinearSolver s, SUNMatrix) {
     const double f = c.chain_coupling[e] / c.chain_diagonal[e];
     for (int row = 0; row < m; ++row) target[row] -= column[row] * f;
   }
-  return factor(c.lu, c.pivot, m, c.last_flag) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  c.factored = factor(c.lu, c.pivot, m, c.last_flag);
+  return c.factored ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
@@ -230,6 +235,7 @@ void set_newton_jacobian(SUNLinearSolver s, const double* J) {
   Content& c = content(s);
   sort_rows(c, J);
   gather(c, J);
+  c.factored = false;
 }
 
 void set_newton_gamma(SUNLinearSolver s, double gamma) {

@@ -149,7 +149,7 @@ int setup(SUNLinearSolver s, SUNMatrix) {
       c.last_flag = m + e + 1;
       return SUNLS_LUFACT_FAIL;  // recoverable: ARKODE retries a smaller step
     }
-    double* column = &c.chain_in_core[e * m];
+    double* column = c.chain_in_core.data() + e * m;  // the core may be empty (m = 0)
     for (int row = 0; row < m; ++row) column[row] = -g * c.J_chain[e * m + row];
     if (r.partner < 0) continue;
     double* target = &c.lu[r.partner * m];
@@ -176,7 +176,7 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   }
   for (int e = 0; e < h; ++e) {  // the chain rows' unknowns out of the core's rows
     const double f = y[m + e] / c.chain_diagonal[e];
-    const double* column = &c.chain_in_core[e * m];
+    const double* column = c.chain_in_core.data() + e * m;
     for (int row = 0; row < m; ++row) y[row] -= column[row] * f;
   }
   for (int j = 0; j < m; ++j) std::swap(y[j], y[c.pivot[j]]);  // P, as the factorisation swapped whole rows

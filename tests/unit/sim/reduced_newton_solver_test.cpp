@@ -109,6 +109,24 @@ TEST(ReducedNewtonSolver, AgreesWithTheDenseLuOnThePlantsShape) {
   SUNContext_Free(&ctx);
 }
 
+// Without damping or contact every row couples to itself alone within S (the plant's energy test):
+// nothing is left for the LU, and each row is solved by its own diagonal.
+TEST(ReducedNewtonSolver, SolvesWhenEveryRowIsEliminated) {
+  SUNContext ctx = nullptr;
+  ASSERT_EQ(SUNContext_Create(nullptr, &ctx), 0);
+  SUNLinearSolver s = make_reduced_newton_solver(ctx, n);
+  std::vector<double> J(n * n);
+  for (int i = 0; i < n; i += 2) J[i * n + i] = 1e4 * (1 + i);
+  set_newton_jacobian(s, J.data());
+  set_newton_gamma(s, kGamma);
+  std::vector<double> b(n);
+  for (int i = 0; i < n; ++i) b[i] = 1.0 + i;
+  const std::vector<double> a = newton_matrix(J), x = solve_with(s, ctx, a, b);
+  for (int i = 0; i < n; ++i) EXPECT_DOUBLE_EQ(x[i], b[i] / a[i * n + i]) << i;
+  SUNLinSolFree(s);
+  SUNContext_Free(&ctx);
+}
+
 // A zero pivot is refused (ARKODE then retries a smaller step), in the core and in a rotor's row.
 TEST(ReducedNewtonSolver, RefusesASingularCoupledBlock) {
   SUNContext ctx = nullptr;

@@ -74,14 +74,15 @@ void sort_rows(Content& c, const double* J) {
       if (k != i && J[k * n + i] != 0.0) ++count, col = k;
     if (count <= 1) other[i] = col;
   }
+  const auto chain_row = [&](int i) { return other[i] == -1 || (other[i] >= 0 && other[other[i]] == -2); };
   std::vector<int> core_index(n, -1);
   for (int i : coupled)
-    if (!(other[i] != -2 && (other[i] < 0 || other[other[i]] == -2)))
-      core_index[i] = static_cast<int>(c.core.size()), c.core.push_back(i);
-  for (int i : coupled)
-    if (core_index[i] < 0)
-      c.chain.push_back(
-          {i, other[i] < 0 ? -1 : core_index[other[i]], J[i * n + i], other[i] < 0 ? 0.0 : J[other[i] * n + i]});
+    if (!chain_row(i)) core_index[i] = static_cast<int>(c.core.size()), c.core.push_back(i);
+  for (int i : coupled) {
+    if (!chain_row(i)) continue;
+    const int k = other[i];
+    c.chain.push_back({i, k < 0 ? -1 : core_index[k], J[i * n + i], k < 0 ? 0.0 : J[k * n + i]});
+  }
 }
 
 void gather(Content& c, const double* J) {

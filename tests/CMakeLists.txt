@@ -39,7 +39,7 @@ cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp unit/control/grasp_force_test.cpp unit/control/position_loop_test.cpp
   LIBS cograsp_controller_setup cograsp_table_compiler cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
-  SOURCES unit/sim/plant_test.cpp unit/sim/reduced_newton_solver_test.cpp unit/sim/campaign_test.cpp
+  SOURCES unit/sim/plant_test.cpp unit/sim/reduced_newton_solver_test.cpp unit/sim/stage_newton_solver_test.cpp unit/sim/campaign_test.cpp
   LIBS cograsp_sil cograsp_campaign LABELS unit)
 cograsp_test(hal_test
   SOURCES unit/hal/bus_time_test.cpp unit/hal/cia402_test.cpp unit/hal/sdo_test.cpp unit/hal/pdo_test.cpp

@@ -200,7 +200,7 @@ class Recorder {
   }
 
   SilSample sample(const Plant& plant, const double* y, double t, const control::FixedController& c,
-                   const std::array<std::array<double, 6>, 2>& tau) const {
+                   const std::array<std::array<double, 6>, 2>& tau) {
     SilSample x{};
     x.t = t;
     x.mode = static_cast<int>(c.mode());
@@ -208,9 +208,8 @@ class Recorder {
     const Pose obj = plant.object_pose(y);
     for (int k = 0; k < 3; ++k) x.object[k] = obj.origin[k];
     const std::size_t k = std::min<std::size_t>(x.sample, plan_s_.size() - 1);
-    const auto planned = path_.kinematics(plan_s_[k]);
     const Vec3 planned_point = obj.origin - obj.rotation * com_offset_;  // where the plan's centre of mass is
-    x.object_error = released_ ? norm(planned_point - planned.r) : 0.0;
+    x.object_error = released_ ? norm(planned_point - planned_position(k)) : 0.0;
     for (int i = 0; i < 2; ++i) {
       const ContactState contact = plant.contact(i, y);
       x.fN[i] = contact.normal_force_N;
@@ -228,7 +227,16 @@ class Recorder {
   }
 
  private:
+  // The plan's object position at sample k, kept for the ticks that stay on one sample (the press
+  // and the hold).
+  const Vec3& planned_position(std::size_t k) {
+    if (k != planned_sample_) planned_sample_ = k, planned_position_ = path_.kinematics(plan_s_[k]).r;
+    return planned_position_;
+  }
+
   std::vector<double> plan_s_;
+  std::size_t planned_sample_ = static_cast<std::size_t>(-1);
+  Vec3 planned_position_{};
   std::array<std::vector<double>, 2> plan_fN_;
   const path::ObjectPath& path_;
   Vec3 com_offset_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/plant/reduced_newton_solver.hpp"
+#include "sim/plant/stage_newton_solver.hpp"
 #include "sim/plant/state_vector_ops.hpp"
 
 namespace cograsp::sim {
@@ -146,6 +147,11 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
   check(ARKStepSetUserData(mem, jacobian_), "ARKStepSetUserData");
   if (imex) {
     check(ARKStepSetTableNum(mem, ARKODE_ARK436L2SA_DIRK_6_3_4, ARKODE_ARK436L2SA_ERK_6_3_4), "ARKStepSetTableNum");
+    std::vector<bool> positions(n);
+    for (int i = 0; i < n; ++i) positions[i] = plant.is_position_row(i);
+    SUNNonlinearSolver NLS = make_stage_newton_solver(ctx, y, positions);
+    nonlinear_solver_ = NLS;
+    check(ARKStepSetNonlinearSolver(mem, NLS), "ARKStepSetNonlinearSolver");
     SUNMatrix A = SUNDenseMatrix(n, n, ctx);
     matrix_ = A;
     SUNLinearSolver LS = make_reduced_newton_solver(ctx, n);
@@ -157,6 +163,8 @@ Integrator::Integrator(const Plant& plant, const std::vector<double>& y0, double
     // convergence test (0.1) stays: a looser one leaves the stiff rates' stages unconverged, and their
     // error estimate then asks for smaller steps (docs/sil.md).
     check(ARKStepSetMaxNonlinIters(mem, 5), "ARKStepSetMaxNonlinIters");
+    // A converged stage's f_I follows from its solution, z = s + γ f_I(z): no evaluation more.
+    check(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
   } else {
     check(ARKStepSetTableNum(mem, ARKODE_DIRK_NONE, ARKODE_CASH_KARP_6_4_5), "ARKStepSetTableNum");
   }
@@ -175,6 +183,7 @@ Integrator::~Integrator() {
   void* mem = arkode_;
   ARKStepFree(&mem);
   if (solver_) SUNLinSolFree(static_cast<SUNLinearSolver>(solver_));
+  if (nonlinear_solver_) SUNNonlinSolFree(static_cast<SUNNonlinearSolver>(nonlinear_solver_));
   if (matrix_) SUNMatDestroy(static_cast<SUNMatrix>(matrix_));
   N_VDestroy(static_cast<N_Vector>(y_));
   SUNContext ctx = static_cast<SUNContext>(context_);

@@ -42,10 +42,11 @@ class Integrator {
 
  private:
   const Plant* plant_;
-  void* context_ = nullptr;  // SUNContext
-  void* y_ = nullptr;        // N_Vector
-  void* matrix_ = nullptr;   // SUNMatrix
-  void* solver_ = nullptr;   // SUNLinearSolver
+  void* context_ = nullptr;           // SUNContext
+  void* y_ = nullptr;                 // N_Vector
+  void* matrix_ = nullptr;            // SUNMatrix
+  void* solver_ = nullptr;            // SUNLinearSolver
+  void* nonlinear_solver_ = nullptr;  // SUNNonlinearSolver
   void* arkode_ = nullptr;
   void* jacobian_ = nullptr;  // the implicit part's reused finite-difference Jacobian (integrator.cpp)
   double t_ = 0;

@@ -135,6 +135,8 @@ class Plant {
   void derivatives(double t, const double* y, double* ydot) const;
   void explicit_derivatives(double t, const double* y, double* ydot) const;
   void implicit_derivatives(const double* y, double* ydot) const;
+  // The position rows (joints, object pose, rotors), where f_I is zero for every state.
+  bool is_position_row(int i) const;
   // Root functions: the penetration of each contact (onset and loss).
   void roots(const double* y, double* g) const;
 

@@ -138,6 +138,12 @@ void Plant::implicit_derivatives(const double* y, double* ydot) const {
     for (int k = 0; k < 3; ++k) ydot[kBristles + 3 * i + k] = c[i].bristle_rate[k];
 }
 
+bool Plant::is_position_row(int i) const {
+  const auto robot_position = [](int k) { return k >= 0 && k < 2 * kRobotStates && k % kRobotStates < 6; };
+  if (i >= kObject && i < kObject + 7) return true;
+  return robot_position(i) || (setup_.elastic_joints && robot_position(i - kMotors));
+}
+
 void Plant::derivatives(double t, const double* y, double* ydot) const {
   std::array<double, kElasticStates> coupled{};
   explicit_derivatives(t, y, ydot);

@@ -35,6 +35,8 @@ struct Content {
   std::vector<double> chain_in_core;  // −γ J_chain
   std::vector<double> chain_diagonal, chain_coupling;
   std::vector<double> lu;  // the Schur complement of the chain rows, factored, |core|²
+  // 1 / the chain rows' diagonal and U's: the solves multiply (a division per row stalled them).
+  std::vector<double> chain_reciprocal, u_reciprocal;
   std::vector<int> pivot;
   std::vector<double> y;  // core then chain
   sunindextype last_flag = 0;
@@ -102,7 +104,7 @@ void gather(Content& c, const double* J) {
     c.off_start.push_back(static_cast<int>(c.off_row.size()));
   }
   c.lu.resize(static_cast<std::size_t>(m) * m), c.chain_in_core.resize(c.J_chain.size());
-  c.chain_diagonal.resize(h), c.chain_coupling.resize(h);
+  c.chain_diagonal.resize(h), c.chain_coupling.resize(h), c.chain_reciprocal.resize(h), c.u_reciprocal.resize(m);
   c.pivot.resize(m), c.y.resize(m + h);
 }
 
@@ -150,14 +152,16 @@ int setup(SUNLinearSolver s, SUNMatrix) {
       c.last_flag = m + e + 1;
       return SUNLS_LUFACT_FAIL;  // recoverable: ARKODE retries a smaller step
     }
+    c.chain_reciprocal[e] = 1.0 / c.chain_diagonal[e];
     double* column = c.chain_in_core.data() + e * m;  // the core may be empty (m = 0)
     for (int row = 0; row < m; ++row) column[row] = -g * c.J_chain[e * m + row];
     if (r.partner < 0) continue;
     double* target = &c.lu[r.partner * m];
-    const double f = c.chain_coupling[e] / c.chain_diagonal[e];
+    const double f = c.chain_coupling[e] * c.chain_reciprocal[e];
     for (int row = 0; row < m; ++row) target[row] -= column[row] * f;
   }
   c.factored = factor(c.lu, c.pivot, m, c.last_flag);
+  for (int j = 0; c.factored && j < m; ++j) c.u_reciprocal[j] = 1.0 / c.lu[j * m + j];
   return c.factored ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
@@ -167,7 +171,8 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   double* xv = N_VGetArrayPointer(x);
   const double* bv = N_VGetArrayPointer(b);
   const int m = static_cast<int>(c.core.size()), h = static_cast<int>(c.chain.size());
-  double* y = c.y.data();
+  double* __restrict y = c.y.data();
+  const double* __restrict lu = c.lu.data();
   for (int row = 0; row < m; ++row) y[row] = bv[c.core[row]];
   for (int e = 0; e < h; ++e) y[m + e] = bv[c.chain[e].row];
   for (std::size_t k = 0; k < c.identity.size(); ++k) {  // A_{S,S̄} b_S̄ = −γ J_{S,S̄} b_S̄
@@ -176,23 +181,25 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
     for (int e = c.off_start[k]; e < c.off_start[k + 1]; ++e) y[c.off_row[e]] += c.off_J[e] * v;
   }
   for (int e = 0; e < h; ++e) {  // the chain rows' unknowns out of the core's rows
-    const double f = y[m + e] / c.chain_diagonal[e];
-    const double* column = c.chain_in_core.data() + e * m;
+    const double f = y[m + e] * c.chain_reciprocal[e];
+    const double* __restrict column = c.chain_in_core.data() + e * m;
     for (int row = 0; row < m; ++row) y[row] -= column[row] * f;
   }
   for (int j = 0; j < m; ++j) std::swap(y[j], y[c.pivot[j]]);  // P, as the factorisation swapped whole rows
   for (int j = 0; j < m; ++j) {                                // L
-    const double* cj = &c.lu[j * m];
-    for (int r = j + 1; r < m; ++r) y[r] -= cj[r] * y[j];
+    const double* __restrict cj = lu + j * m;
+    const double yj = y[j];
+    for (int r = j + 1; r < m; ++r) y[r] -= cj[r] * yj;
   }
   for (int j = m - 1; j >= 0; --j) {  // U
-    const double* cj = &c.lu[j * m];
-    y[j] /= cj[j];
-    for (int r = 0; r < j; ++r) y[r] -= cj[r] * y[j];
+    const double* __restrict cj = lu + j * m;
+    const double yj = y[j] * c.u_reciprocal[j];
+    y[j] = yj;
+    for (int r = 0; r < j; ++r) y[r] -= cj[r] * yj;
   }
   for (int e = 0; e < h; ++e) {  // back into the chain rows
     const ChainRow& r = c.chain[e];
-    y[m + e] = (y[m + e] - (r.partner < 0 ? 0.0 : c.chain_coupling[e] * y[r.partner])) / c.chain_diagonal[e];
+    y[m + e] = (y[m + e] - (r.partner < 0 ? 0.0 : c.chain_coupling[e] * y[r.partner])) * c.chain_reciprocal[e];
   }
   for (int col : c.identity) xv[col] = bv[col];
   for (int row = 0; row < m; ++row) xv[c.core[row]] = y[row];

@@ -44,17 +44,26 @@ constexpr void mass_matrix(const Chain<Q, N>& chain, const Array<Pose<Q>, N>& lo
     h[i] = num::narrow_v<MassMoment>(num::scale(b.mass, b.com));
     Theta[i] = b.inertia_com + detail::point_inertia<Inertia>(h[i], b.com);
   }
-  // Fold composite i into its parent: c' = R c + p gives
-  // Θ' = R Θ R^T + S(R h, p) + S(p, R h) + m S(p, p), h' = R h + m p.
+  // Fold composite i into its parent: with u = R h and v = u + m p (h' = h_parent + v),
+  // Θ' = R Θ R^T + S(u, p) + S(p, u) + m S(p, p) = R Θ R^T + (u·p + v·p) I − v p^T − p u^T, symmetric:
+  // the upper triangle is formed and mirrored.
   for (int i = N - 1; i > 0; --i) {
     const num::Mat3<Real>& R = local[i].rotation;
     const auto& p = local[i].origin;
-    const num::Vec3<MassMoment> Rh = num::narrow_v<MassMoment>(R * h[i]);
-    const num::Vec3<MassMoment> mp = num::narrow_v<MassMoment>(num::scale(m[i], p));
+    const num::Vec3<MassMoment> u = num::narrow_v<MassMoment>(R * h[i]);
+    const num::Vec3<MassMoment> v = u + num::narrow_v<MassMoment>(num::scale(m[i], p));
     const num::Mat3<Inertia> RTheta = num::mul<Inertia>(R, Theta[i]);
-    Theta[i - 1] = Theta[i - 1] + num::mul<Inertia>(RTheta, num::transpose(R)) + detail::point_inertia<Inertia>(Rh, p) +
-                   detail::point_inertia<Inertia>(p, Rh) + detail::point_inertia<Inertia>(mp, p);
-    h[i - 1] = h[i - 1] + Rh + mp;
+    const Inertia trace_term = num::narrow<Inertia>(num::dot(u, p)) + num::narrow<Inertia>(num::dot(v, p));
+    num::Mat3<Inertia>& T = Theta[i - 1];
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) {
+        const Inertia rotated =
+            num::narrow<Inertia>(RTheta.m[a][0] * R.m[b][0] + RTheta.m[a][1] * R.m[b][1] + RTheta.m[a][2] * R.m[b][2]);
+        T.m[a][b] = T.m[a][b] + rotated + (a == b ? trace_term : num::zero<Inertia>()) -
+                    num::narrow<Inertia>(v[a] * p[b]) - num::narrow<Inertia>(p[a] * u[b]);
+        T.m[b][a] = T.m[a][b];
+      }
+    h[i - 1] = h[i - 1] + v;
     m[i - 1] = m[i - 1] + m[i];
   }
   // Column i: the wrench (f, n) that accelerates composite i at unit q̈_i, carried down the chain.

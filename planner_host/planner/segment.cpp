@@ -250,7 +250,13 @@ ZState Segment::at(double sigma) const {
 
 double Segment::path_jerk(double sigma) const {
   if (shape_ == Shape::start) return sigma <= sigma1_ ? jerk_ : 0.0;
-  if (shape_ == Shape::stop && jerk_ > 0 && sigma > sigma1_) return jerk_;
+  if (shape_ == Shape::stop && jerk_ > 0) {
+    if (sigma > sigma1_) return jerk_;
+    // The cubic itself: at() marks rest (σ = h) with an infinite z'', and a final jerk phase shorter
+    // than σ's rounding leaves σ₁ = h.
+    const ZState z = cubic_state(c_, sigma);
+    return 0.5 * z.ddz * std::sqrt(std::max(z.z, 0.0));
+  }
   if (shape_ == Shape::stop && jerk_ == 0) return poly_dddp(p_, tau_at(std::max(h_ - sigma, 0.0)));
   const ZState z = at(sigma);
   return 0.5 * z.ddz * std::sqrt(std::max(z.z, 0.0));

@@ -296,5 +296,18 @@ TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
   EXPECT_LT(st.duration(), smooth.duration());
 }
 
+// With a final jerk far above what the segment needs (a study's jerk limits × 1000), the braking
+// stop's last jerk phase is shorter than σ's rounding (σ₁ = h): its path jerk at rest is the
+// cubic's limit there, finite (trajectory.csv's last row took it as ∞ · 0 = NaN).
+TEST(Segment, ABrakingStopWhoseJerkPhaseVanishesEndsWithAFinitePathJerk) {
+  const double J = 1e12, a = 12, v0 = 2.5, h = v0 * v0 / (2 * a);
+  Segment st;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, st, J));
+  ASSERT_EQ(st.junction(), h);
+  EXPECT_TRUE(std::isfinite(st.path_jerk(h)));
+  EXPECT_NEAR(st.path_jerk(h), 0.0, 1e-3);            // z'' finite, z = 0 at rest
+  EXPECT_NEAR(st.duration(), v0 / a, 1e-4 * v0 / a);  // constant deceleration, within the scan of its t_b
+}
+
 }  // namespace
 }  // namespace cograsp::planner

@@ -1,10 +1,11 @@
 // The task-space admittance of one robot, eqs. (6)–(10) with M_E from (38): from the table's desired
 // motion and the measured wrench, the compliant joint acceleration q''_c, integrated to q'_c and q_c.
 //
-// M_E = k_M diag Λ_E is a gain schedule along the plan: the table carries σ = 1/√diag Λ_E(q_d) (the
-// compiler computes it from the model where doubles are cheap), so the cycle needs neither M(q) nor
-// Λ, and no root or division: with m_i = k_M / σ_i² and d_i = 2 ξ_i √(k_i m_i),
-//   u_i = (d_i Δv_i + k_i Δz_i - h_i) / m_i = (2 ξ_i √k_i / √k_M) σ_i Δv_i + (σ_i² / k_M)(k_i Δz_i - h_i).
+// M_E = diag(k_M) diag Λ_E (a factor per contact-frame axis) is a gain schedule along the plan: the
+// table carries σ = 1/√diag Λ_E(q_d) (the compiler computes it from the model where doubles are
+// cheap), so the cycle needs neither M(q) nor Λ, and no root or division: with m_i = k_M,i / σ_i²
+// and d_i = 2 ξ_i √(k_i m_i),
+//   u_i = (d_i Δv_i + k_i Δz_i - h_i) / m_i = (2 ξ_i √k_i / √k_M,i) σ_i Δv_i + (σ_i² / k_M,i)(k_i Δz_i - h_i).
 // Λ_E at q_d instead of q_c: the two differ by the compliant deviation (millimetres), Λ_E by far less
 // than its own change along the path.
 //
@@ -117,9 +118,9 @@ constexpr void admittance_step(const RobotConfig<P>& c, const tables::RobotRefer
     out.damping_rate_linear[i] = num::narrow<typename P::DampingRate>(c.damping_gain_linear[i] * s_lin);
     out.damping_rate_angular[i] = num::narrow<typename P::DampingRate>(c.damping_gain_angular[i] * s_ang);
     out.inverse_mass_linear[i] = num::narrow<typename P::InverseMassLinear>(
-        c.inverse_k_M * num::narrow<typename P::InverseMassLinear>(s_lin * s_lin));
+        c.inverse_k_M_linear[i] * num::narrow<typename P::InverseMassLinear>(s_lin * s_lin));
     out.inverse_mass_angular[i] = num::narrow<typename P::InverseMassAngular>(
-        c.inverse_k_M * num::narrow<typename P::InverseMassAngular>(s_ang * s_ang));
+        c.inverse_k_M_angular[i] * num::narrow<typename P::InverseMassAngular>(s_ang * s_ang));
     const Force f = num::narrow<Force>(c.stiffness_linear[i] * stiffness_error[i]) - h.force[i];
     const Torque m = num::narrow<Torque>(c.stiffness_angular[i] * out.rotation_error[i]) - h.moment[i];
     u_lin[i] =

@@ -25,13 +25,14 @@ struct RobotConfig {
   num::Mat3<typename Q::Real> sensor_rotation;
   num::Vec3<typename Q::Length> sensor_origin;
   // Admittance, eq. (6) in the contact frame: K_E = diag(k), D_E = diag(2 ξ_i sqrt(k_i m_i)),
-  // M_E = k_M diag(Λ) (38) with Λ from the table (admittance.hpp): the damping gains hold
-  // 2 ξ_i √k_i / √k_M, inverse_k_M 1 / k_M.
+  // M_E = diag(k_M) diag(Λ) (38, k_M per axis) with Λ from the table (admittance.hpp): the damping
+  // gains hold 2 ξ_i √k_i / √k_M,i, inverse_k_M 1 / k_M,i.
   num::Vec3<typename P::LinearStiffness> stiffness_linear;
   num::Vec3<typename P::AngularStiffness> stiffness_angular;
   num::Vec3<typename P::DampingGainLinear> damping_gain_linear;
   num::Vec3<typename P::DampingGainAngular> damping_gain_angular;
-  typename Q::Ratio inverse_k_M;
+  num::Vec3<typename Q::Ratio> inverse_k_M_linear;
+  num::Vec3<typename Q::Ratio> inverse_k_M_angular;
   // Position loop: joint-side PD gains, and whether the motors lead the links by the table's planned
   // gear deflection (position_loop.hpp; false for a robot taken as rigid), whose size the table check
   // bounds by the torque limit over the gear stiffness (0 for a rigid drive).

@@ -75,10 +75,11 @@ control::ControllerConfig<control::DoubleControl> double_config(const planner::P
     rc.stiffness_linear = {a.K_E[0], a.K_E[1], a.K_E[2]};
     rc.stiffness_angular = {a.K_E[3], a.K_E[4], a.K_E[5]};
     for (int i = 0; i < 3; ++i) {
-      rc.damping_gain_linear[i] = 2 * a.xi[i] * std::sqrt(a.K_E[i] / a.k_M);
-      rc.damping_gain_angular[i] = 2 * a.xi[i + 3] * std::sqrt(a.K_E[i + 3] / a.k_M);
+      rc.damping_gain_linear[i] = 2 * a.xi[i] * std::sqrt(a.K_E[i] / a.k_M[i]);
+      rc.damping_gain_angular[i] = 2 * a.xi[i + 3] * std::sqrt(a.K_E[i + 3] / a.k_M[i + 3]);
+      rc.inverse_k_M_linear[i] = 1 / a.k_M[i];
+      rc.inverse_k_M_angular[i] = 1 / a.k_M[i + 3];
     }
-    rc.inverse_k_M = 1 / a.k_M;
   }
   auto& s = c.supervisor;
   s.following_error_limit = st.following_error_limit_rad;
@@ -147,7 +148,8 @@ control::ControllerConfig<control::FixedControl> fixed_config(
     b.stiffness_angular = from_double_v<P::AngularStiffness>(a.stiffness_angular);
     b.damping_gain_linear = from_double_v<P::DampingGainLinear>(a.damping_gain_linear);
     b.damping_gain_angular = from_double_v<P::DampingGainAngular>(a.damping_gain_angular);
-    b.inverse_k_M = from_double<Q::Ratio>(a.inverse_k_M);
+    b.inverse_k_M_linear = from_double_v<Q::Ratio>(a.inverse_k_M_linear);
+    b.inverse_k_M_angular = from_double_v<Q::Ratio>(a.inverse_k_M_angular);
     b.lead_gear_deflection = a.lead_gear_deflection;
   }
   c.grasp_force.gain = from_double<P::ForceCorrectionGain>(d.grasp_force.gain);

@@ -166,9 +166,11 @@ Scenario load_scenario(const YamlNode& root) {
   if (root.has("admittance")) {
     const YamlNode a = root["admittance"];
     a.expect_keys({"k_M", "xi", "K_E"});
-    if (a.has("k_M")) s.admittance.k_M = positive(a["k_M"]);
-    for (auto [key, target] : {std::pair{"xi", &s.admittance.xi}, std::pair{"K_E", &s.admittance.K_E}}) {
-      if (!a.has(key)) continue;
+    // k_M as the paper has it, one factor for every axis, or one per contact-frame axis.
+    if (a.has("k_M") && !a["k_M"].raw().IsSequence()) s.admittance.k_M.fill(positive(a["k_M"]));
+    for (auto [key, target] : {std::pair{"k_M", &s.admittance.k_M}, std::pair{"xi", &s.admittance.xi},
+                               std::pair{"K_E", &s.admittance.K_E}}) {
+      if (!a.has(key) || (key == std::string("k_M") && !a[key].raw().IsSequence())) continue;
       const YamlNode v = a[key];
       *target = read_vec6(v);
       for (int i = 0; i < 6; ++i)

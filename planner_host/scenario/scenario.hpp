@@ -99,7 +99,7 @@ struct PlannerSettings {
 };
 
 struct AdmittanceSettings {
-  double k_M = 1;
+  Vec6 k_M{1, 1, 1, 1, 1, 1};  // M_E = diag(k_M) diag(Λ_E), per contact-frame axis (38)
   Vec6 xi{4, 4, 4, 4, 4, 4};
   Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
 };

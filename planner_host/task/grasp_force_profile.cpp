@@ -135,7 +135,7 @@ GraspForceModel grasp_force_model(const scenario::Scenario& s) {
   m.friction_coefficient = s.contact.friction_coefficient;
   m.stiffness_N_m = s.admittance.K_E[0];
   m.damping_ratio = s.admittance.xi[0];
-  m.k_M = s.admittance.k_M;
+  m.k_M = s.admittance.k_M[0];
   m.contact_stiffness_N_m = s.sil.contact_stiffness_N_m;
   m.contact_damping_N_s_m = s.sil.contact_damping_N_s_m;
   return m;

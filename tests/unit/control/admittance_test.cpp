@@ -1,12 +1,16 @@
 // The admittance law produces the admittance it promises: with an ideal position loop (the robot is
 // where q_c says), a step wrench along one contact-frame axis moves Δz along that axis as the
-// second-order system (6) with m_i = k_M / σ_i² (38), d_i = 2 ξ_i sqrt(k_i m_i) and k_i computed from
+// second-order system (6) with m_i = k_M,i / σ_i² (38), d_i = 2 ξ_i sqrt(k_i m_i) and k_i computed from
 // the scenario and the task inertia, not read back from the controller, and leaves the other axes
 // alone.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "firmware/control/admittance.hpp"
 #include "firmware/num/scalar_double.hpp"
@@ -27,8 +31,22 @@ double step_response(double H, double m, double d, double k, double t) {
   return H / k * (1 + (l2 * std::exp(l1 * t) - l1 * std::exp(l2 * t)) / (l1 - l2));
 }
 
-TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
-  const planner::PlanScenario scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+// The paper scenario with its admittance's k_M replaced (robot files by absolute path).
+std::string with_mass_factors(const std::string& k_M) {
+  std::ifstream in(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string y = text.str();
+  for (std::size_t p; (p = y.find(" robots/")) != std::string::npos;)
+    y.replace(p, 8, " " COGRASP_SOURCE_DIR "/examples/robots/");
+  y.replace(y.find("  k_M: 1"), 8, "  k_M: " + k_M);
+  const std::string path = (std::filesystem::temp_directory_path() / "cograsp_admittance_k_M.yaml").string();
+  std::ofstream(path) << y;
+  return path;
+}
+
+void expect_second_order_step_responses(const std::string& scenario_file) {
+  const planner::PlanScenario scenario(scenario_file);
   const ControllerConfig<P> config = control_setup::double_config(scenario);
   const RobotConfig<P>& c = config.robots[0];
   const task::Vec6d q0 = scenario.robot(0).initial_q();
@@ -44,7 +62,7 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
   const auto& adm = scenario.grasp()->admittance;
   for (int axis = 0; axis < 6; ++axis) {
     // From the scenario and the task inertia alone (38): m = k_M Λ_ii = k_M / σ², d = 2 ξ √(k m).
-    const double k = adm.K_E[axis], m = adm.k_M / (sigma[axis] * sigma[axis]);
+    const double k = adm.K_E[axis], m = adm.k_M[axis] / (sigma[axis] * sigma[axis]);
     const double d = 2 * adm.xi[axis] * std::sqrt(k * m);
     AdmittanceState<P> s{};
     s.q_c = q0;
@@ -92,6 +110,16 @@ TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
     EXPECT_NEAR(settled, H / k, 2e-5 * H / k) << "axis " << axis;
     EXPECT_LT(worst_other, 1e-5 * H / k) << "axis " << axis << ": the other axes moved";  // measured <= 1.6e-6
   }
+}
+
+TEST(Admittance, StepWrenchGivesTheSecondOrderResponseOfEquation6) {
+  expect_second_order_step_responses(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+}
+
+// k_M per contact-frame axis: each axis's mass is its own factor times Λ_ii (a controller that took
+// one factor for all would miss m on five of the six axes).
+TEST(Admittance, EachAxisTakesItsOwnMassFactor) {
+  expect_second_order_step_responses(with_mass_factors("[0.6, 1.5, 1, 0.8, 1, 1.2]"));
 }
 
 }  // namespace

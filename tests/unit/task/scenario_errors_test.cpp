@@ -75,6 +75,21 @@ TEST(ScenarioErrors, GraspControlLawAndSettings) {
                {R"(grasp_control\.bandwidth_hz: .*> 0)"});
 }
 
+// admittance.k_M: the paper's one factor for every axis, or one per contact-frame axis.
+TEST(ScenarioErrors, AdmittanceMassFactorForEveryAxisOrPerAxis) {
+  const Scenario one = load_scenario(variant("k_M_one", "  k_M: 1", "  k_M: 0.8"));
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(one.admittance.k_M[i], 0.8);
+  const Scenario six = load_scenario(variant("k_M_six", "  k_M: 1", "  k_M: [0.6, 1, 1, 1, 1, 2]"));
+  EXPECT_EQ(six.admittance.k_M[0], 0.6);
+  EXPECT_EQ(six.admittance.k_M[1], 1.0);
+  EXPECT_EQ(six.admittance.k_M[5], 2.0);
+  expect_error(variant("k_M_five", "  k_M: 1", "  k_M: [0.6, 1, 1, 1, 1]"),
+               {R"(admittance\.k_M: expected a list of 6 numbers)"});
+  expect_error(variant("k_M_zero", "  k_M: 1", "  k_M: [0.6, 0, 1, 1, 1, 1]"),
+               {R"(admittance\.k_M\[1\]: must be > 0)"});
+  expect_error(variant("k_M_negative", "  k_M: 1", "  k_M: -1"), {R"(admittance\.k_M: .*> 0)"});
+}
+
 TEST(ScenarioErrors, SilPlant) {
   EXPECT_EQ(load_scenario(variant("plant_default", "", "")).sil.plant, PlantModel::realistic);
   EXPECT_EQ(load_scenario(variant("plant_ideal", "admittance:", "sil: {plant: ideal}\nadmittance:")).sil.plant,

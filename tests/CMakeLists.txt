@@ -24,7 +24,7 @@ cograsp_test(num_test
   LIBS cograsp_firmware_headers LABELS unit)
 cograsp_test(task_test
   SOURCES unit/task/grasp_test.cpp unit/task/path_test.cpp unit/task/task_model_test.cpp unit/task/scenario_errors_test.cpp
-          unit/task/grasp_force_profile_test.cpp
+          unit/task/grasp_force_profile_test.cpp unit/task/contact_loop_test.cpp
   LIBS cograsp_task LABELS unit)
 cograsp_test(planner_test
   SOURCES unit/planner/dp3_test.cpp unit/planner/paper_plan_test.cpp unit/planner/cubic_fan_test.cpp
@@ -37,6 +37,7 @@ cograsp_test(tables_test
   LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp unit/control/grasp_force_test.cpp unit/control/position_loop_test.cpp
+          unit/control/admittance_auto_test.cpp
   LIBS cograsp_controller_setup cograsp_table_compiler cograsp_firmware_replay LABELS unit)
 cograsp_test(sim_test
   SOURCES unit/sim/plant_test.cpp unit/sim/reduced_newton_solver_test.cpp unit/sim/stage_newton_solver_test.cpp unit/sim/campaign_test.cpp

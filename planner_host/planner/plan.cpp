@@ -13,6 +13,7 @@
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/joint_trajectory_export.hpp"
+#include "planner_host/planner/plan_admittance.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/plan_grasp_force.hpp"
 #include "planner_host/planner/smoothness.hpp"
@@ -146,7 +147,7 @@ struct Closeness {
 // contact forces; written atomically.
 Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem& p,
                            const std::vector<ProfileSample>& samples, bool export_joint_trajectory,
-                           nlohmann::json& grasp_force) {
+                           nlohmann::json& grasp_force, nlohmann::json& admittance) {
   Closeness close;
   const TrajectoryTable table = sample_trajectory(task, samples, [&](const Sample& c, const ProfileSample& x) {
     if (x.z <= 0) return;
@@ -156,14 +157,25 @@ Closeness write_trajectory(const std::string& dir, PlanTask& task, const Problem
     close.above_90 += (w >= 0.9);
   });
   if (const task::TaskModel* model = task.task_model()) {
-    const auto start = std::chrono::steady_clock::now();
-    const task::GraspForceProfile g = plan_grasp_force(*model, task.settings().period_s, [&](const std::string& name) {
+    const ColumnSource column = [&](const std::string& name) {
       const std::size_t c =
           static_cast<std::size_t>(std::find(table.header.begin(), table.header.end(), name) - table.header.begin());
       std::vector<double> v(table.samples());
       for (std::size_t i = 0; i < v.size(); ++i) v[i] = table.values[i * table.header.size() + c];
       return v;
-    });
+    };
+    // The admittance first (the scenario's, or chosen for this plan), then the grasp force it makes.
+    auto start = std::chrono::steady_clock::now();
+    scenario::AdmittanceSettings used = model->scenario().admittance;
+    if (used.automatic) {
+      const task::AdmittanceChoice choice = plan_admittance(*model, column);
+      used = choice.admittance;
+      admittance = admittance_json(used, &choice, seconds_since(start));
+    } else {
+      admittance = admittance_json(used, nullptr, 0.0);
+    }
+    start = std::chrono::steady_clock::now();
+    const task::GraspForceProfile g = plan_grasp_force(*model, used, task.settings().period_s, column);
     grasp_force = grasp_force_json(g, seconds_since(start));
   }
   io::write_file_atomically(dir + "/trajectory.csv", trajectory_csv(table));
@@ -207,8 +219,8 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
     throw io::input_error(task.scenario_file(), 0, "", m);
   }
   const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
-  nlohmann::json grasp_force;
-  const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory, grasp_force);
+  nlohmann::json grasp_force, admittance;
+  const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory, grasp_force, admittance);
   nlohmann::json plan;
   plan["scenario"] = task.name();
   plan["scenario_file"] =
@@ -241,6 +253,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                           {"path_jerk_sign_changes", m.path_jerk_sign_changes}};
   };
   plan["smoothness"] = {{"dp3", smoothness(r.dp3_profile)}, {"plan", smoothness(r.profile)}};
+  if (!admittance.is_null()) plan["admittance"] = admittance;
   if (!grasp_force.is_null()) plan["grasp_force"] = grasp_force;
   plan["limits"] = limits_json(p);
   plan["segments"] = segments;

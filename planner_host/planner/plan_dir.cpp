@@ -9,6 +9,7 @@
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
+#include "planner_host/planner/plan_admittance.hpp"
 #include "planner_host/robot/fixed_chain.hpp"
 
 namespace cograsp::planner {
@@ -131,12 +132,16 @@ Trajectory read_trajectory(const std::string& file) {
   return c;
 }
 
-PlanScenario::PlanScenario(const std::string& scenario_file) : file_(scenario_file) {
+PlanScenario::PlanScenario(const PlanDirectory& plan) : PlanScenario(plan.scenario_file(), &plan) {}
+
+PlanScenario::PlanScenario(const std::string& scenario_file, const PlanDirectory* plan) : file_(scenario_file) {
   if (scenario::scenario_mode(scenario_file) == "joint_space") {
     joint_space_ = std::make_unique<scenario::JointScenario>(scenario::load_joint_scenario(scenario_file));
     if (joint_space_->robot.joints() == 6) single_ = std::make_unique<task::RobotKinematics>(joint_space_->robot);
   } else {
     grasp_ = std::make_unique<scenario::Scenario>(scenario::load_scenario(scenario_file));
+    if (plan && grasp_->admittance.automatic)
+      grasp_->admittance = recorded_admittance(plan->plan, plan->dir + "/plan.json", grasp_->admittance);
     model_ = std::make_unique<task::TaskModel>(*grasp_);
   }
   for (int r = 0; r < robots(); ++r) chains_.emplace_back(setup(r).with_contact_tool(), robot::DriveModel::with_drives);

@@ -55,9 +55,14 @@ struct Trajectory {
 Trajectory read_trajectory(const std::string& file);
 
 // The scenario of a plan, of either mode, with the robots placed in the world.
+struct PlanDirectory;
+
 class PlanScenario {
  public:
-  explicit PlanScenario(const std::string& scenario_file);
+  explicit PlanScenario(const std::string& scenario_file) : PlanScenario(scenario_file, nullptr) {}
+  // The scenario a plan was made from, with the admittance the plan records where the scenario
+  // says `admittance: auto` (plan_admittance.hpp): what the table compiler and the SIL bench use.
+  explicit PlanScenario(const PlanDirectory& plan);
   PlanScenario(PlanScenario&&) = default;
   ~PlanScenario();
 
@@ -76,6 +81,8 @@ class PlanScenario {
   std::uint64_t model_hash() const;
 
  private:
+  PlanScenario(const std::string& scenario_file, const PlanDirectory* plan);
+
   std::string file_;
   std::unique_ptr<scenario::Scenario> grasp_;
   std::unique_ptr<scenario::JointScenario> joint_space_;

@@ -6,7 +6,8 @@
 
 namespace cograsp::planner {
 
-task::GraspForceProfile plan_grasp_force(const task::TaskModel& model, double period_s, const ColumnSource& column) {
+task::GraspForceProfile plan_grasp_force(const task::TaskModel& model, const scenario::AdmittanceSettings& admittance,
+                                         double period_s, const ColumnSource& column) {
   std::array<task::ContactSeries, 2> contacts;
   for (int r = 0; r < 2; ++r) {
     const auto name = [r](const char* what, int joint) {
@@ -28,7 +29,7 @@ task::GraspForceProfile plan_grasp_force(const task::TaskModel& model, double pe
       c.task_mass_kg[k] = 1 / (sigma * sigma);
     }
   }
-  return task::grasp_force_profile(task::grasp_force_model(model.scenario()), period_s, contacts);
+  return task::grasp_force_profile(task::grasp_force_model(model.scenario(), admittance), period_s, contacts);
 }
 
 nlohmann::json grasp_force_json(const task::GraspForceProfile& g, double time_s) {

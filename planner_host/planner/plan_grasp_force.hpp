@@ -16,7 +16,9 @@ namespace cograsp::planner {
 // `column(name)` returns a trajectory.csv column by its name (r1_fN, r2_q3, ...).
 using ColumnSource = std::function<std::vector<double>(const std::string& name)>;
 
-task::GraspForceProfile plan_grasp_force(const task::TaskModel& model, double period_s, const ColumnSource& column);
+// `admittance`: the one the plan runs with (plan_admittance.hpp), not necessarily the scenario's.
+task::GraspForceProfile plan_grasp_force(const task::TaskModel& model, const scenario::AdmittanceSettings& admittance,
+                                         double period_s, const ColumnSource& column);
 
 // plan.json's "grasp_force": ranges of f_I*, f_N* and Δx, the margins with and without the profile.
 nlohmann::json grasp_force_json(const task::GraspForceProfile& profile, double time_s);

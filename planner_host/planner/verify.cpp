@@ -282,7 +282,7 @@ VerifyReport verify_plan(const std::string& dir) {
   const nlohmann::json& plan = pd.plan;
   const Trajectory& csv = pd.trajectory;
   if (csv.samples() < 5) throw io::input_error(csv.file, 0, "", "too few samples to differentiate");
-  const PlanScenario scene(pd.scenario_file());
+  const PlanScenario scene(pd);
   int scenario_joints = 0;
   for (int r = 0; r < scene.robots(); ++r) scenario_joints += scene.setup(r).joints();
   check_limits(plan, pd.dir + "/plan.json", scenario_joints);

@@ -40,6 +40,9 @@ struct DriveData {
   double gear_damping_N_m_s_per_rad = 0;
 };
 
+// A drive's torque-loop bandwidth where its drive file gives none (the SIL plant, the contact loop).
+constexpr double kDefaultTorqueBandwidthHz = 800;
+
 struct JointDescription {
   std::string name;
   model::JointGeometry<Q> geometry;

@@ -163,7 +163,12 @@ Scenario load_scenario(const YamlNode& root) {
         "this is a cooperative_grasp scenario loader (joint_space scenarios: load_joint_scenario)");
   if (root.has("gravity_m_s2")) s.gravity_m_s2 = read_vec3(root["gravity_m_s2"]);
 
-  if (root.has("admittance")) {
+  if (root.has("admittance") && !root["admittance"].raw().IsMap()) {
+    // `auto`: the planner chooses the normal axis for the plan (task/admittance_choice.hpp).
+    const YamlNode a = root["admittance"];
+    if (a.as_string() != "auto") throw a.error("expected auto or a map of k_M, xi and K_E, got " + a.as_string());
+    s.admittance.automatic = true;
+  } else if (root.has("admittance")) {
     const YamlNode a = root["admittance"];
     a.expect_keys({"k_M", "xi", "K_E"});
     // k_M as the paper has it, one factor for every axis, or one per contact-frame axis.
@@ -200,7 +205,7 @@ Scenario load_scenario(const YamlNode& root) {
   if (root.has("sil")) {
     const YamlNode n = root["sil"];
     n.expect_keys({"plant", "slip_threshold_m", "contact_stiffness_N_m", "contact_damping_N_s_m", "geometric_error_m",
-                   "ft_noise_N"});
+                   "ft_noise_N", "bristle_stiffness_per_m", "bristle_damping_s_per_m"});
     if (n.has("plant")) {
       const YamlNode p = n["plant"];
       const std::string name = p.as_string();
@@ -211,6 +216,8 @@ Scenario load_scenario(const YamlNode& root) {
     if (n.has("slip_threshold_m")) s.sil.slip_threshold_m = positive(n["slip_threshold_m"]);
     if (n.has("contact_stiffness_N_m")) s.sil.contact_stiffness_N_m = positive(n["contact_stiffness_N_m"]);
     if (n.has("contact_damping_N_s_m")) s.sil.contact_damping_N_s_m = positive(n["contact_damping_N_s_m"]);
+    if (n.has("bristle_stiffness_per_m")) s.sil.bristle_stiffness_per_m = positive(n["bristle_stiffness_per_m"]);
+    if (n.has("bristle_damping_s_per_m")) s.sil.bristle_damping_s_per_m = positive(n["bristle_damping_s_per_m"]);
     for (auto [key, target] :
          {std::pair{"geometric_error_m", &s.sil.geometric_error_m}, std::pair{"ft_noise_N", &s.sil.ft_noise_N}}) {
       if (!n.has(key)) continue;

@@ -102,6 +102,9 @@ struct AdmittanceSettings {
   Vec6 k_M{1, 1, 1, 1, 1, 1};  // M_E = diag(k_M) diag(Λ_E), per contact-frame axis (38)
   Vec6 xi{4, 4, 4, 4, 4, 4};
   Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
+  // `admittance: auto`: the planner chooses k_M,1 and ξ₁ for the plan (task/admittance_choice.hpp),
+  // plan.json records them, and the table and the SIL take them from there.
+  bool automatic = false;
 };
 
 // How the controller holds the grasp force (docs/controller.md): the paper's constant virtual
@@ -124,6 +127,8 @@ struct SilSettings {
   double slip_threshold_m = 0.5e-3;    // the grasp held only if slip stays below it
   double contact_stiffness_N_m = 2e5;  // pad and sensor compliance
   double contact_damping_N_s_m = 400;
+  double bristle_stiffness_per_m = 2e4;  // LuGre σ0 and σ1 of the pads' friction, per newton of f_N
+  double bristle_damping_s_per_m = 20;
   double geometric_error_m = 0;  // the simulated robots off their model
   double ft_noise_N = 0.2;       // F/T force noise, standard deviation
 };

@@ -127,15 +127,15 @@ std::vector<double> penetration_for(const GraspForceModel& m, double h, const st
 
 }  // namespace
 
-GraspForceModel grasp_force_model(const scenario::Scenario& s) {
+GraspForceModel grasp_force_model(const scenario::Scenario& s, const scenario::AdmittanceSettings& a) {
   GraspForceModel m;
   m.internal_force_N = s.contact.grasp_force_N;
   m.normal_force_min_N = s.contact.normal_force_min_N;
   m.normal_force_max_N = s.contact.normal_force_max_N;
   m.friction_coefficient = s.contact.friction_coefficient;
-  m.stiffness_N_m = s.admittance.K_E[0];
-  m.damping_ratio = s.admittance.xi[0];
-  m.k_M = s.admittance.k_M[0];
+  m.stiffness_N_m = a.K_E[0];
+  m.damping_ratio = a.xi[0];
+  m.k_M = a.k_M[0];
   m.contact_stiffness_N_m = s.sil.contact_stiffness_N_m;
   m.contact_damping_N_s_m = s.sil.contact_damping_N_s_m;
   return m;

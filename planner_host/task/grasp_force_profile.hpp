@@ -29,7 +29,7 @@ struct GraspForceModel {
   double contact_stiffness_N_m = 0, contact_damping_N_s_m = 0;
   double smoothing_s = 0.01;  // the Gaussian's standard deviation the tube's centre is smoothed with
 };
-GraspForceModel grasp_force_model(const scenario::Scenario& scenario);
+GraspForceModel grasp_force_model(const scenario::Scenario& scenario, const scenario::AdmittanceSettings& admittance);
 
 // One contact along the plan, one value per controller sample.
 struct ContactSeries {

@@ -64,6 +64,8 @@ PlantSetup plant_setup(const planner::PlanScenario& s, scenario::PlantModel mode
   p.contact.friction.mu = g.contact.physical_friction_coefficient;  // the plan's μ keeps a margin to it
   p.contact.stiffness_N_m = g.sil.contact_stiffness_N_m;
   p.contact.damping_N_s_m = g.sil.contact_damping_N_s_m;
+  p.contact.friction.sigma0_per_m = g.sil.bristle_stiffness_per_m;
+  p.contact.friction.sigma1_s_per_m = g.sil.bristle_damping_s_per_m;
   p.gravity = s.gravity_m_s2();
   if (model == scenario::PlantModel::realistic) {
     for (int r = 0; r < 2; ++r) realistic_drives(g.robots[r], p.robots[r]);
@@ -176,7 +178,7 @@ double norm(const Vec3& v) {
 std::array<std::vector<double>, 2> planned_normal_forces(const planner::PlanDirectory& plan,
                                                          const planner::PlanScenario& scenario, bool regulated) {
   if (!regulated) return {plan.trajectory.column("r1_fN"), plan.trajectory.column("r2_fN")};
-  return planner::plan_grasp_force(*scenario.task_model(), plan.period_s,
+  return planner::plan_grasp_force(*scenario.task_model(), scenario.grasp()->admittance, plan.period_s,
                                    [&](const std::string& name) { return plan.trajectory.column(name); })
       .normal_N;
 }
@@ -367,7 +369,7 @@ PlantSetup true_plant(const planner::PlanScenario& scenario, const SilOptions& o
 // its torques held on the plant until the next tick; the object released from its support once the
 // controller follows the table. Ends after hold_s holding at the end, at a fault or the time limit.
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& opt) {
-  return run_sil(plan, planner::PlanScenario(plan.scenario_file()), opt);
+  return run_sil(plan, planner::PlanScenario(plan), opt);
 }
 
 SilResult run_sil(const planner::PlanDirectory& plan, const planner::PlanScenario& scenario, const SilOptions& opt) {

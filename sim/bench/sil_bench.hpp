@@ -87,7 +87,7 @@ struct SilResult {
 // gears' elasticity from the drive files (io::InputError naming the file when a joint has none).
 PlantSetup plant_setup(const planner::PlanScenario& scenario, scenario::PlantModel model);
 // The default bandwidth of a drive's torque loop where its drive file gives none.
-constexpr double kDefaultTorqueBandwidthHz = 800;
+using robot::kDefaultTorqueBandwidthHz;
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 // The same with the plan's scenario already read (a campaign reads it once for all its runs: a

@@ -100,7 +100,7 @@ Campaign plan_campaign(const CampaignSpec& spec) {
 bool run_campaign(const CampaignSpec& spec, Campaign& c, const Progress& progress,
                   const std::function<bool()>& keep_going) {
   const planner::PlanDirectory plan = planner::read_plan_directory(spec.plan_dir);
-  const planner::PlanScenario scenario(plan.scenario_file());  // read once, shared (read-only) by the workers
+  const planner::PlanScenario scenario(plan);  // read once, shared (read-only) by the workers
   std::vector<std::uint64_t> mine;
   for (std::uint64_t i = static_cast<std::uint64_t>(spec.shard - 1); i < spec.runs;
        i += static_cast<std::uint64_t>(spec.shards))

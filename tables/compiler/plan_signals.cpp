@@ -72,7 +72,7 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
   // The grasp-force profile: f_N* and the penetration that makes it (plan_grasp_force.hpp).
   task::GraspForceProfile force;
   if (out.contact)
-    force = planner::plan_grasp_force(*scenario.task_model(), plan.period_s,
+    force = planner::plan_grasp_force(*scenario.task_model(), scenario.grasp()->admittance, plan.period_s,
                                       [&](const std::string& name) { return csv.column(name); });
   static const char* const kJointColumns[4] = {"q", "qd", "qdd", "qddd"};
   for (int r = 0; r < out.robots; ++r) {

@@ -180,7 +180,7 @@ CompileResult compile_plan_directory(const std::string& dir, const Tolerances& t
                                      const std::function<void(const std::string&)>& progress) {
   const planner::PlanDirectory plan = planner::read_plan_directory(dir);
   if (progress) progress("loading the scenario " + plan.scenario_file());
-  const planner::PlanScenario scenario(plan.scenario_file());
+  const planner::PlanScenario scenario(plan);
   if (progress) progress("tool motion at " + std::to_string(plan.trajectory.samples()) + " samples");
   const PlanSignals signals = plan_signals(plan, scenario);
   const TableIdentity id{scenario.model_hash(), file_hash(plan.scenario_file())};
@@ -307,7 +307,7 @@ TableCheck verify_table(const std::string& file, const std::string& plan_dir, co
     return c;
   };
   const planner::PlanDirectory plan = planner::read_plan_directory(plan_dir);
-  const planner::PlanScenario scenario(plan.scenario_file());
+  const planner::PlanScenario scenario(plan);
   const std::uint64_t model = scenario.model_hash();
   if (model != h.model_hash)
     return fail(std::string(describe(TableError::model_mismatch)) + ": table " + hex64(h.model_hash) + ", scenario " +

@@ -123,11 +123,12 @@ void BM_GraspForceProfile(benchmark::State& state, const std::string& name) {
   const PlanOptions o;
   write_plan(dir, *task, make_plan(*task, o), o);
   const PlanDirectory plan = read_plan_directory(dir);
-  const PlanScenario scenario(plan.scenario_file());
+  const PlanScenario scenario(plan);
   double blend = 0;
   for (auto _ : state) {
-    const task::GraspForceProfile g = plan_grasp_force(*scenario.task_model(), plan.period_s,
-                                                       [&](const std::string& c) { return plan.trajectory.column(c); });
+    const task::GraspForceProfile g =
+        plan_grasp_force(*scenario.task_model(), scenario.grasp()->admittance, plan.period_s,
+                         [&](const std::string& c) { return plan.trajectory.column(c); });
     blend = g.blend;
   }
   state.counters["samples"] = static_cast<double>(plan.trajectory.samples());

@@ -9,9 +9,12 @@
 #include <fstream>
 #include <string>
 
+#include "planner_host/control/controller_setup.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "planner_host/planner/plan_admittance.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "sim/bench/initial_state.hpp"
+#include "sim/bench/sensor_models.hpp"
 #include "sim/bench/sil_bench.hpp"
 #include "sim/plant/integrator.hpp"
 
@@ -231,6 +234,26 @@ TEST(LuGre, StuckContactHoldsWithoutCreepBelowTheLimit) {
   EXPECT_LT(std::abs(x - x_at_1s), 1e-9);
   EXPECT_LT(std::abs(v), 1e-9);
   EXPECT_LT(x, 1e-3);
+}
+
+// The planner's contact loop (task/contact_loop.hpp) models this plant and this controller: its
+// defaults must be theirs, and the pads' friction comes from the scenario for both.
+TEST(ContactLoopParameters, AreTheSilPlantsAndTheControllersOwn) {
+  const task::ContactLoopParameters loop;
+  EXPECT_EQ(loop.ft_filter_hz, SensorSettings{}.ft_filter_hz);
+  EXPECT_EQ(loop.position_bandwidth_hz, control_setup::ControllerSettings{}.position_bandwidth_hz);
+  EXPECT_EQ(loop.latency_cycles, 1);
+  const planner::PlanScenario s(COGRASP_SOURCE_DIR "/examples/paper_fast.yaml");
+  const scenario::Scenario& g = *s.grasp();
+  const task::ContactLoopParameters p = planner::contact_loop_parameters(g);
+  const PlantSetup plant = plant_setup(s, scenario::PlantModel::realistic);
+  EXPECT_EQ(p.tangential_stiffness_N_m, plant.contact.friction.sigma0_per_m * g.contact.grasp_force_N);
+  EXPECT_EQ(p.tangential_damping_N_s_m, plant.contact.friction.sigma1_s_per_m * g.contact.grasp_force_N);
+  EXPECT_EQ(p.contact_stiffness_N_m, plant.contact.stiffness_N_m);
+  EXPECT_EQ(p.contact_damping_N_s_m, plant.contact.damping_N_s_m);
+  EXPECT_EQ(p.regulation_bandwidth_hz, g.grasp_control.bandwidth_hz);
+  EXPECT_EQ(LuGre{}.sigma0_per_m, g.sil.bristle_stiffness_per_m);  // the scenario's default is LuGre's
+  EXPECT_EQ(LuGre{}.sigma1_s_per_m, g.sil.bristle_damping_s_per_m);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ constexpr double kPeriod = 400e-6;
 constexpr double kObjectMass = 1.6;
 
 GraspForceModel paper_model() {
-  return grasp_force_model(scenario::load_scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml"));
+  const scenario::Scenario s = scenario::load_scenario(COGRASP_SOURCE_DIR "/examples/paper_moderate.yaml");
+  return grasp_force_model(s, s.admittance);
 }
 
 // A slow, smooth plan of 2 s: the object's share of f_N swings ±10 N in opposite directions on the

@@ -90,6 +90,20 @@ TEST(ScenarioErrors, AdmittanceMassFactorForEveryAxisOrPerAxis) {
   expect_error(variant("k_M_negative", "  k_M: 1", "  k_M: -1"), {R"(admittance\.k_M: .*> 0)"});
 }
 
+// `admittance: auto` leaves the paper's values as the base the planner's choice starts from; any
+// other word is refused naming it.
+TEST(ScenarioErrors, AdmittanceAutoOrAMap) {
+  const std::string paper = "admittance:                                     # [paper] k_M = 1, ξ_i = 4, K_E\n  k_M: 1";
+  const std::string values = "\n  xi: [4, 4, 4, 4, 4, 4]\n  K_E: [10000, 8000, 8000, 500, 500, 500]";
+  EXPECT_FALSE(load_scenario(variant("admittance_map", "", "")).admittance.automatic);
+  const Scenario chosen = load_scenario(variant("admittance_auto", paper + values, "admittance: auto"));
+  EXPECT_TRUE(chosen.admittance.automatic);
+  EXPECT_EQ(chosen.admittance.k_M[0], 1.0);
+  EXPECT_EQ(chosen.admittance.xi[0], 4.0);
+  expect_error(variant("admittance_word", paper + values, "admittance: fast"),
+               {R"(admittance: expected auto or a map of k_M, xi and K_E, got fast)"});
+}
+
 TEST(ScenarioErrors, SilPlant) {
   EXPECT_EQ(load_scenario(variant("plant_default", "", "")).sil.plant, PlantModel::realistic);
   EXPECT_EQ(load_scenario(variant("plant_ideal", "admittance:", "sil: {plant: ideal}\nadmittance:")).sil.plant,

@@ -10,6 +10,7 @@
 #include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/dp3.hpp"
 #include "planner_host/planner/plan.hpp"
+#include "planner_host/planner/plan_admittance.hpp"
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/plan_grasp_force.hpp"
 #include "planner_host/planner/plan_task.hpp"
@@ -137,6 +138,28 @@ void BM_GraspForceProfile(benchmark::State& state, const std::string& name) {
 }
 BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_moderate, std::string("paper_moderate"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_fast, std::string("paper_fast"))->Unit(benchmark::kMillisecond);
+
+// `admittance: auto`'s choice of the normal axis on a paper plan (issue 20, item 4): 18 contact
+// loops discretised, then the candidate masses tried until one keeps the gears' ringing damped.
+void BM_AdmittanceChoice(benchmark::State& state, const std::string& name) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("cograsp_bench_ac_" + name)).string();
+  auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
+  const PlanOptions o;
+  write_plan(dir, *task, make_plan(*task, o), o);
+  const PlanDirectory plan = read_plan_directory(dir);
+  const PlanScenario scenario(plan);
+  double k_M = 0, tried = 0;
+  for (auto _ : state) {
+    const task::AdmittanceChoice c = plan_admittance(
+        *scenario.task_model(), [&](const std::string& column) { return plan.trajectory.column(column); });
+    k_M = c.admittance.k_M[0], tried = c.candidates_tried;
+  }
+  state.counters["k_M1"] = k_M;
+  state.counters["candidates"] = tried;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK_CAPTURE(BM_AdmittanceChoice, paper_moderate, std::string("paper_moderate"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AdmittanceChoice, paper_fast, std::string("paper_fast"))->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_Dp3, paper_moderate, std::string("paper_moderate"))->Apply(grid);
 BENCHMARK_CAPTURE(BM_Dp3, paper_fast, std::string("paper_fast"))->Apply(grid);

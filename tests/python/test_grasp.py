@@ -73,6 +73,23 @@ def test_a_dict_scenario_plans_writes_its_scenario_and_runs_on_the_tools(tmp_pat
         cograsp.sil(example("paper_fast.yaml"), tmp_path / "plan")
 
 
+def test_admittance_auto_from_a_dict_is_chosen_recorded_and_run(tmp_path):
+    d = paper_dict()
+    for r in d["robots"]:
+        r["urdf"], r["drives"] = os.path.basename(r["urdf"]), os.path.basename(r["drives"])
+    d["admittance"] = "auto"
+    s = cograsp.load_scenario(d, base_dir=example("robots"))
+    plan = cograsp.plan(s, grid=(52, 510, 10))
+    plan.write(tmp_path / "plan", plots=False)
+    chosen = plan_json(tmp_path / "plan")["admittance"]
+    assert chosen["chosen_by"] == "planner" and chosen["k_M"][0] == 0.6 and chosen["k_M"][1:] == [1.0] * 5
+    cograsp.compile_table(tmp_path / "plan")
+    assert cograsp.sil(s, tmp_path / "plan", out=tmp_path / "sil", plots=False)["grasp_held"]
+    d["admittance"] = "automatic"
+    with pytest.raises(ValueError, match=r"admittance: expected auto or a map of k_M, xi and K_E, got automatic"):
+        cograsp.load_scenario(d, base_dir=example("robots"))
+
+
 def test_a_sil_run_that_drops_the_object_says_so(paper_plan, tmp_path):
     paper_plan.write(tmp_path, plots=False)
     cograsp.compile_table(tmp_path)

@@ -127,9 +127,9 @@ std::vector<std::complex<double>> ContactLoop::poles(const scenario::AdmittanceS
     u.row(i) -= wrench.row(i) / m;
   }
   u(0, kDelta) = a.K_E[0] / (a.k_M[0] * task_mass_[0]);
-  Rows v = dt * u, e = Rows::Zero();  // v' = v + u dt, e' = e + v' dt
+  Rows v = dt * u;  // v' = v + u dt, e' = e + v' dt
   v.block<6, 6>(0, kV) += Mat6::Identity();
-  e = dt * v;
+  Rows e = dt * v;
   e.block<6, 6>(0, kE) += Mat6::Identity();
   // τ = M J_E⁻¹ u + J_Eᵀ h + K_P (J_E⁻¹ e' − θ) + K_D (J_E⁻¹ v' − θ').
   Rows torque = M_ * JE_inverse_ * u + JE_.transpose() * wrench + KP_ * JE_inverse_ * e + KD_ * JE_inverse_ * v;
@@ -138,7 +138,7 @@ std::vector<std::complex<double>> ContactLoop::poles(const scenario::AdmittanceS
 
   Eigen::MatrixXd loop = Eigen::MatrixXd::Zero(kLoopStates, kLoopStates);
   loop.topLeftCorner(kPlantStates, kPlantStates) = Ad_;
-  if (p_.latency_cycles > 0)
+  if (p_.latency)
     loop.block(0, kCommand, kPlantStates, 6) = Bd_;
   else
     loop.topRows(kPlantStates) += Bd_ * torque;

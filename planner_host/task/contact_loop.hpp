@@ -39,11 +39,12 @@ struct DriveLoop {
 // controller's own settings (each tested against its source).
 struct ContactLoopParameters {
   double period_s = 4e-4;
-  int latency_cycles = 1;                                           // command to drive: the bus exchange
-  double position_bandwidth_hz = 25;                                // control_setup::ControllerSettings
-  double regulation_bandwidth_hz = 20;                              // grasp_control.bandwidth_hz; 0: the paper's law
-  double ft_filter_hz = 500;                                        // sim::SensorSettings
-  double contact_stiffness_N_m = 2e5, contact_damping_N_s_m = 400;  // along the normal (sil block)
+  bool latency = true;                  // a cycle from command to drive: the bus exchange
+  double position_bandwidth_hz = 25;    // control_setup::ControllerSettings
+  double regulation_bandwidth_hz = 20;  // grasp_control.bandwidth_hz; 0: the paper's law
+  double ft_filter_hz = 500;            // sim::SensorSettings
+  // Along the normal: the sil block's penalty contact.
+  double contact_stiffness_N_m = 2e5, contact_damping_N_s_m = 400;
   // In the face's plane the pad sticks: LuGre's bristles, σ0 f_N and σ1 f_N at the grasp force.
   double tangential_stiffness_N_m = 2e6, tangential_damping_N_s_m = 2e3;
 };

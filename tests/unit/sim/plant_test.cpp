@@ -242,7 +242,7 @@ TEST(ContactLoopParameters, AreTheSilPlantsAndTheControllersOwn) {
   const task::ContactLoopParameters loop;
   EXPECT_EQ(loop.ft_filter_hz, SensorSettings{}.ft_filter_hz);
   EXPECT_EQ(loop.position_bandwidth_hz, control_setup::ControllerSettings{}.position_bandwidth_hz);
-  EXPECT_EQ(loop.latency_cycles, 1);
+  EXPECT_TRUE(loop.latency);
   const planner::PlanScenario s(COGRASP_SOURCE_DIR "/examples/paper_fast.yaml");
   const scenario::Scenario& g = *s.grasp();
   const task::ContactLoopParameters p = planner::contact_loop_parameters(g);

@@ -60,7 +60,7 @@ TEST(ContactLoop, AStiffDirectDriveHasTheAdmittancesContactPole) {
   std::array<DriveLoop, 6> stiff = racer3().drives();
   for (DriveLoop& d : stiff) d = {d.gear_stiffness_N_m_per_rad * 1e3, d.gear_damping_N_m_s_per_rad * 1e3, 1e5};
   ContactLoopParameters p;
-  p.latency_cycles = 0, p.ft_filter_hz = 1e9, p.regulation_bandwidth_hz = 0;
+  p.latency = false, p.ft_filter_hz = 1e9, p.regulation_bandwidth_hz = 0;
   p.tangential_stiffness_N_m = 0, p.tangential_damping_N_s_m = 0;
   const ContactLoop loop = racer3().loop(0.0, stiff, p);
   scenario::AdmittanceSettings a;

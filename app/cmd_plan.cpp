@@ -50,6 +50,15 @@ void add_plan_command(CLI::App& app, Commands& commands) {
         const planner::PlanResult r = planner::make_plan(*task, o->plan);
         const auto plan = planner::write_plan(o->out, *task, r, o->plan);
         if (o->plots && !write_plan_plots(o->out)) std::cerr << "plan: warning: plots not written\n";
+        if (plan.contains("admittance") && plan["admittance"]["chosen_by"] == "planner") {
+          const nlohmann::json& a = plan["admittance"];
+          const nlohmann::json& pole = a["contact_loop"]["least_damped_moved_pole"];
+          std::fprintf(stderr, "plan: admittance: auto: k_M,1 = %g", a["k_M"][0].get<double>());
+          if (!pole.is_null())
+            std::fprintf(stderr, " (the contact loop's least damped pole it moves: %.3f at %.1f Hz)",
+                         pole["damping_ratio"].get<double>(), pole["frequency_hz"].get<double>());
+          std::fprintf(stderr, "\n");
+        }
         std::printf(
             "%s: t_e = %.4f s (DP3 %.4f s), second-order bound %.4f s, jerk limits cost %.1f %%; solve %.3f s "
             "(refinement %.3f s, %d steps), %ld transitions -> %s\n",

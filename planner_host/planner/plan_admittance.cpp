@@ -10,23 +10,6 @@ namespace {
 
 constexpr int kConfigurationsPerRobot = 9;  // spread over the plan, its first and last sample included
 
-std::array<task::DriveLoop, 6> drive_loops(const scenario::RobotSetup& robot) {
-  std::array<task::DriveLoop, 6> out{};
-  for (int j = 0; j < 6; ++j) {
-    const robot::JointDescription& joint = robot.robot.joints[static_cast<std::size_t>(j)];
-    const robot::DriveData& d = joint.drive;
-    if (!joint.has_drive || !(d.gear_stiffness_N_m_per_rad > 0))
-      throw io::input_error(robot.robot.drive_file.empty() ? robot.robot.urdf_file : robot.robot.drive_file, 0,
-                            "joints." + joint.name + ".gear_stiffness_N_m_per_rad",
-                            "admittance: auto models each joint's elastic gear: give its stiffness (or the "
-                            "scenario's admittance values)");
-    out[static_cast<std::size_t>(j)] = {
-        d.gear_stiffness_N_m_per_rad, d.gear_damping_N_m_s_per_rad,
-        d.torque_bandwidth_hz > 0 ? d.torque_bandwidth_hz : robot::kDefaultTorqueBandwidthHz};
-  }
-  return out;
-}
-
 std::vector<double> positive_six(const nlohmann::json& block, const char* key, const std::string& file) {
   std::string field = "admittance.";
   field.append(key);
@@ -63,7 +46,9 @@ std::vector<task::ContactLoop> contact_loops(const task::TaskModel& model,
   std::vector<task::ContactLoop> loops;
   for (int r = 0; r < 2; ++r) {
     const task::RobotKinematics& robot = model.robot(r);
-    const std::array<task::DriveLoop, 6> drives = drive_loops(robot.setup());
+    const std::array<task::DriveLoop, 6> drives = task::elastic_drives(
+        robot.setup(),
+        "admittance: auto models each joint's elastic gear: give its stiffness (or the scenario's admittance values)");
     for (const task::Configuration& c : configurations)
       loops.emplace_back(robot.chain(), drives, c[static_cast<std::size_t>(r)], robot.initial_q(), parameters);
   }

@@ -54,9 +54,9 @@ struct Trajectory {
 // the rows at least five.
 Trajectory read_trajectory(const std::string& file);
 
-// The scenario of a plan, of either mode, with the robots placed in the world.
 struct PlanDirectory;
 
+// The scenario of a plan, of either mode, with the robots placed in the world.
 class PlanScenario {
  public:
   explicit PlanScenario(const std::string& scenario_file) : PlanScenario(scenario_file, nullptr) {}

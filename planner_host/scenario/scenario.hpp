@@ -102,7 +102,7 @@ struct AdmittanceSettings {
   Vec6 k_M{1, 1, 1, 1, 1, 1};  // M_E = diag(k_M) diag(Λ_E), per contact-frame axis (38)
   Vec6 xi{4, 4, 4, 4, 4, 4};
   Vec6 K_E{1e4, 8e3, 8e3, 500, 500, 500};  // N/m, N/m, N/m, N m/rad ×3
-  // `admittance: auto`: the planner chooses k_M,1 and ξ₁ for the plan (task/admittance_choice.hpp),
+  // `admittance: auto`: the planner chooses k_M,1 for the plan (task/admittance_choice.hpp),
   // plan.json records them, and the table and the SIL take them from there.
   bool automatic = false;
 };

@@ -9,6 +9,7 @@
 #include "firmware/model/kinematics.hpp"
 #include "firmware/model/mass_matrix.hpp"
 #include "firmware/num/scalar_double.hpp"
+#include "planner_host/io/input_error.hpp"
 
 namespace cograsp::task {
 namespace {
@@ -52,6 +53,21 @@ Mat6 contact_jacobian(const Chain6& chain, const std::array<double, 6>& q) {
 }
 
 }  // namespace
+
+std::array<DriveLoop, 6> elastic_drives(const scenario::RobotSetup& robot, const std::string& needed_by) {
+  std::array<DriveLoop, 6> out{};
+  for (int j = 0; j < 6; ++j) {
+    const robot::JointDescription& joint = robot.robot.joints[static_cast<std::size_t>(j)];
+    const robot::DriveData& d = joint.drive;
+    if (!joint.has_drive || !(d.gear_stiffness_N_m_per_rad > 0))
+      throw io::input_error(robot.robot.drive_file.empty() ? robot.robot.urdf_file : robot.robot.drive_file, 0,
+                            "joints." + joint.name + ".gear_stiffness_N_m_per_rad", needed_by);
+    out[static_cast<std::size_t>(j)] = {
+        d.gear_stiffness_N_m_per_rad, d.gear_damping_N_m_s_per_rad,
+        d.torque_bandwidth_hz > 0 ? d.torque_bandwidth_hz : robot::kDefaultTorqueBandwidthHz};
+  }
+  return out;
+}
 
 ContactLoop::ContactLoop(const Chain6& chain, const std::array<DriveLoop, 6>& drives, const std::array<double, 6>& q,
                          const std::array<double, 6>& q0, const ContactLoopParameters& parameters)

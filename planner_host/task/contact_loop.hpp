@@ -10,6 +10,7 @@
 
 #include <array>
 #include <complex>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,6 +35,11 @@ struct DriveLoop {
   double gear_damping_N_m_s_per_rad = 0;
   double torque_bandwidth_hz = 0;
 };
+
+// Each joint's elastic drive from the robot's drive file (a torque loop without a bandwidth gets
+// robot::kDefaultTorqueBandwidthHz). Throws io::InputError naming the drive file and the joint when
+// one has no gear stiffness; `needed_by` says who needs it and what to do instead.
+std::array<DriveLoop, 6> elastic_drives(const scenario::RobotSetup& robot, const std::string& needed_by);
 
 // What the loop is made of besides the robot. The defaults are the SIL's realistic plant and the
 // controller's own settings (each tested against its source).

@@ -20,6 +20,7 @@
 #include "planner_host/io/input_error.hpp"
 #include "planner_host/io/number_text.hpp"
 #include "planner_host/planner/plan_grasp_force.hpp"
+#include "planner_host/task/contact_loop.hpp"
 #include "sim/bench/initial_state.hpp"
 #include "sim/bench/sil_summary.hpp"
 #include "sim/plant/integrator.hpp"
@@ -30,17 +31,12 @@ namespace {
 
 // The realistic plant's drives of one robot, from its drive file.
 void realistic_drives(const scenario::RobotSetup& robot, PlantRobot& p) {
-  for (int j = 0; j < 6; ++j) {
-    const robot::JointDescription& joint = robot.robot.joints[static_cast<std::size_t>(j)];
-    const robot::DriveData& d = joint.drive;
-    if (!joint.has_drive || !(d.gear_stiffness_N_m_per_rad > 0))
-      throw io::input_error(robot.robot.drive_file.empty() ? robot.robot.urdf_file : robot.robot.drive_file, 0,
-                            "joints." + joint.name + ".gear_stiffness_N_m_per_rad",
-                            "the realistic SIL plant needs every joint's gear stiffness (or the scenario's "
-                            "sil.plant: ideal)");
-    p.torque_bandwidth_hz[j] = d.torque_bandwidth_hz > 0 ? d.torque_bandwidth_hz : kDefaultTorqueBandwidthHz;
-    p.gear_stiffness_N_m_per_rad[j] = d.gear_stiffness_N_m_per_rad;
-    p.gear_damping_N_m_s_per_rad[j] = d.gear_damping_N_m_s_per_rad;
+  const std::array<task::DriveLoop, 6> drives = task::elastic_drives(
+      robot, "the realistic SIL plant needs every joint's gear stiffness (or the scenario's sil.plant: ideal)");
+  for (std::size_t j = 0; j < 6; ++j) {
+    p.torque_bandwidth_hz[j] = drives[j].torque_bandwidth_hz;
+    p.gear_stiffness_N_m_per_rad[j] = drives[j].gear_stiffness_N_m_per_rad;
+    p.gear_damping_N_m_s_per_rad[j] = drives[j].gear_damping_N_m_s_per_rad;
   }
 }
 

@@ -86,8 +86,6 @@ struct SilResult {
 // realistic plant also the drives' torque loops (800 Hz where the drive file gives none) and the
 // gears' elasticity from the drive files (io::InputError naming the file when a joint has none).
 PlantSetup plant_setup(const planner::PlanScenario& scenario, scenario::PlantModel model);
-// The default bandwidth of a drive's torque loop where its drive file gives none.
-using robot::kDefaultTorqueBandwidthHz;
 
 SilResult run_sil(const planner::PlanDirectory& plan, const SilOptions& options);
 // The same with the plan's scenario already read (a campaign reads it once for all its runs: a

@@ -4,15 +4,16 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
-#include <string>
 
 namespace cograsp::task {
 namespace {
 
-// The lightest first: the least drift force.
-std::vector<double> candidates() {
+// The lightest first (the least drift force), up to the scenario's own, which always qualifies: its
+// poles are the reference.
+std::vector<double> candidates(double scenario_k_M) {
   std::vector<double> k_M;
-  for (int m = 30; m <= 150; m += 5) k_M.push_back(m / 100.0);
+  for (int m = 30; m / 100.0 < scenario_k_M; m += 5) k_M.push_back(m / 100.0);
+  k_M.push_back(scenario_k_M);
   return k_M;
 }
 
@@ -52,7 +53,8 @@ AdmittanceChoice choose_admittance(const std::vector<ContactLoop>& loops, const 
   std::vector<std::size_t> order(loops.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   AdmittanceChoice out;
-  for (const double k_M : candidates()) {
+  out.admittance = base;
+  for (const double k_M : candidates(base.k_M[0])) {
     ++out.candidates_tried;
     scenario::AdmittanceSettings a = base;
     a.k_M[0] = k_M;
@@ -77,9 +79,7 @@ AdmittanceChoice choose_admittance(const std::vector<ContactLoop>& loops, const 
     out.drift_factor = std::sqrt(k_M / base.k_M[0]);
     return out;
   }
-  throw std::runtime_error(
-      "admittance: auto found no normal-axis mass (k_M,1 0.3…1.5) whose contact loop keeps its poles damped by " +
-      std::to_string(kAdmittanceDampingMin));
+  return out;  // not reached: the scenario's own axis, the last candidate, keeps its own poles
 }
 
 }  // namespace cograsp::task

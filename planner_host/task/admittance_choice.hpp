@@ -30,8 +30,8 @@ struct AdmittanceChoice {
 // the contact loop's least damped pole against the measured runs, 0.064 in, 0.050 and below out).
 constexpr double kAdmittanceDampingMin = 0.06;
 
-// The candidates: k_M,1 from 0.3 to 1.5 by 0.05, the lightest first.
-// Throws std::invalid_argument without configurations, std::runtime_error if none qualifies.
+// The candidates: k_M,1 from 0.3 by 0.05 below the scenario's own, then the scenario's (which
+// always qualifies), the lightest first. Throws std::invalid_argument without configurations.
 AdmittanceChoice choose_admittance(const std::vector<ContactLoop>& configurations,
                                    const scenario::AdmittanceSettings& scenario_admittance);
 

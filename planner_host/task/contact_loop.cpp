@@ -166,8 +166,14 @@ std::vector<std::complex<double>> ContactLoop::poles(const scenario::AdmittanceS
   loop(kDelta, kDelta) = 1;
   loop.row(kDelta) -= g * wrench.row(0);
   loop.block(kFilter, 0, 6, kLoopStates) = wrench;
+  // Without the regulation (the paper's law) δ stays as it is: its row is the identity's, an exact
+  // pole at z = 1 that no damping ratio describes, and the other poles are those of the loop without it.
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < kLoopStates; ++i)
+    if (g > 0 || i != kDelta) kept.push_back(i);
 
-  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(loop, false).eigenvalues();
+  const Eigen::MatrixXd reduced = loop(kept, kept);
+  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(reduced, false).eigenvalues();
   std::vector<std::complex<double>> out;
   for (Eigen::Index i = 0; i < z.size(); ++i) {
     if (std::abs(z(i)) < 1e-9) continue;

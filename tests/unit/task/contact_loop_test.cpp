@@ -125,5 +125,21 @@ TEST(AdmittanceChoice, TheLightestNormalAxisTheGearsKeepDamped) {
   EXPECT_THROW(choose_admittance({}, scenario::AdmittanceSettings{}), std::invalid_argument);
 }
 
+// Under the paper's law the regulation is off and its δ a constant: the loop has no pole at s = 0
+// (no damping ratio would describe it) and the choice is made on the rest, the same gear ringing.
+TEST(AdmittanceChoice, WithoutTheRegulationTheChoiceStands) {
+  ContactLoopParameters paper_law;
+  paper_law.regulation_bandwidth_hz = 0;
+  const ContactLoop loop = racer3().loop(0.0, racer3().drives(), paper_law);
+  const auto poles = loop.poles(scenario::AdmittanceSettings{});
+  for (const auto s : poles) EXPECT_GT(std::abs(s), 1.0) << s;
+  EXPECT_EQ(poles.size() + 1, racer3().loop(0.0, racer3().drives(), ContactLoopParameters{}).poles({}).size());
+  std::vector<ContactLoop> loops;
+  for (const double s : {0.0, 0.5, 1.0}) loops.push_back(racer3().loop(s, racer3().drives(), paper_law));
+  const AdmittanceChoice c = choose_admittance(loops, scenario::AdmittanceSettings{});
+  EXPECT_LT(c.admittance.k_M[0], 1.0);
+  EXPECT_GE(c.mode.damping_ratio, kAdmittanceDampingMin);
+}
+
 }  // namespace
 }  // namespace cograsp::task

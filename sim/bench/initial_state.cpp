@@ -73,7 +73,7 @@ std::vector<double> initial_state(const PlantSetup& setup, const planner::PlanSc
                          0.0);
   const auto start = scenario.task_model()->object_path().kinematics(0);
   tables::RobotReference first[2];
-  table.at(0, first);
+  table.at_with_joints(0, first);
   for (int r = 0; r < 2; ++r) {
     const scenario::Pose face{num::mul<double>(start.R, grasp.object.grasps[r].R_SE),
                               start.r + start.R * grasp.object.grasps[r].r_SE_m};

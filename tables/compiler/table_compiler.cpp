@@ -95,7 +95,7 @@ InterpolationError measure_interpolation(const std::vector<std::uint8_t>& table,
   std::array<RobotReference, kMaxRobots> ref{};
   const std::size_t n = std::min<std::size_t>(sig.samples.size(), view.header().sample_count);
   for (std::size_t i = 0; i < n; ++i) {
-    interp.at(static_cast<std::uint32_t>(i), ref.data());
+    interp.at_with_joints(static_cast<std::uint32_t>(i), ref.data());
     for (int r = 0; r < sig.robots; ++r) {
       const RobotSample got = to_sample(ref[r]);
       for (int s = 0; s < signals_per_robot(sig.contact); ++s)

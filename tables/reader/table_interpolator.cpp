@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <utility>
 
 #include "tables/reader/hermite_weights.hpp"
 
@@ -43,40 +44,76 @@ static_assert(FQ::Length::fraction_bits == kSignalSpecs[7].frac_bits[0]);
 static_assert(FQ::Angle::fraction_bits == kSignalSpecs[8].frac_bits[0]);
 static_assert(FQ::AngularVelocity::fraction_bits == kSignalSpecs[8].frac_bits[1]);
 
-// One signal of one robot between knots `knot` and `knot + 1`: out[k][c] in order k's format.
-void interpolate_signal(const TableView& v, const TimeStep& h, const HermiteWeights& w, std::uint32_t knot, int robot,
-                        int signal, std::int32_t (&out)[kMaxOrders][kMaxComponents]) {
-  const SignalSpec& s = kSignalSpecs[static_cast<std::size_t>(signal)];
-  const int K = stored_orders(s, v.header().extra_orders);
-  for (int c = 0; c < s.components; ++c) {
-    // scaled[side][j][l] = f^(j) h^l in the format of order j - l (l <= j).
-    std::int32_t scaled[2][kMaxOrders][kMaxOrders] = {};
-    for (int side = 0; side < 2; ++side)
-      for (int j = 0; j < K; ++j) {
-        scaled[side][j][0] =
-            load_value(v.signal_data(knot + static_cast<std::uint32_t>(side), robot, signal), j * s.components + c);
-        for (int l = 1; l <= j; ++l) {
-          const int shift = h.shift + s.frac_bits[j - l + 1] - s.frac_bits[j - l];
-          scaled[side][j][l] = num::detail::rescale(std::int64_t{scaled[side][j][l - 1]} * h.mantissa, shift);
-        }
-      }
-    for (int k = 0; k < s.outputs; ++k) {
-      const int n = K - k;
-      std::int64_t acc = 0;
-      for (int i = 0; i < n; ++i) {
-        acc = num::detail::add_saturating64(acc, std::int64_t{scaled[0][k + i][i]} * w.left[n - 1][i]);
-        acc = num::detail::add_saturating64(acc, std::int64_t{scaled[1][k + i][i]} * w.right[n - 1][i]);
-      }
-      out[k][c] = num::detail::rescale(acc, 30);
+// A term of the interpolant of output order k is a stored order k+i at a knot times its weight
+// h^i A_{n,i}(τ) (the sign (-1)^i on the right), and the output's raw value is Σ raw · w / 2^29:
+// every power of h and every change of format is in the weights, made once per cycle for all the
+// components of a signal, so a term costs one multiply-accumulate.
+constexpr int kWeightShift = 29;
+// |w| <= 2^29 for every term with i >= 1 (no h <= 64 · 400 µs reaches it: the largest is 2^28.3,
+// tool velocity from the acceleration at 64 samples). With the i = 0 weights summing to 2^29 and at
+// most six others, Σ |w| < 7 · 2^29 + 2, so a sum of int32 values times weights stays inside 64 bits.
+constexpr std::int64_t kWeightMax = std::int64_t{1} << kWeightShift;
+
+// The product's high word (rounded: one SMMULR on the Cortex-M), then a 32-bit shift.
+std::int32_t term_weight(std::int32_t basis_q30, const TermFactor& f) {
+  const auto high =
+      static_cast<std::int32_t>((std::int64_t{basis_q30 * f.pre_scale} * f.mantissa + 0x80000000LL) >> 32);
+  const std::int32_t w = (high + f.round) >> f.shift;
+  constexpr auto max = static_cast<std::int32_t>(kWeightMax);
+  return w > max ? max : (w < -max ? -max : w);
+}
+
+// The weights of one signal's terms at one phase: [output order k][term i], both robots alike.
+constexpr int kMaxOutputs = 3;
+
+struct SignalWeights {
+  std::int32_t left[kMaxOutputs][kMaxOrders];
+  std::int32_t right[kMaxOutputs][kMaxOrders];
+};
+
+// Inlined where the weights are made: GCC's clones of it escaped the stack report's call graph.
+template <int S, int K>
+[[gnu::always_inline]] inline void signal_weights(const HermiteWeights& basis,
+                                                  const TermFactor (&factor)[kMaxOrders][kMaxOrders],
+                                                  SignalWeights& w) {
+  for (int k = 0; k < kSignalSpecs[S].outputs; ++k) {
+    const int n = K - k;
+    w.left[k][0] = (basis.left[n - 1][0] + 1) >> 1;  // A_{n,0}(τ) in Q1.29
+    w.right[k][0] = (basis.right[n - 1][0] + 1) >> 1;
+    for (int i = 1; i < n; ++i) {
+      w.left[k][i] = term_weight(basis.left[n - 1][i], factor[k][i]);
+      w.right[k][i] = term_weight(basis.right[n - 1][i], factor[k][i]);
     }
   }
+}
+
+// One signal (stored orders K) of one robot between knots `knot` and `knot + 1`: out[k][c] in order
+// k's format.
+template <int S, int K>
+void interpolate_signal(const TableView& v, const SignalWeights& w, std::uint32_t knot, int robot,
+                        std::int32_t (&out)[kMaxOutputs][kMaxComponents]) {
+  constexpr SignalSpec s = kSignalSpecs[S];
+  const std::uint8_t* a = v.signal_data(knot, robot, S);
+  const std::uint8_t* b = v.signal_data(knot + 1, robot, S);
+  for (int c = 0; c < s.components; ++c)
+    for (int k = 0; k < s.outputs; ++k) {
+      std::int64_t acc = std::int64_t{1} << (kWeightShift - 1);
+      for (int i = 0; i < K - k; ++i) {
+        acc += std::int64_t{load_value(a, (k + i) * s.components + c)} * w.left[k][i];
+        acc += std::int64_t{load_value(b, (k + i) * s.components + c)} * w.right[k][i];
+      }
+      out[k][c] = num::detail::saturate32(acc >> kWeightShift);
+    }
 }
 
 // One robot's reference from its signals' values, `value(signal, order, component)` in the formats
 // of the table: the stored ones at a knot, or the interpolated ones between knots.
 template <class Values>
-void fill_reference(bool contact, const Values& value, RobotReference& ref) {
-  for (int j = 0; j < 6; ++j) {
+void fill_reference(bool contact, bool joints, const Values& value, RobotReference& ref) {
+  ref.q = {};
+  ref.dq = {};
+  ref.ddq = {};
+  for (int j = 0; j < 6 && joints; ++j) {
     ref.q[j] = as<FQ::Angle>(value(0, 0, j));
     ref.dq[j] = as<FQ::AngularVelocity>(value(0, 1, j));
     ref.ddq[j] = as<FQ::AngularAcceleration>(value(0, 2, j));
@@ -108,6 +145,26 @@ void fill_reference(bool contact, const Values& value, RobotReference& ref) {
   }
 }
 
+// Every robot between knots `knot` and `knot + 1`, with the weights made once for all of them.
+template <int E, int... S>
+void interpolate_robots(const TableView& v, const HermiteWeights& basis,
+                        const TermFactor (&factor)[kSignalsPerRobot][kMaxOrders][kMaxOrders], std::uint32_t knot,
+                        bool joints, RobotReference* out, std::integer_sequence<int, S...>) {
+  const TableHeader& hd = v.header();
+  const int present = signals_per_robot(hd.contact), first = joints ? 0 : 1;
+  SignalWeights w[kSignalsPerRobot];
+  ((S >= first && S < present ? signal_weights<S, stored_orders(kSignalSpecs[S], E)>(basis, factor[S], w[S]) : void()),
+   ...);
+  for (int r = 0; r < hd.robots; ++r) {
+    std::int32_t x[kSignalsPerRobot][kMaxOutputs][kMaxComponents];  // each entry read is written
+    ((S >= first && S < present ? interpolate_signal<S, stored_orders(kSignalSpecs[S], E)>(v, w[S], knot, r, x[S])
+                                : void()),
+     ...);
+    fill_reference(
+        hd.contact, joints, [&](int signal, int order, int c) { return x[signal][order][c]; }, out[r]);
+  }
+}
+
 }  // namespace
 
 TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
@@ -120,9 +177,32 @@ TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
   h_ = {static_cast<std::int64_t>(((num << shift) + den / 2) / den), shift};
   for (std::uint32_t j = 0; j <= hd.knot_spacing && j <= kMaxKnotSpacing; ++j)
     tau_[j] = static_cast<std::int32_t>(((std::uint64_t{j} << 30) + hd.knot_spacing / 2) / hd.knot_spacing);
+  // The factor h^i 2^(F_k - F_{k+i}) / 2 of every term with i >= 1, as a 31-bit mantissa and a shift.
+  for (int s = 0; s < kSignalsPerRobot; ++s) {
+    const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(s)];
+    for (int k = 0; k < sp.outputs; ++k)
+      for (int i = 1; k + i < stored_orders(sp, 1); ++i) {
+        std::int64_t m = std::int64_t{1} << 29;
+        int e = 29 + 1 - (sp.frac_bits[k] - sp.frac_bits[k + i]);
+        for (int p = 0; p < i; ++p) {
+          m = (m * h_.mantissa + (std::int64_t{1} << 30)) >> 31;  // h's mantissa is in [2^30, 2^31]
+          e += h_.shift - 31;
+          if (m < (std::int64_t{1} << 29)) m <<= 1, ++e;  // back into [2^29, 2^30]
+        }
+        // The shift after the high word; for the large weights instead the basis times 2^(32 - e)
+        // before the product, at most 8: the basis of a term with i >= 1 is below 0.21 (2^27.8 in
+        // Q1.30), so it stays inside 31 bits. 64 · 400 µs takes 2^2.7 (tool velocity from
+        // acceleration); an h far beyond gives wrong but bounded weights, and a table compiled so
+        // is refused by the compiler's check of its interpolation.
+        if (e > 62) m = 0, e = 32;  // a weight below 2^-32: none
+        const int r = e > 32 ? e - 32 : 0, pre = e < 32 ? std::min(32 - e, 3) : 0;
+        factor_[s][k][i] = {static_cast<std::int32_t>(m), std::int32_t{1} << pre, r,
+                            r > 0 ? std::int32_t{1} << (r - 1) : 0};
+      }
+  }
 }
 
-void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
+void TableInterpolator::read(std::uint32_t sample, bool joints, RobotReference* out) const {
   if (!view_->is_open()) {  // a refused table: the zero reference (the choice is the table's)
     for (int r = 0; r < kMaxRobots; ++r) out[r] = RobotReference{};
     return;
@@ -140,7 +220,7 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
       const std::uint8_t* data[kSignalsPerRobot];
       for (int i = 0; i < kSignalsPerRobot; ++i) data[i] = view_->signal_data(s, r, i < present ? i : 0);
       fill_reference(
-          hd.contact,
+          hd.contact, joints,
           [&](int signal, int order, int c) {
             return load_value(data[signal], order * kSignalSpecs[static_cast<std::size_t>(signal)].components + c);
           },
@@ -148,13 +228,13 @@ void TableInterpolator::at(std::uint32_t sample, RobotReference* out) const {
     }
     return;
   }
-  const HermiteWeights w = hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
-  for (int r = 0; r < hd.robots; ++r) {
-    std::int32_t x[kSignalsPerRobot][kMaxOrders][kMaxComponents] = {};
-    for (int i = 0; i < signals_per_robot(hd.contact); ++i) interpolate_signal(*view_, h_, w, knot, r, i, x[i]);
-    fill_reference(
-        hd.contact, [&](int signal, int order, int c) { return x[signal][order][c]; }, out[r]);
-  }
+  const HermiteWeights basis = hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
+  if (hd.extra_orders)
+    interpolate_robots<1>(*view_, basis, factor_, knot, joints, out,
+                          std::make_integer_sequence<int, kSignalsPerRobot>{});
+  else
+    interpolate_robots<0>(*view_, basis, factor_, knot, joints, out,
+                          std::make_integer_sequence<int, kSignalsPerRobot>{});
 }
 
 }  // namespace cograsp::tables

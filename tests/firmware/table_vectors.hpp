@@ -24,7 +24,7 @@ void run_table_vectors(Sink& sink) {
   const std::uint32_t n = view.header().sample_count + 8;
   RobotReference ref[2];
   for (std::uint32_t i = 0; i < n; ++i) {
-    interp.at(i, ref);
+    interp.at_with_joints(i, ref);
     for (const RobotReference& r : ref) {
       for (int j = 0; j < 6; ++j) h.add(r.q[j].raw), h.add(r.dq[j].raw), h.add(r.ddq[j].raw);
       for (int c = 0; c < 3; ++c) {

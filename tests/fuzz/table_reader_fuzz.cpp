@@ -23,7 +23,8 @@ void exercise(const std::uint8_t* data, std::size_t size) {
   if (v.open(data, size, {h.robots, h.contact, h.period_us, h.model_hash}) != TableError::ok) __builtin_trap();
   const TableInterpolator interp(v);
   RobotReference ref[kMaxRobots];
-  for (const std::uint32_t s : {0u, h.sample_count / 2, h.sample_count - 1, 0xFFFFFFFFu}) interp.at(s, ref);
+  for (const std::uint32_t s : {0u, h.sample_count / 2, h.sample_count - 1, 0xFFFFFFFFu})
+    interp.at(s, ref), interp.at_with_joints(s, ref);
   TableEnvelope e{};
   for (auto& robot : e.joints)
     for (auto& j : robot) j = {-3 << 25, 3 << 25, 4 << 24, 40 << 18};

@@ -119,7 +119,7 @@ struct ControlReplay {
     const bool pressing = c.mode() != control::Mode::enabling && c.mode() != control::Mode::tare;
     const std::size_t i = std::min<std::size_t>(c.sample(), planned_fN[0].size() - 1);
     tables::RobotReference start[2];
-    interpolator->at(0, start);  // the robots start at the first sample's q_d
+    interpolator->at_with_joints(0, start);  // the robots start at the first sample's q_d
     for (int r = 0; r < 2; ++r) {
       const auto& rc = double_config.robots[r];
       const auto& s = c.robot(r);

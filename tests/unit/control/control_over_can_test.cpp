@@ -42,7 +42,7 @@ TEST(ControlCycleOverCan, EnablesTaresAndPressesThroughCiA402Masters) {
   std::vector<std::unique_ptr<CanDrive>> drives;
   std::vector<std::unique_ptr<CanFtSensor>> sensors;
   tables::RobotReference start[2];
-  replay.interpolator->at(0, start);
+  replay.interpolator->at_with_joints(0, start);
   const std::uint8_t node_id[] = {1};
   for (int r = 0; r < 2; ++r)
     for (int j = 0; j < 6; ++j) {

@@ -154,7 +154,7 @@ TEST(TableInterpolation, ReproducesPolynomialsAndKeepsTheHermiteBound) {
     double worst_q = 0, worst_dq = 0, worst_ddq = 0;
     RobotReference ref{};
     for (std::uint32_t i = 0; i < v.header().sample_count; ++i) {
-      interp.at(i, &ref);
+      interp.at_with_joints(i, &ref);
       for (int j = 0; j < 6; ++j) {
         const auto& x = t.signals.samples[i][0][0];
         worst_q = std::max(worst_q, std::abs(num::to_double(ref.q[j]) - x[0][j]));
@@ -234,7 +234,7 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
       double worst_ratio[kSignalsPerRobot] = {};
       RobotReference ref[2];
       for (std::uint32_t i = 0; i < t.signals.plan_samples; ++i) {
-        interp.at(i, ref);
+        interp.at_with_joints(i, ref);
         for (int r = 0; r < 2; ++r)
           for (int s = 0; s < kSignalsPerRobot; ++s) {
             const SignalSpec& sp = kSignalSpecs[s];
@@ -264,6 +264,86 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
 
 // A knot at every sample (the paper plans' tables) reads the stored values; at a knot the Hermite
 // path gives exactly the same, so both paths agree bit for bit where they meet.
+// The reader's sums of products against the Hermite interpolant of the same stored values computed
+// in double, at the largest knot interval (64 samples, where the weights of the derivative terms are
+// largest): within a few LSB of every output, so no weight is clamped at any allowed h.
+TEST(TableInterpolation, AtTheLargestSpacingTheSumsAreTheHermiteOfTheStoredValues) {
+  auto A = [](int n, int i, double t) {  // hermite_weights.hpp
+    double sum = 0, binomial = 1, fact = 1;
+    for (int k = 0; k <= n - 1 - i; ++k) {
+      sum += binomial * std::pow(t, k);
+      binomial = binomial * (n + k) / (k + 1);
+    }
+    for (int f = 2; f <= i; ++f) fact *= f;
+    return std::pow(t, i) / fact * std::pow(1 - t, n) * sum;
+  };
+  for (const int extra : {0, 1}) {
+    const SmallTable t = small_table(2, true, {64, extra});
+    TableView v;
+    ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+    const TableInterpolator interp(v);
+    const double h = 64 * 400e-6;
+    double worst_lsb = 0;
+    for (std::uint32_t i = 0; i + 1 < v.header().sample_count; ++i) {
+      RobotReference ref[2];
+      interp.at_with_joints(i, ref);
+      const std::uint32_t knot = i / 64;
+      const double tau = (i % 64) / 64.0;
+      for (int r = 0; r < 2; ++r)
+        for (int s = 0; s < kSignalsPerRobot; ++s) {
+          const SignalSpec& sp = kSignalSpecs[s];
+          const int K = stored_orders(sp, extra);
+          for (int c = 0; c < sp.components; ++c)
+            for (int k = 0; k < sp.outputs; ++k) {
+              double p = 0;
+              for (int j = 0; j < K - k; ++j) {
+                auto value = [&](std::uint32_t at) {
+                  return std::ldexp(v.raw(at, r, s, k + j, c), -sp.frac_bits[k + j]);
+                };
+                p += value(knot) * std::pow(h, j) * A(K - k, j, tau) +
+                     value(knot + 1) * std::pow(-h, j) * A(K - k, j, 1 - tau);
+              }
+              const double lsb = std::ldexp(1.0, -sp.frac_bits[k]);
+              worst_lsb = std::max(worst_lsb, std::abs(output(ref[r], s, k, c) - p) / lsb);
+            }
+        }
+    }
+    EXPECT_LE(worst_lsb, 4.0) << "extra " << extra;
+    EXPECT_GT(worst_lsb, 0.0) << "extra " << extra;  // rounding is there: the comparison is real
+  }
+}
+
+// Stored values at the ends of their formats, alternating in sign, at the largest interval (the
+// first and last knot at rest as the check requires): the sums stay inside 64 bits (the sanitizer build checks it) and
+// the outputs saturate.
+TEST(TableInterpolation, ExtremeStoredValuesSaturateWithoutOverflow) {
+  for (const int extra : {0, 1}) {
+    SmallTable t = small_table(2, true, {64, extra});
+    TableHeader h;
+    ASSERT_EQ(parse_table(t.bytes.data(), t.bytes.size(), h), TableError::ok);
+    for (std::uint32_t k = 1; k + 1 < h.knot_count; ++k) {  // the ends stay at rest (checked)
+      const std::size_t at = h.payload_offset + std::size_t{k} * h.knot_stride + kKnotIndexSize;
+      for (std::size_t b = at; b + 4 <= at + h.knot_stride - kKnotIndexSize; b += 4) {
+        const std::uint32_t x = (k + b / 4) % 2 ? 0x7FFFFFFFu : 0x80000000u;
+        for (int i = 0; i < 4; ++i) t.bytes[b + i] = static_cast<std::uint8_t>(x >> (8 * i));
+      }
+    }
+    reseal(t.bytes);
+    TableView v;
+    ASSERT_EQ(parse_table(t.bytes.data(), t.bytes.size(), h), TableError::ok);
+    ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+    const TableInterpolator interp(v);
+    bool saturated = false;
+    for (std::uint32_t i = 0; i < h.sample_count; ++i) {
+      RobotReference ref[2];
+      interp.at_with_joints(i, ref);
+      saturated = saturated || ref[0].q[0].raw == INT32_MAX || ref[0].q[0].raw == INT32_MIN ||
+                  ref[1].velocity[2].raw == INT32_MAX || ref[1].velocity[2].raw == INT32_MIN;
+    }
+    EXPECT_TRUE(saturated) << "extra " << extra;
+  }
+}
+
 TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
   const SmallTable every = small_table(2, true, {1, 0}), every_other = small_table(2, true, {2, 0});
   TableView a, b;
@@ -272,8 +352,8 @@ TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
   const TableInterpolator ia(a), ib(b);
   RobotReference ra[2], rb[2];
   for (std::uint32_t i = 0; i < a.header().sample_count; i += 2) {
-    ia.at(i, ra);
-    ib.at(i, rb);
+    ia.at_with_joints(i, ra);
+    ib.at_with_joints(i, rb);
     for (int r = 0; r < 2; ++r) {
       for (int j = 0; j < 6; ++j) {
         ASSERT_EQ(ra[r].q[j], rb[r].q[j]) << i;
@@ -292,6 +372,37 @@ TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
   }
 }
 
+// The controller's read leaves out the joint signals (the cycle does not use them) and gives every
+// other output bit for bit as the full read does, with a knot at every sample and between knots.
+TEST(TableInterpolation, TheControllersReadIsTheFullOneWithoutTheJoints) {
+  for (const std::uint32_t spacing : {1u, 16u}) {
+    const SmallTable t = small_table(2, true, {spacing, 1});
+    TableView v;
+    ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+    const TableInterpolator interp(v);
+    bool joints_moved = false;
+    for (std::uint32_t i = 0; i < v.header().sample_count; ++i) {
+      RobotReference full[2], cycle[2];
+      interp.at_with_joints(i, full);
+      for (RobotReference& r : cycle) r.q[0] = model::FixedQuantities::Angle::from_raw(12345);  // not zero before
+      interp.at(i, cycle);
+      for (int r = 0; r < 2; ++r) {
+        for (int s = 1; s < kSignalsPerRobot; ++s)
+          for (int c = 0; c < kSignalSpecs[s].components; ++c)
+            for (int k = 0; k < kSignalSpecs[s].outputs; ++k)
+              ASSERT_EQ(output(cycle[r], s, k, c), output(full[r], s, k, c)) << "signal " << s << " sample " << i;
+        for (int j = 0; j < 6; ++j) {
+          ASSERT_EQ(cycle[r].q[j].raw, 0);
+          ASSERT_EQ(cycle[r].dq[j].raw, 0);
+          ASSERT_EQ(cycle[r].ddq[j].raw, 0);
+          joints_moved = joints_moved || full[r].dq[j].raw != 0;
+        }
+      }
+    }
+    EXPECT_TRUE(joints_moved) << "spacing " << spacing;
+  }
+}
+
 // A refused table (here truncated, so its header is never parsed) leaves the view closed; the
 // interpolator over it must still construct and answer at once, with the zero reference: a refused
 // controller keeps running its cycle on it (it hung in the constructor before).
@@ -306,7 +417,7 @@ TEST(TableInterpolation, AClosedViewGivesTheZeroReference) {
   for (const std::uint32_t sample : {0u, 1u, 1000u, 0xFFFFFFFFu}) {
     RobotReference ref[kMaxRobots];
     for (RobotReference& r : ref) r.q[0] = model::FixedQuantities::Angle::from_raw(12345);  // not zero before
-    interp.at(sample, ref);
+    interp.at_with_joints(sample, ref);
     for (const RobotReference& r : ref) {
       for (int j = 0; j < 6; ++j) EXPECT_EQ(r.q[j].raw, 0);
       EXPECT_EQ(r.normal_force.raw, 0);
@@ -321,8 +432,8 @@ TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
   ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
   const TableInterpolator interp(v);
   RobotReference last{}, beyond{};
-  interp.at(v.header().sample_count - 1, &last);
-  interp.at(0xFFFFFFFFu, &beyond);
+  interp.at_with_joints(v.header().sample_count - 1, &last);
+  interp.at_with_joints(0xFFFFFFFFu, &beyond);
   for (int j = 0; j < 6; ++j) {
     EXPECT_EQ(last.q[j], beyond.q[j]);
     EXPECT_EQ(beyond.dq[j].raw, 0);

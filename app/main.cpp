@@ -7,8 +7,10 @@
 
 #include "app/commands.hpp"
 #include "app/error_boundary.hpp"
+#include "planner_host/planner/freed_memory.hpp"
 
 int main(int argc, char** argv) {
+  cograsp::planner::keep_freed_memory();
   CLI::App app{"cograsp: time-optimal cooperative grasping with two robots (planner, tables, SIL bench)"};
   app.set_version_flag("--version", std::string("cograsp ") + COGRASP_VERSION);
   app.require_subcommand(1);

@@ -9,6 +9,7 @@
 
 #include "planner_host/planner/cubic_fan.hpp"
 #include "planner_host/planner/dp3.hpp"
+#include "planner_host/planner/freed_memory.hpp"
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/plan_admittance.hpp"
 #include "planner_host/planner/plan_dir.hpp"
@@ -169,4 +170,11 @@ BENCHMARK_CAPTURE(BM_Dp3AndRefine, paper_fast, std::string("paper_fast"))->Apply
 }  // namespace
 }  // namespace cograsp::planner
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  cograsp::planner::keep_freed_memory();  // as the CLI and the Python module do
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -26,7 +26,6 @@ struct RobotCoefficients {
   ForceCoefficients normal, tangential1, tangential2;
   // Friction cone (29): a_μ z'² + (b_μ1 + b_μ2) z' + c_μ1 z² + c_μ2 z + c_μ3 <= 0, b_μ1 multiplying z z'.
   double a_mu = 0, b_mu1 = 0, b_mu2 = 0, c_mu1 = 0, c_mu2 = 0, c_mu3 = 0;
-  double condition = 0;  // of the world Jacobian
 };
 
 struct PathPoint {

@@ -146,7 +146,6 @@ PathPoint TaskModel::at(double s, const Configuration& near) const {
     const auto target = tool_target(r, s);
     const Vec6d q = rk.solve(path::value_of(target), near[r]).q;
     rc.joint = rk.derivatives(target, q);
-    rc.condition = rk.condition_number(q);
     rc.hA = A[r];
     rc.hB = B[r];
     rc.hC = C[r] + H[r];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <utility>
 #include <vector>
@@ -20,8 +21,10 @@ constexpr double kConverged = 1e-7;
 constexpr int kTries = 6;
 
 // The cubics of the DP3 profile between its start and its stop, as a chain; empty when there are
-// fewer than four.
-Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, std::size_t& last) {
+// fewer than four. A braking stop's cubic spans whole grid intervals before its final jerk phase
+// (13 on a torque-limited line of the jerk-never-active study): those join the chain as cubics, so
+// that the braking is refined too, and `tail` keeps the rest of the stop.
+Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, std::size_t& last, Segment& tail) {
   const std::size_t n = dp3.segments.size();
   first = 0;
   while (first < n && dp3.segments[first].shape() != Segment::Shape::polynomial) ++first;
@@ -29,15 +32,33 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
   while (last < n && dp3.segments[last].shape() == Segment::Shape::polynomial) ++last;
   Chain c;
   c.h = p.h();
-  if (last - first < 4) return c;
   for (std::size_t k = first; k < last; ++k) {
     const Segment& s = dp3.segments[k];
     c.d.push_back((s.at(c.h).ddz - s.at(0).ddz) / c.h);
     c.ddz.push_back(s.at(0).ddz);
   }
+  if (last < n) {
+    const Segment& stop = dp3.segments[last];
+    tail = stop;
+    const bool braking = stop.shape() == Segment::Shape::stop && stop.junction() > 0;
+    const int whole = braking ? std::min(static_cast<int>(std::floor(stop.junction() / c.h * (1 + 1e-12))),
+                                         static_cast<int>(std::lround(stop.length() / c.h)) - 1)
+                              : 0;
+    // Only intervals that keep at least half their z: nearer rest a cubic's time needs the stop's
+    // own integration (eight Gauss points over the whole of it are 30 % short).
+    int taken = 0;
+    for (; taken < whole; ++taken) {
+      const ZState a = stop.at(taken * c.h), b = stop.at((taken + 1) * c.h);
+      if (!(b.z >= 0.5 * a.z) || getenv("NOSPLIT")) break;
+      c.d.push_back((b.ddz - a.ddz) / c.h);
+      c.ddz.push_back(a.ddz);
+    }
+    if (taken > 0) tail = stop.braking_tail(taken * c.h);
+  }
+  if (c.m() < 4) return Chain{};
   c.first_knot = static_cast<int>(std::lround(dp3.segment_start[first] / c.h));
   c.entry = dp3.segments[first].at(0);
-  c.exit = dp3.segments[last - 1].end();
+  c.exit = last < n ? tail.at(0) : dp3.segments[last - 1].end();
   rebuild(c);
   return c;
 }
@@ -112,8 +133,9 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   RefineReport rep;
   rep.dp3_duration_s = rep.duration_s = dp3.duration_s;
   std::size_t first = 0, last = 0;
+  Segment tail;
   Search s;
-  s.chain = chain_of(p, dp3, first, last);
+  s.chain = chain_of(p, dp3, first, last, tail);
   refinement::Evaluator e(p, o.check_jerk);
   // DP3's cubics as rebuilt must hold (up to rounding), or nothing is refined.
   if (s.chain.m() >= 4) linearise(s.chain, e, s.linearisation);
@@ -133,7 +155,13 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   }
   SpeedProfile out = dp3;
   if (rep.steps_taken) {
-    for (std::size_t k = first; k < last; ++k) out.segments[k] = s.chain.cubic[k - first];
+    // DP3's start, the chain's cubics, the rest of DP3's stop.
+    out.segments.assign(dp3.segments.begin(), dp3.segments.begin() + static_cast<std::ptrdiff_t>(first));
+    out.segments.insert(out.segments.end(), s.chain.cubic.begin(), s.chain.cubic.end());
+    if (last < dp3.segments.size()) out.segments.push_back(tail);
+    out.segment_start.clear();
+    double at = 0;
+    for (const Segment& seg : out.segments) out.segment_start.push_back(at), at += seg.length();
     for (int k = 1; k < s.chain.m(); ++k) out.z[s.chain.first_knot + k] = s.chain.knot[k].z;
     out.duration_s = 0;
     for (const Segment& seg : out.segments) out.duration_s += seg.duration();

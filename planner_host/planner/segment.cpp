@@ -172,6 +172,16 @@ bool Segment::braking_stop(const ZState& e, double h, double jerk, Segment& out)
   return found;
 }
 
+Segment Segment::braking_tail(double sigma0) const {
+  Segment t = *this;
+  const ZState e = cubic_state(c_, sigma0);
+  t.h_ = h_ - sigma0;
+  t.sigma1_ = sigma1_ - sigma0;
+  t.c_ = {e.z, e.dz, 0.5 * e.ddz, c_[3]};
+  t.T_ = cubic_time_to_slow_end(t.c_, t.sigma1_) + t1_;
+  return t;
+}
+
 // Scan durations around h/v for the first sign change of the jerk mismatch, then bisect; the first
 // whose speed stays positive until rest.
 bool Segment::smooth_stop(const ZState& e, double h, Segment& out) {

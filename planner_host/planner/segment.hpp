@@ -35,6 +35,10 @@ class Segment {
   // is given (> 0), else smooth; false when no such segment matches the entry.
   static bool stop(const ZState& entry, double h, Segment& out, double jerk = 0);
 
+  // The rest of a braking stop from sigma0 (before its final jerk phase) on: the same motion, with
+  // its cubic taken from sigma0.
+  Segment braking_tail(double sigma0) const;
+
   ZState at(double sigma) const;
   // The path jerk at sigma (= z'' sqrt(z) / 2, finite also at a rest point, where z'' is not).
   double path_jerk(double sigma) const;

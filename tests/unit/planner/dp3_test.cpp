@@ -296,6 +296,28 @@ TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
   EXPECT_LT(st.duration(), smooth.duration());
 }
 
+// The rest of a braking stop from a point of its cubic on is the same motion: the same states and
+// the same time to rest; a point inside its final jerk phase, or a smooth stop, has no such tail.
+TEST(Segment, ABrakingStopsTailIsTheSameMotion) {
+  const double J = 600, a = 12, v0 = 2.5;
+  const double tb = a / J, v1 = 0.5 * J * tb * tb, sigma_b = J * tb * tb * tb / 6;
+  const double h = (v0 * v0 - v1 * v1) / (2 * a) + sigma_b;
+  Segment st;
+  ASSERT_TRUE(Segment::stop({v0 * v0, -2 * a, 0.0}, h, st, J));
+  for (const double f : {0.2, 0.5, 0.9}) {
+    const double s0 = f * st.junction();
+    const Segment tail = st.braking_tail(s0);
+    EXPECT_NEAR(tail.length(), h - s0, 1e-15);
+    EXPECT_NEAR(tail.junction(), st.junction() - s0, 1e-15);
+    EXPECT_NEAR(tail.duration(), st.duration() - st.time_to(s0), 1e-9) << f;
+    for (const double x : {0.0, 0.3, 0.7, 1.0}) {
+      const double sigma = x * tail.length();
+      EXPECT_NEAR(tail.at(sigma).z, st.at(s0 + sigma).z, 1e-12) << f << " " << x;
+      EXPECT_NEAR(tail.at(sigma).dz, st.at(s0 + sigma).dz, 1e-9) << f << " " << x;
+    }
+  }
+}
+
 // With a final jerk far above what the segment needs (a study's jerk limits × 1000), the braking
 // stop's last jerk phase is shorter than σ's rounding (σ₁ = h): its path jerk at rest is the
 // cubic's limit there, finite (trajectory.csv's last row took it as ∞ · 0 = NaN).

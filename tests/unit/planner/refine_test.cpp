@@ -198,6 +198,53 @@ TEST(Refine, RandomLinesOfEveryClassOnBothRobotsComeWithinTwoPercent) {
   std::printf("%d lines: mean %+.2f %%, worst %+.2f %%\n", n, 100 * sum / n, 100 * worst);
 }
 
+// A torque-limited Puma 560 line with the jerk limits x 1000 (seed 606 of the jerk-never-active
+// study): DP3 ends it with one braking stop over 13 grid intervals, whose single cubic cannot
+// follow the torque-limited braking. Its whole intervals before the final jerk phase join the
+// chain, and the refined plan comes within 1 % of the second-order bound (+1.43 % with the stop
+// kept whole, +0.76 % now).
+TEST(Refine, ALongBrakingStopIsRefinedWithTheChain) {
+  const std::string robots = test::source_path("examples/robots/");
+  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_refine_long_stop.yaml").string();
+  std::ofstream(file) << "scenario: long_stop\nmode: joint_space\nrobot:\n  name: r\n  urdf: " << robots
+                      << "puma560.urdf\n  drives: " << robots
+                      << "puma560.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n"
+                         "    velocity_rad_s: [3.54792, 3.55317, 2.38693, 2.60468, 3.61118, 1.70748]\n"
+                         "    acceleration_rad_s2: [19.0769, 24.3011, 14.573, 30.2251, 7.56516, 35.7554]\n"
+                         "    jerk_rad_s3: [4000, 4000, 4000, 4000, 4000, 4000]\n"
+                         "    torque_N_m: [33.6096, 48.5082, 50.3021, 46.314, 50.7425, 46.8383]\n"
+                         "path:\n  interpolation: linear\n  waypoints_rad:\n"
+                         "    - [0.0690045, -0.221518, -0.391885, 0.370239, -0.486194, -0.457624]\n"
+                         "    - [-0.329828, -0.388949, -0.642992, 0.14623, -0.570511, -0.433523]\n"
+                         "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
+  auto task = load_plan_task(file);
+  PlanOptions o;
+  o.jerk_scale = 1000;
+  const PlanResult r = make_plan(*task, o);
+  const Segment& dp3_stop = r.dp3_profile.segments.back();
+  ASSERT_EQ(dp3_stop.shape(), Segment::Shape::stop);
+  ASSERT_GT(dp3_stop.junction(), 2 * r.problem.h());  // the case this is about: a long braking cubic
+  EXPECT_GT(r.profile.segments.size(), r.dp3_profile.segments.size());
+  EXPECT_LT(r.profile.segments.back().length(), dp3_stop.length());
+  EXPECT_TRUE(holds(r.problem, r.profile));
+  const auto& seg = r.profile.segments;
+  for (std::size_t k = 1; k < seg.size(); ++k) {
+    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
+    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z)) << k;
+    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz))) << k;
+  }
+  double at = 0;
+  for (std::size_t k = 0; k < seg.size(); ++k) {
+    EXPECT_NEAR(r.profile.segment_start[k], at, 1e-12);
+    at += seg[k].length();
+  }
+  EXPECT_NEAR(at, 1.0, 1e-12);
+  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
+  std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.2f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
+              r.bound.duration_s, 100 * gap);
+  EXPECT_LE(gap, 0.01);
+}
+
 // The progress hook sees every iteration and a t_e that never grows; one that throws stops the
 // refinement (how the plan's --time-limit ends it).
 TEST(Refine, ReportsEveryIterationAndStopsWhenItsHookThrows) {

@@ -155,7 +155,8 @@ Dp3Result Dp3::solve() {
   if (!build_grid(result)) return result;
   leave_rest();
   if (!started()) {
-    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p_, p_.sample(0, 0), zmax_[1])};
+    bool hold = false;
+    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p_, p_.sample(0, 0), zmax_[1], &hold), hold};
     return result;
   }
   std::vector<StageWorker> workers;
@@ -163,7 +164,8 @@ Dp3Result Dp3::solve() {
   for (int k = 1; k + 1 <= Ns_ - 2; ++k) {
     if (!advance_stage(k, workers)) {
       const Sample& x = p_.sample(k + 1, 0);
-      result.infeasible = {x.s, explain_infeasible(p_, x, zmax_[k + 1])};
+      bool hold = false;
+      result.infeasible = {x.s, explain_infeasible(p_, x, zmax_[k + 1], &hold), hold};
       result.transitions_checked = checked_;
       return result;
     }
@@ -173,7 +175,9 @@ Dp3Result Dp3::solve() {
   result.transitions_checked = checked_;
   if (stop.node < 0) {
     const Sample& x = p_.sample(Ns_ - 2, 0);
-    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p_, x, zmax_[Ns_ - 2])};
+    bool hold = false;
+    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p_, x, zmax_[Ns_ - 2], &hold),
+                         hold};
     return result;
   }
   result.profile = backtrack(stop);
@@ -482,7 +486,7 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
 
 }  // namespace
 
-std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) {
+std::string explain_infeasible(const Problem& p, const Sample& x, double z_max, bool* limits_hold) {
   Ratio best{kInf, Kind::velocity, 0};
   for (int i = 0; i <= 200; ++i) {
     const Ratio r = p.worst(x, z_max * i / 200, 0, 0, false);
@@ -495,11 +499,11 @@ std::string explain_infeasible(const Problem& p, const Sample& x, double z_max) 
     std::snprintf(ratio, sizeof ratio, "more than a million times its limit");
   else
     std::snprintf(ratio, sizeof ratio, "%.3g times its limit", best.value);
+  if (limits_hold) *limits_hold = best.value <= 1;
   if (best.value > 1) return p.describe(best) + " (" + ratio + " even at the least demanding speed)";
   std::string m = "every limit holds at a constant speed here (the nearest, ";
   m.append(p.describe(best)).append(", at ").append(ratio);
-  m.append("), but no change of speed the grid and the jerk limits allow gets through: a finer grid (N_s, N_z) or ");
-  m.append("larger jerk limits may find one");
+  m.append("), but no change of speed the grid and the jerk limits allow gets through");
   return m;
 }
 

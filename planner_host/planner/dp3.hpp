@@ -41,6 +41,9 @@ struct SpeedProfile {
 struct Infeasible {
   double s = 0;
   std::string reason;  // the constraint that leaves no feasible z
+  // Every limit holds at some constant speed there: what fails is a change of speed, so the grid
+  // or the jerk limits may be what stops DP3 (make_plan asks the second-order problem).
+  bool limits_hold_at_a_speed = false;
 };
 
 struct Dp3Result {
@@ -56,7 +59,8 @@ Dp3Result solve_dp3(const Problem& problem, const Dp3Options& options);
 std::size_t dp3_grid_bytes(int N_s, const Dp3Options& options);
 
 // The constraint that the most favourable z violates least at sample `x` (z' = z'' = 0): what to
-// say when no z is feasible there.
-std::string explain_infeasible(const Problem& problem, const Sample& x, double z_max);
+// say when no z is feasible there; `limits_hold` (if given) says whether every limit holds at some
+// constant speed.
+std::string explain_infeasible(const Problem& problem, const Sample& x, double z_max, bool* limits_hold = nullptr);
 
 }  // namespace cograsp::planner

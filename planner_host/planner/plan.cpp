@@ -42,6 +42,38 @@ void require_grid_fits(int N_s, int N_ch, const Dp3Options& d) {
 
 }  // namespace
 
+namespace {
+
+// DP3's finding; where every limit holds at some speed, also whether a motion without jerk limits
+// exists on the same checkpoints (the second-order reachability): then a finer grid or larger jerk
+// limits may find one, else neither will.
+std::string infeasibility_message(const Problem& problem, const Infeasible& dp3) {
+  char b[240];
+  std::snprintf(b, sizeof b, "no feasible motion: at s = %.4g, ", dp3.s);
+  std::string m = b + dp3.reason;
+  if (!dp3.limits_hold_at_a_speed) return m;
+  const SecondOrderResult bound = solve_second_order(problem);
+  if (bound.feasible) {
+    std::snprintf(b, sizeof b,
+                  ": a finer grid (N_s, N_z) or larger jerk limits may find one (without jerk limits a motion "
+                  "of %.4g s exists)",
+                  bound.duration_s);
+  } else if (bound.cannot_come_to_rest) {
+    std::snprintf(b, sizeof b,
+                  ", and none exists without jerk limits either: from s = %.4g no speed can still come to rest "
+                  "by s = 1 (so no finer grid will find one: the path or its limits must change)",
+                  bound.infeasible_s);
+  } else {
+    std::snprintf(b, sizeof b,
+                  ", and none exists without jerk limits either: it comes to rest at s = %.4g and cannot go on (so "
+                  "no finer grid will find one: the path or its limits must change)",
+                  bound.infeasible_s);
+  }
+  return m + b;
+}
+
+}  // namespace
+
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   const scenario::PlannerSettings& st = task.settings();
   const int N_s = o.N_s ? o.N_s : st.N_s, N_z = o.N_z ? o.N_z : st.N_z, N_ch = o.N_ch ? o.N_ch : st.N_ch;
@@ -73,11 +105,7 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   };
   const Dp3Result dp = solve_dp3(r.problem, d);
   r.transitions = dp.transitions_checked;
-  if (!dp.profile) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%.4g", dp.infeasible.s);
-    throw Infeasibility("no feasible motion: at s = " + std::string(s) + ", " + dp.infeasible.reason);
-  }
+  if (!dp.profile) throw Infeasibility(infeasibility_message(r.problem, dp.infeasible));
   r.profile = r.dp3_profile = *dp.profile;
   r.refine.dp3_duration_s = r.refine.duration_s = r.profile.duration_s;
   if (o.refine) {

@@ -79,6 +79,7 @@ SecondOrderResult solve_second_order(const Problem& p) {
     }
     if (found < 0) {
       r.infeasible_s = x.s;
+      r.cannot_come_to_rest = true;
       return r;
     }
     double lo = found, hi = std::max(above, found);

@@ -19,6 +19,9 @@ struct SecondOrderResult {
   std::vector<double> z;               // at every sample
   std::vector<double> z_controllable;  // the largest z at each sample from which rest at s = 1 is reachable
   double infeasible_s = 0;
+  // Where it fails: no z at infeasible_s can still reach rest at s = 1 (the backward pass), or
+  // the forward pass comes to rest there and cannot go on.
+  bool cannot_come_to_rest = false;
 };
 
 SecondOrderResult solve_second_order(const Problem& problem);

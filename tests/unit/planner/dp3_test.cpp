@@ -296,6 +296,37 @@ TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
   EXPECT_LT(st.duration(), smooth.duration());
 }
 
+// Where DP3 finds no motion although every limit holds at some speed, the plan asks the
+// second-order problem on the same checkpoints. A Puma 560 line whose torque limit (joint 2 at 27 N m)
+// cannot stop it before s = 1 from anywhere past s = 0.604: no grid will help, and the message says
+// so; the 1,000-wiggle path of cli.plan_infeasible_between_speeds is the other side (a motion
+// without jerk limits exists, so a finer grid may find one).
+TEST(Plan, WhenNoMotionExistsWithoutJerkLimitsEitherTheMessageSaysNoGridWillHelp) {
+  const std::string robots = test::source_path("examples/robots/");
+  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_cannot_stop.yaml").string();
+  std::ofstream(file) << "scenario: cannot_stop\nmode: joint_space\nrobot:\n  name: r\n  urdf: " << robots
+                      << "puma560.urdf\n  drives: " << robots
+                      << "puma560.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n"
+                         "    velocity_rad_s: [1.99998, 1.04247, 1.9141, 2.61367, 3.35773, 2.72132]\n"
+                         "    acceleration_rad_s2: [16.5064, 28.3053, 8.68166, 33.5637, 26.1604, 28.6123]\n"
+                         "    jerk_rad_s3: [4000, 4000, 4000, 4000, 4000, 4000]\n"
+                         "    torque_N_m: [38.6185, 26.6816, 43.8957, 38.4188, 35.4544, 56.9728]\n"
+                         "path:\n  interpolation: linear\n  waypoints_rad:\n"
+                         "    - [-0.22636, 0.384806, -0.650284, 0.163862, 0.663978, -0.678357]\n"
+                         "    - [-0.0702909, -0.495923, 0.455793, -0.6624, 0.0644984, 0.389709]\n"
+                         "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
+  auto task = load_plan_task(file);
+  try {
+    make_plan(*task, PlanOptions{});
+    FAIL() << "planned a motion that cannot stop";
+  } catch (const Infeasibility& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cannot come to rest at the end"), std::string::npos) << m;
+    EXPECT_NE(m.find("none exists without jerk limits either: from s = 0.6"), std::string::npos) << m;
+    EXPECT_EQ(m.find("may find one"), std::string::npos) << m;
+  }
+}
+
 // The rest of a braking stop from a point of its cubic on is the same motion: the same states and
 // the same time to rest; a point inside its final jerk phase, or a smooth stop, has no such tail.
 TEST(Segment, ABrakingStopsTailIsTheSameMotion) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <set>
 #include <utility>
 #include <vector>
@@ -49,7 +48,7 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
     int taken = 0;
     for (; taken < whole; ++taken) {
       const ZState a = stop.at(taken * c.h), b = stop.at((taken + 1) * c.h);
-      if (!(b.z >= 0.5 * a.z) || getenv("NOSPLIT")) break;
+      if (!(b.z >= 0.5 * a.z)) break;
       c.d.push_back((b.ddz - a.ddz) / c.h);
       c.ddz.push_back(a.ddz);
     }

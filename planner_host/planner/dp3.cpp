@@ -43,6 +43,8 @@ constexpr double kStopEnvelopeMargin = 1.05;
 constexpr double kInside = 1 - 1e-9;
 // The path jerk at rest when jerk is not checked: as good as unlimited.
 constexpr double kUnlimitedJerk = 1e12;
+// How far a bent start takes its acceleration beyond the plain opening's (Dp3::start_bent_into).
+constexpr double kStartBoosts[] = {1.5, 2.5};
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
@@ -55,9 +57,10 @@ struct Node {
   double time = kInf;
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
   int pred_stage = -1;
-  ZState state;           // of the incoming segment at its end
-  bool safe = false;      // SafetyRanking::safe
-  double start_jerk = 0;  // from rest: the jerk its start segment was made with (Segment::start)
+  ZState state;            // of the incoming segment at its end
+  bool safe = false;       // SafetyRanking::safe
+  double start_jerk = 0;   // from rest: the jerk its start segment was made with (Segment::start)
+  double start_boost = 1;  // and its bend (Segment::bent_start; 1: none)
 
   // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
   // that the winner does not depend on which thread offered it first.
@@ -123,6 +126,7 @@ class Dp3 {
 
   void leave_rest();
   void start_into(int k, int j);
+  void start_bent_into(int k, int j);
   void open_at_the_acceleration_limit(int k);
   bool started() const;
 
@@ -276,7 +280,22 @@ void Dp3::start_into(int k, int j) {
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = jerk;
     nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+    if (jerk > 0) start_bent_into(k, j);
     return;  // the first shape that holds is the faster one
+  }
+}
+
+// The same opening bent down (Segment::bent_start), into the same stage: with large jerk limits the
+// jerk phase ends early in the first interval, and one constant acceleration over the rest of it
+// must suit its most demanding checkpoint.
+void Dp3::start_bent_into(int k, int j) {
+  for (const double boost : kStartBoosts) {
+    Segment seg;
+    if (!Segment::bent_start(z_of(k, j), k * h_, rest_jerk_, boost, seg)) return;
+    if (seg.junction() <= (k - 1) * h_ || !segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
+    Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
+    arrival.start_jerk = rest_jerk_, arrival.start_boost = boost;
+    nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
   }
 }
 
@@ -467,7 +486,10 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   }
   std::reverse(chain.begin(), chain.end());
   const auto [k1, i1] = chain.front();
-  prof.segments.push_back(Segment::start(nodes_[k1][i1].state.z, k1 * h_, nodes_[k1][i1].start_jerk));
+  const Node& first = nodes_[k1][i1];
+  Segment opening = Segment::start(first.state.z, k1 * h_, first.start_jerk);
+  if (first.start_boost > 1) Segment::bent_start(first.state.z, k1 * h_, first.start_jerk, first.start_boost, opening);
+  prof.segments.push_back(opening);
   prof.segment_start.push_back(0.0);
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
     const auto [k, i] = chain[c];

@@ -1,6 +1,7 @@
 #include "planner_host/planner/segment.hpp"
 
 #include <algorithm>
+#include <numbers>
 
 namespace cograsp::planner {
 namespace {
@@ -78,6 +79,42 @@ Segment Segment::start(double z_end, double h, double jerk) {
   s.jerk_ = J, s.t1_ = t1, s.v1_ = 0.5 * J * t1 * t1, s.sigma1_ = J * t1 * t1 * t1 / 6;
   s.T_ = t1 + (std::sqrt(std::max(z_end, s.v1_ * s.v1_)) - s.v1_) / a1;
   return s;
+}
+
+namespace {
+
+// ∫_0^x dx / √(c0 + c1 x + c2 x²) for c2 < 0 and z > 0 on [0, x], in closed form.
+double quadratic_time(const std::array<double, 4>& c, double x) {
+  const double a = c[2], b = c[1], root_d = std::sqrt(b * b - 4 * a * c[0]);
+  auto u = [&](double y) { return std::clamp((2 * a * y + b) / root_d, -1.0, 1.0); };
+  return (std::asin(u(0)) - std::asin(u(x))) / std::sqrt(-a);
+}
+
+// Its inverse: the x reached after time t.
+double quadratic_distance(const std::array<double, 4>& c, double t) {
+  const double a = c[2], b = c[1], root_d = std::sqrt(b * b - 4 * a * c[0]);
+  const double u0 = std::clamp(b / root_d, -1.0, 1.0);
+  const double phase = std::max(std::asin(u0) - std::sqrt(-a) * t, -0.5 * std::numbers::pi);
+  return (root_d * std::sin(phase) - b) / (2 * a);
+}
+
+}  // namespace
+
+bool Segment::bent_start(double z_end, double h, double jerk, double boost, Segment& out) {
+  const Segment linear = start(z_end, h, jerk);
+  if (!(jerk > 0) || !(boost > 1) || !(linear.sigma1_ < h)) return false;
+  const double a0 = boost * jerk * linear.t1_, t1 = a0 / jerk;
+  const double v1 = 0.5 * jerk * t1 * t1, sigma1 = jerk * t1 * t1 * t1 / 6, rest = h - sigma1;
+  if (!(rest > 0)) return false;
+  const double c2 = (z_end - v1 * v1 - 2 * a0 * rest) / (rest * rest);
+  if (!(c2 < 0)) return false;  // concave: z stays above min(v1², z_end) > 0
+  Segment s = linear;
+  s.bent_ = true;
+  s.jerk_ = jerk, s.t1_ = t1, s.v1_ = v1, s.sigma1_ = sigma1;
+  s.c_ = {v1 * v1, 2 * a0, c2, 0};
+  s.T_ = t1 + quadratic_time(s.c_, rest);
+  out = s;
+  return true;
 }
 
 namespace {
@@ -234,6 +271,7 @@ ZState Segment::at(double sigma) const {
       return cubic_state(c_, sigma);
     case Shape::start: {
       if (sigma <= 0) return {0, 0, INFINITY};
+      if (sigma > sigma1_ && bent_) return cubic_state(c_, sigma - sigma1_);
       if (sigma > sigma1_) {  // constant acceleration a1: z' = 2 a1, z'' = 0
         const double a1 = jerk_ * t1_;
         return {v1_ * v1_ + 2 * a1 * (sigma - sigma1_), 2 * a1, 0};
@@ -259,6 +297,7 @@ ZState Segment::at(double sigma) const {
 }
 
 double Segment::path_jerk(double sigma) const {
+  if (shape_ == Shape::start && bent_ && sigma > sigma1_) return c_[2] * std::sqrt(at(sigma).z);  // z''√z/2
   if (shape_ == Shape::start) return sigma <= sigma1_ ? jerk_ : 0.0;
   if (shape_ == Shape::stop && jerk_ > 0) {
     if (sigma > sigma1_) return jerk_;
@@ -275,6 +314,7 @@ double Segment::path_jerk(double sigma) const {
 double Segment::time_to(double sigma) const {
   if (shape_ == Shape::start) {
     if (sigma <= sigma1_) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
+    if (bent_) return t1_ + quadratic_time(c_, std::min(sigma, h_) - sigma1_);
     return t1_ + (std::sqrt(at(sigma).z) - v1_) / (jerk_ * t1_);
   }
   if (shape_ == Shape::stop && jerk_ > 0) {
@@ -293,6 +333,7 @@ double Segment::sigma_at_time(double t) const {
   if (shape_ == Shape::start) {
     if (t <= t1_) return jerk_ * t * t * t / 6;
     const double dt = t - t1_;
+    if (bent_) return std::min(h_, sigma1_ + quadratic_distance(c_, dt));
     return std::min(h_, sigma1_ + v1_ * dt + 0.5 * jerk_ * t1_ * dt * dt);
   }
   if (shape_ == Shape::stop && jerk_ > 0 && t >= T_ - t1_) {

@@ -31,6 +31,10 @@ class Segment {
   // z_end allows and constant acceleration after it; under constant jerk alone when `jerk` cannot
   // reach z_end within h by then (or is 0).
   static Segment start(double z_end, double h, double jerk = 0);
+  // The same opening with its jerk phase taken on to `boost` (> 1) times that start's acceleration,
+  // and z quadratic after it, bending down to z_end at h (the acceleration falls, as a curved or
+  // torque-limited path's optimum does where its speed grows); false where it does not exist.
+  static bool bent_start(double z_end, double h, double jerk, double boost, Segment& out);
   // From `entry` (z > 0) at σ = 0 to rest at σ = h: braking with the final path jerk `jerk` when it
   // is given (> 0), else smooth; false when no such segment matches the entry.
   static bool stop(const ZState& entry, double h, Segment& out, double jerk = 0);
@@ -64,6 +68,7 @@ class Segment {
   double t1_ = 0, sigma1_ = 0, v1_ = 0;  // start: the end of its jerk phase (time, σ, ṡ); braking stop:
                                          // the final jerk phase's duration, its start σ, ṡ there
   double T_ = 0;                         // start, stop: duration
+  bool bent_ = false;                    // start: z after the jerk phase is c_ in σ - σ1 (bent_start)
   std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };
 

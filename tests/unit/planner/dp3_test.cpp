@@ -327,6 +327,46 @@ TEST(Plan, WhenNoMotionExistsWithoutJerkLimitsEitherTheMessageSaysNoGridWillHelp
   }
 }
 
+// A bent start: the jerk phase to 2.5 times the plain opening's acceleration, then z quadratic down
+// to z_end at h. z and z' continue at the junction, its time is ∫ dσ/√z (recomputed here by
+// Simpson's rule) and time and distance invert each other; a boost of 1, or one
+// too small to need bending down, gives none.
+TEST(Segment, ABentStartBendsDownToItsEndValueInItsOwnTime) {
+  const double J = 4e5, h = 0.01, z_end = 0.04;
+  Segment bent;
+  ASSERT_TRUE(Segment::bent_start(z_end, h, J, 2.5, bent));
+  const Segment plain = Segment::start(z_end, h, J);
+  const double s1 = bent.junction();
+  ASSERT_GT(s1, plain.junction());
+  ASSERT_LT(s1, h);
+  EXPECT_NEAR(bent.end().z, z_end, 1e-15);
+  EXPECT_LT(bent.end().ddz, 0.0);
+  EXPECT_NEAR(bent.at(s1 * (1 + 1e-9)).z, bent.at(s1).z, 1e-9);
+  EXPECT_NEAR(bent.at(s1 * (1 + 1e-9)).dz, bent.at(s1).dz, 1e-6 * bent.at(s1).dz);
+  EXPECT_NEAR(bent.at(s1 * (1 + 1e-9)).dz, 2.5 * plain.at(h).dz, 1e-6 * plain.at(h).dz);  // 2.5 a
+  // Simpson's rule on 200 panels in each of 50 bands halving towards s1, where z is smallest.
+  double t = 0;
+  for (int band = 0; band < 50; ++band) {
+    const double lo = s1 + (h - s1) * std::ldexp(1.0, -band - 1), hi = s1 + (h - s1) * std::ldexp(1.0, -band);
+    for (int i = 0; i < 200; ++i) {
+      const double a = lo + (hi - lo) * i / 200, b = lo + (hi - lo) * (i + 1) / 200;
+      t += (b - a) / 6 *
+           (1 / std::sqrt(bent.at(a).z) + 4 / std::sqrt(bent.at(0.5 * (a + b)).z) + 1 / std::sqrt(bent.at(b).z));
+    }
+  }
+  EXPECT_NEAR(bent.duration() - bent.time_to(s1), t, 1e-9 * t);
+  EXPECT_NEAR(bent.time_to(h), bent.duration(), 1e-12);
+  for (const double f : {0.1, 0.5, 0.9, 1.0}) {
+    const double tt = f * bent.duration();
+    EXPECT_NEAR(bent.time_to(bent.sigma_at_time(tt)), tt, 1e-9 * bent.duration()) << f;
+  }
+  EXPECT_LT(bent.path_jerk(0.5 * (s1 + h)), 0.0);  // the acceleration falls after the jerk phase
+  EXPECT_EQ(bent.path_jerk(0.5 * s1), J);
+  Segment none;
+  EXPECT_FALSE(Segment::bent_start(z_end, h, J, 1.0, none));
+  EXPECT_FALSE(Segment::bent_start(z_end, h, 0.0, 2.5, none));  // no jerk phase to take on
+}
+
 // The rest of a braking stop from a point of its cubic on is the same motion: the same states and
 // the same time to rest; a point inside its final jerk phase, or a smooth stop, has no such tail.
 TEST(Segment, ABrakingStopsTailIsTheSameMotion) {

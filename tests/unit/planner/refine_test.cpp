@@ -11,6 +11,7 @@
 
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/segment_check.hpp"
+#include "planner_host/planner/verify.hpp"
 #include "tests/support/robots.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
@@ -243,6 +244,39 @@ TEST(Refine, ALongBrakingStopIsRefinedWithTheChain) {
   std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.2f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
               r.bound.duration_s, 100 * gap);
   EXPECT_LE(gap, 0.01);
+}
+
+// A Puma 560 quintic spline with the jerk limits x 1000 (seed 606 of the study): the path's
+// curvature takes acceleration away as the speed grows, so one constant acceleration over the first
+// grid interval after a vanishing jerk phase lost 40 ms there (+2.00 % above the second-order
+// bound). DP3's start bent down to its end value takes it within 1 % (+0.31 %).
+TEST(Refine, ABentStartFollowsACurvedPathOutOfRest) {
+  const std::string file =
+      scenario("bent_start",
+               {{0.0902675, -0.15306, -0.371666, 0.513928, 0.0473581, 0.521129},
+                {-0.216779, 0.471338, -0.123774, -0.545284, 0.21508, -0.244504},
+                {0.204341, 0.292397, -0.433583, 0.228803, -0.542124, 0.199851},
+                {0.341004, -0.00124072, 0.0687228, 0.467036, -0.132712, 0.626107}},
+               {3.98608, 2.54275, 1.33656, 1.01445, 1.6431, 2.9477},
+               {20.6828, 28.4576, 24.169, 28.1391, 27.2519, 10.1528}, {4000, 4000, 4000, 4000, 4000, 4000}, "puma560");
+  auto task = load_plan_task(file);
+  PlanOptions o;
+  o.jerk_scale = 1000;
+  const PlanResult r = make_plan(*task, o);
+  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
+  std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.2f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
+              r.bound.duration_s, 100 * gap);
+  EXPECT_EQ(r.profile.segments.front().shape(), Segment::Shape::start);
+  EXPECT_LT(r.profile.segments.front().end().ddz, 0.0);  // bent: the acceleration falls into the chain
+  EXPECT_TRUE(holds(r.problem, r.profile));
+  EXPECT_LE(gap, 0.01);
+  // With the real jerk limits (4,000 rad/s³) the start bends too, and verify passes the plan.
+  const PlanResult real = make_plan(*task, PlanOptions{});
+  EXPECT_LT(real.profile.segments.front().end().ddz, 0.0);
+  const std::string dir = (std::filesystem::temp_directory_path() / "cograsp_bent_start").string();
+  write_plan(dir, *task, real, PlanOptions{});
+  const VerifyReport v = verify_plan(dir);
+  EXPECT_TRUE(v.passed()) << format_verify_report(v);
 }
 
 // The progress hook sees every iteration and a t_e that never grows; one that throws stops the

@@ -44,7 +44,7 @@ constexpr double kInside = 1 - 1e-9;
 // The path jerk at rest when jerk is not checked: as good as unlimited.
 constexpr double kUnlimitedJerk = 1e12;
 // How far a bent start takes its acceleration beyond the plain opening's (Dp3::start_bent_into).
-constexpr double kStartBoosts[] = {1.5, 2.5};
+constexpr double kStartBoosts[] = {1.2, 1.5, 2.0, 2.5, 3.5, 5.0};
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 

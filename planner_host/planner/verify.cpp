@@ -309,6 +309,7 @@ VerifyReport verify_plan(const std::string& dir) {
       uses.add("power of all robots", power[i], power[i] >= 0 ? pw[1].get<double>() : -pw[0].get<double>(), c.t[i]);
   VerifyReport r = uses.report();
   r.jerk_rounding_rad_s3 = rounding.jerk_rounding_rad_s3, r.jerk_rounding_of_limit = rounding.jerk_rounding_of_limit;
+  r.jerk_scale = c.jerk_scale;
   return r;
 }
 
@@ -325,6 +326,13 @@ std::string format_verify_report(const VerifyReport& r) {
                 "(%.3g %% of a jerk limit), taken off\n",
                 r.jerk_rounding_rad_s3, 100 * r.jerk_rounding_of_limit);
   out += line;
+  if (r.jerk_scale != 1) {
+    std::snprintf(line, sizeof line,
+                  "planned with the jerk limits x %.6g (--jerk-scale, plan.json): the jerks are judged against the "
+                  "scenario's own limits\n",
+                  r.jerk_scale);
+    out += line;
+  }
   std::snprintf(line, sizeof line, "worst use of a limit: %.4f -> %s\n", r.worst,
                 r.passed() ? "PASS" : "FAIL (> 1.01)");
   return out + line;
@@ -337,7 +345,8 @@ nlohmann::json verify_report_json(const VerifyReport& r) {
           {"worst", r.worst},
           {"uses", uses},
           {"jerk_rounding_rad_s3", r.jerk_rounding_rad_s3},
-          {"jerk_rounding_of_limit", r.jerk_rounding_of_limit}};
+          {"jerk_rounding_of_limit", r.jerk_rounding_of_limit},
+          {"jerk_scale", r.jerk_scale}};
 }
 
 }  // namespace cograsp::planner

@@ -26,6 +26,9 @@ struct VerifyReport {
   // What the rounding of q in trajectory.csv can add to the jerk from third differences, at most
   // (rad/s³, and as a share of that joint's limit): the jerk's use counts only what lies beyond it.
   double jerk_rounding_rad_s3 = 0, jerk_rounding_of_limit = 0;
+  // plan.json's jerk_scale (cograsp plan --jerk-scale): the jerks are judged against the scenario's
+  // own limits all the same, and the report says so.
+  double jerk_scale = 1;
   bool passed() const { return worst <= 1.01; }  // the planner's checkpoints leave up to 1 %
 };
 

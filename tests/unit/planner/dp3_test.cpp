@@ -185,6 +185,9 @@ TEST(Dp3, VerifyJudgesSmallAndLargeJerkLimitsBothWays) {
           scale, worst_jerk, worst_other, v.jerk_rounding_rad_s3);
       EXPECT_LE(worst_other, 1.01) << format_verify_report(v);
       EXPECT_LT(v.jerk_rounding_of_limit, 1e-4) << "trajectory.csv must carry q to the last bit";
+      // The report says when the plan was made with scaled jerk limits, and only then.
+      EXPECT_EQ(format_verify_report(v).find("--jerk-scale") != std::string::npos, scale != 1.0);
+      EXPECT_EQ(verify_report_json(v)["jerk_scale"].get<double>(), scale);
       if (scale == 1.0) {
         EXPECT_TRUE(v.passed()) << format_verify_report(v);
       } else {

@@ -69,7 +69,7 @@ struct Search {
   double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;
   std::set<std::size_t> forced;
   refinement::WarmStart warm;
-  refinement::Linearisation linearisation;  // reused: its storage is the refinement's largest
+  refinement::Linearisation linearisation;  // its storage kept from one iteration to the next
   bool converged = false;
 };
 

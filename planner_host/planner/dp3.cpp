@@ -60,7 +60,7 @@ struct Node {
   ZState state;            // of the incoming segment at its end
   bool safe = false;       // SafetyRanking::safe
   double start_jerk = 0;   // from rest: the jerk its start segment was made with (Segment::start)
-  double start_boost = 1;  // and its bend (Segment::bent_start; 1: none)
+  double start_boost = 1;  // and its bend (Segment::bend; 1: none)
 
   // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
   // that the winner does not depend on which thread offered it first.
@@ -125,8 +125,9 @@ class Dp3 {
   double z_of(int k, int i) const { return zmax_[k] * i / (Nz_ - 1); }
 
   void leave_rest();
+  Infeasible infeasible_at(double s, const std::string& what, const Sample& x, double z_max) const;
   void start_into(int k, int j);
-  void start_bent_into(int k, int j);
+  void start_bent_into(int k, int j, const Segment& opening);
   void open_at_the_acceleration_limit(int k);
   bool started() const;
 
@@ -159,8 +160,7 @@ Dp3Result Dp3::solve() {
   if (!build_grid(result)) return result;
   leave_rest();
   if (!started()) {
-    bool hold = false;
-    result.infeasible = {0.0, "cannot leave rest: " + explain_infeasible(p_, p_.sample(0, 0), zmax_[1], &hold), hold};
+    result.infeasible = infeasible_at(0.0, "cannot leave rest: ", p_.sample(0, 0), zmax_[1]);
     return result;
   }
   std::vector<StageWorker> workers;
@@ -168,8 +168,7 @@ Dp3Result Dp3::solve() {
   for (int k = 1; k + 1 <= Ns_ - 2; ++k) {
     if (!advance_stage(k, workers)) {
       const Sample& x = p_.sample(k + 1, 0);
-      bool hold = false;
-      result.infeasible = {x.s, explain_infeasible(p_, x, zmax_[k + 1], &hold), hold};
+      result.infeasible = infeasible_at(x.s, "", x, zmax_[k + 1]);
       result.transitions_checked = checked_;
       return result;
     }
@@ -179,13 +178,18 @@ Dp3Result Dp3::solve() {
   result.transitions_checked = checked_;
   if (stop.node < 0) {
     const Sample& x = p_.sample(Ns_ - 2, 0);
-    bool hold = false;
-    result.infeasible = {1.0, "cannot come to rest at the end: " + explain_infeasible(p_, x, zmax_[Ns_ - 2], &hold),
-                         hold};
+    result.infeasible = infeasible_at(1.0, "cannot come to rest at the end: ", x, zmax_[Ns_ - 2]);
     return result;
   }
   result.profile = backtrack(stop);
   return result;
+}
+
+// What DP3 reports where it stops: `what` and the constraint nearest to holding at x (explain_infeasible).
+Infeasible Dp3::infeasible_at(double s, const std::string& what, const Sample& x, double z_max) const {
+  Infeasible r{s, what, false};
+  r.reason += explain_infeasible(p_, x, z_max, &r.limits_hold_at_a_speed);
+  return r;
 }
 
 // The grid: z up to the velocity-limit curve, tightened by the second-order solution; the path's own
@@ -280,18 +284,18 @@ void Dp3::start_into(int k, int j) {
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = jerk;
     nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
-    if (jerk > 0) start_bent_into(k, j);
+    if (jerk > 0) start_bent_into(k, j, seg);
     return;  // the first shape that holds is the faster one
   }
 }
 
-// The same opening bent down (Segment::bent_start), into the same stage: with large jerk limits the
+// The same opening bent down (Segment::bend), into the same stage: with large jerk limits the
 // jerk phase ends early in the first interval, and one constant acceleration over the rest of it
 // must suit its most demanding checkpoint.
-void Dp3::start_bent_into(int k, int j) {
+void Dp3::start_bent_into(int k, int j, const Segment& opening) {
   for (const double boost : kStartBoosts) {
     Segment seg;
-    if (!Segment::bent_start(z_of(k, j), k * h_, rest_jerk_, boost, seg)) return;
+    if (!opening.bend(z_of(k, j), boost, seg)) return;
     if (seg.junction() <= (k - 1) * h_ || !segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = rest_jerk_, arrival.start_boost = boost;
@@ -488,7 +492,7 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   const auto [k1, i1] = chain.front();
   const Node& first = nodes_[k1][i1];
   Segment opening = Segment::start(first.state.z, k1 * h_, first.start_jerk);
-  if (first.start_boost > 1) Segment::bent_start(first.state.z, k1 * h_, first.start_jerk, first.start_boost, opening);
+  if (first.start_boost > 1) opening.bend(first.state.z, first.start_boost, opening);
   prof.segments.push_back(opening);
   prof.segment_start.push_back(0.0);
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {

@@ -40,10 +40,6 @@ void require_grid_fits(int N_s, int N_ch, const Dp3Options& d) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // DP3's finding; where every limit holds at some speed, also whether a motion without jerk limits
 // exists on the same checkpoints (the second-order reachability): then a finer grid or larger jerk
 // limits may find one, else neither will.

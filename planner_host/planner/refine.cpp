@@ -69,7 +69,6 @@ struct Search {
   double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;
   std::set<std::size_t> forced;
   refinement::WarmStart warm;
-  refinement::Linearisation linearisation;  // its storage kept from one iteration to the next
   bool converged = false;
 };
 
@@ -93,8 +92,7 @@ std::vector<std::size_t> rows_to_hold(const refinement::Linearisation& L, const 
 // checkpoint and the merit falls (t_e never above DP3's); a candidate that fails a constraint
 // tightens it and the LP is solved again. True when a step was taken.
 bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, RefineReport& rep) {
-  linearise(s.chain, e, s.linearisation);
-  const refinement::Linearisation& L = s.linearisation;
+  const refinement::Linearisation L = linearise(s.chain, e);
   refinement::StepRequest q{
       rows_to_hold(L, s.forced), {}, &s.forced, s.rho, 1.0 / s.t_dp3, o.smoothness_weight / s.variation_dp3};
   for (int attempt = 0; attempt < kTries; ++attempt) {
@@ -137,8 +135,7 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   s.chain = chain_of(p, dp3, first, last, tail);
   refinement::Evaluator e(p, o.check_jerk);
   // DP3's cubics as rebuilt must hold (up to rounding), or nothing is refined.
-  if (s.chain.m() >= 4) linearise(s.chain, e, s.linearisation);
-  if (s.chain.m() >= 4 && violations(s.chain, e, s.linearisation).empty()) {
+  if (s.chain.m() >= 4 && violations(s.chain, e, linearise(s.chain, e)).empty()) {
     s.t_dp3 = duration(s.chain);
     s.variation_dp3 = std::max(ddz_variation(s.chain), 1e-300);
     rep.dp3_ddz_variation = rep.ddz_variation = ddz_variation(s.chain);

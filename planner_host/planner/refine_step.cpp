@@ -84,8 +84,9 @@ void Evaluator::at(const Sample& x, const ZState& s) {
   p.constraint_values(x, s.z, s.dz, s.ddz, jerk, value.data(), limit.data(), other.data());
 }
 
-void linearise(const Chain& c, Evaluator& e, Linearisation& L) {
+Linearisation linearise(const Chain& c, Evaluator& e) {
   const int N = e.p.N_ch;
+  Linearisation L;
   L.n_con = e.n_con;
   L.n_ch = N;
   const std::size_t n = static_cast<std::size_t>(c.m()) * (N + 1) * e.n_con;
@@ -118,6 +119,7 @@ void linearise(const Chain& c, Evaluator& e, Linearisation& L) {
         }
       }
     }
+  return L;
 }
 
 std::vector<std::pair<std::size_t, double>> violations(const Chain& c, Evaluator& e, const Linearisation& L) {

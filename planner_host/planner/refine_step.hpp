@@ -62,8 +62,7 @@ struct Evaluator {
   std::vector<double> value, limit, other;
 };
 
-// Into L, whose storage is kept from one iteration to the next.
-void linearise(const Chain& c, Evaluator& e, Linearisation& L);
+Linearisation linearise(const Chain& c, Evaluator& e);
 // A constraint exceeded by up to this much of its limit holds: rounding (DP3 rides limits exactly,
 // and the chain rebuilt from its cubics differs from them in the last bits).
 constexpr double kRounding = 1e-9;

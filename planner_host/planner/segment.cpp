@@ -100,17 +100,16 @@ double quadratic_distance(const std::array<double, 4>& c, double t) {
 
 }  // namespace
 
-bool Segment::bent_start(double z_end, double h, double jerk, double boost, Segment& out) {
-  const Segment linear = start(z_end, h, jerk);
-  if (!(jerk > 0) || !(boost > 1) || !(linear.sigma1_ < h)) return false;
-  const double a0 = boost * jerk * linear.t1_, t1 = a0 / jerk;
-  const double v1 = 0.5 * jerk * t1 * t1, sigma1 = jerk * t1 * t1 * t1 / 6, rest = h - sigma1;
+bool Segment::bend(double z_end, double boost, Segment& out) const {
+  if (shape_ != Shape::start || bent_ || !(jerk_ > 0) || !(boost > 1) || !(sigma1_ < h_)) return false;
+  const double a0 = boost * jerk_ * t1_, t1 = a0 / jerk_;
+  const double v1 = 0.5 * jerk_ * t1 * t1, sigma1 = jerk_ * t1 * t1 * t1 / 6, rest = h_ - sigma1;
   if (!(rest > 0)) return false;
   const double c2 = (z_end - v1 * v1 - 2 * a0 * rest) / (rest * rest);
   if (!(c2 < 0)) return false;  // concave: z stays above min(v1², z_end) > 0
-  Segment s = linear;
+  Segment s = *this;
   s.bent_ = true;
-  s.jerk_ = jerk, s.t1_ = t1, s.v1_ = v1, s.sigma1_ = sigma1;
+  s.t1_ = t1, s.v1_ = v1, s.sigma1_ = sigma1;
   s.c_ = {v1 * v1, 2 * a0, c2, 0};
   s.T_ = t1 + quadratic_time(s.c_, rest);
   out = s;

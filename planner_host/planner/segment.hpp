@@ -31,10 +31,7 @@ class Segment {
   // z_end allows and constant acceleration after it; under constant jerk alone when `jerk` cannot
   // reach z_end within h by then (or is 0).
   static Segment start(double z_end, double h, double jerk = 0);
-  // The same opening with its jerk phase taken on to `boost` (> 1) times that start's acceleration,
-  // and z quadratic after it, bending down to z_end at h (the acceleration falls, as a curved or
-  // torque-limited path's optimum does where its speed grows); false where it does not exist.
-  static bool bent_start(double z_end, double h, double jerk, double boost, Segment& out);
+
   // From `entry` (z > 0) at σ = 0 to rest at σ = h: braking with the final path jerk `jerk` when it
   // is given (> 0), else smooth; false when no such segment matches the entry.
   static bool stop(const ZState& entry, double h, Segment& out, double jerk = 0);
@@ -42,6 +39,12 @@ class Segment {
   // The rest of a braking stop from sigma0 (before its final jerk phase) on: the same motion, with
   // its cubic taken from sigma0.
   Segment braking_tail(double sigma0) const;
+
+  // This opening (a start to z_end with a jerk phase) with its jerk phase taken on to `boost` (> 1)
+  // times its acceleration, and z quadratic after it, bending down to z_end at h (the acceleration
+  // falls, as a curved or torque-limited path's optimum does where its speed grows); false where
+  // that does not exist.
+  bool bend(double z_end, double boost, Segment& out) const;
 
   ZState at(double sigma) const;
   // The path jerk at sigma (= z'' sqrt(z) / 2, finite also at a rest point, where z'' is not).
@@ -68,7 +71,7 @@ class Segment {
   double t1_ = 0, sigma1_ = 0, v1_ = 0;  // start: the end of its jerk phase (time, σ, ṡ); braking stop:
                                          // the final jerk phase's duration, its start σ, ṡ there
   double T_ = 0;                         // start, stop: duration
-  bool bent_ = false;                    // start: z after the jerk phase is c_ in σ - σ1 (bent_start)
+  bool bent_ = false;                    // start: z after the jerk phase is c_ in σ - σ1 (bend)
   std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };
 

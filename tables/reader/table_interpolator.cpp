@@ -63,9 +63,9 @@ std::int32_t term_weight(std::int32_t basis_q30, const TermFactor& f) {
   return w > max ? max : (w < -max ? -max : w);
 }
 
-// The weights of one signal's terms at one phase: [output order k][term i], both robots alike.
-constexpr int kMaxOutputs = 3;
+constexpr int kMaxOutputs = 3;  // orders read of any signal
 
+// The weights of one signal's terms at one phase: [output order k][term i], both robots alike.
 struct SignalWeights {
   std::int32_t left[kMaxOutputs][kMaxOrders];
   std::int32_t right[kMaxOutputs][kMaxOrders];
@@ -170,14 +170,15 @@ void interpolate_robots(const TableView& v, const HermiteWeights& basis,
 TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
   if (!view.is_open()) return;  // open checked spacing (1..64) and period (> 0)
   const TableHeader& hd = view.header();
-  // h = spacing · period_us / 10^6 s as a 31-bit mantissa (once, outside the cycle).
+  // h = spacing · period_us / 10^6 s = h_mantissa · 2^-h_shift, h_mantissa in [2^30, 2^31] (once,
+  // outside the cycle).
   const std::uint64_t num = std::uint64_t{hd.knot_spacing} * hd.period_us, den = 1000000;
-  int shift = 0;
-  for (int i = 0; i < 64 && (num << shift) < (den << 30); ++i) ++shift;
-  h_ = {static_cast<std::int64_t>(((num << shift) + den / 2) / den), shift};
+  int h_shift = 0;
+  for (int i = 0; i < 64 && (num << h_shift) < (den << 30); ++i) ++h_shift;
+  const auto h_mantissa = static_cast<std::int64_t>(((num << h_shift) + den / 2) / den);
   for (std::uint32_t j = 0; j <= hd.knot_spacing && j <= kMaxKnotSpacing; ++j)
     tau_[j] = static_cast<std::int32_t>(((std::uint64_t{j} << 30) + hd.knot_spacing / 2) / hd.knot_spacing);
-  // The factor h^i 2^(F_k - F_{k+i}) / 2 of every term with i >= 1, as a 31-bit mantissa and a shift.
+  // The factor h^i 2^(F_k - F_{k+i}) / 2 of every term with i >= 1 as m 2^-e, m in [2^29, 2^30].
   for (int s = 0; s < kSignalsPerRobot; ++s) {
     const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(s)];
     for (int k = 0; k < sp.outputs; ++k)
@@ -185,8 +186,8 @@ TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
         std::int64_t m = std::int64_t{1} << 29;
         int e = 29 + 1 - (sp.frac_bits[k] - sp.frac_bits[k + i]);
         for (int p = 0; p < i; ++p) {
-          m = (m * h_.mantissa + (std::int64_t{1} << 30)) >> 31;  // h's mantissa is in [2^30, 2^31]
-          e += h_.shift - 31;
+          m = (m * h_mantissa + (std::int64_t{1} << 30)) >> 31;
+          e += h_shift - 31;
           if (m < (std::int64_t{1} << 29)) m <<= 1, ++e;  // back into [2^29, 2^30]
         }
         // The shift after the high word; for the large weights instead the basis times 2^(32 - e)

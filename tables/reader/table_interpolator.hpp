@@ -12,12 +12,6 @@
 
 namespace cograsp::tables {
 
-// h = mantissa · 2^-shift seconds, mantissa in [2^30, 2^31]: 31 significant bits at any h.
-struct TimeStep {
-  std::int64_t mantissa = 0;
-  int shift = 0;
-};
-
 // A term's weight is its Hermite basis value (Q1.30) times pre_scale · mantissa · 2^-(32 + shift).
 struct TermFactor {
   std::int32_t mantissa = 0;   // 2^29 ... 2^30
@@ -47,7 +41,6 @@ class TableInterpolator {
   void read(std::uint32_t sample, bool joints, RobotReference* out) const;
 
   const TableView* view_;
-  TimeStep h_;
   std::int32_t tau_[kMaxKnotSpacing + 1]{};                        // phase j / spacing in Q1.30
   TermFactor factor_[kSignalsPerRobot][kMaxOrders][kMaxOrders]{};  // [signal][output order k][term i]
 };

@@ -116,16 +116,32 @@ void BM_CubicFanAim(benchmark::State& state) {
 }
 BENCHMARK(BM_CubicFanAim);
 
+// An example's plan written to a temporary directory and read back, as `table compile` and `sil`
+// read it; removed again with the object.
+struct WrittenPlan {
+  static PlanDirectory plan_and_read(const std::string& dir, const std::string& name) {
+    auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
+    const PlanOptions o;
+    write_plan(dir, *task, make_plan(*task, o), o);
+    return read_plan_directory(dir);
+  }
+  explicit WrittenPlan(const std::string& name)
+      : dir((std::filesystem::temp_directory_path() / ("cograsp_bench_" + name)).string()),
+        plan(plan_and_read(dir, name)),
+        scenario(plan) {}
+  ~WrittenPlan() { std::filesystem::remove_all(dir); }
+  std::string dir;
+  PlanDirectory plan;
+  PlanScenario scenario;
+};
+
 // The grasp-force profile of a paper plan (issue 20: target 10 ms): from the trajectory's columns to
 // f_I*, f_N* and Δx of both contacts, the task inertia at every sample included, as `plan`,
 // `table compile` and `sil` compute it.
 void BM_GraspForceProfile(benchmark::State& state, const std::string& name) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("cograsp_bench_gf_" + name)).string();
-  auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
-  const PlanOptions o;
-  write_plan(dir, *task, make_plan(*task, o), o);
-  const PlanDirectory plan = read_plan_directory(dir);
-  const PlanScenario scenario(plan);
+  const WrittenPlan written(name);
+  const PlanDirectory& plan = written.plan;
+  const PlanScenario& scenario = written.scenario;
   double blend = 0;
   for (auto _ : state) {
     const task::GraspForceProfile g =
@@ -135,7 +151,6 @@ void BM_GraspForceProfile(benchmark::State& state, const std::string& name) {
   }
   state.counters["samples"] = static_cast<double>(plan.trajectory.samples());
   state.counters["blend"] = blend;
-  std::filesystem::remove_all(dir);
 }
 BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_moderate, std::string("paper_moderate"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_fast, std::string("paper_fast"))->Unit(benchmark::kMillisecond);
@@ -143,12 +158,9 @@ BENCHMARK_CAPTURE(BM_GraspForceProfile, paper_fast, std::string("paper_fast"))->
 // `admittance: auto`'s choice of the normal axis on a paper plan (issue 20, item 4): 18 contact
 // loops discretised, then the candidate masses tried until one keeps the gears' ringing damped.
 void BM_AdmittanceChoice(benchmark::State& state, const std::string& name) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("cograsp_bench_ac_" + name)).string();
-  auto task = load_plan_task(test::source_path("examples/" + name + ".yaml"));
-  const PlanOptions o;
-  write_plan(dir, *task, make_plan(*task, o), o);
-  const PlanDirectory plan = read_plan_directory(dir);
-  const PlanScenario scenario(plan);
+  const WrittenPlan written(name);
+  const PlanDirectory& plan = written.plan;
+  const PlanScenario& scenario = written.scenario;
   double k_M = 0, tried = 0;
   for (auto _ : state) {
     const task::AdmittanceChoice c = plan_admittance(
@@ -157,7 +169,6 @@ void BM_AdmittanceChoice(benchmark::State& state, const std::string& name) {
   }
   state.counters["k_M1"] = k_M;
   state.counters["candidates"] = tried;
-  std::filesystem::remove_all(dir);
 }
 BENCHMARK_CAPTURE(BM_AdmittanceChoice, paper_moderate, std::string("paper_moderate"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AdmittanceChoice, paper_fast, std::string("paper_fast"))->Unit(benchmark::kMillisecond);

@@ -9,6 +9,7 @@
 
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/verify.hpp"
+#include "tests/support/joint_space_scenario.hpp"
 #include "tests/support/robots.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
@@ -20,22 +21,7 @@ struct Line {
 };
 
 std::string joint_scenario(const std::string& name, const Line& l, int N_s, int N_z) {
-  auto list = [](const std::array<double, 6>& x) {
-    std::string s = "[";
-    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + std::to_string(x[i]);
-    return s + "]";
-  };
-  const std::string robots = test::source_path("examples/robots/");
-  std::string y = "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots +
-                  "racer3.urdf\n  drives: " + robots +
-                  "racer3.drives.yaml\n  base_link: base_link\n  tip_link: flange\n" +
-                  "  limits:\n    velocity_rad_s: " + list(l.v) + "\n    acceleration_rad_s2: " + list(l.a) +
-                  "\n    jerk_rad_s3: " + list(l.j) + "\npath:\n  interpolation: linear\n  waypoints_rad:\n    - " +
-                  list(l.q0) + "\n    - " + list(l.q1) + "\nplanner: {N_s: " + std::to_string(N_s) +
-                  ", N_z: " + std::to_string(N_z) + ", N_ch: 10}\n";
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_" + name + ".yaml")).string();
-  std::ofstream(path) << y;
-  return path;
+  return test::joint_space_scenario(name, {l.q0, l.q1}, {l.v, l.a, l.j, {}}, "racer3", N_s, N_z);
 }
 
 // The path parameter's own limits: s moves by 1 while joint i moves by Δq_i.
@@ -305,19 +291,14 @@ TEST(Segment, BrakingStopIsTheEndOfADoubleS) {
 // so; the 1,000-wiggle path of cli.plan_infeasible_between_speeds is the other side (a motion
 // without jerk limits exists, so a finer grid may find one).
 TEST(Plan, WhenNoMotionExistsWithoutJerkLimitsEitherTheMessageSaysNoGridWillHelp) {
-  const std::string robots = test::source_path("examples/robots/");
-  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_cannot_stop.yaml").string();
-  std::ofstream(file) << "scenario: cannot_stop\nmode: joint_space\nrobot:\n  name: r\n  urdf: " << robots
-                      << "puma560.urdf\n  drives: " << robots
-                      << "puma560.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n"
-                         "    velocity_rad_s: [1.99998, 1.04247, 1.9141, 2.61367, 3.35773, 2.72132]\n"
-                         "    acceleration_rad_s2: [16.5064, 28.3053, 8.68166, 33.5637, 26.1604, 28.6123]\n"
-                         "    jerk_rad_s3: [4000, 4000, 4000, 4000, 4000, 4000]\n"
-                         "    torque_N_m: [38.6185, 26.6816, 43.8957, 38.4188, 35.4544, 56.9728]\n"
-                         "path:\n  interpolation: linear\n  waypoints_rad:\n"
-                         "    - [-0.22636, 0.384806, -0.650284, 0.163862, 0.663978, -0.678357]\n"
-                         "    - [-0.0702909, -0.495923, 0.455793, -0.6624, 0.0644984, 0.389709]\n"
-                         "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
+  const std::string file = test::joint_space_scenario("cannot_stop",
+                                                      {{-0.22636, 0.384806, -0.650284, 0.163862, 0.663978, -0.678357},
+                                                       {-0.0702909, -0.495923, 0.455793, -0.6624, 0.0644984, 0.389709}},
+                                                      {{1.99998, 1.04247, 1.9141, 2.61367, 3.35773, 2.72132},
+                                                       {16.5064, 28.3053, 8.68166, 33.5637, 26.1604, 28.6123},
+                                                       {4000, 4000, 4000, 4000, 4000, 4000},
+                                                       {38.6185, 26.6816, 43.8957, 38.4188, 35.4544, 56.9728}},
+                                                      "puma560");
   auto task = load_plan_task(file);
   try {
     make_plan(*task, PlanOptions{});
@@ -337,8 +318,8 @@ TEST(Plan, WhenNoMotionExistsWithoutJerkLimitsEitherTheMessageSaysNoGridWillHelp
 TEST(Segment, ABentStartBendsDownToItsEndValueInItsOwnTime) {
   const double J = 4e5, h = 0.01, z_end = 0.04;
   Segment bent;
-  ASSERT_TRUE(Segment::bent_start(z_end, h, J, 2.5, bent));
   const Segment plain = Segment::start(z_end, h, J);
+  ASSERT_TRUE(plain.bend(z_end, 2.5, bent));
   const double s1 = bent.junction();
   ASSERT_GT(s1, plain.junction());
   ASSERT_LT(s1, h);
@@ -366,8 +347,9 @@ TEST(Segment, ABentStartBendsDownToItsEndValueInItsOwnTime) {
   EXPECT_LT(bent.path_jerk(0.5 * (s1 + h)), 0.0);  // the acceleration falls after the jerk phase
   EXPECT_EQ(bent.path_jerk(0.5 * s1), J);
   Segment none;
-  EXPECT_FALSE(Segment::bent_start(z_end, h, J, 1.0, none));
-  EXPECT_FALSE(Segment::bent_start(z_end, h, 0.0, 2.5, none));  // no jerk phase to take on
+  EXPECT_FALSE(plain.bend(z_end, 1.0, none));
+  EXPECT_FALSE(Segment::start(z_end, h, 0.0).bend(z_end, 2.5, none));  // no jerk phase to take on
+  EXPECT_FALSE(bent.bend(z_end, 2.5, none));                           // bent once
 }
 
 // The rest of a braking stop from a point of its cubic on is the same motion: the same states and

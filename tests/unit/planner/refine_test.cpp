@@ -12,34 +12,18 @@
 #include "planner_host/planner/plan.hpp"
 #include "planner_host/planner/segment_check.hpp"
 #include "planner_host/planner/verify.hpp"
+#include "tests/support/joint_space_scenario.hpp"
 #include "tests/support/robots.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
 namespace cograsp::planner {
 namespace {
 
-std::string list(const std::array<double, 6>& x) {
-  std::string s = "[";
-  for (int i = 0; i < 6; ++i) s.append(i ? ", " : "").append(std::to_string(x[i]));
-  return s + "]";
-}
-
 // A joint-space scenario through `waypoints` (linear, or a quintic spline through more than two).
 std::string scenario(const std::string& name, const std::vector<std::array<double, 6>>& waypoints,
                      const std::array<double, 6>& v, const std::array<double, 6>& a, const std::array<double, 6>& j,
-                     const std::string& robot = "racer3") {
-  const std::string robots = test::source_path("examples/robots/");
-  std::string y =
-      "scenario: " + name + "\nmode: joint_space\nrobot:\n  name: r\n  urdf: " + robots + robot +
-      ".urdf\n  drives: " + robots + robot +
-      ".drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n    velocity_rad_s: " + list(v) +
-      "\n    acceleration_rad_s2: " + list(a) + "\n    jerk_rad_s3: " + list(j) +
-      "\npath:\n  interpolation: " + (waypoints.size() > 2 ? "quintic_spline" : "linear") + "\n  waypoints_rad:\n";
-  for (const auto& w : waypoints) y.append("    - ").append(list(w)).append("\n");
-  y += "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_refine_" + name + ".yaml")).string();
-  std::ofstream(path) << y;
-  return path;
+                     const std::string& robot = "racer3", const std::vector<double>& torque = {}) {
+  return test::joint_space_scenario("refine_" + name, waypoints, {v, a, j, torque}, robot);
 }
 
 std::string random_case(std::mt19937& rng, int n, int waypoints) {
@@ -202,22 +186,15 @@ TEST(Refine, RandomLinesOfEveryClassOnBothRobotsComeWithinTwoPercent) {
 // A torque-limited Puma 560 line with the jerk limits x 1000 (seed 606 of the jerk-never-active
 // study): DP3 ends it with one braking stop over 13 grid intervals, whose single cubic cannot
 // follow the torque-limited braking. Its whole intervals before the final jerk phase join the
-// chain, and the refined plan comes within 1 % of the second-order bound (+1.43 % with the stop
-// kept whole, +0.76 % now).
+// chain, and the refined plan comes within 1 % of the second-order bound (+0.78 %; +0.85 % with the
+// stop kept whole, and +1.43 % so before DP3's start could bend).
 TEST(Refine, ALongBrakingStopIsRefinedWithTheChain) {
-  const std::string robots = test::source_path("examples/robots/");
-  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_refine_long_stop.yaml").string();
-  std::ofstream(file) << "scenario: long_stop\nmode: joint_space\nrobot:\n  name: r\n  urdf: " << robots
-                      << "puma560.urdf\n  drives: " << robots
-                      << "puma560.drives.yaml\n  base_link: base_link\n  tip_link: flange\n  limits:\n"
-                         "    velocity_rad_s: [3.54792, 3.55317, 2.38693, 2.60468, 3.61118, 1.70748]\n"
-                         "    acceleration_rad_s2: [19.0769, 24.3011, 14.573, 30.2251, 7.56516, 35.7554]\n"
-                         "    jerk_rad_s3: [4000, 4000, 4000, 4000, 4000, 4000]\n"
-                         "    torque_N_m: [33.6096, 48.5082, 50.3021, 46.314, 50.7425, 46.8383]\n"
-                         "path:\n  interpolation: linear\n  waypoints_rad:\n"
-                         "    - [0.0690045, -0.221518, -0.391885, 0.370239, -0.486194, -0.457624]\n"
-                         "    - [-0.329828, -0.388949, -0.642992, 0.14623, -0.570511, -0.433523]\n"
-                         "planner: {N_s: 100, N_z: 1000, N_ch: 10}\n";
+  const std::string file = scenario(
+      "long_stop",
+      {{0.0690045, -0.221518, -0.391885, 0.370239, -0.486194, -0.457624},
+       {-0.329828, -0.388949, -0.642992, 0.14623, -0.570511, -0.433523}},
+      {3.54792, 3.55317, 2.38693, 2.60468, 3.61118, 1.70748}, {19.0769, 24.3011, 14.573, 30.2251, 7.56516, 35.7554},
+      {4000, 4000, 4000, 4000, 4000, 4000}, "puma560", {33.6096, 48.5082, 50.3021, 46.314, 50.7425, 46.8383});
   auto task = load_plan_task(file);
   PlanOptions o;
   o.jerk_scale = 1000;

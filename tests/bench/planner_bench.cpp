@@ -17,6 +17,7 @@
 #include "planner_host/planner/plan_task.hpp"
 #include "planner_host/planner/refine.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -126,9 +127,7 @@ struct WrittenPlan {
     return read_plan_directory(dir);
   }
   explicit WrittenPlan(const std::string& name)
-      : dir((std::filesystem::temp_directory_path() / ("cograsp_bench_" + name)).string()),
-        plan(plan_and_read(dir, name)),
-        scenario(plan) {}
+      : dir(test::scratch_path("cograsp_bench_" + name).string()), plan(plan_and_read(dir, name)), scenario(plan) {}
   ~WrittenPlan() { std::filesystem::remove_all(dir); }
   std::string dir;
   PlanDirectory plan;

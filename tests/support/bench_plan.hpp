@@ -9,12 +9,13 @@
 #include "planner_host/planner/plan.hpp"
 #include "tables/compiler/table_compiler.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::test {
 
 inline std::string bench_plan_dir(const std::string& name) {
   if (const char* d = std::getenv("COGRASP_PLAN_DIR")) return d;
-  const std::string dir = (std::filesystem::temp_directory_path() / name).string();
+  const std::string dir = test::scratch_path(name).string();
   auto task = planner::load_plan_task(source_path("examples/paper_moderate.yaml"));
   planner::PlanOptions o;
   const planner::PlanResult p = planner::make_plan(*task, o);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::test {
 
@@ -39,7 +40,7 @@ inline std::string joint_space_scenario(const std::string& file_stem,
   y += "\n  waypoints_rad:\n";
   for (const auto& w : waypoints) y.append("    - ").append(list(w)).append("\n");
   y += "planner: {N_s: " + std::to_string(N_s) + ", N_z: " + std::to_string(N_z) + ", N_ch: 10}\n";
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_" + file_stem + ".yaml")).string();
+  const std::string path = test::scratch_path("cograsp_" + file_stem + ".yaml").string();
   std::ofstream(path) << y;
   return path;
 }

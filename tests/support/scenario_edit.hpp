@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::test {
 
@@ -26,7 +27,7 @@ inline std::string write_replaced(std::string text, const std::string& what, con
     EXPECT_NE(at, std::string::npos) << what << " has no '" << from << "'";
     if (at != std::string::npos) text.replace(at, from.size(), to);
   }
-  const std::string file = (std::filesystem::temp_directory_path() / file_name).string();
+  const std::string file = test::scratch_path(file_name).string();
   std::ofstream(file) << text;
   return file;
 }

@@ -17,6 +17,7 @@
 #include "planner_host/control/controller_setup.hpp"
 #include "planner_host/task/task_inertia.hpp"
 #include "tables/compiler/plan_signals.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::control {
 namespace {
@@ -40,7 +41,7 @@ std::string with_mass_factors(const std::string& k_M) {
   for (std::size_t p; (p = y.find(" robots/")) != std::string::npos;)
     y.replace(p, 8, " " COGRASP_SOURCE_DIR "/examples/robots/");
   y.replace(y.find("  k_M: 1"), 8, "  k_M: " + k_M);
-  const std::string path = (std::filesystem::temp_directory_path() / "cograsp_admittance_k_M.yaml").string();
+  const std::string path = test::scratch_path("cograsp_admittance_k_M.yaml").string();
   std::ofstream(path) << y;
   return path;
 }

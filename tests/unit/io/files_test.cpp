@@ -11,12 +11,13 @@
 #include "planner_host/io/files.hpp"
 #include "planner_host/io/finite_json.hpp"
 #include "planner_host/io/input_error.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::io {
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "cograsp_files_test";
+  const auto dir = test::scratch_path("cograsp_files_test");
   std::filesystem::create_directories(dir);
   return dir / name;
 }

@@ -11,6 +11,7 @@
 #include "planner_host/planner/verify.hpp"
 #include "tests/support/joint_space_scenario.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
 namespace cograsp::planner {
@@ -157,9 +158,8 @@ TEST(Dp3, VerifyJudgesSmallAndLargeJerkLimitsBothWays) {
       PlanOptions o;
       o.jerk_scale = scale;
       const PlanResult r = make_plan(*task, o);
-      const std::string dir = (std::filesystem::temp_directory_path() /
-                               ("cograsp_verify_jerk_" + std::to_string(static_cast<int>(jerk * scale))))
-                                  .string();
+      const std::string dir =
+          test::scratch_path("cograsp_verify_jerk_" + std::to_string(static_cast<int>(jerk * scale))).string();
       write_plan(dir, *task, r, o);
       const VerifyReport v = verify_plan(dir);
       double worst_jerk = 0, worst_other = 0;

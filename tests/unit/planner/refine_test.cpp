@@ -14,6 +14,7 @@
 #include "planner_host/planner/verify.hpp"
 #include "tests/support/joint_space_scenario.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 #include "tests/unit/planner/double_s.hpp"
 
 namespace cograsp::planner {
@@ -250,7 +251,7 @@ TEST(Refine, ABentStartFollowsACurvedPathOutOfRest) {
   // With the real jerk limits (4,000 rad/s³) the start bends too, and verify passes the plan.
   const PlanResult real = make_plan(*task, PlanOptions{});
   EXPECT_LT(real.profile.segments.front().end().ddz, 0.0);
-  const std::string dir = (std::filesystem::temp_directory_path() / "cograsp_bent_start").string();
+  const std::string dir = test::scratch_path("cograsp_bent_start").string();
   write_plan(dir, *task, real, PlanOptions{});
   const VerifyReport v = verify_plan(dir);
   EXPECT_TRUE(v.passed()) << format_verify_report(v);

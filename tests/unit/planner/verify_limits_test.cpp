@@ -17,6 +17,7 @@
 #include "planner_host/planner/plan_dir.hpp"
 #include "planner_host/planner/verify.hpp"
 #include "tests/support/scenario_edit.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -43,7 +44,7 @@ class VerifyLimits : public ::testing::Test {
   // A copy of the plan with plan.json edited (and its scenario replaced by `scenario` if given).
   std::string edited(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
                      const std::string& scenario = "") const {
-    const auto dir = std::filesystem::temp_directory_path() / ("cograsp_verify_" + name);
+    const auto dir = test::scratch_path("cograsp_verify_" + name);
     std::filesystem::create_directories(dir);
     for (const char* f : {"trajectory.csv"}) {
       std::filesystem::copy_file(source_ + "/" + f, dir / f, std::filesystem::copy_options::overwrite_existing);

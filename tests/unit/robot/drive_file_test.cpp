@@ -6,6 +6,7 @@
 
 #include "planner_host/io/input_error.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::test {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 const std::string kUrdf = source_path("examples/robots/puma560.urdf");
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_test_" + name)).string();
+  const std::string path = test::scratch_path("cograsp_test_" + name).string();
   std::ofstream(path) << text;
   return path;
 }

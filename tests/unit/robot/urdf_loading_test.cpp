@@ -9,12 +9,13 @@
 
 #include "planner_host/io/input_error.hpp"
 #include "tests/support/chain_eval.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::test {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_test_" + name)).string();
+  const std::string path = test::scratch_path("cograsp_test_" + name).string();
   std::ofstream(path) << text;
   return path;
 }

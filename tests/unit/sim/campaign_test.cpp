@@ -11,6 +11,7 @@
 #include "sim/campaign/campaign_files.hpp"
 #include "sim/campaign/campaign_summary.hpp"
 #include "tests/support/scenario_edit.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::campaign {
 namespace {
@@ -22,7 +23,7 @@ const scenario::Scenario& moderate() {
 
 // paper_moderate.yaml with `block` as its sweep section.
 io::YamlNode with_sweep(const std::string& block) {
-  const std::string file = (std::filesystem::temp_directory_path() / "cograsp_sweep_block.yaml").string();
+  const std::string file = test::scratch_path("cograsp_sweep_block.yaml").string();
   std::ofstream(file) << test::source_text("examples/paper_moderate.yaml") << "\nsweep:\n" << block;
   return io::YamlNode::load_file(file);
 }

@@ -17,6 +17,7 @@
 #include "sim/bench/sensor_models.hpp"
 #include "sim/bench/sil_bench.hpp"
 #include "sim/plant/integrator.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::sim {
 namespace {
@@ -164,7 +165,7 @@ TEST(Plant, DrivesApplyAStepThroughTheirTorqueLoop) {
 // The realistic plant takes the gears from the drive files: a file without a joint's stiffness is
 // refused naming the key, and the same scenario still makes an ideal plant.
 TEST(Plant, TheRealisticPlantNeedsEveryGearStiffness) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "cograsp_plant_gears").string();
+  const std::string dir = test::scratch_path("cograsp_plant_gears").string();
   std::filesystem::create_directories(dir);
   std::ifstream drives_in(COGRASP_SOURCE_DIR "/examples/robots/racer3.drives.yaml");
   std::ofstream drives_out(dir + "/racer3.drives.yaml");

@@ -16,6 +16,7 @@
 #include "planner_host/io/files.hpp"
 #include "tables/compiler/table_compiler.hpp"
 #include "tests/support/scenario_edit.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::tables {
 namespace {
@@ -97,7 +98,7 @@ TEST_F(ModelHash, AMovedBaseIsCaughtByTheScenarioHashOnly) {
                             {{"base_pose: {xyz_m: [-0.55, 0.0, 0.0]", "base_pose: {xyz_m: [-0.551, 0.0, 0.0]"}});
   EXPECT_EQ(controller_verdict(moved), TableError::ok);
 
-  const auto dir = std::filesystem::temp_directory_path() / "cograsp_hash_moved_plan";
+  const auto dir = test::scratch_path("cograsp_hash_moved_plan");
   std::filesystem::create_directories(dir);
   for (const char* f : {"trajectory.csv", "table.bin"})
     std::filesystem::copy_file(plan_dir_ + "/" + f, dir / f, std::filesystem::copy_options::overwrite_existing);

@@ -10,6 +10,7 @@
 #include "planner_host/scenario/scenario.hpp"
 #include "planner_host/task/task_model.hpp"
 #include "tests/support/robots.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace cograsp::scenario {
 namespace {
@@ -31,7 +32,7 @@ std::string variant(const std::string& name, const std::string& from, const std:
     EXPECT_NE(p, std::string::npos) << "the scenario has no '" << from << "'";
     if (p != std::string::npos) text.replace(p, from.size(), to);
   }
-  const std::string path = (std::filesystem::temp_directory_path() / ("cograsp_scenario_" + name + ".yaml")).string();
+  const std::string path = test::scratch_path("cograsp_scenario_" + name + ".yaml").string();
   std::ofstream(path) << text;
   return path;
 }
@@ -157,7 +158,7 @@ TEST(ScenarioErrors, JointLimitCrossed) {
   // A copy of the Racer 3 whose first joint may turn by ±0.1 rad only: the carry needs more.
   std::string urdf = read(test::source_path("examples/robots/racer3.urdf"));
   urdf.replace(urdf.find(R"(lower="-2.966" upper="2.966")"), 28, R"(lower="-0.1" upper="0.1")");
-  const std::string narrow = (std::filesystem::temp_directory_path() / "cograsp_racer3_narrow.urdf").string();
+  const std::string narrow = test::scratch_path("cograsp_racer3_narrow.urdf").string();
   std::ofstream(narrow) << urdf;
   expect_error(
       variant("limit", test::source_path("examples/robots/") + "racer3.urdf\n    drives", narrow + "\n    drives"),

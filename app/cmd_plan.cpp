@@ -30,6 +30,10 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--jerk-scale", o->plan.jerk_scale, "Multiply every jerk limit (for studies)")
       ->capture_default_str()
       ->check(positive());
+  cmd->add_option("--time-scale", o->plan.time_scale,
+                  "Slow the optimal motion down this many times (a speed override of 1/F: a first run on a new cell)")
+      ->capture_default_str()
+      ->check(finite_number([](double f) { return f >= 1 && f <= 100; }, "from 1 to 100"));
   cmd->add_option("--time-limit", o->plan.time_limit_s,
                   "Seconds DP3 and its refinement may take before they give up (exit 2)")
       ->capture_default_str()

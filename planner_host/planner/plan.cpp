@@ -229,27 +229,31 @@ nlohmann::json limits_json(const Problem& p) {
 
 nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResult& r, const PlanOptions& o,
                           const std::string& scenario_file) {
+  if (!(o.time_scale >= 1))
+    throw std::invalid_argument("write_plan: time_scale must be at least 1, not " + std::to_string(o.time_scale));
   std::filesystem::create_directories(dir);
   const Problem& p = r.problem;
   const double period = task.settings().period_s;
   const nlohmann::json segments = plan_segments(p, r.profile);
-  const double count = std::ceil(r.profile.duration_s / period);
+  const double duration = o.time_scale * r.profile.duration_s;
+  const double count = std::ceil(duration / period);
   if (!(count <= kMaxTrajectorySamples)) {
     char m[240];
     std::snprintf(m, sizeof m,
                   "the motion would take %.6g s, %.3g samples of %.6g s, more than %.0e: a velocity, acceleration or "
                   "jerk limit is far too small for this path",
-                  r.profile.duration_s, count, period, kMaxTrajectorySamples);
+                  duration, count, period, kMaxTrajectorySamples);
     throw io::input_error(task.scenario_file(), 0, "", m);
   }
-  const std::vector<ProfileSample> samples = sample_profile(r.profile, period);
+  const std::vector<ProfileSample> samples = sample_profile_slowed(r.profile, period, o.time_scale);
   nlohmann::json grasp_force, admittance;
   const Closeness close = write_trajectory(dir, task, p, samples, o.export_joint_trajectory, grasp_force, admittance);
   nlohmann::json plan;
   plan["scenario"] = task.name();
   plan["scenario_file"] =
       std::filesystem::absolute(scenario_file.empty() ? task.scenario_file() : scenario_file).string();
-  plan["duration_s"] = r.profile.duration_s;
+  plan["duration_s"] = duration;
+  plan["time_scale"] = o.time_scale;  // duration_s is the slowed motion's; the others are the optimum's
   plan["dp3_duration_s"] = r.refine.dp3_duration_s;
   plan["refinement"] = {{"iterations", r.refine.iterations},
                         {"steps_taken", r.refine.steps_taken},

@@ -37,6 +37,7 @@ struct PlanOptions {
   int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's
   int threads = 2;
   double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
+  double time_scale = 1;       // write_plan slows the optimal motion down this many times (>= 1)
   bool refine = true;          // the refinement after DP3 (refine.hpp)
   double time_limit_s = 3600;  // wall clock for DP3 and the refinement: beyond it io::InputError names --time-limit
   bool export_joint_trajectory = false;  // write_plan also writes trajectory.json (joint_trajectory_export.hpp)

@@ -38,6 +38,19 @@ std::vector<ProfileSample> sample_profile(const SpeedProfile& prof, double perio
   return out;
 }
 
+std::vector<ProfileSample> sample_profile_slowed(const SpeedProfile& prof, double period, double factor) {
+  if (factor == 1) return sample_profile(prof, period);
+  // The profile's own samples factor times as dense, each then stamped factor times later.
+  std::vector<ProfileSample> out = sample_profile(prof, period / factor);
+  const double f2 = factor * factor;
+  for (ProfileSample& x : out) {
+    x.t *= factor;
+    x.sdot /= factor, x.sddot /= f2, x.sdddot /= f2 * factor;
+    x.z /= f2, x.dz /= f2, x.ddz /= f2;
+  }
+  return out;
+}
+
 ProfileSample profile_at(const SpeedProfile& prof, double t) {
   const double tc = std::clamp(t, 0.0, prof.duration_s);
   std::size_t k = 0;

@@ -19,6 +19,9 @@ struct ProfileSample {
 
 // The profile at the controller period, from rest to rest.
 std::vector<ProfileSample> sample_profile(const SpeedProfile& profile, double period);
+// The profile slowed down `factor` times (>= 1) at the controller period: the same path, every time
+// derivative of s divided by the factor's power (a robot's speed override of 1/factor).
+std::vector<ProfileSample> sample_profile_slowed(const SpeedProfile& profile, double period, double factor);
 // The profile at any time t in [0, duration] (beyond it: at rest at s = 1).
 ProfileSample profile_at(const SpeedProfile& profile, double t);
 

@@ -315,6 +315,8 @@ set(bad_variants
     plan_n_s_one "plan|${joint}|--out|${out}|--N_s|1" "--N_s: Value 1 not in range"
     plan_n_z_one "plan|${joint}|--out|${out}|--N_z|1" "--N_z: Value 1 not in range"
     plan_jerk_scale_zero "plan|${joint}|--out|${out}|--jerk-scale|0" "--jerk-scale: 0: must be a finite number > 0"
+    plan_time_scale_half "plan|${joint}|--out|${out}|--time-scale|0.5" "--time-scale: 0.5: must be a finite number from 1 to 100"
+    plan_time_scale_nan "plan|${joint}|--out|${out}|--time-scale|nan" "--time-scale: nan: must be a finite number from 1 to 100"
     sil_missing_scenario "sil|/nonexistent.yaml|--plan|${CMAKE_CURRENT_BINARY_DIR}/plan_joint|--out|${out}" "/nonexistent.yaml: cannot open file"
     plan_out_unmakeable "plan|${joint}|--out|/proc/nonexistent/out" "/proc/nonexistent/out: cannot be made"
     can_sim_same_node "can-sim|--interface|vcan0|--drives|1,2|--ft|2" "--ft: node id 2 is given twice"

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
 
 #include "planner_host/planner/refine_step.hpp"
+#include "planner_host/planner/segment_check.hpp"
 
 namespace cograsp::planner {
 namespace {
@@ -66,14 +68,66 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
 // once failed (kept in every later LP).
 struct Search {
   Chain chain;
-  double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;
+  Segment tail;                                               // the rest of the stop after the chain
+  double tail_time = 0;                                       // its duration
+  int tail_knot = 0, tail_intervals = 0;                      // where it begins, the grid intervals it spans
+  bool movable_exit = false;                                  // the LP may move the stop's entry (StopLinearisation)
+  double tail_time_dp3 = 0;                                   // DP3's stop after the chain
+  double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;  // t_dp3: DP3's chain
   std::set<std::size_t> forced;
+  std::optional<refinement::Linearisation> linearised;  // of `chain`, until a step is taken
   refinement::WarmStart warm;
   bool converged = false;
 };
 
-double merit_of(const Search& s, const Chain& c, const RefineOptions& o) {
-  return duration(c) / s.t_dp3 + o.smoothness_weight * ddz_variation(c) / s.variation_dp3;
+// The merit of chain c followed by a stop of tail_time.
+double merit_of(const Search& s, const Chain& c, double tail_time, const RefineOptions& o) {
+  return (duration(c) + tail_time - s.tail_time_dp3) / s.t_dp3 +
+         o.smoothness_weight * ddz_variation(c) / s.variation_dp3;
+}
+
+// The chain's exit moved by a and b (StopLinearisation).
+ZState moved_exit(const Chain& c, double a, double b) {
+  const ZState& x = c.exit;
+  return {x.z * (1 + a), x.dz * (1 + a), x.ddz * (1 + a) + b * c.zs() / (c.h * c.h)};
+}
+
+// The stop made again from the moved exit; false where no such stop exists.
+bool moved_stop(const Search& s, double a, double b, Segment& out) {
+  return Segment::stop(moved_exit(s.chain, a, b), s.tail.length(), out, s.tail.final_jerk());
+}
+
+// The stop's time and constraints at its checkpoints (short of its rest point, which
+// segment_feasible checks on every candidate) against a and b, by forward differences.
+refinement::StopLinearisation linearise_stop(const Search& s, refinement::Evaluator& e) {
+  refinement::StopLinearisation L;
+  constexpr double kStep = 1e-6;
+  Segment moved[2];
+  if (!s.movable_exit || !moved_stop(s, kStep, 0, moved[0]) || !moved_stop(s, 0, kStep, moved[1])) return L;
+  L.movable = true;
+  for (int j = 0; j < 2; ++j) L.dtime[j] = (moved[j].duration() - s.tail_time) / kStep;
+  const int N = e.p.N_ch;
+  const double h = s.chain.h;
+  for (int k = 0; k < s.tail_intervals; ++k)
+    for (int c = 0; c <= N; ++c) {
+      // Every fifth checkpoint, as rows_to_hold takes the chain's: segment_feasible checks them all.
+      const double sigma = k * h + c * h / N;
+      if (!(sigma < s.tail.length() - 1e-9 * h) || (c % 5 != 0 && c != N)) continue;
+      const Sample& x = e.p.sample(s.tail_knot + k, c);
+      e.at(x, s.tail.at(sigma));
+      const std::vector<double> value = e.value, limit = e.limit;
+      const std::size_t first = L.g.size();
+      for (int i = 0; i < e.n_con; ++i) {
+        L.g.push_back(value[i] - limit[i]);
+        L.scale.push_back(std::max(std::abs(limit[i]), 1e-9));
+        L.grad.push_back({});
+      }
+      for (int j = 0; j < 2; ++j) {
+        e.at(x, moved[j].at(sigma));
+        for (int i = 0; i < e.n_con; ++i) L.grad[first + i][j] = ((e.value[i] - e.limit[i]) - L.g[first + i]) / kStep;
+      }
+    }
+  return L;
 }
 
 // The rows an LP holds: constraints using more than half their limit at every fifth checkpoint (the
@@ -92,9 +146,18 @@ std::vector<std::size_t> rows_to_hold(const refinement::Linearisation& L, const 
 // checkpoint and the merit falls (t_e never above DP3's); a candidate that fails a constraint
 // tightens it and the LP is solved again. True when a step was taken.
 bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, RefineReport& rep) {
-  const refinement::Linearisation L = linearise(s.chain, e);
-  refinement::StepRequest q{
-      rows_to_hold(L, s.forced), {}, &s.forced, s.rho, 1.0 / s.t_dp3, o.smoothness_weight / s.variation_dp3};
+  if (!s.linearised) s.linearised = linearise(s.chain, e);
+  const refinement::Linearisation& L = *s.linearised;
+  const refinement::StopLinearisation stop = linearise_stop(s, e);
+  refinement::StepRequest q{rows_to_hold(L, s.forced),
+                            {},
+                            &s.forced,
+                            s.rho,
+                            1.0 / s.t_dp3,
+                            o.smoothness_weight / s.variation_dp3,
+                            &stop,
+                            0.25 * s.rho,
+                            0.0};
   for (int attempt = 0; attempt < kTries; ++attempt) {
     const refinement::Step step = solve_step(s.chain, L, q, s.warm);
     if (!step.solved) return false;
@@ -105,13 +168,34 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
     }
     Chain cand = s.chain;
     for (int k = 0; k < cand.m(); ++k) cand.d[k] += step.delta_d[k], cand.ddz[k] += step.delta_ddz[k];
+    // The stop's entry moved: the stop made again from there must hold at every checkpoint.
+    Segment tail = s.tail;
+    if (step.delta_exit != 0 || step.delta_exit_ddz != 0) {
+      if (!moved_stop(s, step.delta_exit, step.delta_exit_ddz, tail) ||
+          !segment_feasible(e.p, s.tail_knot, s.tail_intervals, tail, o.check_jerk)) {
+        // The linearised stop misled: a shorter move once; then the stop stays where it is (the
+        // chain was converged against it before its entry was freed).
+        if (attempt >= 1) {
+          s.converged = true;
+          return false;
+        }
+        q.exit_bound *= 0.25;
+        continue;
+      }
+      cand.exit = moved_exit(s.chain, step.delta_exit, step.delta_exit_ddz);
+    }
     rebuild(cand);
     const auto bad = violations(cand, e, L);
     if (bad.empty()) {
-      const double m = merit_of(s, cand, o);
-      if (!(duration(cand) <= s.t_dp3 && m < s.merit)) return false;
+      const double tail_time = tail.duration();
+      const double m = merit_of(s, cand, tail_time, o);
+      if (!(duration(cand) + tail_time <= s.t_dp3 + s.tail_time_dp3 && m < s.merit)) return false;
       s.chain = std::move(cand);
+      s.linearised.reset();
+      s.tail = tail;
+      s.tail_time = tail_time;
       s.merit = m;
+      rep.stop_raises += step.delta_exit != 0 || step.delta_exit_ddz != 0;
       return true;
     }
     for (const auto& [row, excess] : bad) {
@@ -130,31 +214,46 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
   RefineReport rep;
   rep.dp3_duration_s = rep.duration_s = dp3.duration_s;
   std::size_t first = 0, last = 0;
-  Segment tail;
   Search s;
-  s.chain = chain_of(p, dp3, first, last, tail);
+  s.chain = chain_of(p, dp3, first, last, s.tail);
+  const bool has_stop = last < dp3.segments.size();
+  s.tail_time = has_stop ? s.tail.duration() : 0.0;
+  if (has_stop && s.chain.m() >= 4) {
+    s.tail_knot = s.chain.first_knot + s.chain.m();
+    s.tail_intervals = static_cast<int>(std::lround(s.tail.length() / s.chain.h));
+  }
   refinement::Evaluator e(p, o.check_jerk);
   // DP3's cubics as rebuilt must hold (up to rounding), or nothing is refined.
-  if (s.chain.m() >= 4 && violations(s.chain, e, linearise(s.chain, e)).empty()) {
+  if (s.chain.m() >= 4) s.linearised = linearise(s.chain, e);
+  if (s.chain.m() >= 4 && violations(s.chain, e, *s.linearised).empty()) {
     s.t_dp3 = duration(s.chain);
+    s.tail_time_dp3 = s.tail_time;
     s.variation_dp3 = std::max(ddz_variation(s.chain), 1e-300);
     rep.dp3_ddz_variation = rep.ddz_variation = ddz_variation(s.chain);
-    s.merit = merit_of(s, s.chain, o);
-    while (rep.iterations < o.max_iterations && s.rho > 1e-4 && !s.converged) {
-      ++rep.iterations;
-      const bool taken = iterate(s, e, o, rep);
-      rep.steps_taken += taken;
-      // t_e: the chain's time and that of DP3's start and stop, which it keeps.
-      if (o.progress) o.progress(rep.iterations, duration(s.chain) - s.t_dp3 + dp3.duration_s);
-      s.rho = taken ? std::min(2 * s.rho, 0.5) : 0.5 * s.rho;
+    s.merit = merit_of(s, s.chain, s.tail_time, o);
+    // First against DP3's stop; then, from that optimum, with the stop's entry free too (a stop
+    // made from a moved entry fails more often than it holds, and each failure costs an LP).
+    for (const bool movable : {false, true}) {
+      if (movable && !(o.move_stop && has_stop && s.tail.shape() == Segment::Shape::stop)) break;
+      // A trust region shrunk to nothing by the first phase would end the second at once.
+      s.movable_exit = movable, s.converged = false, s.rho = std::max(s.rho, 0.05);
+      while (rep.iterations < o.max_iterations && s.rho > 1e-4 && !s.converged) {
+        ++rep.iterations;
+        const bool taken = iterate(s, e, o, rep);
+        rep.steps_taken += taken;
+        // t_e: the chain's and the stop's time and that of DP3's start, which it keeps.
+        if (o.progress)
+          o.progress(rep.iterations, duration(s.chain) + s.tail_time - s.t_dp3 - s.tail_time_dp3 + dp3.duration_s);
+        s.rho = taken ? std::min(2 * s.rho, 0.5) : 0.5 * s.rho;
+      }
     }
   }
   SpeedProfile out = dp3;
   if (rep.steps_taken) {
-    // DP3's start, the chain's cubics, the rest of DP3's stop.
+    // DP3's start, the chain's cubics, the stop (the rest of DP3's, or one made again).
     out.segments.assign(dp3.segments.begin(), dp3.segments.begin() + static_cast<std::ptrdiff_t>(first));
     out.segments.insert(out.segments.end(), s.chain.cubic.begin(), s.chain.cubic.end());
-    if (last < dp3.segments.size()) out.segments.push_back(tail);
+    if (has_stop) out.segments.push_back(s.tail);
     out.segment_start.clear();
     double at = 0;
     for (const Segment& seg : out.segments) out.segment_start.push_back(at), at += seg.length();

@@ -21,6 +21,9 @@ struct RefineOptions {
   // What removing all of DP3's variation of z'' may cost, as a fraction of t_e: a tie-breaker
   // between equally fast profiles, never a reason to be slower than DP3.
   double smoothness_weight = 1e-3;
+  // Once the chain converged against DP3's stop, refine on with the stop's entry free (the stop
+  // made again from wherever the chain ends).
+  bool move_stop = true;
   // Called after every iteration with its number and the t_e then; may throw to stop the
   // refinement (the plan's --time-limit does).
   std::function<void(int iteration, double duration_s)> progress;
@@ -28,6 +31,7 @@ struct RefineOptions {
 
 struct RefineReport {
   int iterations = 0, steps_taken = 0, lp_rows_max = 0;
+  int stop_raises = 0;  // steps that moved the stop's entry (refine.cpp: StopLinearisation)
   double dp3_duration_s = 0, duration_s = 0;
   double dp3_ddz_variation = 0, ddz_variation = 0;  // total variation of z'' over the refined cubics
   double time_s = 0;

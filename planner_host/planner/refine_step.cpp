@@ -144,18 +144,20 @@ namespace {
 
 // The step's LP. Columns, scaled by Zs: per knot 1..m-1 the changes of z and z' h, per knot
 // 0..m-1 of the z'' h² leaving it, per interval of d h³ and a bound on |d h³|, per knot 0..m a
-// bound on its jump of z'' h². Knot 0's z, z' and knot m's whole state are fixed.
+// bound on its jump of z'' h²; with a movable stop, its a and b last. Knot 0's z, z' are fixed, and knot
+// m's whole state but for a.
 class StepLp {
  public:
-  StepLp(const Chain& c) : c_(c), m_(c.m()), Zs_(c.zs()) {
+  StepLp(const Chain& c, bool movable_exit) : c_(c), m_(c.m()), Zs_(c.zs()), movable_(movable_exit) {
     col_lo_.assign(cols(), -COIN_DBL_MAX);
     col_hi_.assign(cols(), COIN_DBL_MAX);
     obj_.assign(cols(), 0.0);
   }
-  void trust_region(double rho);
+  void trust_region(double rho, double exit_bound);
   void objective(const StepRequest& q, int N);
   void chain_rows();
   void constraint_rows(const Linearisation& L, const StepRequest& q);
+  void stop_rows(const StepRequest& q);
   Step solve(WarmStart& warm);
 
  private:
@@ -166,7 +168,8 @@ class StepLp {
   int d_col(int k) const { return 3 * m_ - 2 + k; }
   int abs_d_col(int k) const { return 4 * m_ - 2 + k; }
   int abs_jump_col(int k) const { return 5 * m_ - 2 + k; }
-  int cols() const { return 6 * m_ - 1; }
+  int exit_col(int j) const { return movable_ ? 6 * m_ - 1 + j : -1; }  // j = 0: a, 1: b
+  int cols() const { return 6 * m_ - 1 + (movable_ ? 2 : 0); }
   // Adds the coefficients of a checkpoint's (Δz, Δz', Δz'') at τ = σ/h in interval k.
   void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
                         std::vector<std::pair<int, double>>& out) const;
@@ -176,6 +179,7 @@ class StepLp {
   const Chain& c_;
   int m_;
   double Zs_;
+  bool movable_;
   double objective_at_zero_ = 0;
   std::vector<double> col_lo_, col_hi_, obj_, row_lo_, row_hi_, values_;
   std::vector<int> row_of_, col_of_;  // the matrix as triplets: appending rows one by one copies it
@@ -203,12 +207,17 @@ void StepLp::add_row(const std::vector<std::pair<int, double>>& terms, double lo
   keys_.push_back(key);
 }
 
-void StepLp::trust_region(double rho) {
+void StepLp::trust_region(double rho, double exit_bound) {
   for (int k = 1; k < m_; ++k) {
     col_lo_[knot_col(k, 0)] = -rho * c_.knot[k].z / Zs_;
     col_hi_[knot_col(k, 0)] = rho * c_.knot[k].z / Zs_;
   }
-  std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.end(), 0.0);  // the bounds on |d| and the jumps
+  std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.begin() + 6 * m_ - 1, 0.0);  // the bounds on |d| and the jumps
+  if (movable_) {
+    col_lo_[exit_col(0)] = -exit_bound, col_hi_[exit_col(0)] = exit_bound;
+    const double b = exit_bound * c_.exit.z / Zs_;
+    col_lo_[exit_col(1)] = -b, col_hi_[exit_col(1)] = b;
+  }
 }
 
 // The linearised time (trapezoid weights at each interval's checkpoints, d(1/√z)/dz =
@@ -225,6 +234,8 @@ void StepLp::objective(const StepRequest& q, int N) {
   const double price = q.variation_weight * Zs_ / (c_.h * c_.h);  // per unit of a scaled z'' change
   for (int k = 0; k < m_; ++k) obj_[abs_d_col(k)] = price;
   for (int k = 0; k <= m_; ++k) obj_[abs_jump_col(k)] = price;
+  if (movable_)
+    for (int j = 0; j < 2; ++j) obj_[exit_col(j)] = q.time_weight * q.stop->dtime[j];
   objective_at_zero_ = q.variation_weight * ddz_variation(c_);
 }
 
@@ -247,6 +258,8 @@ void StepLp::chain_rows() {
       for (int i = 0; i < 3; ++i)
         if (knot_col(k, i) >= 0 && rec[j][i] != 0) t.push_back({knot_col(k, i), -rec[j][i]});
       t.push_back({d_col(k), -rec[j][3]});
+      // Knot m moves with the exit: a times its z and z' h.
+      if (k + 1 == m_ && movable_) t.push_back({exit_col(0), (j == 0 ? c_.exit.z : c_.exit.dz * c_.h) / Zs_});
       add_row(t, 0, 0, SIZE_MAX - 8 * static_cast<std::size_t>(k) - j);
     }
     add_abs_rows(abs_d_col(k), {{d_col(k), 1.0}}, c_.d[k] * s3, SIZE_MAX - 8 * static_cast<std::size_t>(k) - 2);
@@ -255,6 +268,10 @@ void StepLp::chain_rows() {
   for (int k = 0; k <= m_; ++k) {
     std::vector<std::pair<int, double>> delta;
     if (knot_col(k, 2) >= 0) delta.push_back({knot_col(k, 2), 1.0});
+    if (k == m_ && movable_) {
+      delta.push_back({exit_col(0), c_.exit.ddz * c_.h * c_.h / Zs_});
+      delta.push_back({exit_col(1), 1.0});
+    }
     if (k > 0) {
       delta.push_back({knot_col(k - 1, 2), -1.0});
       delta.push_back({d_col(k - 1), -1.0});
@@ -265,9 +282,13 @@ void StepLp::chain_rows() {
 
 // Both signs of each constraint held, each kept kMargin inside its limit where it has the room and
 // tightened by the backoff of a row that failed before.
+// A row's room less the margin, or half of it where the room is smaller than two margins.
+double inside(double room) {
+  return room > 2 * kMargin ? room - kMargin : 0.5 * room;
+}
+
 void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   std::vector<std::pair<int, double>> terms;
-  const auto inside = [](double room) { return room > 2 * kMargin ? room - kMargin : 0.5 * room; };
   for (std::size_t row : q.rows) {
     const auto b = q.backoff.find(row);
     const double backoff = b == q.backoff.end() ? 0.0 : b->second, scale = L.scale[row];
@@ -286,6 +307,18 @@ void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   }
 }
 
+// The stop's constraints that use more than half their limit, in a alone.
+void StepLp::stop_rows(const StepRequest& q) {
+  if (!movable_) return;
+  const StopLinearisation& st = *q.stop;
+  for (std::size_t i = 0; i < st.g.size(); ++i) {
+    if (!(st.g[i] / st.scale[i] > -0.2)) continue;
+    const double room = std::max(-st.g[i] / st.scale[i], 0.0);
+    add_row({{exit_col(0), st.grad[i][0] / st.scale[i]}, {exit_col(1), st.grad[i][1] / st.scale[i]}}, -COIN_DBL_MAX,
+            inside(room) - q.stop_backoff, (SIZE_MAX >> 1) + i);
+  }
+}
+
 Step StepLp::solve(WarmStart& warm) {
   Step step;
   step.rows = static_cast<int>(row_lo_.size());
@@ -294,10 +327,14 @@ Step StepLp::solve(WarmStart& warm) {
   ClpSimplex lp;
   lp.setLogLevel(0);
   lp.loadProblem(A, col_lo_.data(), col_hi_.data(), obj_.data(), row_lo_.data(), row_hi_.data());
-  if (!warm.columns.empty()) {
+  // The last basis; a stop's columns new to it start at a bound, as nonbasic columns do.
+  const std::size_t chain_cols = static_cast<std::size_t>(6 * m_ - 1);
+  if (warm.columns.size() == static_cast<std::size_t>(cols()) || (movable_ && warm.columns.size() == chain_cols)) {
     lp.createStatus();
     unsigned char* status = lp.statusArray();
     std::copy(warm.columns.begin(), warm.columns.end(), status);
+    for (int j = static_cast<int>(warm.columns.size()); j < cols(); ++j)
+      status[j] = static_cast<unsigned char>(ClpSimplex::atLowerBound);
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       const auto w = warm.rows.find(keys_[i]);
       status[cols() + i] = w == warm.rows.end() ? static_cast<unsigned char>(ClpSimplex::basic) : w->second;
@@ -314,17 +351,19 @@ Step StepLp::solve(WarmStart& warm) {
   const double* x = lp.getColSolution();
   for (int k = 0; k < m_; ++k) step.delta_d.push_back(x[d_col(k)] * Zs_ / (c_.h * c_.h * c_.h));
   for (int k = 0; k < m_; ++k) step.delta_ddz.push_back(x[knot_col(k, 2)] * Zs_ / (c_.h * c_.h));
+  if (movable_) step.delta_exit = x[exit_col(0)], step.delta_exit_ddz = x[exit_col(1)];
   return step;
 }
 
 }  // namespace
 
 Step solve_step(const Chain& c, const Linearisation& L, const StepRequest& request, WarmStart& warm) {
-  StepLp lp(c);
-  lp.trust_region(request.rho);
+  StepLp lp(c, request.stop && request.stop->movable);
+  lp.trust_region(request.rho, request.exit_bound);
   lp.objective(request, L.n_ch);
   lp.chain_rows();
   lp.constraint_rows(L, request);
+  lp.stop_rows(request);
   return lp.solve(warm);
 }
 

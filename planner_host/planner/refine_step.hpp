@@ -76,6 +76,18 @@ struct WarmStart {
   std::map<std::size_t, unsigned char> rows;
 };
 
+// The stop after the chain, whose entry the LP may move: the chain's exit state scaled by 1 + a
+// (the same motion there a little faster or slower) and its z'' changed by b Zs / h² besides (z''
+// may jump where the stop begins), two more columns. The stop's duration and its constraints at
+// the checkpoints of the grid intervals it spans, linearised in a and b by forward differences of
+// the stop made again from the moved entry.
+struct StopLinearisation {
+  bool movable = false;
+  std::array<double, 2> dtime{};            // d(duration)/da, /db
+  std::vector<double> g, scale;             // value - limit, the row's scale
+  std::vector<std::array<double, 2>> grad;  // d(value)/da, /db
+};
+
 struct StepRequest {
   std::vector<std::size_t> rows;                  // the constraints the LP holds
   std::map<std::size_t, double> backoff;          // tightened by this (in the row's scale): they failed before
@@ -83,12 +95,16 @@ struct StepRequest {
   double rho = 0;                                 // trust region: |Δz| <= rho z at every knot
   double time_weight = 0;                         // merit = time_weight t + variation_weight ddz_variation
   double variation_weight = 0;
+  const StopLinearisation* stop = nullptr;  // its column only when movable
+  double exit_bound = 0;                    // trust region: |a| <= exit_bound, |b| <= exit_bound exit z / Zs
+  double stop_backoff = 0;                  // the stop's rows tightened by this: a stop failed before
 };
 
 struct Step {
   bool solved = false;
   std::vector<double> delta_d, delta_ddz;
-  double predicted_gain = 0;  // the decrease of the linearised merit
+  double delta_exit = 0, delta_exit_ddz = 0;  // a and b (StopLinearisation)
+  double predicted_gain = 0;                  // the decrease of the linearised merit
   int rows = 0;
 };
 

@@ -58,6 +58,8 @@ class Segment {
   // start of its final jerk phase); length() or 0 when it does not.
   double junction() const { return sigma1_; }
   double length() const { return h_; }
+  // A braking stop's final path jerk (0: the smooth form), as Segment::stop takes it.
+  double final_jerk() const { return shape_ == Shape::stop ? jerk_ : 0.0; }
 
  private:
   static bool braking_stop(const ZState& entry, double h, double jerk, Segment& out);

@@ -224,6 +224,43 @@ TEST(Refine, ALongBrakingStopIsRefinedWithTheChain) {
   EXPECT_LE(gap, 0.01);
 }
 
+// A torque-limited Puma 560 line with the jerk limits x 1000: a chain converged against the stop
+// DP3 chose on its grid keeps the braking before it low (+0.493 % above the second-order bound).
+// With the stop's entry free after that, the stop is made again from wherever the chain ends:
+// +0.387 %. (The study's worst case, seed 909's +1.97 %, went to +1.22 %.)
+TEST(Refine, TheStopsEntryMovesWithTheChain) {
+  const std::string file = scenario(
+      "stop_entry",
+      {{0.4267, -0.0949, 0.1868, 0.1118, -0.6882, 0.4317}, {0.1930, -0.4612, -0.4145, 0.2448, -0.2830, -0.6895}},
+      {3.9554, 3.4420, 3.5420, 3.3564, 3.7185, 1.5759}, {31.1566, 18.1570, 25.0488, 27.9191, 10.3165, 30.7485},
+      {4000, 4000, 4000, 4000, 4000, 4000}, "puma560", {67.5300, 48.2100, 32.2000, 48.8700, 44.8600, 39.8200});
+  auto task = load_plan_task(file);
+  PlanOptions o;
+  o.jerk_scale = 1000;
+  const PlanResult r = make_plan(*task, o);
+  RefineOptions fixed;
+  fixed.move_stop = false;
+  RefineReport fixed_report;
+  const SpeedProfile kept = refine_profile(r.problem, r.dp3_profile, fixed, &fixed_report);
+  EXPECT_EQ(fixed_report.stop_raises, 0);
+  EXPECT_GT(r.refine.stop_raises, 0);
+  EXPECT_TRUE(holds(r.problem, r.profile));
+  const auto& seg = r.profile.segments;
+  ASSERT_EQ(seg.back().shape(), Segment::Shape::stop);
+  for (std::size_t k = 1; k < seg.size(); ++k) {
+    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
+    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z)) << k;
+    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz))) << k;
+  }
+  // The stop begins higher than the one it replaced, where that one began.
+  EXPECT_GT(seg.back().at(0).z, kept.segments.back().at(0).z);
+  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
+  const double kept_gap = kept.duration_s / r.bound.duration_s - 1;
+  std::printf("stop free %+.2f %%, stop kept %+.2f %% above the bound\n", 100 * gap, 100 * kept_gap);
+  EXPECT_LT(gap, kept_gap - 5e-4);
+  EXPECT_LT(gap, 0.0045);
+}
+
 // A Puma 560 quintic spline with the jerk limits x 1000 (seed 606 of the study): the path's
 // curvature takes acceleration away as the speed grows, so one constant acceleration over the first
 // grid interval after a vanishing jerk phase lost 40 ms there (+2.00 % above the second-order

@@ -69,6 +69,9 @@ void add_plan_command(CLI::App& app, Commands& commands) {
             task->name().c_str(), r.profile.duration_s, r.refine.dp3_duration_s, r.bound.duration_s,
             plan["jerk_price_percent"].get<double>(), r.solve_time_s, r.refine.time_s, r.refine.steps_taken,
             r.transitions, o->out.c_str());
+        if (o->plan.time_scale != 1)
+          std::printf("%s: written %g times slower (--time-scale): %.4f s\n", task->name().c_str(), o->plan.time_scale,
+                      plan["duration_s"].get<double>());
         return 0;
       } catch (const planner::Infeasibility& e) {
         std::cerr << "cograsp: infeasible: " << o->scenario << ": " << e.what() << '\n';

@@ -69,6 +69,9 @@ cograsp_cli_test(verify_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS v
 cograsp_cli_test(plan_joint_line EXIT 0 OUTPUT "joint_line: t_e = "
                  ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --no-plots)
 cograsp_cli_test(verify_joint_line EXIT 0 OUTPUT "-> PASS" ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_joint)
+cograsp_cli_test(plan_joint_line_slowed EXIT 0 OUTPUT "joint_line: written 4 times slower \\(--time-scale\\): [0-9.]+ s"
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_joint_slowed
+                      --time-scale 4 --no-plots)
 set_tests_properties(cli.plan_joint_line PROPERTIES FIXTURES_SETUP plan_joint)
 set_tests_properties(cli.verify_joint_line PROPERTIES FIXTURES_REQUIRED plan_joint)
 

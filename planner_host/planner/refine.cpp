@@ -156,8 +156,7 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
                             1.0 / s.t_dp3,
                             o.smoothness_weight / s.variation_dp3,
                             &stop,
-                            0.25 * s.rho,
-                            0.0};
+                            0.25 * s.rho};
   for (int attempt = 0; attempt < kTries; ++attempt) {
     const refinement::Step step = solve_step(s.chain, L, q, s.warm);
     if (!step.solved) return false;

@@ -144,8 +144,8 @@ namespace {
 
 // The step's LP. Columns, scaled by Zs: per knot 1..m-1 the changes of z and z' h, per knot
 // 0..m-1 of the z'' h² leaving it, per interval of d h³ and a bound on |d h³|, per knot 0..m a
-// bound on its jump of z'' h²; with a movable stop, its a and b last. Knot 0's z, z' are fixed, and knot
-// m's whole state but for a.
+// bound on its jump of z'' h²; with a movable stop, its a and b last. Knot 0's z, z' are fixed, and
+// knot m's whole state but for a and b.
 class StepLp {
  public:
   StepLp(const Chain& c, bool movable_exit) : c_(c), m_(c.m()), Zs_(c.zs()), movable_(movable_exit) {
@@ -168,8 +168,9 @@ class StepLp {
   int d_col(int k) const { return 3 * m_ - 2 + k; }
   int abs_d_col(int k) const { return 4 * m_ - 2 + k; }
   int abs_jump_col(int k) const { return 5 * m_ - 2 + k; }
-  int exit_col(int j) const { return movable_ ? 6 * m_ - 1 + j : -1; }  // j = 0: a, 1: b
-  int cols() const { return 6 * m_ - 1 + (movable_ ? 2 : 0); }
+  int chain_cols() const { return 6 * m_ - 1; }
+  int exit_col(int j) const { return movable_ ? chain_cols() + j : -1; }  // j = 0: a, 1: b
+  int cols() const { return chain_cols() + (movable_ ? 2 : 0); }
   // Adds the coefficients of a checkpoint's (Δz, Δz', Δz'') at τ = σ/h in interval k.
   void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
                         std::vector<std::pair<int, double>>& out) const;
@@ -212,7 +213,7 @@ void StepLp::trust_region(double rho, double exit_bound) {
     col_lo_[knot_col(k, 0)] = -rho * c_.knot[k].z / Zs_;
     col_hi_[knot_col(k, 0)] = rho * c_.knot[k].z / Zs_;
   }
-  std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.begin() + 6 * m_ - 1, 0.0);  // the bounds on |d| and the jumps
+  std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.begin() + chain_cols(), 0.0);  // the bounds on |d| and the jumps
   if (movable_) {
     col_lo_[exit_col(0)] = -exit_bound, col_hi_[exit_col(0)] = exit_bound;
     const double b = exit_bound * c_.exit.z / Zs_;
@@ -280,13 +281,13 @@ void StepLp::chain_rows() {
   }
 }
 
-// Both signs of each constraint held, each kept kMargin inside its limit where it has the room and
-// tightened by the backoff of a row that failed before.
 // A row's room less the margin, or half of it where the room is smaller than two margins.
 double inside(double room) {
   return room > 2 * kMargin ? room - kMargin : 0.5 * room;
 }
 
+// Both signs of each constraint held, each kept kMargin inside its limit where it has the room and
+// tightened by the backoff of a row that failed before.
 void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   std::vector<std::pair<int, double>> terms;
   for (std::size_t row : q.rows) {
@@ -307,7 +308,7 @@ void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   }
 }
 
-// The stop's constraints that use more than half their limit, in a alone.
+// The stop's constraints that use more than 80 % of their limit, in a and b.
 void StepLp::stop_rows(const StepRequest& q) {
   if (!movable_) return;
   const StopLinearisation& st = *q.stop;
@@ -315,7 +316,7 @@ void StepLp::stop_rows(const StepRequest& q) {
     if (!(st.g[i] / st.scale[i] > -0.2)) continue;
     const double room = std::max(-st.g[i] / st.scale[i], 0.0);
     add_row({{exit_col(0), st.grad[i][0] / st.scale[i]}, {exit_col(1), st.grad[i][1] / st.scale[i]}}, -COIN_DBL_MAX,
-            inside(room) - q.stop_backoff, (SIZE_MAX >> 1) + i);
+            inside(room), (SIZE_MAX >> 1) + i);
   }
 }
 
@@ -328,8 +329,8 @@ Step StepLp::solve(WarmStart& warm) {
   lp.setLogLevel(0);
   lp.loadProblem(A, col_lo_.data(), col_hi_.data(), obj_.data(), row_lo_.data(), row_hi_.data());
   // The last basis; a stop's columns new to it start at a bound, as nonbasic columns do.
-  const std::size_t chain_cols = static_cast<std::size_t>(6 * m_ - 1);
-  if (warm.columns.size() == static_cast<std::size_t>(cols()) || (movable_ && warm.columns.size() == chain_cols)) {
+  const std::size_t known = warm.columns.size();
+  if (known == static_cast<std::size_t>(cols()) || (movable_ && known == static_cast<std::size_t>(chain_cols()))) {
     lp.createStatus();
     unsigned char* status = lp.statusArray();
     std::copy(warm.columns.begin(), warm.columns.end(), status);

@@ -97,7 +97,6 @@ struct StepRequest {
   double variation_weight = 0;
   const StopLinearisation* stop = nullptr;  // its column only when movable
   double exit_bound = 0;                    // trust region: |a| <= exit_bound, |b| <= exit_bound exit z / Zs
-  double stop_backoff = 0;                  // the stop's rows tightened by this: a stop failed before
 };
 
 struct Step {

@@ -58,6 +58,15 @@ bool holds(const Problem& p, const SpeedProfile& prof) {
   return true;
 }
 
+// Each segment begins with the z and z' the one before it ends with.
+void expect_joined(const std::vector<Segment>& seg) {
+  for (std::size_t k = 1; k < seg.size(); ++k) {
+    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
+    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z)) << k;
+    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz))) << k;
+  }
+}
+
 PlanResult plan(const std::string& scenario_file, bool refine) {
   auto task = load_plan_task(scenario_file);
   PlanOptions o;
@@ -207,11 +216,7 @@ TEST(Refine, ALongBrakingStopIsRefinedWithTheChain) {
   EXPECT_LT(r.profile.segments.back().length(), dp3_stop.length());
   EXPECT_TRUE(holds(r.problem, r.profile));
   const auto& seg = r.profile.segments;
-  for (std::size_t k = 1; k < seg.size(); ++k) {
-    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
-    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z)) << k;
-    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz))) << k;
-  }
+  expect_joined(seg);
   double at = 0;
   for (std::size_t k = 0; k < seg.size(); ++k) {
     EXPECT_NEAR(r.profile.segment_start[k], at, 1e-12);
@@ -247,11 +252,7 @@ TEST(Refine, TheStopsEntryMovesWithTheChain) {
   EXPECT_TRUE(holds(r.problem, r.profile));
   const auto& seg = r.profile.segments;
   ASSERT_EQ(seg.back().shape(), Segment::Shape::stop);
-  for (std::size_t k = 1; k < seg.size(); ++k) {
-    const ZState a = seg[k - 1].end(), b = seg[k].at(0);
-    EXPECT_NEAR(a.z, b.z, 1e-9 * (1 + b.z)) << k;
-    EXPECT_NEAR(a.dz, b.dz, 1e-7 * (1 + std::abs(b.dz))) << k;
-  }
+  expect_joined(seg);
   // The stop begins higher than the one it replaced, where that one began.
   EXPECT_GT(seg.back().at(0).z, kept.segments.back().at(0).z);
   const double gap = r.profile.duration_s / r.bound.duration_s - 1;

@@ -13,6 +13,7 @@ struct TableOptions {
   std::string path;
   std::string plan;
   double position = 1e-6, velocity = 1e-4, acceleration = 1e-2;
+  std::uint32_t max_gap = tables::kMaxKnotGap;
   bool json = false;
   tables::Tolerances tolerances() const { return tables::motion_tolerances(position, velocity, acceleration); }
 };
@@ -52,11 +53,17 @@ void add_table_command(CLI::App& app, Commands& commands) {
   CLI::App* compile = table->add_subcommand("compile", "Plan directory -> DIR/table.bin and DIR/table.cpp");
   compile->add_option("DIR", o->path, "Plan directory (plan.json, trajectory.csv)")->required();
   add_tolerances(compile, *o);
+  compile
+      ->add_option("--max-gap", o->max_gap,
+                   "Most controller samples between two knots; 1 puts a knot at every sample, which the controller "
+                   "reads in place (the cheapest cycle, the largest table)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, tables::kMaxKnotGap));
   compile->callback([&commands, o] {
     commands.action = [o] {
       return guarded("table compile", [o] {
         const auto r = tables::compile_plan_directory(
-            o->path, o->tolerances(), [](const std::string& m) { std::cerr << "table: " << m << '\n'; });
+            o->path, o->tolerances(), [](const std::string& m) { std::cerr << "table: " << m << '\n'; }, o->max_gap);
         std::cout << r.report << "-> " << o->path << "/table.bin, " << o->path << "/table.cpp\n";
         return 0;
       });

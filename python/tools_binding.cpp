@@ -48,8 +48,8 @@ py::dict compile_table(const std::filesystem::path& dir, double position_tol, do
   const tables::CompileResult r =
       without_gil([&] { return as_check([&] { return tables::compile_plan_directory(dir.string(), t, hook); }); });
   return py::dict(py::arg("table") = (dir / "table.bin").string(), py::arg("source") = (dir / "table.cpp").string(),
-                  py::arg("bytes") = r.table.size(), py::arg("knot_spacing") = r.layout.knot_spacing,
-                  py::arg("extra_orders") = r.layout.extra_orders,
+                  py::arg("bytes") = r.table.size(), py::arg("knots") = r.layout.knots.size(),
+                  py::arg("largest_knot_gap") = r.layout.largest_gap(), py::arg("extra_orders") = r.layout.extra_orders,
                   py::arg("worst_error_of_tolerance") = r.error.worst_ratio(t, true),
                   py::arg("candidates_tried") = r.candidates_tried, py::arg("report") = r.report);
 }

@@ -33,7 +33,7 @@ cograsp_test(planner_test
   LIBS cograsp_planner LABELS unit)
 cograsp_test(tables_test
   SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp
-          unit/tables/table_envelope_test.cpp
+          unit/tables/table_envelope_test.cpp unit/tables/table_compiler_test.cpp
   LIBS cograsp_table_compiler LABELS unit)
 cograsp_test(control_test
   SOURCES unit/control/admittance_test.cpp unit/control/replay_test.cpp unit/control/grasp_force_test.cpp unit/control/position_loop_test.cpp

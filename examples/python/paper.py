@@ -29,7 +29,7 @@ def main():
     plan.write(plan_dir)
     print(f"verify: {'PASS' if plan.verify()['passed'] else 'FAIL'}")
     table = cograsp.compile_table(plan_dir)
-    print(f"table: {table['bytes']} bytes, a knot every {table['knot_spacing']} samples")
+    print(f"table: {table['bytes']} bytes, {table['knots']} knots at most {table['largest_knot_gap']} samples apart")
     summary = cograsp.sil(scenario, plan_dir, out=os.path.join(args.out, "sil"))
     print(f"SIL: held {summary['held']}, slip {1e3 * summary['slip_max_m']:.3f} mm, "
           f"normal force out of {summary['fN_band_N']} N for {summary['fN_out_of_bounds_s']:.3f} s")

@@ -45,6 +45,19 @@ void gear_deflection(const planner::Trajectory& csv, int r, const task::RobotKin
   }
 }
 
+// Order `order` + 1 of a signal as the rate of its order `order`: central differences, one-sided at
+// the first and last sample. Only a higher interpolation degree rests on it (the extra orders).
+void rate_by_differences(std::vector<std::vector<RobotSample>>& out, int r, int signal, int order, double period_s) {
+  const std::size_t n = out.size();
+  if (n < 2) return;
+  for (int c = 0; c < kSignalSpecs[static_cast<std::size_t>(signal)].components; ++c)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i > 0 ? i - 1 : 0, b = i + 1 < n ? i + 1 : n - 1;
+      out[i][r][signal][order + 1][c] =
+          (out[b][r][signal][order][c] - out[a][r][signal][order][c]) / (static_cast<double>(b - a) * period_s);
+    }
+}
+
 }  // namespace
 
 void PlanSignals::extend_at_rest(std::size_t count) {
@@ -100,7 +113,10 @@ PlanSignals plan_signals(const planner::PlanDirectory& plan, const planner::Plan
         for (int c = 0; c < 3; ++c) x[5][0][c] = sigma[c], x[6][0][c] = sigma[c + 3];
       }
     }
-    if (out.contact) gear_deflection(csv, r, robot, scenario.setup(r), plan.period_s, out.samples);
+    if (!out.contact) continue;
+    gear_deflection(csv, r, robot, scenario.setup(r), plan.period_s, out.samples);
+    for (int signal : {5, 6, 7}) rate_by_differences(out.samples, r, signal, 0, plan.period_s);  // σ̇, Δẋ
+    rate_by_differences(out.samples, r, 8, 1, plan.period_s);                                    // δ̈
   }
   return out;
 }

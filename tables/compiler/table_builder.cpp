@@ -1,5 +1,6 @@
 #include "tables/compiler/table_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,22 +24,33 @@ void append_u32(std::vector<std::uint8_t>& b, std::uint32_t v) {
 
 }  // namespace
 
-std::uint32_t knot_count(std::size_t samples, std::uint32_t spacing) {
-  return static_cast<std::uint32_t>((samples - 1 + spacing - 1) / spacing + 1);
+std::uint32_t TableLayout::largest_gap() const {
+  std::uint32_t g = 0;
+  for (std::size_t k = 1; k < knots.size(); ++k) g = std::max(g, knots[k] - knots[k - 1]);
+  return g;
 }
 
-std::size_t table_size(int robots, bool contact, std::size_t samples, const TableLayout& l) {
-  const std::size_t stride = kKnotIndexSize + robot_knot_bytes(contact, l.extra_orders) * robots;
-  return kHeaderSize + kDirectoryEntrySize * robots * signals_per_robot(contact) +
-         stride * knot_count(samples, l.knot_spacing) + kCrcSize;
+TableLayout uniform_layout(std::size_t samples, std::uint32_t spacing, int extra_orders) {
+  TableLayout l{{0}, extra_orders};
+  while (l.knots.back() + 1 < samples) l.knots.push_back(l.knots.back() + spacing);
+  if (l.knots.size() < 2) l.knots.push_back(spacing);
+  return l;
+}
+
+std::size_t table_size(int robots, bool contact, std::size_t knots, int extra_orders) {
+  const std::size_t stride = kKnotIndexSize + robot_knot_bytes(contact, extra_orders) * robots;
+  return kHeaderSize + kDirectoryEntrySize * robots * signals_per_robot(contact) + stride * knots + kCrcSize;
 }
 
 std::vector<std::uint8_t> build_table(const PlanSignals& sig, const TableLayout& l, const TableIdentity& id) {
-  const std::uint32_t knots = knot_count(sig.plan_samples, l.knot_spacing);
+  const auto knots = static_cast<std::uint32_t>(l.knots.size());
   const int per_robot = signals_per_robot(sig.contact);
   const int signals = sig.robots * per_robot;
   const std::uint32_t stride = kKnotIndexSize + robot_knot_bytes(sig.contact, l.extra_orders) * sig.robots;
-  if (sig.samples.size() < std::size_t{knots - 1} * l.knot_spacing + 1)
+  bool valid = knots >= 2 && l.knots[0] == 0 && l.largest_gap() <= kMaxKnotGap;
+  for (std::uint32_t k = 1; k < knots && valid; ++k) valid = l.knots[k] > l.knots[k - 1];
+  if (!valid) throw std::logic_error("build_table: knots not from 0 up by 1..64 samples");
+  if (sig.samples.size() < std::size_t{l.knots.back()} + 1)
     throw std::logic_error("build_table: plan signals not extended to the last knot");
 
   std::vector<std::uint8_t> b(kHeaderSize, 0);
@@ -51,8 +63,8 @@ std::vector<std::uint8_t> build_table(const PlanSignals& sig, const TableLayout&
   b[offset::extra_orders] = static_cast<std::uint8_t>(l.extra_orders);
   put_u32(b, offset::period_us, sig.period_us);
   put_u32(b, offset::knot_count, knots);
-  put_u32(b, offset::knot_spacing, l.knot_spacing);
-  put_u32(b, offset::sample_count, (knots - 1) * l.knot_spacing + 1);
+  put_u32(b, offset::largest_gap, l.largest_gap());
+  put_u32(b, offset::sample_count, l.knots.back() + 1);
   put_u64(b, offset::model_hash, id.model_hash);
   put_u64(b, offset::scenario_hash, id.scenario_hash);
   put_u32(b, offset::payload_offset, kHeaderSize + kDirectoryEntrySize * signals);
@@ -70,7 +82,7 @@ std::vector<std::uint8_t> build_table(const PlanSignals& sig, const TableLayout&
   }
 
   for (std::uint32_t k = 0; k < knots; ++k) {
-    const std::size_t n = std::size_t{k} * l.knot_spacing;
+    const std::size_t n = l.knots[k];
     append_u32(b, static_cast<std::uint32_t>(n));
     for (int r = 0; r < sig.robots; ++r)
       for (int i = 0; i < per_robot; ++i) {

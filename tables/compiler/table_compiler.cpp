@@ -109,50 +109,152 @@ InterpolationError measure_interpolation(const std::vector<std::uint8_t>& table,
   return err;
 }
 
-CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol) {
+namespace {
+
+// The two-point Hermite basis A_{n,i}(τ) of table-format.md, in double, for n <= kMaxOrders.
+double hermite_basis(int n, int i, double tau) {
+  static constexpr double kBinomial[2 * kMaxOrders][2 * kMaxOrders] = {{1},
+                                                                       {1, 1},
+                                                                       {1, 2, 1},
+                                                                       {1, 3, 3, 1},
+                                                                       {1, 4, 6, 4, 1},
+                                                                       {1, 5, 10, 10, 5, 1},
+                                                                       {1, 6, 15, 20, 15, 6, 1},
+                                                                       {1, 7, 21, 35, 35, 21, 7, 1}};
+  double sum = 0, tau_l = 1;
+  for (int l = 0; l <= n - 1 - i; ++l, tau_l *= tau) sum += kBinomial[n - 1 + l][l] * tau_l;
+  double factorial = 1, tau_i = 1;
+  for (int p = 1; p <= i; ++p) factorial *= p, tau_i *= tau;
+  return tau_i / factorial * std::pow(1 - tau, n) * sum;
+}
+
+using KnotValues = std::array<RobotSample, kMaxRobots>;
+
+// A knot's values as the table stores them (rounded to their formats), every robot.
+KnotValues stored_knot(const PlanSignals& sig, std::size_t at) {
+  KnotValues v{};
+  for (int r = 0; r < sig.robots; ++r)
+    for (int s = 0; s < signals_per_robot(sig.contact); ++s)
+      for (int o = 0; o < kMaxOrders; ++o) {
+        const double scale = std::ldexp(1.0, kSignalSpecs[static_cast<std::size_t>(s)].frac_bits[o]);
+        for (int c = 0; c < 9; ++c) v[r][s][o][c] = std::nearbyint(sig.samples[at][r][s][o][c] * scale) / scale;
+      }
+  return v;
+}
+
+// Whether the Hermite interpolant of the stored values of knots a and a + g meets `margin` times
+// every tolerance at the samples between them: the compiler's model of the firmware's
+// interpolation, which the firmware's own is then held against.
+bool gap_fits(const PlanSignals& sig, int extra, const Tolerances& tol, double margin, std::size_t a,
+              const KnotValues& left, std::uint32_t g) {
+  const double h = g * sig.period_us * 1e-6;
+  const KnotValues right = stored_knot(sig, a + g);
+  for (std::uint32_t step = 0; step + 1 < g; ++step) {
+    const std::uint32_t j = (g / 2 + step) % (g - 1) + 1;  // the middle first, where errors peak
+    const double tau = static_cast<double>(j) / g;
+    double wl[kMaxOrders + 1][kMaxOrders], wr[kMaxOrders + 1][kMaxOrders];  // [n][i], h^i included
+    for (int n = 1; n <= kMaxOrders; ++n)
+      for (int i = 0; i < n; ++i)
+        wl[n][i] = std::pow(h, i) * hermite_basis(n, i, tau), wr[n][i] = std::pow(-h, i) * hermite_basis(n, i, 1 - tau);
+    for (int r = 0; r < sig.robots; ++r)
+      for (int s = 0; s < signals_per_robot(sig.contact); ++s) {
+        const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(s)];
+        const int K = stored_orders(sp, extra);
+        for (int k = 0; k < sp.outputs; ++k)
+          for (int c = 0; c < sp.components; ++c) {
+            const int n = K - k;
+            double p = 0;
+            for (int i = 0; i < n; ++i) p += left[r][s][k + i][c] * wl[n][i] + right[r][s][k + i][c] * wr[n][i];
+            if (std::abs(p - sig.samples[a + j][r][s][k][c]) > margin * tol.limit[s][k]) return false;
+          }
+      }
+  }
+  return true;
+}
+
+// From each knot the longest gap up to `max_gap` that fits (gap_fits), to the plan's last sample.
+TableLayout choose_knots(const PlanSignals& sig, int extra, const Tolerances& tol, double margin,
+                         std::uint32_t max_gap) {
+  TableLayout l{{0}, extra};
+  const std::size_t last = sig.plan_samples - 1;
+  while (l.knots.back() < last) {
+    const std::size_t a = l.knots.back();
+    const KnotValues left = stored_knot(sig, a);
+    std::uint32_t g = static_cast<std::uint32_t>(std::min<std::size_t>(max_gap, last - a));
+    while (g > 1 && !gap_fits(sig, extra, tol, margin, a, left, g)) --g;
+    l.knots.push_back(static_cast<std::uint32_t>(a + g));
+  }
+  return l;
+}
+
+}  // namespace
+
+CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol,
+                            std::uint32_t max_gap) {
+  if (max_gap < 1 || max_gap > kMaxKnotGap)
+    throw std::invalid_argument("the largest knot gap must be 1.." + std::to_string(kMaxKnotGap) + " samples, not " +
+                                std::to_string(max_gap));
+  // A plan of one sample still needs two knots: a copy at rest (only then: a long plan's signals
+  // are hundreds of megabytes).
+  PlanSignals copy;
+  if (signals.plan_samples < 2) {
+    copy = signals;
+    copy.extend_at_rest(2);
+    copy.plan_samples = 2;
+  }
+  const PlanSignals& padded = signals.plan_samples < 2 ? copy : signals;
+  // A knot at every sample, read in place (the cheapest cycle), and knots where the motion needs
+  // them with either degree: the smallest whose firmware interpolation meets the tolerances. Knots
+  // chosen on the model that the firmware's rounding then spoils are chosen again, twice as careful.
   struct Candidate {
     TableLayout layout;
+    double margin;  // of the tolerances the knots were chosen for; 0: a knot at every sample
     std::size_t bytes;
   };
   std::vector<Candidate> candidates;
-  for (int extra = 0; extra <= 1; ++extra)
-    for (std::uint32_t m = 1; m <= kMaxKnotSpacing; ++m) {
-      const TableLayout l{m, extra};
-      candidates.push_back({l, table_size(signals.robots, signals.contact, signals.plan_samples, l)});
-    }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.bytes < b.bytes; });
+  const auto add = [&](TableLayout l, double margin) {
+    const std::size_t bytes = table_size(signals.robots, signals.contact, l.knots.size(), l.extra_orders);
+    candidates.push_back({std::move(l), margin, bytes});
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.bytes > b.bytes; });  // smallest last
+  };
+  add(uniform_layout(padded.plan_samples, 1, 0), 0);
+  if (max_gap > 1)
+    for (int extra : {0, 1}) add(choose_knots(padded, extra, tol, 0.9, max_gap), 0.9);
   CompileResult best;
   double best_ratio = INFINITY;
   InterpolationError best_error;
   TableLayout best_layout;
-  for (const Candidate& c : candidates) {
+  while (!candidates.empty()) {
+    Candidate c = std::move(candidates.back());
+    candidates.pop_back();
     ++best.candidates_tried;
-    PlanSignals s = signals;
-    s.extend_at_rest(std::size_t{knot_count(s.plan_samples, c.layout.knot_spacing) - 1} * c.layout.knot_spacing + 1);
-    std::vector<std::uint8_t> table = build_table(s, c.layout, id);
-    const InterpolationError e = measure_interpolation(table, s, id.model_hash);
+    std::vector<std::uint8_t> table = build_table(padded, c.layout, id);
+    const InterpolationError e = measure_interpolation(table, padded, id.model_hash);
     const double ratio = e.worst_ratio(tol, signals.contact);
     if (ratio < best_ratio) best_ratio = ratio, best_error = e, best_layout = c.layout;
     if (ratio <= 1.0) {
-      best.table = std::move(table), best.layout = c.layout, best.error = e;
+      best.table = std::move(table), best.layout = std::move(c.layout), best.error = e;
       break;
     }
+    if (c.margin == 0.9) add(choose_knots(padded, c.layout.extra_orders, tol, 0.5, max_gap), 0.5);
   }
   if (best.table.empty()) {
-    char what[160];
+    char what[200];
     std::snprintf(what, sizeof what,
-                  "no knot spacing of 1..%u samples reproduces the plan within the tolerances; the closest "
-                  "(spacing %u, %d extra orders) reaches %.2f times a tolerance:\n",
-                  kMaxKnotSpacing, best_layout.knot_spacing, best_layout.extra_orders, best_ratio);
+                  "no choice of knots 1..%u samples apart reproduces the plan within the tolerances; the closest "
+                  "(%zu knots, %d extra orders) reaches %.2f times a tolerance:\n",
+                  max_gap, best_layout.knots.size(), best_layout.extra_orders, best_ratio);
     throw std::runtime_error(what + format_errors(best_error, tol, signals.contact));
   }
-  const std::uint32_t knots = knot_count(signals.plan_samples, best.layout.knot_spacing);
-  char head[300];
+  const std::size_t knots = best.layout.knots.size();
+  const double seconds = std::max<double>(best.layout.knots.back(), 1) * signals.period_us * 1e-6;
+  char head[320];
   std::snprintf(head, sizeof head,
-                "table: %zu bytes, %u knots every %u samples (%.1f ms), Hermite of degree %d for positions "
-                "(%d extra orders), %zu candidate layouts tried\n",
-                best.table.size(), knots, best.layout.knot_spacing, best.layout.knot_spacing * signals.period_us * 1e-3,
+                "table: %zu bytes (%.1f kB per second of motion), %zu knots 1..%u samples apart (mean %.1f), "
+                "Hermite of degree %d for positions (%d extra orders), layouts tried: %zu\n",
+                best.table.size(), best.table.size() * 1e-3 / seconds, knots, best.layout.largest_gap(),
+                static_cast<double>(best.layout.knots.back()) / static_cast<double>(knots - 1),
                 2 * (3 + best.layout.extra_orders) - 1, best.layout.extra_orders, best.candidates_tried);
   best.report = head + format_errors(best.error, tol, signals.contact);
   return best;
@@ -177,15 +279,15 @@ std::string table_source(const std::vector<std::uint8_t>& t, const std::string& 
 }
 
 CompileResult compile_plan_directory(const std::string& dir, const Tolerances& tol,
-                                     const std::function<void(const std::string&)>& progress) {
+                                     const std::function<void(const std::string&)>& progress, std::uint32_t max_gap) {
   const planner::PlanDirectory plan = planner::read_plan_directory(dir);
   if (progress) progress("loading the scenario " + plan.scenario_file());
   const planner::PlanScenario scenario(plan);
   if (progress) progress("tool motion at " + std::to_string(plan.trajectory.samples()) + " samples");
   const PlanSignals signals = plan_signals(plan, scenario);
   const TableIdentity id{scenario.model_hash(), file_hash(plan.scenario_file())};
-  if (progress) progress("choosing knot spacing and degree");
-  CompileResult r = compile_table(signals, id, tol);
+  if (progress) progress("choosing the knots and the degree");
+  CompileResult r = compile_table(signals, id, tol, max_gap);
   const std::string bin(r.table.begin(), r.table.end());
   // table.cpp first: the table itself is the newer of the two, and both or neither are replaced.
   io::write_files_atomically(
@@ -203,7 +305,7 @@ nlohmann::json header_json(const TableHeader& h) {
           {"contact_signals", h.contact},
           {"period_us", h.period_us},
           {"knots", h.knot_count},
-          {"knot_spacing", h.knot_spacing},
+          {"largest_knot_gap", h.largest_gap},
           {"samples", h.sample_count},
           {"extra_orders", h.extra_orders},
           {"model_hash", hex64(h.model_hash)},
@@ -215,9 +317,9 @@ std::string describe_header(const TableHeader& h) {
   char b[200];
   std::snprintf(b, sizeof b,
                 "format CGTB v%u, %u bytes\nrobots %d, joints 6, contact signals %s, controller period %u us\n"
-                "knots %u every %u samples (%.2f ms), %u samples = %.4f s, extra orders %d\n",
-                kVersion, h.total_size, h.robots, h.contact ? "yes" : "no", h.period_us, h.knot_count, h.knot_spacing,
-                h.knot_spacing * h.period_us * 1e-3, h.sample_count, (h.sample_count - 1) * h.period_us * 1e-6,
+                "knots %u, at most %u samples (%.2f ms) apart, %u samples = %.4f s, extra orders %d\n",
+                kVersion, h.total_size, h.robots, h.contact ? "yes" : "no", h.period_us, h.knot_count, h.largest_gap,
+                h.largest_gap * h.period_us * 1e-3, h.sample_count, (h.sample_count - 1) * h.period_us * 1e-6,
                 h.extra_orders);
   o << b << "model hash " << hex64(h.model_hash) << ", scenario hash " << hex64(h.scenario_hash) << "\n";
   return o.str();

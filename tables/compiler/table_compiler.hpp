@@ -1,5 +1,5 @@
 // `cograsp table compile|inspect|verify`: a plan directory into table.bin and table.cpp, with the
-// knot spacing and interpolation degree chosen so that the firmware's own interpolation reproduces
+// knots and the interpolation degree chosen so that the firmware's own interpolation reproduces
 // the plan within tolerances at every controller sample; and the checks of a table file.
 #pragma once
 
@@ -57,12 +57,15 @@ struct CompileResult {
   std::string report;  // what was chosen and why, for the terminal
 };
 
-// Chooses the smallest table within `tol` (spacing 1..64 samples, 0 or 1 extra orders).
-CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol);
+// Chooses the smallest table within `tol`: a knot at every sample, or knots 1..max_gap samples
+// apart placed where the motion needs them, with 0 or 1 extra orders.
+CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id, const Tolerances& tol,
+                            std::uint32_t max_gap = kMaxKnotGap);
 
 // The whole command: reads DIR, writes DIR/table.bin and DIR/table.cpp atomically.
 CompileResult compile_plan_directory(const std::string& dir, const Tolerances& tol,
-                                     const std::function<void(const std::string&)>& progress);
+                                     const std::function<void(const std::string&)>& progress,
+                                     std::uint32_t max_gap = kMaxKnotGap);
 
 // `table.cpp`: the same bytes as a const array for the controller image.
 std::string table_source(const std::vector<std::uint8_t>& table, const std::string& origin);

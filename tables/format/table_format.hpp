@@ -3,8 +3,9 @@
 //
 // A signal is a vector quantity with its time derivatives stored at every knot (orders 0..K-1, each
 // in its own Q format); the reader interpolates order k between two knots by the two-point Hermite
-// polynomial of orders k..K-1. Which signals a controller reads, in which formats, is fixed here at
-// compile time: the reader refuses a table whose directory differs.
+// polynomial of orders k..K-1. Knots sit at controller samples, 1 to 64 samples apart, so that they
+// can crowd where the motion's jerk jumps and spread where it is smooth. Which signals a controller reads, in which
+// formats, is fixed here at compile time: the reader refuses a table whose directory differs.
 #pragma once
 
 #include <array>
@@ -14,7 +15,7 @@
 namespace cograsp::tables {
 
 inline constexpr std::array<std::uint8_t, 4> kMagic{'C', 'G', 'T', 'B'};
-inline constexpr std::uint16_t kVersion = 3;
+inline constexpr std::uint16_t kVersion = 4;
 inline constexpr std::uint32_t kHeaderSize = 64;
 inline constexpr std::uint32_t kDirectoryEntrySize = 12;
 inline constexpr std::uint32_t kCrcSize = 4;
@@ -22,7 +23,7 @@ inline constexpr std::uint32_t kKnotIndexSize = 4;  // each knot starts with its
 inline constexpr int kMaxOrders = 4;
 inline constexpr int kMaxRobots = 2;
 inline constexpr int kJoints = 6;
-inline constexpr std::uint32_t kMaxKnotSpacing = 64;  // controller samples per knot interval
+inline constexpr std::uint32_t kMaxKnotGap = 64;      // controller samples between two knots
 inline constexpr std::uint32_t kMaxKnots = 1u << 20;  // about 7 minutes at 400 µs per knot
 
 // Byte offsets of the header fields.
@@ -37,8 +38,8 @@ inline constexpr std::size_t signal_count = 14;    // u8
 inline constexpr std::size_t extra_orders = 15;    // u8, 0 or 1: orders stored beyond those read
 inline constexpr std::size_t period_us = 16;       // u32, the controller period
 inline constexpr std::size_t knot_count = 20;      // u32
-inline constexpr std::size_t knot_spacing = 24;    // u32, controller samples between knots
-inline constexpr std::size_t sample_count = 28;    // u32, (knot_count - 1) * knot_spacing + 1
+inline constexpr std::size_t largest_gap = 24;     // u32, the most controller samples between two knots
+inline constexpr std::size_t sample_count = 28;    // u32, the last knot's sample + 1
 inline constexpr std::size_t model_hash = 32;      // u64, tables::model_hash of the robots
 inline constexpr std::size_t scenario_hash = 40;   // u64, FNV-1a of the scenario file
 inline constexpr std::size_t payload_offset = 48;  // u32, header + directory
@@ -69,6 +70,8 @@ enum class SignalKind : std::uint8_t {
 
 // What the reader expects of a signal: components, orders it reads, whether one more order may be
 // stored for a higher-degree interpolation, and the Q format (fraction bits of an int32) per order.
+// The extra order of a signal read as a value only (σ, Δx) is its rate: cubic instead of linear
+// between knots; that of the gears' deflection is δ̈.
 struct SignalSpec {
   SignalKind kind;
   std::uint8_t components;
@@ -79,9 +82,9 @@ struct SignalSpec {
 
 // The formats are those of model::FixedQuantities (Angle Q6.25, AngularVelocity Q7.24,
 // AngularAcceleration Q13.18, Length Q3.28, LinearVelocity Q7.24, LinearAcceleration Q14.17,
-// Real Q1.30, Force Q16.15, InverseRootMass Q4.28, InverseRootInertia Q6.26) plus two for jerks,
-// stored only for the interpolation: Q17.14 rad/s³
-// (±131072) and Q18.13 m/s³ (±262144).
+// Real Q1.30, Force Q16.15, InverseRootMass Q4.28, InverseRootInertia Q6.26) plus the extra orders,
+// stored only for the interpolation: jerks Q17.14 rad/s³ (±131072) and Q18.13 m/s³ (±262144), the
+// task inertia's rates Q8.24 kg^-1/2/s and Q10.22 (kg m²)^-1/2/s.
 inline constexpr int kSignalsPerRobot = 9;
 inline constexpr int kMotionSignals = 4;  // the first four; the rest only in tables with contacts
 inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
@@ -90,10 +93,10 @@ inline constexpr std::array<SignalSpec, kSignalsPerRobot> kSignalSpecs{{
     {SignalKind::tool_rotation, 9, 1, 1, {30, 24, 0, 0}},
     {SignalKind::tool_angular_velocity, 3, 2, 1, {24, 18, 14, 0}},
     {SignalKind::normal_force, 1, 1, 0, {15, 0, 0, 0}},
-    {SignalKind::inverse_root_mass, 3, 1, 0, {28, 0, 0, 0}},
-    {SignalKind::inverse_root_inertia, 3, 1, 0, {26, 0, 0, 0}},
-    {SignalKind::penetration_offset, 1, 1, 0, {28, 0, 0, 0}},
-    {SignalKind::gear_deflection, 6, 2, 0, {25, 24, 0, 0}},
+    {SignalKind::inverse_root_mass, 3, 1, 1, {28, 24, 0, 0}},
+    {SignalKind::inverse_root_inertia, 3, 1, 1, {26, 22, 0, 0}},
+    {SignalKind::penetration_offset, 1, 1, 1, {28, 24, 0, 0}},
+    {SignalKind::gear_deflection, 6, 2, 1, {25, 24, 18, 0}},
 }};
 
 constexpr const SignalSpec& spec_of(SignalKind k) {

@@ -53,8 +53,7 @@ class Checker {
 
  private:
   TableError found(TableError e, SignalKind s, std::uint32_t knot, int robot, int component) {
-    where_ = {s, static_cast<std::uint8_t>(robot), static_cast<std::uint8_t>(component),
-              knot * view_.header().knot_spacing};
+    where_ = {s, static_cast<std::uint8_t>(robot), static_cast<std::uint8_t>(component), view_.knot_sample(knot)};
     return e;
   }
 
@@ -72,10 +71,10 @@ class Checker {
     return TableError::ok;
   }
 
-  // |Δq| ≤ q̇_max h and |Δq̇| ≤ q̈_max h over a knot interval h = m T, in integers: q in Q6.25 and
-  // q̇ in Q7.24 differ by one fraction bit, q̇ and q̈ (Q13.18) by six; T in µs.
+  // |Δq| ≤ q̇_max h and |Δq̇| ≤ q̈_max h over a knot interval h = m T (m samples), in integers: q in
+  // Q6.25 and q̇ in Q7.24 differ by one fraction bit, q̇ and q̈ (Q13.18) by six; T in µs.
   TableError joint_steps(std::uint32_t k, int r) {
-    const std::int64_t h_us = std::int64_t{view_.header().knot_spacing} * view_.header().period_us;
+    const std::int64_t h_us = std::int64_t{view_.knot_sample(k + 1) - view_.knot_sample(k)} * view_.header().period_us;
     for (int j = 0; j < kJoints; ++j) {
       const JointEnvelope& lim = envelope_.joints[r][j];
       const std::int64_t dq = distance(view_.raw(k + 1, r, kJointSignal, 0, j), view_.raw(k, r, kJointSignal, 0, j));

@@ -37,7 +37,7 @@ struct TableEnvelope {
 };
 
 // Where a table left its envelope: the signal, robot (from 0), component (the joint for the joint
-// signals) and sample (knot · spacing).
+// signals) and the sample of the knot.
 struct TableFinding {
   SignalKind signal = SignalKind::joint_position;
   std::uint8_t robot = 0;

@@ -16,15 +16,15 @@ enum class TableError : std::uint8_t {
   bad_robot_count,     // not 1..2, or not what the controller drives
   bad_joint_count,     // not 6
   wrong_period,        // made for another controller period
-  bad_knot_spacing,    // 0 or more than kMaxKnotSpacing samples
+  bad_largest_gap,     // 0 or more than kMaxKnotGap samples
   bad_knot_count,      // fewer than 2 or more than kMaxKnots knots
-  bad_sample_count,    // not (knot_count - 1) * knot_spacing + 1
+  bad_sample_count,    // not the last knot's sample + 1
   bad_payload_layout,  // offsets, stride or payload size do not add up
   bad_flags,           // unknown flag bits, or contact signals not as the controller expects
   bad_extra_orders,    // extra orders not 0 or 1
   model_mismatch,      // made for other robots (model hash)
   signal_mismatch,     // directory: signal, robot, components, orders or Q format not as expected
-  knot_not_monotonic,  // a knot's sample index is not knot * spacing
+  knot_not_monotonic,  // knot samples not from 0 up by 1..largest gap, or no gap as large
   not_at_rest,         // first or last knot moves: the motion must start and end at rest
   // The values against the robots the controller drives (table_envelope.hpp):
   joint_out_of_range,        // a joint position outside the joint's range
@@ -61,12 +61,12 @@ constexpr const char* describe(TableError e) {
       return "joints per robot is not 6";
     case TableError::wrong_period:
       return "made for another controller period";
-    case TableError::bad_knot_spacing:
-      return "knot spacing outside 1..64 samples";
+    case TableError::bad_largest_gap:
+      return "largest knot gap outside 1..64 samples";
     case TableError::bad_knot_count:
       return "knot count outside 2..2^20";
     case TableError::bad_sample_count:
-      return "sample count does not match knots and spacing";
+      return "sample count is not the last knot's sample + 1";
     case TableError::bad_payload_layout:
       return "payload offset, stride or size inconsistent";
     case TableError::bad_flags:
@@ -78,7 +78,7 @@ constexpr const char* describe(TableError e) {
     case TableError::signal_mismatch:
       return "signal directory differs from the controller's (signals, orders, Q formats)";
     case TableError::knot_not_monotonic:
-      return "knot sample indices not increasing by the spacing";
+      return "knot samples not increasing from 0 by 1..largest gap, or the largest gap not among them";
     case TableError::not_at_rest:
       return "first or last knot is not at rest";
     case TableError::joint_out_of_range:

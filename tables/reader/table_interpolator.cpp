@@ -54,11 +54,22 @@ constexpr int kWeightShift = 29;
 // most six others, Σ |w| < 7 · 2^29 + 2, so a sum of int32 values times weights stays inside 64 bits.
 constexpr std::int64_t kWeightMax = std::int64_t{1} << kWeightShift;
 
-// The product's high word (rounded: one SMMULR on the Cortex-M), then a 32-bit shift.
-std::int32_t term_weight(std::int32_t basis_q30, const TermFactor& f) {
+// The weight of a term with i >= 1: its basis value (Q1.30) times h^i 2^(F_k - F_{k+i}), in Q1.29,
+// from h^i / 2 = m 2^-e (`power`) and the change of format dF = F_k - F_{k+i}, a constant of the
+// signal. The product's high word (rounded: one SMMULR on the Cortex-M), then a shift; for the large
+// weights instead the basis times 2^(32 - e) before the product, at most 8: the basis of a term with
+// i >= 1 is below 0.21 (2^27.8 in Q1.30), so it stays inside 31 bits. 64 · 400 µs takes 2^2.7 (tool
+// velocity from acceleration); an h far beyond gives wrong but bounded weights, and a table compiled
+// so is refused by the compiler's check of its interpolation.
+std::int32_t term_weight(std::int32_t basis_q30, const GapPower& power, int dF) {
+  const int e0 = power.exponent - dF;
+  const bool none = e0 > 62;  // a weight below 2^-32
+  const int e = none ? 32 : e0;
+  const int shift = e > 32 ? e - 32 : 0, pre = e < 32 ? std::min(32 - e, 3) : 0;
+  const std::int32_t mantissa = none ? 0 : power.mantissa, round = shift > 0 ? std::int32_t{1} << (shift - 1) : 0;
   const auto high =
-      static_cast<std::int32_t>((std::int64_t{basis_q30 * f.pre_scale} * f.mantissa + 0x80000000LL) >> 32);
-  const std::int32_t w = (high + f.round) >> f.shift;
+      static_cast<std::int32_t>((std::int64_t{basis_q30 * (std::int32_t{1} << pre)} * mantissa + 0x80000000LL) >> 32);
+  const std::int32_t w = (high + round) >> shift;
   constexpr auto max = static_cast<std::int32_t>(kWeightMax);
   return w > max ? max : (w < -max ? -max : w);
 }
@@ -73,16 +84,17 @@ struct SignalWeights {
 
 // Inlined where the weights are made: GCC's clones of it escaped the stack report's call graph.
 template <int S, int K>
-[[gnu::always_inline]] inline void signal_weights(const HermiteWeights& basis,
-                                                  const TermFactor (&factor)[kMaxOrders][kMaxOrders],
+[[gnu::always_inline]] inline void signal_weights(const HermiteWeights& basis, const GapPower (&power)[kMaxOrders],
                                                   SignalWeights& w) {
-  for (int k = 0; k < kSignalSpecs[S].outputs; ++k) {
+  constexpr SignalSpec s = kSignalSpecs[S];
+  for (int k = 0; k < s.outputs; ++k) {
     const int n = K - k;
     w.left[k][0] = (basis.left[n - 1][0] + 1) >> 1;  // A_{n,0}(τ) in Q1.29
     w.right[k][0] = (basis.right[n - 1][0] + 1) >> 1;
     for (int i = 1; i < n; ++i) {
-      w.left[k][i] = term_weight(basis.left[n - 1][i], factor[k][i]);
-      w.right[k][i] = term_weight(basis.right[n - 1][i], factor[k][i]);
+      const int dF = s.frac_bits[k] - s.frac_bits[k + i];
+      w.left[k][i] = term_weight(basis.left[n - 1][i], power[i], dF);
+      w.right[k][i] = term_weight(basis.right[n - 1][i], power[i], dF);
     }
   }
 }
@@ -147,13 +159,12 @@ void fill_reference(bool contact, bool joints, const Values& value, RobotReferen
 
 // Every robot between knots `knot` and `knot + 1`, with the weights made once for all of them.
 template <int E, int... S>
-void interpolate_robots(const TableView& v, const HermiteWeights& basis,
-                        const TermFactor (&factor)[kSignalsPerRobot][kMaxOrders][kMaxOrders], std::uint32_t knot,
-                        bool joints, RobotReference* out, std::integer_sequence<int, S...>) {
+void interpolate_robots(const TableView& v, const HermiteWeights& basis, const GapPower (&power)[kMaxOrders],
+                        std::uint32_t knot, bool joints, RobotReference* out, std::integer_sequence<int, S...>) {
   const TableHeader& hd = v.header();
   const int present = signals_per_robot(hd.contact), first = joints ? 0 : 1;
   SignalWeights w[kSignalsPerRobot];
-  ((S >= first && S < present ? signal_weights<S, stored_orders(kSignalSpecs[S], E)>(basis, factor[S], w[S]) : void()),
+  ((S >= first && S < present ? signal_weights<S, stored_orders(kSignalSpecs[S], E)>(basis, power, w[S]) : void()),
    ...);
   for (int r = 0; r < hd.robots; ++r) {
     std::int32_t x[kSignalsPerRobot][kMaxOutputs][kMaxComponents];  // each entry read is written
@@ -168,38 +179,23 @@ void interpolate_robots(const TableView& v, const HermiteWeights& basis,
 }  // namespace
 
 TableInterpolator::TableInterpolator(const TableView& view) : view_(&view) {
-  if (!view.is_open()) return;  // open checked spacing (1..64) and period (> 0)
-  const TableHeader& hd = view.header();
-  // h = spacing · period_us / 10^6 s = h_mantissa · 2^-h_shift, h_mantissa in [2^30, 2^31] (once,
-  // outside the cycle).
-  const std::uint64_t num = std::uint64_t{hd.knot_spacing} * hd.period_us, den = 1000000;
-  int h_shift = 0;
-  for (int i = 0; i < 64 && (num << h_shift) < (den << 30); ++i) ++h_shift;
-  const auto h_mantissa = static_cast<std::int64_t>(((num << h_shift) + den / 2) / den);
-  for (std::uint32_t j = 0; j <= hd.knot_spacing && j <= kMaxKnotSpacing; ++j)
-    tau_[j] = static_cast<std::int32_t>(((std::uint64_t{j} << 30) + hd.knot_spacing / 2) / hd.knot_spacing);
-  // The factor h^i 2^(F_k - F_{k+i}) / 2 of every term with i >= 1 as m 2^-e, m in [2^29, 2^30].
-  for (int s = 0; s < kSignalsPerRobot; ++s) {
-    const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(s)];
-    for (int k = 0; k < sp.outputs; ++k)
-      for (int i = 1; k + i < stored_orders(sp, 1); ++i) {
-        std::int64_t m = std::int64_t{1} << 29;
-        int e = 29 + 1 - (sp.frac_bits[k] - sp.frac_bits[k + i]);
-        for (int p = 0; p < i; ++p) {
-          m = (m * h_mantissa + (std::int64_t{1} << 30)) >> 31;
-          e += h_shift - 31;
-          if (m < (std::int64_t{1} << 29)) m <<= 1, ++e;  // back into [2^29, 2^30]
-        }
-        // The shift after the high word; for the large weights instead the basis times 2^(32 - e)
-        // before the product, at most 8: the basis of a term with i >= 1 is below 0.21 (2^27.8 in
-        // Q1.30), so it stays inside 31 bits. 64 · 400 µs takes 2^2.7 (tool velocity from
-        // acceleration); an h far beyond gives wrong but bounded weights, and a table compiled so
-        // is refused by the compiler's check of its interpolation.
-        if (e > 62) m = 0, e = 32;  // a weight below 2^-32: none
-        const int r = e > 32 ? e - 32 : 0, pre = e < 32 ? std::min(32 - e, 3) : 0;
-        factor_[s][k][i] = {static_cast<std::int32_t>(m), std::int32_t{1} << pre, r,
-                            r > 0 ? std::int32_t{1} << (r - 1) : 0};
-      }
+  if (!view.is_open()) return;  // open checked the largest gap (1..64) and the period (> 0)
+  const std::uint32_t period_us = view.header().period_us;
+  // h^i / 2 = m 2^-e, m in [2^29, 2^30], for every gap h = g · period and power i (once, outside
+  // the cycle): h = g · period_us / 10^6 s = h_mantissa · 2^-h_shift, h_mantissa in [2^30, 2^31].
+  for (std::uint32_t g = 1; g <= kMaxKnotGap; ++g) {
+    const std::uint64_t num = std::uint64_t{g} * period_us, den = 1000000;
+    int h_shift = 0;
+    for (int i = 0; i < 64 && (num << h_shift) < (den << 30); ++i) ++h_shift;
+    const auto h_mantissa = static_cast<std::int64_t>(((num << h_shift) + den / 2) / den);
+    std::int64_t m = std::int64_t{1} << 29;
+    int e = 30;
+    for (int i = 1; i < kMaxOrders; ++i) {
+      m = (m * h_mantissa + (std::int64_t{1} << 30)) >> 31;
+      e += h_shift - 31;
+      if (m < (std::int64_t{1} << 29)) m <<= 1, ++e;  // back into [2^29, 2^30]
+      gap_power_[g][i] = {static_cast<std::int32_t>(m), e};
+    }
   }
 }
 
@@ -210,12 +206,10 @@ void TableInterpolator::read(std::uint32_t sample, bool joints, RobotReference* 
   }
   const TableHeader& hd = view_->header();
   const std::uint32_t s = std::min(sample, hd.sample_count - 1);
-  const std::uint32_t knot = std::min(s / hd.knot_spacing, hd.knot_count - 2);
-  const std::uint32_t phase = s - knot * hd.knot_spacing;  // 0..spacing
   // With a knot at every sample the stored values are the reference (what the Hermite gives at
   // τ = 0, bit for bit), read in place; the choice is the table's, not the sample's: every cycle does
   // the same.
-  if (hd.knot_spacing == 1) {
+  if (hd.largest_gap == 1) {
     const int present = signals_per_robot(hd.contact);
     for (int r = 0; r < hd.robots; ++r) {
       const std::uint8_t* data[kSignalsPerRobot];
@@ -229,12 +223,26 @@ void TableInterpolator::read(std::uint32_t sample, bool joints, RobotReference* 
     }
     return;
   }
-  const HermiteWeights basis = hermite_weights(num::Fixed<30>::from_raw(tau_[phase]));
+  // The knot interval [knot, knot + 1] that holds s: a binary search of fixed length (20 steps for
+  // up to 2^20 knots), the same instructions at every sample.
+  const std::uint32_t last = hd.knot_count - 2;
+  std::uint32_t knot = 0;
+  for (std::uint32_t step = kMaxKnots / 2; step > 0; step >>= 1) {
+    const std::uint32_t probe = std::min(knot + step, last);
+    knot = view_->knot_sample(probe) <= s ? probe : knot;
+  }
+  const std::uint32_t at = view_->knot_sample(knot), gap = view_->knot_sample(knot + 1) - at;
+  const std::uint32_t phase = std::min(s - at, gap);  // 0..gap
+  // τ = phase / gap in Q1.30, rounded, by two 32-bit divisions (the hardware divider): phase · 2^30
+  // does not fit 32 bits, so its first 25 bits and then the remainder's last 5.
+  const std::uint32_t head = (phase << 25) / gap, rest = (phase << 25) - head * gap;
+  const auto tau = static_cast<std::int32_t>((head << 5) + (((rest << 5) + gap / 2) / gap));
+  const HermiteWeights basis = hermite_weights(num::Fixed<30>::from_raw(tau));
   if (hd.extra_orders)
-    interpolate_robots<1>(*view_, basis, factor_, knot, joints, out,
+    interpolate_robots<1>(*view_, basis, gap_power_[gap], knot, joints, out,
                           std::make_integer_sequence<int, kSignalsPerRobot>{});
   else
-    interpolate_robots<0>(*view_, basis, factor_, knot, joints, out,
+    interpolate_robots<0>(*view_, basis, gap_power_[gap], knot, joints, out,
                           std::make_integer_sequence<int, kSignalsPerRobot>{});
 }
 

@@ -1,7 +1,8 @@
 // Evaluates an open table at a controller sample, in fixed point and in constant time: the knot
-// interval by one division, the Hermite basis of its phase (hermite_weights.hpp), from it each
-// term's weight with its power of the knot interval h and its change of format, then for every
-// signal component and output order the interpolant of orders k..K-1 as one sum of products.
+// interval by a binary search of fixed length, its phase by one division, the Hermite basis of the
+// phase (hermite_weights.hpp), from it each term's weight with its power of the knot interval h and
+// its change of format, then for every signal component and output order the interpolant of
+// orders k..K-1 as one sum of products.
 // Beyond the last sample the reference holds the final state (at rest).
 #pragma once
 
@@ -12,12 +13,10 @@
 
 namespace cograsp::tables {
 
-// A term's weight is its Hermite basis value (Q1.30) times pre_scale · mantissa · 2^-(32 + shift).
-struct TermFactor {
-  std::int32_t mantissa = 0;   // 2^29 ... 2^30
-  std::int32_t pre_scale = 1;  // 1 ... 8, of the basis before the product
-  int shift = 0;               // of the product's high word
-  std::int32_t round = 0;      // 2^(shift - 1), or 0
+// h^i / 2 = mantissa · 2^-exponent for a knot gap h and a power i >= 1.
+struct GapPower {
+  std::int32_t mantissa = 0;  // 2^29 ... 2^30
+  int exponent = 0;
 };
 
 class TableInterpolator {
@@ -41,8 +40,7 @@ class TableInterpolator {
   void read(std::uint32_t sample, bool joints, RobotReference* out) const;
 
   const TableView* view_;
-  std::int32_t tau_[kMaxKnotSpacing + 1]{};                        // phase j / spacing in Q1.30
-  TermFactor factor_[kSignalsPerRobot][kMaxOrders][kMaxOrders]{};  // [signal][output order k][term i]
+  GapPower gap_power_[kMaxKnotGap + 1][kMaxOrders]{};  // [gap in samples][power i]
 };
 
 }  // namespace cograsp::tables

@@ -60,11 +60,12 @@ TableError parse_table(const std::uint8_t* data, std::size_t size, TableHeader& 
   h.period_us = load_u32(data + offset::period_us);
   if (h.period_us == 0 || h.period_us > 1000000) return TableError::wrong_period;
   h.knot_count = load_u32(data + offset::knot_count);
-  h.knot_spacing = load_u32(data + offset::knot_spacing);
+  h.largest_gap = load_u32(data + offset::largest_gap);
   h.sample_count = load_u32(data + offset::sample_count);
-  if (h.knot_spacing < 1 || h.knot_spacing > kMaxKnotSpacing) return TableError::bad_knot_spacing;
+  if (h.largest_gap < 1 || h.largest_gap > kMaxKnotGap) return TableError::bad_largest_gap;
   if (h.knot_count < 2 || h.knot_count > kMaxKnots) return TableError::bad_knot_count;
-  if (std::uint64_t{h.sample_count} != std::uint64_t{h.knot_count - 1} * h.knot_spacing + 1)
+  if (h.sample_count < h.knot_count ||
+      std::uint64_t{h.sample_count} > std::uint64_t{h.knot_count - 1} * h.largest_gap + 1)
     return TableError::bad_sample_count;
   h.model_hash = load_u64(data + offset::model_hash);
   h.scenario_hash = load_u64(data + offset::scenario_hash);
@@ -92,11 +93,19 @@ TableError parse_table(const std::uint8_t* data, std::size_t size, TableHeader& 
     if (!same) return TableError::signal_mismatch;
   }
 
-  // Knots at sample k * spacing, in order; the motion starts and ends at rest.
+  // Knots from sample 0 to the last, each 1..largest gap after the one before, the largest gap among
+  // them; the motion starts and ends at rest.
   const std::uint8_t* payload = data + h.payload_offset;
-  for (std::uint32_t k = 0; k < h.knot_count; ++k)
-    if (load_u32(payload + std::uint64_t{k} * h.knot_stride) != k * h.knot_spacing)
-      return TableError::knot_not_monotonic;
+  std::uint32_t previous = load_u32(payload), widest = 0;
+  if (previous != 0) return TableError::knot_not_monotonic;
+  for (std::uint32_t k = 1; k < h.knot_count; ++k) {
+    const std::uint32_t at = load_u32(payload + std::uint64_t{k} * h.knot_stride);
+    if (at <= previous || at - previous > h.largest_gap) return TableError::knot_not_monotonic;
+    widest = at - previous > widest ? at - previous : widest;
+    previous = at;
+  }
+  if (widest != h.largest_gap) return TableError::knot_not_monotonic;
+  if (previous + 1 != h.sample_count) return TableError::bad_sample_count;
   for (const std::uint32_t k : {std::uint32_t{0}, h.knot_count - 1}) {
     const std::uint8_t* p = payload + std::uint64_t{k} * h.knot_stride + kKnotIndexSize;
     for (int r = 0; r < h.robots; ++r)

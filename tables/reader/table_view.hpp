@@ -26,7 +26,7 @@ struct TableHeader {
   bool contact = false;
   std::uint32_t period_us = 0;
   std::uint32_t knot_count = 0;
-  std::uint32_t knot_spacing = 0;
+  std::uint32_t largest_gap = 0;  // controller samples between two knots, at most
   std::uint32_t sample_count = 0;
   std::uint64_t model_hash = 0;
   std::uint64_t scenario_hash = 0;
@@ -36,7 +36,8 @@ struct TableHeader {
 };
 
 // Structure only: magic, version, sizes, CRC, layout arithmetic, the directory against the formats
-// of table_format.hpp, knot indices, rest at both ends. For `table inspect` and as open's first half.
+// of table_format.hpp, knot samples (from 0, increasing by 1..largest gap), rest at both ends. For `table inspect` and
+// as open's first half.
 TableError parse_table(const std::uint8_t* data, std::size_t size, TableHeader& header);
 
 class TableView {
@@ -48,6 +49,10 @@ class TableView {
   void close() { data_ = nullptr; }
   const TableHeader& header() const { return header_; }
 
+  // The controller sample a knot sits at. Requires is_open() and knot < knot_count.
+  std::uint32_t knot_sample(std::uint32_t knot) const {
+    return load_u32(data_ + header_.payload_offset + knot * header_.knot_stride);
+  }
   // The stored raw value (in the order's Q format of table_format.hpp) of a signal component.
   // Requires is_open() and indices inside the header's ranges.
   std::int32_t raw(std::uint32_t knot, int robot, int signal, int order, int component) const;

@@ -10,15 +10,16 @@
 namespace cograsp::tables {
 namespace {
 
-std::vector<std::uint8_t> table(TableLayout l, double duration_s) {
+std::vector<std::uint8_t> table(std::uint32_t spacing, int extra, double duration_s) {
   PlanSignals s = test::synthetic_signals(2, true, duration_s);
-  s.extend_at_rest(std::size_t{knot_count(s.plan_samples, l.knot_spacing) - 1} * l.knot_spacing + 1);
+  const TableLayout l = uniform_layout(s.plan_samples, spacing, extra);
+  s.extend_at_rest(std::size_t{l.knots.back()} + 1);
   return build_table(s, l, {1, 2});
 }
 
 // Arguments: knot spacing, extra orders.
 void BM_InterpolateBothRobots(benchmark::State& st) {
-  const auto t = table({static_cast<std::uint32_t>(st.range(0)), static_cast<int>(st.range(1))}, 0.4);
+  const auto t = table(static_cast<std::uint32_t>(st.range(0)), static_cast<int>(st.range(1)), 0.4);
   TableView v;
   if (v.open(t.data(), t.size(), {2, true, 400, 1}) != TableError::ok) st.SkipWithError("table refused");
   const TableInterpolator interp(v);
@@ -33,7 +34,7 @@ void BM_InterpolateBothRobots(benchmark::State& st) {
 BENCHMARK(BM_InterpolateBothRobots)->Args({1, 0})->Args({2, 1})->Args({32, 1});
 
 void BM_OpenPaperSizedTable(benchmark::State& st) {
-  const auto t = table({1, 0}, 0.3684);  // the moderate plan: 922 samples, 321 kB
+  const auto t = table(1, 0, 0.3684);  // the moderate plan: 922 samples, 321 kB
   for (auto _ : st) {
     TableView v;
     benchmark::DoNotOptimize(v.open(t.data(), t.size(), {2, true, 400, 1}));

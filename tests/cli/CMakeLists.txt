@@ -84,7 +84,8 @@ foreach(p "fast;plan_fast" "moderate;plan_moderate" "joint;plan_joint")
   list(GET p 0 name)
   list(GET p 1 fixture)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${fixture})
-  cograsp_cli_test(table_compile_${name} EXIT 0 OUTPUT "table: [0-9]+ bytes, [0-9]+ knots every [0-9]+ samples.*-> .*table.bin"
+  cograsp_cli_test(table_compile_${name} EXIT 0
+                   OUTPUT "table: [0-9]+ bytes \\([0-9.]+ kB per second of motion\\), [0-9]+ knots 1..[0-9]+ samples apart.*-> .*table.bin"
                    ARGS table compile ${dir})
   cograsp_cli_test(table_verify_${name} EXIT 0 OUTPUT "integrity ok.*at every controller sample.*PASS"
                    ARGS table verify ${dir}/table.bin --plan ${dir})
@@ -102,8 +103,15 @@ cograsp_cli_test(table_inspect_not_a_table EXIT 1 OUTPUT "slippery.yaml: refused
                  ARGS table inspect ${data}/slippery.yaml)
 cograsp_cli_test(table_verify_missing EXIT 2 OUTPUT "nothere.bin: cannot open" ARGS table verify nothere.bin)
 cograsp_cli_test(table_compile_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS table compile ${data})
+# --max-gap 1: a knot at every sample, which the controller reads in place; a gap outside 1..64 is
+# refused before anything is read.
+cograsp_cli_test(table_compile_every_sample EXIT 0 OUTPUT "[0-9]+ knots 1..1 samples apart.*-> .*table.bin"
+                 ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --max-gap 1)
+set_tests_properties(cli.table_compile_every_sample PROPERTIES FIXTURES_REQUIRED plan_joint)
+cograsp_cli_test(bad_table_max_gap EXIT 2 OUTPUT "--max-gap: Value 65 not in range 1 to 64"
+                 ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --max-gap 65)
 cograsp_cli_test(table_compile_too_tight EXIT 1
-                 OUTPUT "no knot spacing of 1..64 samples reproduces the plan within the tolerances"
+                 OUTPUT "no choice of knots 1..64 samples apart reproduces the plan within the tolerances"
                  ARGS table compile ${CMAKE_CURRENT_BINARY_DIR}/plan_joint --acceleration-tol 1e-9)
 set_tests_properties(cli.table_compile_too_tight PROPERTIES FIXTURES_REQUIRED plan_joint)
 

@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
   using namespace cograsp;
   if (argc == 3 && std::string(argv[1]) == "--cpp") {
     tables::PlanSignals s = test::synthetic_signals(2, true, 0.1024);
-    s.extend_at_rest(std::size_t{tables::knot_count(s.plan_samples, 32) - 1} * 32 + 1);
-    const auto t = tables::build_table(s, {32, 1}, {0x1234, 0x5678});
+    const tables::TableLayout l = tables::uniform_layout(s.plan_samples, 32, 1);
+    s.extend_at_rest(std::size_t{l.knots.back()} + 1);
+    const auto t = tables::build_table(s, l, {0x1234, 0x5678});
     std::ofstream(argv[2]) << tables::table_source(t, "closed-form signals by tests/fuzz/table_seeds.cpp --cpp");
     return 0;
   }
@@ -28,8 +29,8 @@ int main(int argc, char** argv) {
     for (bool contact : {false, true})
       for (int extra : {0, 1}) {
         tables::PlanSignals s = test::synthetic_signals(robots, contact, 0.1024);
-        const tables::TableLayout l{64, extra};
-        s.extend_at_rest(std::size_t{tables::knot_count(s.plan_samples, 64) - 1} * 64 + 1);
+        const tables::TableLayout l = tables::uniform_layout(s.plan_samples, 64, extra);
+        s.extend_at_rest(std::size_t{l.knots.back()} + 1);
         const auto t = tables::build_table(s, l, {0x1234, 0x5678});
         std::ofstream(std::string(argv[1]) + "/seed" + std::to_string(n++) + ".bin", std::ios::binary)
             .write(reinterpret_cast<const char*>(t.data()), static_cast<std::streamsize>(t.size()));

@@ -49,10 +49,11 @@ void store(std::vector<std::uint8_t>& b, std::size_t at, std::int32_t v) {
 Fixture make_fixture() {
   PlanSignals s = test::synthetic_signals(2, true, 0.1024);
   // Three knots at rest after the motion.
-  s.plan_samples = std::size_t{knot_count(s.plan_samples, kSpacing) + 2} * kSpacing + 1;
+  const TableLayout motion = uniform_layout(s.plan_samples, kSpacing, 0);
+  s.plan_samples = std::size_t{motion.knots.back()} + 3 * kSpacing + 1;
   s.extend_at_rest(s.plan_samples);
   Fixture f;
-  f.bytes = build_table(s, {kSpacing, 0}, {kModel, 42});
+  f.bytes = build_table(s, uniform_layout(s.plan_samples, kSpacing, 0), {kModel, 42});
   EXPECT_EQ(parse_table(f.bytes.data(), f.bytes.size(), f.header), TableError::ok);
   TableView v;
   EXPECT_EQ(v.open(f.bytes.data(), f.bytes.size(), {2, true, 400, kModel}), TableError::ok);

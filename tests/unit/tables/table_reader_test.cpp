@@ -2,6 +2,8 @@
 // single-byte corruption, every truncation, and each semantic check on its own (with a valid CRC).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "firmware/num/fixed_host.hpp"
 #include "tables/compiler/table_builder.hpp"
 #include "tables/format/crc32.hpp"
@@ -20,15 +22,27 @@ struct SmallTable {
   TableExpectation expected;
 };
 
-SmallTable small_table(int robots = 1, bool contact = false, TableLayout layout = {64, 0}) {
+// 256 samples: whole knot intervals at every spacing up to 64.
+SmallTable small_table_with(int robots, bool contact, const TableLayout& layout) {
   SmallTable t;
-  t.signals = test::synthetic_signals(robots, contact, 0.1024);  // 256 samples: whole knot intervals
+  t.signals = test::synthetic_signals(robots, contact, 0.1024);
   t.layout = layout;
-  t.signals.extend_at_rest(
-      std::size_t{knot_count(t.signals.plan_samples, layout.knot_spacing) - 1} * layout.knot_spacing + 1);
-  t.bytes = build_table(t.signals, layout, {kModel, 42});
+  t.signals.extend_at_rest(std::size_t{t.layout.knots.back()} + 1);
+  t.bytes = build_table(t.signals, t.layout, {kModel, 42});
   t.expected = {robots, contact, 400, kModel};
   return t;
+}
+
+SmallTable small_table(int robots = 1, bool contact = false, std::uint32_t spacing = 64, int extra = 0) {
+  return small_table_with(robots, contact, uniform_layout(257, spacing, extra));
+}
+
+// Gaps from one sample to the largest, in no order, to sample 256.
+TableLayout irregular_layout(int extra) {
+  TableLayout l{{0}, extra};
+  for (const std::uint32_t gap : {1u, 64u, 2u, 3u, 17u, 1u, 40u, 5u, 63u, 10u, 50u})
+    l.knots.push_back(l.knots.back() + gap);
+  return l;
 }
 
 TableError open(const std::vector<std::uint8_t>& b, const TableExpectation& e) {
@@ -47,7 +61,7 @@ TEST(TableReader, AcceptsWhatTheBuilderWrites) {
     for (const int robots : {1, 2}) {
       const SmallTable t = small_table(robots, contact);
       EXPECT_EQ(open(t.bytes, t.expected), TableError::ok) << robots << " robots, contact " << contact;
-      EXPECT_EQ(t.bytes.size(), table_size(robots, contact, t.signals.plan_samples, t.layout));
+      EXPECT_EQ(t.bytes.size(), table_size(robots, contact, t.layout.knots.size(), t.layout.extra_orders));
     }
 }
 
@@ -115,7 +129,7 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
       {"signal count", offset::signal_count, 9, TableError::signal_mismatch},
       {"extra orders", offset::extra_orders, 2, TableError::bad_extra_orders},
       {"period", offset::period_us + 3, 0x80, TableError::wrong_period},
-      {"knot spacing", offset::knot_spacing, 65, TableError::bad_knot_spacing},
+      {"largest gap", offset::largest_gap, 65, TableError::bad_largest_gap},
       {"knot count", offset::knot_count, 1, TableError::bad_knot_count},
       {"sample count", offset::sample_count, 7, TableError::bad_sample_count},
       {"payload offset", offset::payload_offset, 1, TableError::bad_payload_layout},
@@ -136,6 +150,41 @@ TEST(TableReader, EachCheckCatchesItsOwnField) {
   }
 }
 
+// Knots may sit any 1..64 samples apart; the header names the largest gap, which must be there, and
+// the last knot is the last sample.
+TEST(TableReader, KnotsSitAtAnyGapUpToTheLargest) {
+  const SmallTable t = small_table_with(2, true, irregular_layout(1));
+  ASSERT_EQ(open(t.bytes, t.expected), TableError::ok);
+  TableHeader h;
+  ASSERT_EQ(parse_table(t.bytes.data(), t.bytes.size(), h), TableError::ok);
+  EXPECT_EQ(h.largest_gap, 64u);
+  EXPECT_EQ(h.knot_count, 12u);
+  EXPECT_EQ(h.sample_count, 257u);
+  const std::uint32_t payload = load_u32(t.bytes.data() + offset::payload_offset);
+  const std::uint32_t stride = load_u32(t.bytes.data() + offset::knot_stride);
+  const auto knot_at = [&](std::uint32_t k) { return payload + k * stride; };
+  struct Case {
+    const char* what;
+    std::size_t at;
+    std::uint32_t value;
+    TableError expected;
+  };
+  const Case cases[] = {
+      {"first knot not at sample 0", knot_at(0), 1, TableError::knot_not_monotonic},
+      {"two knots at one sample", knot_at(1), 0, TableError::knot_not_monotonic},
+      {"knots out of order", knot_at(2), 0, TableError::knot_not_monotonic},
+      {"a gap beyond the largest", offset::largest_gap, 63, TableError::knot_not_monotonic},
+      {"the largest gap not among them", knot_at(2), 64, TableError::knot_not_monotonic},
+      {"the last knot short of the last sample", offset::sample_count, 258, TableError::bad_sample_count},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::uint8_t> b = t.bytes;
+    for (int i = 0; i < 4; ++i) b[c.at + i] = static_cast<std::uint8_t>(c.value >> (8 * i));
+    reseal(b);
+    EXPECT_EQ(open(b, t.expected), c.expected) << c.what << ": " << describe(open(b, t.expected));
+  }
+}
+
 TEST(TableReader, EveryErrorHasAReason) {
   for (int e = 0; e <= static_cast<int>(TableError::deflection_out_of_range); ++e)
     EXPECT_STRNE(describe(static_cast<TableError>(e)), "unknown error") << e;
@@ -146,7 +195,7 @@ TEST(TableReader, EveryErrorHasAReason) {
 // positions are exact with one extra order (septic Hermite) up to the formats' rounding.
 TEST(TableInterpolation, ReproducesPolynomialsAndKeepsTheHermiteBound) {
   for (const int extra : {0, 1}) {
-    const SmallTable t = small_table(1, false, {16, extra});
+    const SmallTable t = small_table(1, false, 16, extra);
     TableView v;
     ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
     const TableInterpolator interp(v);
@@ -226,7 +275,7 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
     for (int i = 0; i <= 2000; ++i) max_S[m] = std::max(max_S[m], std::abs(test::smoothstep7(i / 2000.0, m)));
   for (const int spacing : {4, 16})
     for (const int extra : {0, 1}) {
-      const SmallTable t = small_table(2, true, {static_cast<std::uint32_t>(spacing), extra});
+      const SmallTable t = small_table(2, true, spacing, extra);
       TableView v;
       ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
       const TableInterpolator interp(v);
@@ -254,10 +303,13 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
               }
           }
       }
-      // Not only rounding: at spacing 16 the linear paths (f_N, σ) show their interpolation error.
+      // Not only rounding: at spacing 16 the linear paths (f_N; σ without its rate) show their
+      // interpolation error.
       if (spacing == 16) {
         EXPECT_GT(worst_ratio[4], 0.2) << "normal force, extra " << extra;
-        EXPECT_GT(worst_ratio[5], 0.2) << "inverse root mass, extra " << extra;
+        if (extra == 0) {
+          EXPECT_GT(worst_ratio[5], 0.2) << "inverse root mass";
+        }
       }
     }
 }
@@ -266,8 +318,11 @@ TEST(TableInterpolation, EverySignalBetweenKnotsKeepsTheHermiteBound) {
 // path gives exactly the same, so both paths agree bit for bit where they meet.
 // The reader's sums of products against the Hermite interpolant of the same stored values computed
 // in double, at the largest knot interval (64 samples, where the weights of the derivative terms are
-// largest): within a few LSB of every output, so no weight is clamped at any allowed h.
-TEST(TableInterpolation, AtTheLargestSpacingTheSumsAreTheHermiteOfTheStoredValues) {
+// largest) and at knots 1..64 samples apart in no order (the knot found by the reader's search, h
+// and τ per gap): within a few LSB of every output plus the Q1.30 basis' own rounding times the
+// value (2^-26 of it: 16 LSB for a rotation entry near 1, less than one for a position), so no weight
+// is clamped at any allowed h.
+TEST(TableInterpolation, AtEveryGapTheSumsAreTheHermiteOfTheStoredValues) {
   auto A = [](int n, int i, double t) {  // hermite_weights.hpp
     double sum = 0, binomial = 1, fact = 1;
     for (int k = 0; k <= n - 1 - i; ++k) {
@@ -277,40 +332,44 @@ TEST(TableInterpolation, AtTheLargestSpacingTheSumsAreTheHermiteOfTheStoredValue
     for (int f = 2; f <= i; ++f) fact *= f;
     return std::pow(t, i) / fact * std::pow(1 - t, n) * sum;
   };
-  for (const int extra : {0, 1}) {
-    const SmallTable t = small_table(2, true, {64, extra});
-    TableView v;
-    ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
-    const TableInterpolator interp(v);
-    const double h = 64 * 400e-6;
-    double worst_lsb = 0;
-    for (std::uint32_t i = 0; i + 1 < v.header().sample_count; ++i) {
-      RobotReference ref[2];
-      interp.at_with_joints(i, ref);
-      const std::uint32_t knot = i / 64;
-      const double tau = (i % 64) / 64.0;
-      for (int r = 0; r < 2; ++r)
-        for (int s = 0; s < kSignalsPerRobot; ++s) {
-          const SignalSpec& sp = kSignalSpecs[s];
-          const int K = stored_orders(sp, extra);
-          for (int c = 0; c < sp.components; ++c)
-            for (int k = 0; k < sp.outputs; ++k) {
-              double p = 0;
-              for (int j = 0; j < K - k; ++j) {
-                auto value = [&](std::uint32_t at) {
-                  return std::ldexp(v.raw(at, r, s, k + j, c), -sp.frac_bits[k + j]);
-                };
-                p += value(knot) * std::pow(h, j) * A(K - k, j, tau) +
-                     value(knot + 1) * std::pow(-h, j) * A(K - k, j, 1 - tau);
+  for (const bool irregular : {false, true})
+    for (const int extra : {0, 1}) {
+      const SmallTable t =
+          small_table_with(2, true, irregular ? irregular_layout(extra) : uniform_layout(257, 64, extra));
+      TableView v;
+      ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
+      const TableInterpolator interp(v);
+      const std::vector<std::uint32_t>& knots = t.layout.knots;
+      double worst = 0;  // of the allowed error
+      for (std::uint32_t i = 0; i + 1 < v.header().sample_count; ++i) {
+        RobotReference ref[2];
+        interp.at_with_joints(i, ref);
+        const auto knot =
+            static_cast<std::uint32_t>(std::upper_bound(knots.begin(), knots.end(), i) - knots.begin() - 1);
+        const double gap = knots[knot + 1] - knots[knot], h = gap * 400e-6, tau = (i - knots[knot]) / gap;
+        for (int r = 0; r < 2; ++r)
+          for (int s = 0; s < kSignalsPerRobot; ++s) {
+            const SignalSpec& sp = kSignalSpecs[s];
+            const int K = stored_orders(sp, extra);
+            for (int c = 0; c < sp.components; ++c)
+              for (int k = 0; k < sp.outputs; ++k) {
+                double p = 0;
+                for (int j = 0; j < K - k; ++j) {
+                  auto value = [&](std::uint32_t at) {
+                    return std::ldexp(v.raw(at, r, s, k + j, c), -sp.frac_bits[k + j]);
+                  };
+                  p += value(knot) * std::pow(h, j) * A(K - k, j, tau) +
+                       value(knot + 1) * std::pow(-h, j) * A(K - k, j, 1 - tau);
+                }
+                const double lsb = std::ldexp(1.0, -sp.frac_bits[k]);
+                const double allowed = 4 * lsb + std::ldexp(std::abs(p), -26);
+                worst = std::max(worst, std::abs(output(ref[r], s, k, c) - p) / allowed);
               }
-              const double lsb = std::ldexp(1.0, -sp.frac_bits[k]);
-              worst_lsb = std::max(worst_lsb, std::abs(output(ref[r], s, k, c) - p) / lsb);
-            }
-        }
+          }
+      }
+      EXPECT_LE(worst, 1.0) << "extra " << extra << " irregular " << irregular;
+      EXPECT_GT(worst, 0.0) << "extra " << extra;  // rounding is there: the comparison is real
     }
-    EXPECT_LE(worst_lsb, 4.0) << "extra " << extra;
-    EXPECT_GT(worst_lsb, 0.0) << "extra " << extra;  // rounding is there: the comparison is real
-  }
 }
 
 // Stored values at the ends of their formats, alternating in sign, at the largest interval (the
@@ -318,7 +377,7 @@ TEST(TableInterpolation, AtTheLargestSpacingTheSumsAreTheHermiteOfTheStoredValue
 // the outputs saturate.
 TEST(TableInterpolation, ExtremeStoredValuesSaturateWithoutOverflow) {
   for (const int extra : {0, 1}) {
-    SmallTable t = small_table(2, true, {64, extra});
+    SmallTable t = small_table(2, true, 64, extra);
     TableHeader h;
     ASSERT_EQ(parse_table(t.bytes.data(), t.bytes.size(), h), TableError::ok);
     for (std::uint32_t k = 1; k + 1 < h.knot_count; ++k) {  // the ends stay at rest (checked)
@@ -345,7 +404,7 @@ TEST(TableInterpolation, ExtremeStoredValuesSaturateWithoutOverflow) {
 }
 
 TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
-  const SmallTable every = small_table(2, true, {1, 0}), every_other = small_table(2, true, {2, 0});
+  const SmallTable every = small_table(2, true, 1, 0), every_other = small_table(2, true, 2, 0);
   TableView a, b;
   ASSERT_EQ(a.open(every.bytes.data(), every.bytes.size(), every.expected), TableError::ok);
   ASSERT_EQ(b.open(every_other.bytes.data(), every_other.bytes.size(), every_other.expected), TableError::ok);
@@ -376,7 +435,7 @@ TEST(TableInterpolation, KnotAtEverySampleMatchesTheHermitePathAtKnots) {
 // other output bit for bit as the full read does, with a knot at every sample and between knots.
 TEST(TableInterpolation, TheControllersReadIsTheFullOneWithoutTheJoints) {
   for (const std::uint32_t spacing : {1u, 16u}) {
-    const SmallTable t = small_table(2, true, {spacing, 1});
+    const SmallTable t = small_table(2, true, spacing, 1);
     TableView v;
     ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
     const TableInterpolator interp(v);
@@ -407,7 +466,7 @@ TEST(TableInterpolation, TheControllersReadIsTheFullOneWithoutTheJoints) {
 // interpolator over it must still construct and answer at once, with the zero reference: a refused
 // controller keeps running its cycle on it (it hung in the constructor before).
 TEST(TableInterpolation, AClosedViewGivesTheZeroReference) {
-  SmallTable t = small_table(2, true, {16, 0});
+  SmallTable t = small_table(2, true, 16, 0);
   t.bytes.resize(t.bytes.size() / 2);
   TableView v;
   ASSERT_NE(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
@@ -427,7 +486,7 @@ TEST(TableInterpolation, AClosedViewGivesTheZeroReference) {
 }
 
 TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
-  const SmallTable t = small_table(1, false, {16, 1});
+  const SmallTable t = small_table(1, false, 16, 1);
   TableView v;
   ASSERT_EQ(v.open(t.bytes.data(), t.bytes.size(), t.expected), TableError::ok);
   const TableInterpolator interp(v);
@@ -443,9 +502,8 @@ TEST(TableInterpolation, HoldsTheFinalStateBeyondTheEnd) {
 TEST(TableBuilder, RefusesValuesOutsideTheirFormat) {
   PlanSignals s = test::synthetic_signals(1, false, 0.1);
   s.samples[10][0][0][0][2] = 70;  // rad, beyond Q6.25
-  s.extend_at_rest(std::size_t{knot_count(s.plan_samples, 1) - 1} + 1);
   try {
-    build_table(s, {1, 0}, {kModel, 0});
+    build_table(s, uniform_layout(s.plan_samples, 1, 0), {kModel, 0});
     FAIL() << "no error";
   } catch (const TableRangeError& e) {
     EXPECT_NE(std::string(e.what()).find("joint_position of robot 1, component 3"), std::string::npos) << e.what();

@@ -124,7 +124,9 @@ planner::PlanOptions options(py::object grid, bool refine, int threads, double j
 }
 
 // Writes the plan directory as `cograsp plan` does; a scenario from memory goes beside it.
-nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_joint_trajectory = false) {
+nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_joint_trajectory = false,
+                     double time_scale = 1) {
+  if (!(time_scale >= 1 && time_scale <= 100)) throw py::value_error("time_scale: must be a number from 1 to 100");
   std::string scenario_file;
   std::filesystem::create_directories(dir);
   if (p.scenario->file.empty()) {
@@ -135,6 +137,7 @@ nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_join
   p.scenario->task->restart();
   planner::PlanOptions o = p.options;
   o.export_joint_trajectory = export_joint_trajectory;
+  o.time_scale = time_scale;
   return planner::write_plan(dir.string(), *p.scenario->task, p.result, o, scenario_file);
 }
 
@@ -291,10 +294,10 @@ void bind_plan_class(py::module_& m) {
         "power, f_N, f_T (arrays over t, or single values for a scalar t).")
       .def(
           "_write_files",
-          [](P& p, const std::filesystem::path& dir, bool export_joint_trajectory) {
-            return to_python(write(p, dir, export_joint_trajectory));
+          [](P& p, const std::filesystem::path& dir, bool export_joint_trajectory, double time_scale) {
+            return to_python(write(p, dir, export_joint_trajectory, time_scale));
           },
-          py::arg("dir"), py::arg("export_joint_trajectory") = false)
+          py::arg("dir"), py::arg("export_joint_trajectory") = false, py::arg("time_scale") = 1.0)
       .def("verify", &verify,
            "`cograsp verify` on this plan: every limit re-checked from the written trajectory, independently "
            "of the planner. A dict: passed, worst, uses (constraint, worst, at_t), report.")

@@ -40,13 +40,17 @@ auto as_check(F&& f) {
 }
 
 py::dict compile_table(const std::filesystem::path& dir, double position_tol, double velocity_tol,
-                       double acceleration_tol, bool progress) {
+                       double acceleration_tol, int max_gap, bool progress) {
   for (const double tol : {position_tol, velocity_tol, acceleration_tol})
     if (!(tol > 0 && std::isfinite(tol))) throw py::value_error("tolerances must be finite numbers > 0");
+  if (max_gap < 1 || max_gap > static_cast<int>(tables::kMaxKnotGap))
+    throw py::value_error("max_gap: must be from 1 to " + std::to_string(tables::kMaxKnotGap) + " samples");
   const tables::Tolerances t = tables::motion_tolerances(position_tol, velocity_tol, acceleration_tol);
   const auto hook = progress_hook(progress, "table");
-  const tables::CompileResult r =
-      without_gil([&] { return as_check([&] { return tables::compile_plan_directory(dir.string(), t, hook); }); });
+  const tables::CompileResult r = without_gil([&] {
+    return as_check(
+        [&] { return tables::compile_plan_directory(dir.string(), t, hook, static_cast<std::uint32_t>(max_gap)); });
+  });
   return py::dict(py::arg("table") = (dir / "table.bin").string(), py::arg("source") = (dir / "table.cpp").string(),
                   py::arg("bytes") = r.table.size(), py::arg("knots") = r.layout.knots.size(),
                   py::arg("largest_knot_gap") = r.layout.largest_gap(), py::arg("extra_orders") = r.layout.extra_orders,
@@ -146,10 +150,11 @@ void bind_tools(py::module_& m) {
       "`cograsp verify DIR`: a plan directory's trajectory re-checked against every limit. A dict: passed, "
       "worst, uses (constraint, worst, at_t), report.");
   m.def("compile_table", &compile_table, py::arg("plan_dir"), py::arg("position_tol") = 1e-6,
-        py::arg("velocity_tol") = 1e-4, py::arg("acceleration_tol") = 1e-2, py::arg("progress") = false,
+        py::arg("velocity_tol") = 1e-4, py::arg("acceleration_tol") = 1e-2, py::arg("max_gap") = 64,
+        py::arg("progress") = false,
         "`cograsp table compile DIR`: the plan into DIR/table.bin and DIR/table.cpp, the smallest layout whose "
-        "interpolation stays within the tolerances [rad, m; rad/s, m/s; rad/s², m/s²]. Raises CheckFailed when "
-        "none does.");
+        "interpolation stays within the tolerances [rad, m; rad/s, m/s; rad/s², m/s²], knots at most max_gap "
+        "samples apart (1: a knot at every sample, read in place). Raises CheckFailed when none does.");
   m.def("sil", &sil, py::arg("scenario"), py::arg("plan_dir"), py::arg("out") = py::none(), py::arg("hold_s") = 0.3,
         py::arg("geometric_error_m") = py::none(), py::arg("error_seed") = sim::kDefaultErrorSeed,
         py::arg("friction") = py::none(), py::arg("object_mass_kg") = py::none(), py::arg("record") = false,

@@ -46,12 +46,13 @@ def _plot(script, directory):
     return done.returncode == 0
 
 
-def _write(self, dir, plots=True, export_joint_trajectory=False):
+def _write(self, dir, plots=True, export_joint_trajectory=False, time_scale=1.0):
     """Writes the plan directory as ``cograsp plan`` does: plan.json, trajectory.csv (the same bytes as the
     CLI's), plan.png and speed.png unless plots is False, and with export_joint_trajectory trajectory.json
     (one ROS trajectory_msgs/JointTrajectory per robot, as ``--export joint_trajectory``); a scenario from
-    a dict goes beside them as scenario.yaml. Returns plan.json's content."""
-    content = self._write_files(dir, export_joint_trajectory)
+    a dict goes beside them as scenario.yaml. time_scale (1 to 100) writes the same path that many times
+    slower, as ``--time-scale``. Returns plan.json's content."""
+    content = self._write_files(dir, export_joint_trajectory, time_scale)
     if plots and not _plot("plot_plan.py", dir):
         print("cograsp: warning: plots not written (python3-matplotlib?)", file=_sys.stderr)
     return content

@@ -139,7 +139,8 @@ class Plan:
         """Contact tangential forces [N]."""
     def sample(self, t: ArrayLike) -> dict[str, Any]:
         """The plan at time(s) t [s] in [0, duration]: t, s, sd, sdd, sddd, q, qd, qdd, qddd, tau, power, f_N, f_T."""
-    def write(self, dir: PathLike, plots: bool = True, export_joint_trajectory: bool = False) -> dict[str, Any]:
+    def write(self, dir: PathLike, plots: bool = True, export_joint_trajectory: bool = False,
+              time_scale: float = 1.0) -> dict[str, Any]:
         """The plan directory as `cograsp plan` writes it; returns plan.json's content."""
     def verify(self) -> dict[str, Any]:
         """`cograsp verify` on this plan: passed, worst, uses, report."""
@@ -155,7 +156,7 @@ def plan_joint_path(robot: Robot, waypoints: ArrayLike, v_max: Limit, a_max: Lim
                     progress: bool = False) -> Plan: ...
 def verify(plan_dir: PathLike) -> dict[str, Any]: ...
 def compile_table(plan_dir: PathLike, position_tol: float = 1e-6, velocity_tol: float = 1e-4,
-                  acceleration_tol: float = 1e-2, progress: bool = False) -> dict[str, Any]: ...
+                  acceleration_tol: float = 1e-2, max_gap: int = 64, progress: bool = False) -> dict[str, Any]: ...
 def sil(scenario: Union[PathLike, Scenario], plan_dir: PathLike, out: Optional[PathLike] = None, plots: bool = True,
         *, hold_s: float = 0.3, geometric_error_m: Optional[float] = None, error_seed: int = 20261214,
         friction: Optional[float] = None, object_mass_kg: Optional[float] = None, record: bool = False,

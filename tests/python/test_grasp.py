@@ -36,6 +36,24 @@ def test_the_paper_task_equals_the_cli_s_plan(paper_plan, cli_paper_moderate, tm
     assert np.all(paper_plan.f_T <= 0.7 * f_N + 1e-6)  # the friction cone the scenario's μ keeps (28)
 
 
+def test_a_slowed_plan_and_a_table_with_a_knot_at_every_sample_are_the_cli_s(paper_plan, cli_paper_moderate,
+                                                                               tmp_path):
+    info = paper_plan.write(tmp_path / "slow", plots=False, time_scale=3)
+    assert info["time_scale"] == 3 and info["duration_s"] == pytest.approx(3 * paper_plan.duration, rel=1e-3)
+    run_cli("plan", PAPER, "--out", tmp_path / "cli", "--no-plots", "--time-scale", 3)
+    assert read(tmp_path / "slow" / "trajectory.csv") == read(tmp_path / "cli" / "trajectory.csv")
+    for bad in (0.5, float("nan"), 101):
+        with pytest.raises(ValueError, match=r"time_scale: must be a number from 1 to 100"):
+            paper_plan.write(tmp_path / "bad", plots=False, time_scale=bad)
+    every = cograsp.compile_table(tmp_path / "slow", max_gap=1)
+    assert every["largest_knot_gap"] == 1 and every["knots"] == len(paper_plan.t) * 3 - 2
+    small = cograsp.compile_table(tmp_path / "slow")
+    assert 1 < small["largest_knot_gap"] <= 64 and small["bytes"] * 5 < every["bytes"]
+    for bad in (0, 65):
+        with pytest.raises(ValueError, match=r"max_gap: must be from 1 to 64 samples"):
+            cograsp.compile_table(tmp_path / "slow", max_gap=bad)
+
+
 def test_sampling_a_grasp_between_samples_stays_on_the_trajectory(paper_plan):
     # The inverse kinematics at any s starts from the path's own walk: at the controller's samples it
     # agrees with the trajectory to its convergence tolerance.

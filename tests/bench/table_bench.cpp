@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "tables/compiler/table_builder.hpp"
+#include "tables/compiler/table_compiler.hpp"
 #include "tables/reader/table_interpolator.hpp"
 #include "tests/support/synthetic_plan.hpp"
 
@@ -42,6 +43,15 @@ void BM_OpenPaperSizedTable(benchmark::State& st) {
   st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * t.size()));
 }
 BENCHMARK(BM_OpenPaperSizedTable)->Unit(benchmark::kMicrosecond);
+
+// The compiler's choice of knots and its check on a smooth 0.4 s motion of two robots (1,001 samples).
+void BM_CompileSmoothMotion(benchmark::State& st) {
+  const PlanSignals s = test::synthetic_signals(2, true, 0.4);
+  std::size_t knots = 0;
+  for (auto _ : st) knots = compile_table(s, {1, 2}, Tolerances{}).layout.knots.size();
+  st.counters["knots"] = static_cast<double>(knots);
+}
+BENCHMARK(BM_CompileSmoothMotion)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cograsp::tables

@@ -1,6 +1,6 @@
 // Writes the fuzzer's seed corpus: small valid tables of every shape (1 or 2 robots, with and
-// without contact signals, 0 or 1 extra orders) from the closed-form plan signals. With --cpp FILE
-// it writes the two-robot table of the firmware test vectors as table.cpp source instead
+// without contact signals, 0 or 1 extra orders, knots evenly or unevenly apart) from the closed-form plan signals. With
+// --cpp FILE it writes the two-robot table of the firmware test vectors as table.cpp source instead
 // (tests/firmware/vector_table.cpp, checked to be current by the test suite).
 #include <cstdio>
 #include <fstream>
@@ -27,13 +27,20 @@ int main(int argc, char** argv) {
   int n = 0;
   for (int robots : {1, 2})
     for (bool contact : {false, true})
-      for (int extra : {0, 1}) {
-        tables::PlanSignals s = test::synthetic_signals(robots, contact, 0.1024);
-        const tables::TableLayout l = tables::uniform_layout(s.plan_samples, 64, extra);
-        s.extend_at_rest(std::size_t{l.knots.back()} + 1);
-        const auto t = tables::build_table(s, l, {0x1234, 0x5678});
-        std::ofstream(std::string(argv[1]) + "/seed" + std::to_string(n++) + ".bin", std::ios::binary)
-            .write(reinterpret_cast<const char*>(t.data()), static_cast<std::streamsize>(t.size()));
-      }
+      for (int extra : {0, 1})
+        for (bool irregular : {false, true}) {
+          tables::PlanSignals s = test::synthetic_signals(robots, contact, 0.1024);
+          // Knots 64 samples apart, or 1..64 in no order (sample 256 either way).
+          tables::TableLayout l = tables::uniform_layout(s.plan_samples, 64, extra);
+          if (irregular) {
+            l.knots = {0};
+            for (const std::uint32_t gap : {1u, 64u, 2u, 3u, 17u, 1u, 40u, 5u, 63u, 10u, 50u})
+              l.knots.push_back(l.knots.back() + gap);
+          }
+          s.extend_at_rest(std::size_t{l.knots.back()} + 1);
+          const auto t = tables::build_table(s, l, {0x1234, 0x5678});
+          std::ofstream(std::string(argv[1]) + "/seed" + std::to_string(n++) + ".bin", std::ios::binary)
+              .write(reinterpret_cast<const char*>(t.data()), static_cast<std::streamsize>(t.size()));
+        }
   return 0;
 }

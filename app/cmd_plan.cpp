@@ -22,7 +22,8 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   const scenario::GridLimits& g = scenario::kGrid;
   cmd->add_option("--N_s", o->plan.N_s, "Path grid points (default: the scenario's)")
       ->check(CLI::Range(g.N_s_min, g.N_s_max));
-  cmd->add_option("--N_z", o->plan.N_z, "Values of z per grid point (default: the scenario's)")
+  cmd->add_option("--N_z", o->plan.N_z,
+                  "Values of z per grid point (default: the scenario's, in its proportion to N_s when --N_s is given)")
       ->check(CLI::Range(g.N_z_min, g.N_z_max));
   cmd->add_option("--N_ch", o->plan.N_ch, "Checkpoints per segment (default: the scenario's)")
       ->check(CLI::Range(g.N_ch_min, g.N_ch_max));

@@ -70,9 +70,15 @@ std::string infeasibility_message(const Problem& problem, const Infeasible& dp3)
 
 }  // namespace
 
+GridUsed grid_used(const scenario::PlannerSettings& st, const PlanOptions& o) {
+  const int N_s = o.N_s ? o.N_s : st.N_s;
+  const auto scaled = static_cast<int>(std::lround(static_cast<double>(st.N_z) * N_s / st.N_s));
+  const int N_z = o.N_z ? o.N_z : std::clamp(scaled, scenario::kGrid.N_z_min, scenario::kGrid.N_z_max);
+  return {N_s, N_z, o.N_ch ? o.N_ch : st.N_ch};
+}
+
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
-  const scenario::PlannerSettings& st = task.settings();
-  const int N_s = o.N_s ? o.N_s : st.N_s, N_z = o.N_z ? o.N_z : st.N_z, N_ch = o.N_ch ? o.N_ch : st.N_ch;
+  const auto [N_s, N_z, N_ch] = grid_used(task.settings(), o);
   Dp3Options d;
   d.N_z = N_z;
   d.threads = o.threads;
@@ -264,7 +270,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
                         {"ddz_variation", r.refine.ddz_variation}};
   plan["lower_bound_s"] = r.bound.feasible ? nlohmann::json(r.bound.duration_s) : nlohmann::json(nullptr);
   plan["jerk_price_percent"] = r.bound.feasible ? 100 * (r.profile.duration_s / r.bound.duration_s - 1) : 0.0;
-  plan["grid"] = {{"N_s", p.N_s}, {"N_z", o.N_z ? o.N_z : task.settings().N_z}, {"N_ch", p.N_ch}};
+  plan["grid"] = {{"N_s", p.N_s}, {"N_z", grid_used(task.settings(), o).N_z}, {"N_ch", p.N_ch}};
   plan["period_s"] = period;
   plan["samples"] = samples.size();
   plan["solve_time_s"] = r.solve_time_s;

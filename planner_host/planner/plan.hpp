@@ -34,7 +34,7 @@ struct PlanResult {
 };
 
 struct PlanOptions {
-  int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's
+  int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's (N_z: see grid_used)
   int threads = 2;
   double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
   double time_scale = 1;       // write_plan slows the optimal motion down this many times (>= 1)
@@ -43,6 +43,14 @@ struct PlanOptions {
   bool export_joint_trajectory = false;  // write_plan also writes trajectory.json (joint_trajectory_export.hpp)
   std::function<void(const std::string&)> progress;
 };
+
+// The grid a plan is made on: each of N_s, N_z, N_ch as the options give it, else the scenario's;
+// an N_s given without N_z takes N_z along in the scenario's proportion (the paper's 102 × 1020:
+// N_z = 10 N_s), so that a finer path grid also gets finer steps of z and t_e converges.
+struct GridUsed {
+  int N_s, N_z, N_ch;
+};
+GridUsed grid_used(const scenario::PlannerSettings& settings, const PlanOptions& options);
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& options);
 

@@ -15,7 +15,8 @@ namespace cograsp::test {
 
 struct JointSpaceLimits {
   std::array<double, 6> velocity_rad_s{}, acceleration_rad_s2{}, jerk_rad_s3{};
-  std::vector<double> torque_N_m;  // empty: torques not limited
+  std::vector<double> torque_N_m;         // empty: torques not limited
+  bool torque_speed_from_drives = false;  // the torque limit falls with speed as the drive file says
 };
 
 // Returns the file's path; `file_stem` names it in the temporary directory.
@@ -35,6 +36,7 @@ inline std::string joint_space_scenario(const std::string& file_stem,
                   list(limits.velocity_rad_s) + "\n    acceleration_rad_s2: " + list(limits.acceleration_rad_s2) +
                   "\n    jerk_rad_s3: " + list(limits.jerk_rad_s3) + "\n";
   if (!limits.torque_N_m.empty()) y += "    torque_N_m: " + list(limits.torque_N_m) + "\n";
+  if (limits.torque_speed_from_drives) y += "    torque_speed: drives\n";
   y += "path:\n  interpolation: ";
   y += waypoints.size() > 2 ? "quintic_spline" : "linear";
   y += "\n  waypoints_rad:\n";

@@ -52,10 +52,11 @@ TEST(PaperPlan, BothScenariosPlanWithinTheLimitsAndFastIsFaster) {
   EXPECT_LE(fast.result.profile.duration_s, 0.25686 * 1.001);
 }
 
-double t_e(const std::string& file, int N_s, bool refine) {
+double t_e(const std::string& file, int N_s, int N_z, bool refine) {
   auto task = load_plan_task(file);
   PlanOptions o;
   o.N_s = N_s;
+  o.N_z = N_z;
   o.refine = refine;
   return make_plan(*task, o).profile.duration_s;
 }
@@ -66,10 +67,10 @@ double t_e(const std::string& file, int N_s, bool refine) {
 // jerk limit shrinking with h² while its buckets stay as wide.
 TEST(PaperPlan, AFinerGridGivesAPlanAtLeastAsGood) {
   const std::string moderate = test::source_path("examples/paper_moderate.yaml");
-  const double coarse = t_e(moderate, 52, true), fine = t_e(moderate, 102, true);
+  const double coarse = t_e(moderate, 52, 1020, true), fine = t_e(moderate, 102, 1020, true);
   std::printf("refined: N_s 52 %.5f s, 102 %.5f s\n", coarse, fine);
   EXPECT_LE(fine, coarse * 1.002);
-  const double dp3 = t_e(moderate, 102, false), dp3_fine = t_e(moderate, 202, false);
+  const double dp3 = t_e(moderate, 102, 1020, false), dp3_fine = t_e(moderate, 202, 1020, false);
   std::printf("DP3 alone: N_s 102 %.5f s, 202 %.5f s\n", dp3, dp3_fine);
   EXPECT_GT(dp3_fine, dp3 * 1.002);
 }

@@ -252,7 +252,7 @@ CompileResult compile_table(const PlanSignals& signals, const TableIdentity& id,
   char head[320];
   std::snprintf(head, sizeof head,
                 "table: %zu bytes (%.1f kB per second of motion), %zu knots 1..%u samples apart (mean %.1f), "
-                "Hermite of degree %d for positions (%d extra orders), layouts tried: %zu\n",
+                "Hermite of degree %d for positions (extra orders E = %d), layouts tried: %zu\n",
                 best.table.size(), best.table.size() * 1e-3 / seconds, knots, best.layout.largest_gap(),
                 static_cast<double>(best.layout.knots.back()) / static_cast<double>(knots - 1),
                 2 * (3 + best.layout.extra_orders) - 1, best.layout.extra_orders, best.candidates_tried);

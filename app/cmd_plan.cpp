@@ -35,6 +35,11 @@ void add_plan_command(CLI::App& app, Commands& commands) {
                   "Slow the optimal motion down this many times (a speed override of 1/F: a first run on a new cell)")
       ->capture_default_str()
       ->check(finite_number([](double f) { return f >= 1 && f <= 100; }, "from 1 to 100"));
+  cmd->add_option("--smoothness", o->plan.smoothness_weight,
+                  "The refinement's price on the path jerk's variation: the fraction of t_e it may spend to remove "
+                  "all of DP3's (never slower than DP3; 1 gives the smoothest, fewer jerk jumps, smaller tables)")
+      ->capture_default_str()
+      ->check(finite_number([](double w) { return w >= 0 && w <= 100; }, "from 0 to 100"));
   cmd->add_option("--time-limit", o->plan.time_limit_s,
                   "Seconds DP3 and its refinement may take before they give up (exit 2)")
       ->capture_default_str()
@@ -70,6 +75,13 @@ void add_plan_command(CLI::App& app, Commands& commands) {
             task->name().c_str(), r.profile.duration_s, r.refine.dp3_duration_s, r.bound.duration_s,
             plan["jerk_price_percent"].get<double>(), r.solve_time_s, r.refine.time_s, r.refine.steps_taken,
             r.transitions, o->out.c_str());
+        if (o->plan.smoothness_weight != planner::PlanOptions{}.smoothness_weight)
+          std::printf(
+              "%s: the refinement's smoothness price %g (--smoothness): the joints' jerk varies by %.1f "
+              "limits (DP3 %.1f)\n",
+              task->name().c_str(), o->plan.smoothness_weight,
+              plan["smoothness"]["plan"]["jerk_variation_in_limits"].get<double>(),
+              plan["smoothness"]["dp3"]["jerk_variation_in_limits"].get<double>());
         if (o->plan.time_scale != 1)
           std::printf("%s: written %g times slower (--time-scale): %.4f s\n", task->name().c_str(), o->plan.time_scale,
                       plan["duration_s"].get<double>());

@@ -96,7 +96,7 @@ std::shared_ptr<Plan> make(const std::shared_ptr<Scenario>& scenario, const plan
 }
 
 planner::PlanOptions options(py::object grid, bool refine, int threads, double jerk_scale, double time_limit_s,
-                             bool progress) {
+                             bool progress, double smoothness = 1e-3) {
   planner::PlanOptions o;
   if (!grid.is_none()) {
     const auto g = grid.cast<std::vector<int>>();
@@ -115,6 +115,8 @@ planner::PlanOptions options(py::object grid, bool refine, int threads, double j
   if (threads < 1 || threads > 256) throw py::value_error("threads: must be from 1 to 256");
   if (!(jerk_scale > 0 && std::isfinite(jerk_scale))) throw py::value_error("jerk_scale: must be a finite number > 0");
   if (!(time_limit_s > 0)) throw py::value_error("time_limit_s: must be > 0");
+  if (!(smoothness >= 0 && smoothness <= 100)) throw py::value_error("smoothness: must be a number from 0 to 100");
+  o.smoothness_weight = smoothness;
   o.refine = refine;
   o.threads = threads;
   o.jerk_scale = jerk_scale;
@@ -314,12 +316,15 @@ void bind_plan(py::module_& m) {
   m.def(
       "plan",
       [](const std::shared_ptr<Scenario>& s, py::object grid, bool refine, int threads, double jerk_scale,
-         double time_limit_s,
-         bool progress) { return make(s, options(grid, refine, threads, jerk_scale, time_limit_s, progress)); },
+         double time_limit_s, bool progress, double smoothness) {
+        return make(s, options(grid, refine, threads, jerk_scale, time_limit_s, progress, smoothness));
+      },
       py::arg("scenario"), py::arg("grid") = py::none(), py::arg("refine") = true, py::arg("threads") = 2,
       py::arg("jerk_scale") = 1.0, py::arg("time_limit_s") = 3600.0, py::arg("progress") = false,
+      py::arg("smoothness") = 1e-3,
       "`cograsp plan`: DP3 and its refinement for a scenario. grid (N_s, N_z, N_ch), default the scenario's; "
-      "progress prints to stderr. Raises PlanInfeasible naming s and the constraint, ValueError for bad input.");
+      "smoothness the refinement's price on the path jerk's variation (`--smoothness`); progress prints to "
+      "stderr. Raises PlanInfeasible naming s and the constraint, ValueError for bad input.");
   m.def(
       "plan_joint_path",
       [](const Robot& robot, py::handle waypoints, py::handle v_max, py::handle a_max, py::handle j_max,

@@ -78,6 +78,9 @@ GridUsed grid_used(const scenario::PlannerSettings& st, const PlanOptions& o) {
 }
 
 PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
+  if (!(o.smoothness_weight >= 0 && std::isfinite(o.smoothness_weight)))
+    throw std::invalid_argument("make_plan: the smoothness weight must be a finite number >= 0, not " +
+                                std::to_string(o.smoothness_weight));
   const auto [N_s, N_z, N_ch] = grid_used(task.settings(), o);
   Dp3Options d;
   d.N_z = N_z;
@@ -113,6 +116,7 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   if (o.refine) {
     if (o.progress) o.progress("refining DP3's profile");
     RefineOptions ro;
+    ro.smoothness_weight = o.smoothness_weight;
     ro.progress = [&, t0](int iteration, double duration_s) {
       if (seconds_since(t0) > o.time_limit_s) {
         char m[200];
@@ -260,6 +264,7 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
       std::filesystem::absolute(scenario_file.empty() ? task.scenario_file() : scenario_file).string();
   plan["duration_s"] = duration;
   plan["time_scale"] = o.time_scale;  // duration_s is the slowed motion's; the others are the optimum's
+  plan["smoothness_weight"] = o.smoothness_weight;
   plan["dp3_duration_s"] = r.refine.dp3_duration_s;
   plan["refinement"] = {{"iterations", r.refine.iterations},
                         {"steps_taken", r.refine.steps_taken},

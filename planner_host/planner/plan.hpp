@@ -36,9 +36,12 @@ struct PlanResult {
 struct PlanOptions {
   int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's (N_z: see grid_used)
   int threads = 2;
-  double jerk_scale = 1;       // multiplies every jerk limit (1e3: effectively none)
-  double time_scale = 1;       // write_plan slows the optimal motion down this many times (>= 1)
-  bool refine = true;          // the refinement after DP3 (refine.hpp)
+  double jerk_scale = 1;  // multiplies every jerk limit (1e3: effectively none)
+  double time_scale = 1;  // write_plan slows the optimal motion down this many times (>= 1)
+  bool refine = true;     // the refinement after DP3 (refine.hpp)
+  // The refinement's price on the variation of the path jerk (RefineOptions::smoothness_weight):
+  // what removing all of DP3's may cost, as a fraction of t_e; the plan is never slower than DP3's.
+  double smoothness_weight = 1e-3;
   double time_limit_s = 3600;  // wall clock for DP3 and the refinement: beyond it io::InputError names --time-limit
   bool export_joint_trajectory = false;  // write_plan also writes trajectory.json (joint_trajectory_export.hpp)
   std::function<void(const std::string&)> progress;

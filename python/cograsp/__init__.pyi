@@ -147,7 +147,8 @@ class Plan:
 
 def load_scenario(source: Union[PathLike, dict[str, Any]], base_dir: Optional[PathLike] = None) -> Scenario: ...
 def plan(scenario: Scenario, grid: Optional[tuple[int, int, int]] = None, refine: bool = True, threads: int = 2,
-         jerk_scale: float = 1.0, time_limit_s: float = 3600.0, progress: bool = False) -> Plan: ...
+         jerk_scale: float = 1.0, time_limit_s: float = 3600.0, progress: bool = False,
+         smoothness: float = 1e-3) -> Plan: ...
 def plan_joint_path(robot: Robot, waypoints: ArrayLike, v_max: Limit, a_max: Limit, j_max: Limit,
                     tau_max: Optional[Limit] = None, interpolation: str = "linear",
                     grid: Optional[tuple[int, int, int]] = None, period: float = 400e-6,

@@ -103,6 +103,10 @@ cograsp_cli_test(table_inspect_not_a_table EXIT 1 OUTPUT "slippery.yaml: refused
                  ARGS table inspect ${data}/slippery.yaml)
 cograsp_cli_test(table_verify_missing EXIT 2 OUTPUT "nothere.bin: cannot open" ARGS table verify nothere.bin)
 cograsp_cli_test(table_compile_not_a_plan EXIT 2 OUTPUT "plan.json: cannot open" ARGS table compile ${data})
+# --smoothness: a smoother plan, said on the terminal (a bad price: see the bad-input table below).
+cograsp_cli_test(plan_smoother EXIT 0 OUTPUT "joint_line: t_e = .*refinement's smoothness price 1"
+                 ARGS plan ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_smoother
+                      --no-plots --smoothness 1)
 # --max-gap 1: a knot at every sample, which the controller reads in place; a gap outside 1..64 is
 # refused before anything is read.
 cograsp_cli_test(table_compile_every_sample EXIT 0 OUTPUT "[0-9]+ knots 1..1 samples apart.*-> .*table.bin"
@@ -328,6 +332,7 @@ set(bad_variants
     plan_jerk_scale_zero "plan|${joint}|--out|${out}|--jerk-scale|0" "--jerk-scale: 0: must be a finite number > 0"
     plan_time_scale_half "plan|${joint}|--out|${out}|--time-scale|0.5" "--time-scale: 0.5: must be a finite number from 1 to 100"
     plan_time_scale_nan "plan|${joint}|--out|${out}|--time-scale|nan" "--time-scale: nan: must be a finite number from 1 to 100"
+    plan_smoothness_negative "plan|${joint}|--out|${out}|--smoothness|-1" "--smoothness: -1: must be a finite number from 0 to 100"
     sil_missing_scenario "sil|/nonexistent.yaml|--plan|${CMAKE_CURRENT_BINARY_DIR}/plan_joint|--out|${out}" "/nonexistent.yaml: cannot open file"
     plan_out_unmakeable "plan|${joint}|--out|/proc/nonexistent/out" "/proc/nonexistent/out: cannot be made"
     can_sim_same_node "can-sim|--interface|vcan0|--drives|1,2|--ft|2" "--ft: node id 2 is given twice"

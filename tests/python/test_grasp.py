@@ -54,6 +54,17 @@ def test_a_slowed_plan_and_a_table_with_a_knot_at_every_sample_are_the_cli_s(pap
             cograsp.compile_table(tmp_path / "slow", max_gap=bad)
 
 
+def test_a_smoothness_price_is_the_cli_s(tmp_path):
+    smooth = cograsp.plan(cograsp.load_scenario(PAPER), grid=(52, 510, 10), smoothness=1)
+    info = smooth.write(tmp_path / "py", plots=False)
+    run_cli("plan", PAPER, "--out", tmp_path / "cli", "--no-plots", "--N_s", 52, "--N_z", 510, "--smoothness", 1)
+    assert info["smoothness_weight"] == 1 and plan_json(tmp_path / "cli")["duration_s"] == smooth.duration
+    assert info["smoothness"]["plan"]["jerk_variation_in_limits"] < info["smoothness"]["dp3"]["jerk_variation_in_limits"]
+    for bad in (-1, float("nan")):
+        with pytest.raises(ValueError, match=r"smoothness: must be a number from 0 to 100"):
+            cograsp.plan(cograsp.load_scenario(PAPER), smoothness=bad)
+
+
 def test_sampling_a_grasp_between_samples_stays_on_the_trajectory(paper_plan):
     # The inverse kinematics at any s starts from the path's own walk: at the controller's samples it
     # agrees with the trajectory to its convergence tolerance.

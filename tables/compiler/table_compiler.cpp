@@ -1,6 +1,7 @@
 #include "tables/compiler/table_compiler.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -276,6 +277,22 @@ TableCheck inspect_table(const std::string& file) {
   TableView v;
   (void)v.open(t.data(), t.size(), {h.robots, h.contact, h.period_us, h.model_hash});
   char line[220];
+  // Where the knots sit: their samples, and how many gaps of 1, 2-3, 4-7, ... 32-64 samples.
+  nlohmann::json knot_samples = nlohmann::json::array();
+  int octave_count[7] = {};
+  for (std::uint32_t k = 0; k < h.knot_count; ++k) {
+    knot_samples.push_back(v.knot_sample(k));
+    if (k > 0) ++octave_count[std::bit_width(v.knot_sample(k) - v.knot_sample(k - 1)) - 1];
+  }
+  c.json["knot_samples"] = std::move(knot_samples);
+  c.json["knot_gaps"] = nlohmann::json::object();
+  c.report += "knot gaps (samples):";
+  for (int o = 0; o < 7; ++o) {
+    const int lo = 1 << o, hi = std::min(2 * lo - 1, static_cast<int>(kMaxKnotGap));
+    const std::string range = lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
+    c.json["knot_gaps"][range] = octave_count[o];
+    c.report += " " + range + ": " + std::to_string(octave_count[o]) + (o < 6 ? "," : "\n");
+  }
   c.report += "signals (robot, name, components, stored orders: Q format [min, max]):\n";
   for (int r = 0; r < h.robots; ++r)
     for (int s = 0; s < signals_per_robot(h.contact); ++s) {

@@ -92,7 +92,8 @@ foreach(p "fast;plan_fast" "moderate;plan_moderate" "joint;plan_joint")
   set_tests_properties(cli.table_compile_${name} PROPERTIES FIXTURES_REQUIRED ${fixture} FIXTURES_SETUP table_${name})
   set_tests_properties(cli.table_verify_${name} PROPERTIES FIXTURES_REQUIRED "${fixture};table_${name}")
 endforeach()
-cograsp_cli_test(table_inspect EXIT 0 OUTPUT "robots 2, joints 6, contact signals yes, controller period 400 us.*joint_position"
+cograsp_cli_test(table_inspect EXIT 0
+                 OUTPUT "robots 2, joints 6, contact signals yes, controller period 400 us.*knot gaps \\(samples\\): 1: [0-9]+, 2-3: [0-9]+.*32-63: [0-9]+, 64: [0-9]+.*joint_position"
                  ARGS table inspect ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin)
 set_tests_properties(cli.table_inspect PROPERTIES FIXTURES_REQUIRED table_fast)
 # A table checked against another plan's robots, a file that is no table, a directory without a plan.
@@ -508,7 +509,7 @@ cograsp_cli_test(verify_json_fails EXIT 1 OUTPUT "\"passed\": false"
                  ARGS verify ${CMAKE_CURRENT_BINARY_DIR}/plan_nojerk --json)
 set_tests_properties(cli.verify_json PROPERTIES FIXTURES_REQUIRED plan_joint)
 set_tests_properties(cli.verify_json_fails PROPERTIES FIXTURES_REQUIRED plan_nojerk)
-cograsp_cli_test(table_inspect_json EXIT 0 OUTPUT "\"contact_signals\": true.*\"q_format\": \"Q"
+cograsp_cli_test(table_inspect_json EXIT 0 OUTPUT "\"contact_signals\": true.*\"knot_gaps\": {.*\"knot_samples\": .*\"q_format\": \"Q"
                  ARGS table inspect ${CMAKE_CURRENT_BINARY_DIR}/plan_fast/table.bin --json)
 set_tests_properties(cli.table_inspect_json PROPERTIES FIXTURES_REQUIRED table_fast)
 cograsp_cli_test(table_verify_json EXIT 0 OUTPUT "\"integrity\": \"ok\".*\"within_tolerances\": true"

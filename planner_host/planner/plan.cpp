@@ -29,13 +29,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Refuses a grid whose problem and DP3 nodes would not fit in kPlanMemoryBytes, with the figure.
-void require_grid_fits(int N_s, int N_ch, const Dp3Options& d) {
+// `N_z_along`: N_z was taken along with an N_s given alone (grid_used), which the message says.
+void require_grid_fits(int N_s, int N_ch, const Dp3Options& d, bool N_z_along) {
   const std::size_t samples = static_cast<std::size_t>(N_s - 1) * static_cast<std::size_t>(N_ch) + 1;
   const std::size_t bytes = samples * sizeof(Sample) + dp3_grid_bytes(N_s, d);
   if (bytes > kPlanMemoryBytes) {
-    char m[200];
-    std::snprintf(m, sizeof m, "the grid N_s %d, N_z %d, N_ch %d needs about %.1f GB, more than the %.0f GB allowed",
-                  N_s, d.N_z, N_ch, bytes * 1e-9, kPlanMemoryBytes * 1e-9);
+    char m[260];
+    std::snprintf(m, sizeof m, "the grid N_s %d, N_z %d, N_ch %d needs about %.1f GB, more than the %.0f GB allowed%s",
+                  N_s, d.N_z, N_ch, bytes * 1e-9, kPlanMemoryBytes * 1e-9,
+                  N_z_along ? " (N_z grew with N_s in the scenario's proportion: give --N_z to choose it)" : "");
     throw std::invalid_argument(m);
   }
 }
@@ -85,7 +87,7 @@ PlanResult make_plan(PlanTask& task, const PlanOptions& o) {
   Dp3Options d;
   d.N_z = N_z;
   d.threads = o.threads;
-  require_grid_fits(N_s, N_ch, d);
+  require_grid_fits(N_s, N_ch, d, o.N_s != 0 && o.N_z == 0);
   PlanResult r;
   auto t0 = std::chrono::steady_clock::now();
   if (o.progress)

@@ -248,6 +248,10 @@ cograsp_cli_test(bad_negative_checkpoints EXIT 2 OUTPUT "--N_ch: Value -1 not in
                  ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_ch -1)
 cograsp_cli_test(bad_grid_too_large EXIT 2 OUTPUT "needs about [0-9.]+ GB, more than the 4 GB allowed"
                  ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_s 20000 --N_z 100000)
+# N_z taken along with --N_s alone: the same refusal says so and how to choose it.
+cograsp_cli_test(bad_grid_too_large_along EXIT 2
+                 OUTPUT "N_z 100000, N_ch 10 needs about [0-9.]+ GB.*N_z grew with N_s in the scenario's proportion: give --N_z"
+                 ARGS plan ${moderate} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_plan --N_s 20000)
 cograsp_cli_test(bad_out_is_a_file EXIT 2 OUTPUT "paper_moderate.yaml: exists and is not a directory"
                  ARGS plan ${moderate} --out ${moderate})
 cograsp_cli_test(bad_sil_joint_space EXIT 2 OUTPUT "sil needs a cooperative-grasping scenario"

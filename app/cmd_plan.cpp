@@ -34,12 +34,14 @@ void add_plan_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--time-scale", o->plan.time_scale,
                   "Slow the optimal motion down this many times (a speed override of 1/F: a first run on a new cell)")
       ->capture_default_str()
-      ->check(finite_number([](double f) { return f >= 1 && f <= 100; }, "from 1 to 100"));
+      ->check(finite_number([](double f) { return f >= 1 && f <= planner::kMaxTimeScale; },
+                            "from 1 to " + std::to_string(static_cast<int>(planner::kMaxTimeScale))));
   cmd->add_option("--smoothness", o->plan.smoothness_weight,
                   "The refinement's price on the path jerk's variation: the fraction of t_e it may spend to remove "
                   "all of DP3's (never slower than DP3; 1 gives the smoothest, fewer jerk jumps, smaller tables)")
       ->capture_default_str()
-      ->check(finite_number([](double w) { return w >= 0 && w <= 100; }, "from 0 to 100"));
+      ->check(finite_number([](double w) { return w >= 0 && w <= planner::kMaxSmoothnessWeight; },
+                            "from 0 to " + std::to_string(static_cast<int>(planner::kMaxSmoothnessWeight))));
   cmd->add_option("--time-limit", o->plan.time_limit_s,
                   "Seconds DP3 and its refinement may take before they give up (exit 2)")
       ->capture_default_str()

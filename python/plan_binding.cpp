@@ -96,7 +96,7 @@ std::shared_ptr<Plan> make(const std::shared_ptr<Scenario>& scenario, const plan
 }
 
 planner::PlanOptions options(py::object grid, bool refine, int threads, double jerk_scale, double time_limit_s,
-                             bool progress, double smoothness = 1e-3) {
+                             bool progress, double smoothness = planner::PlanOptions{}.smoothness_weight) {
   planner::PlanOptions o;
   if (!grid.is_none()) {
     const auto g = grid.cast<std::vector<int>>();
@@ -115,7 +115,9 @@ planner::PlanOptions options(py::object grid, bool refine, int threads, double j
   if (threads < 1 || threads > 256) throw py::value_error("threads: must be from 1 to 256");
   if (!(jerk_scale > 0 && std::isfinite(jerk_scale))) throw py::value_error("jerk_scale: must be a finite number > 0");
   if (!(time_limit_s > 0)) throw py::value_error("time_limit_s: must be > 0");
-  if (!(smoothness >= 0 && smoothness <= 100)) throw py::value_error("smoothness: must be a number from 0 to 100");
+  if (!(smoothness >= 0 && smoothness <= planner::kMaxSmoothnessWeight))
+    throw py::value_error("smoothness: must be a number from 0 to " +
+                          std::to_string(static_cast<int>(planner::kMaxSmoothnessWeight)));
   o.smoothness_weight = smoothness;
   o.refine = refine;
   o.threads = threads;
@@ -128,7 +130,9 @@ planner::PlanOptions options(py::object grid, bool refine, int threads, double j
 // Writes the plan directory as `cograsp plan` does; a scenario from memory goes beside it.
 nlohmann::json write(Plan& p, const std::filesystem::path& dir, bool export_joint_trajectory = false,
                      double time_scale = 1) {
-  if (!(time_scale >= 1 && time_scale <= 100)) throw py::value_error("time_scale: must be a number from 1 to 100");
+  if (!(time_scale >= 1 && time_scale <= planner::kMaxTimeScale))
+    throw py::value_error("time_scale: must be a number from 1 to " +
+                          std::to_string(static_cast<int>(planner::kMaxTimeScale)));
   std::string scenario_file;
   std::filesystem::create_directories(dir);
   if (p.scenario->file.empty()) {
@@ -321,7 +325,7 @@ void bind_plan(py::module_& m) {
       },
       py::arg("scenario"), py::arg("grid") = py::none(), py::arg("refine") = true, py::arg("threads") = 2,
       py::arg("jerk_scale") = 1.0, py::arg("time_limit_s") = 3600.0, py::arg("progress") = false,
-      py::arg("smoothness") = 1e-3,
+      py::arg("smoothness") = planner::PlanOptions{}.smoothness_weight,
       "`cograsp plan`: DP3 and its refinement for a scenario. grid (N_s, N_z, N_ch), default the scenario's; "
       "smoothness the refinement's price on the path jerk's variation (`--smoothness`); progress prints to "
       "stderr. Raises PlanInfeasible naming s and the constraint, ValueError for bad input.");

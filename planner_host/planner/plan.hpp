@@ -33,6 +33,9 @@ struct PlanResult {
   long transitions = 0;
 };
 
+// The largest slow-down (time_scale) and smoothness price the CLI and Python take.
+inline constexpr double kMaxTimeScale = 100, kMaxSmoothnessWeight = 100;
+
 struct PlanOptions {
   int N_s = 0, N_z = 0, N_ch = 0;  // 0: the scenario's (N_z: see grid_used)
   int threads = 2;

@@ -4,25 +4,11 @@
 #include <array>
 #include <cmath>
 
+#include "firmware/num/scalar_double.hpp"
+#include "tables/reader/hermite_weights.hpp"
+
 namespace cograsp::tables {
 namespace {
-
-// The two-point Hermite basis A_{n,i}(τ) of table-format.md, in double, for n <= kMaxOrders.
-double hermite_basis(int n, int i, double tau) {
-  static constexpr double kBinomial[2 * kMaxOrders][2 * kMaxOrders] = {{1},
-                                                                       {1, 1},
-                                                                       {1, 2, 1},
-                                                                       {1, 3, 3, 1},
-                                                                       {1, 4, 6, 4, 1},
-                                                                       {1, 5, 10, 10, 5, 1},
-                                                                       {1, 6, 15, 20, 15, 6, 1},
-                                                                       {1, 7, 21, 35, 35, 21, 7, 1}};
-  double sum = 0, tau_l = 1;
-  for (int l = 0; l <= n - 1 - i; ++l, tau_l *= tau) sum += kBinomial[n - 1 + l][l] * tau_l;
-  double factorial = 1, tau_i = 1;
-  for (int p = 1; p <= i; ++p) factorial *= p, tau_i *= tau;
-  return tau_i / factorial * std::pow(1 - tau, n) * sum;
-}
 
 using KnotValues = std::array<RobotSample, kMaxRobots>;
 
@@ -48,10 +34,9 @@ bool gap_fits(const PlanSignals& sig, int extra, const Tolerances& tol, double m
   for (std::uint32_t step = 0; step + 1 < g; ++step) {
     const std::uint32_t j = (g / 2 + step) % (g - 1) + 1;  // the middle first, where errors peak
     const double tau = static_cast<double>(j) / g;
-    double wl[kMaxOrders + 1][kMaxOrders], wr[kMaxOrders + 1][kMaxOrders];  // [n][i], h^i included
-    for (int n = 1; n <= kMaxOrders; ++n)
-      for (int i = 0; i < n; ++i)
-        wl[n][i] = std::pow(h, i) * hermite_basis(n, i, tau), wr[n][i] = std::pow(-h, i) * hermite_basis(n, i, 1 - tau);
+    HermiteBasis<double> w = hermite_basis<double, double>(tau);  // the reader's own, in double
+    for (int n = 0; n < kMaxOrders; ++n)
+      for (int i = 1; i < kMaxOrders; ++i) w.left[n][i] *= std::pow(h, i), w.right[n][i] *= std::pow(h, i);
     for (int r = 0; r < sig.robots; ++r)
       for (int s = 0; s < signals_per_robot(sig.contact); ++s) {
         const SignalSpec& sp = kSignalSpecs[static_cast<std::size_t>(s)];
@@ -60,7 +45,8 @@ bool gap_fits(const PlanSignals& sig, int extra, const Tolerances& tol, double m
           for (int c = 0; c < sp.components; ++c) {
             const int n = K - k;
             double p = 0;
-            for (int i = 0; i < n; ++i) p += left[r][s][k + i][c] * wl[n][i] + right[r][s][k + i][c] * wr[n][i];
+            for (int i = 0; i < n; ++i)
+              p += left[r][s][k + i][c] * w.left[n - 1][i] + right[r][s][k + i][c] * w.right[n - 1][i];
             if (std::abs(p - sig.samples[a + j][r][s][k][c]) > margin * tol.limit[s][k]) return false;
           }
       }

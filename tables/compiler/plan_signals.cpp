@@ -23,6 +23,19 @@ std::string column_name(int robot, const char* what, int joint) {
   return n;
 }
 
+// Order `order` + 1 of a signal as the rate of its order `order`: central differences, one-sided at
+// the first and last sample.
+void rate_by_differences(std::vector<std::vector<RobotSample>>& out, int r, int signal, int order, double period_s) {
+  const std::size_t n = out.size();
+  if (n < 2) return;
+  for (int c = 0; c < kSignalSpecs[static_cast<std::size_t>(signal)].components; ++c)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i > 0 ? i - 1 : 0, b = i + 1 < n ? i + 1 : n - 1;
+      out[i][r][signal][order + 1][c] =
+          (out[b][r][signal][order][c] - out[a][r][signal][order][c]) / (static_cast<double>(b - a) * period_s);
+    }
+}
+
 // The gears' deflection τ_s/K and its rate at every sample. The gear carries the link side of the
 // plan's joint torque: the csv's τ less the rotor's inertia and the drive's friction (both act on the
 // motor side of the gear, as in the plant). The rate by central differences, and zero at the first
@@ -40,22 +53,9 @@ void gear_deflection(const planner::Trajectory& csv, int r, const task::RobotKin
                           model::drive_friction<model::DoubleQuantities>(drive, csv.rows[i][qd]);
       out[i][r][8][0][j] = K > 0 ? link / K : 0.0;
     }
-    for (std::size_t i = 1; i + 1 < n; ++i)
-      out[i][r][8][1][j] = (out[i + 1][r][8][0][j] - out[i - 1][r][8][0][j]) / (2 * period_s);
   }
-}
-
-// Order `order` + 1 of a signal as the rate of its order `order`: central differences, one-sided at
-// the first and last sample. Only a higher interpolation degree rests on it (the extra orders).
-void rate_by_differences(std::vector<std::vector<RobotSample>>& out, int r, int signal, int order, double period_s) {
-  const std::size_t n = out.size();
-  if (n < 2) return;
-  for (int c = 0; c < kSignalSpecs[static_cast<std::size_t>(signal)].components; ++c)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t a = i > 0 ? i - 1 : 0, b = i + 1 < n ? i + 1 : n - 1;
-      out[i][r][signal][order + 1][c] =
-          (out[b][r][signal][order][c] - out[a][r][signal][order][c]) / (static_cast<double>(b - a) * period_s);
-    }
+  rate_by_differences(out, r, 8, 0, period_s);
+  for (int j = 0; j < 6 && n > 0; ++j) out[0][r][8][1][j] = out[n - 1][r][8][1][j] = 0.0;
 }
 
 }  // namespace

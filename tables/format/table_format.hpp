@@ -4,8 +4,9 @@
 // A signal is a vector quantity with its time derivatives stored at every knot (orders 0..K-1, each
 // in its own Q format); the reader interpolates order k between two knots by the two-point Hermite
 // polynomial of orders k..K-1. Knots sit at controller samples, 1 to 64 samples apart, so that they
-// can crowd where the motion's jerk jumps and spread where it is smooth. Which signals a controller reads, in which
-// formats, is fixed here at compile time: the reader refuses a table whose directory differs.
+// can crowd where the motion's jerk jumps and spread where it is smooth. Which signals a controller
+// reads, in which formats, is fixed here at compile time: the reader refuses a table whose
+// directory differs.
 #pragma once
 
 #include <array>

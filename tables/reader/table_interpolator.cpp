@@ -89,12 +89,12 @@ template <int S, int K>
   constexpr SignalSpec s = kSignalSpecs[S];
   for (int k = 0; k < s.outputs; ++k) {
     const int n = K - k;
-    w.left[k][0] = (basis.left[n - 1][0] + 1) >> 1;  // A_{n,0}(τ) in Q1.29
-    w.right[k][0] = (basis.right[n - 1][0] + 1) >> 1;
+    w.left[k][0] = (basis.left[n - 1][0].raw + 1) >> 1;  // A_{n,0}(τ) in Q1.29
+    w.right[k][0] = (basis.right[n - 1][0].raw + 1) >> 1;
     for (int i = 1; i < n; ++i) {
       const int dF = s.frac_bits[k] - s.frac_bits[k + i];
-      w.left[k][i] = term_weight(basis.left[n - 1][i], power[i], dF);
-      w.right[k][i] = term_weight(basis.right[n - 1][i], power[i], dF);
+      w.left[k][i] = term_weight(basis.left[n - 1][i].raw, power[i], dF);
+      w.right[k][i] = term_weight(basis.right[n - 1][i].raw, power[i], dF);
     }
   }
 }

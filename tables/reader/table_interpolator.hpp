@@ -1,5 +1,5 @@
 // Evaluates an open table at a controller sample, in fixed point and in constant time: the knot
-// interval by a binary search of fixed length, its phase by one division, the Hermite basis of the
+// interval by a binary search of fixed length, its phase by two divisions, the Hermite basis of the
 // phase (hermite_weights.hpp), from it each term's weight with its power of the knot interval h and
 // its change of format, then for every signal component and output order the interpolant of
 // orders k..K-1 as one sum of products.

@@ -31,12 +31,8 @@ int main(int argc, char** argv) {
         for (bool irregular : {false, true}) {
           tables::PlanSignals s = test::synthetic_signals(robots, contact, 0.1024);
           // Knots 64 samples apart, or 1..64 in no order (sample 256 either way).
-          tables::TableLayout l = tables::uniform_layout(s.plan_samples, 64, extra);
-          if (irregular) {
-            l.knots = {0};
-            for (const std::uint32_t gap : {1u, 64u, 2u, 3u, 17u, 1u, 40u, 5u, 63u, 10u, 50u})
-              l.knots.push_back(l.knots.back() + gap);
-          }
+          const tables::TableLayout l =
+              irregular ? test::irregular_layout(extra) : tables::uniform_layout(s.plan_samples, 64, extra);
           s.extend_at_rest(std::size_t{l.knots.back()} + 1);
           const auto t = tables::build_table(s, l, {0x1234, 0x5678});
           std::ofstream(std::string(argv[1]) + "/seed" + std::to_string(n++) + ".bin", std::ios::binary)

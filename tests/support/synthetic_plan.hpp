@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tables/compiler/plan_signals.hpp"
+#include "tables/compiler/table_builder.hpp"
 
 namespace cograsp::test {
 
@@ -57,6 +58,14 @@ inline tables::PlanSignals synthetic_signals(int robots, bool contact, double du
         }
   }
   return p;
+}
+
+// Knots 1..64 samples apart in no order, to sample 256 (the end of synthetic_signals(.., 0.1024)).
+inline tables::TableLayout irregular_layout(int extra_orders) {
+  tables::TableLayout l{{0}, extra_orders};
+  for (const std::uint32_t gap : {1u, 64u, 2u, 3u, 17u, 1u, 40u, 5u, 63u, 10u, 50u})
+    l.knots.push_back(l.knots.back() + gap);
+  return l;
 }
 
 }  // namespace cograsp::test

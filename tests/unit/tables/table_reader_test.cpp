@@ -37,13 +37,7 @@ SmallTable small_table(int robots = 1, bool contact = false, std::uint32_t spaci
   return small_table_with(robots, contact, uniform_layout(257, spacing, extra));
 }
 
-// Gaps from one sample to the largest, in no order, to sample 256.
-TableLayout irregular_layout(int extra) {
-  TableLayout l{{0}, extra};
-  for (const std::uint32_t gap : {1u, 64u, 2u, 3u, 17u, 1u, 40u, 5u, 63u, 10u, 50u})
-    l.knots.push_back(l.knots.back() + gap);
-  return l;
-}
+using test::irregular_layout;
 
 TableError open(const std::vector<std::uint8_t>& b, const TableExpectation& e) {
   TableView v;

@@ -18,7 +18,8 @@ add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp plann
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp
                                    planner/joint_check_report.cpp planner/refine.cpp
                                    planner/refine_step.cpp planner/smoothness.cpp planner/sampled_trajectory.cpp planner/joint_trajectory_export.cpp planner/plan_grasp_force.cpp planner/plan_admittance.cpp
-                                   planner/freed_memory.cpp)
+                                   planner/freed_memory.cpp
+                                   planner/huge_pages.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE PkgConfig::CLP cograsp_warnings)
 
 # The controller's configuration from a scenario (host): for tests, the SIL bench and the image.

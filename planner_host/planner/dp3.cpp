@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <tuple>
 
 #include "planner_host/planner/cubic_fan.hpp"
+#include "planner_host/planner/huge_pages.hpp"
 #include "planner_host/planner/parallel_for.hpp"
 #include "planner_host/planner/reachability.hpp"
 #include "planner_host/planner/safety_ranking.hpp"
@@ -151,7 +153,13 @@ class Dp3 {
   std::vector<double> zmax_, path_jerk_, path_acceleration_;
   SecondOrderResult envelope_;
   std::optional<SafetyRanking> safety_;
-  std::vector<std::vector<Node>> nodes_;  // [stage][slot]
+  // Every stage's slots in one block, stage by stage: on huge pages its first touch is ten faults.
+  std::vector<Node, HugePageAllocator<Node>> grid_;
+  std::span<Node> nodes(int k) { return {grid_.data() + stage_offset(k), static_cast<std::size_t>(slots_)}; }
+  std::span<const Node> nodes(int k) const {
+    return {grid_.data() + stage_offset(k), static_cast<std::size_t>(slots_)};
+  }
+  std::size_t stage_offset(int k) const { return static_cast<std::size_t>(k) * static_cast<std::size_t>(slots_); }
   long checked_ = 0;
 };
 
@@ -219,7 +227,7 @@ bool Dp3::build_grid(Dp3Result& result) {
   second_order_ = !jerk_restricts_some_interval();
   bins_ = slots_per_z(o_);
   slots_ = Nz_ * bins_;
-  nodes_.assign(Ns_, std::vector<Node>(slots_));
+  grid_.assign(static_cast<std::size_t>(Ns_) * slots_, Node{});
   reach_ = std::max(1, std::min(kEndStages, (Ns_ - 2) / 2));
   return true;
 }
@@ -283,7 +291,7 @@ void Dp3::start_into(int k, int j) {
     }
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = jerk;
-    nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+    nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
     if (jerk > 0) start_bent_into(k, j, seg);
     return;  // the first shape that holds is the faster one
   }
@@ -299,7 +307,7 @@ void Dp3::start_bent_into(int k, int j, const Segment& opening) {
     if (seg.junction() <= (k - 1) * h_ || !segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = rest_jerk_, arrival.start_boost = boost;
-    nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+    nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
   }
 }
 
@@ -315,12 +323,12 @@ void Dp3::open_at_the_acceleration_limit(int k) {
   Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
   arrival.start_jerk = J;
   const int j = std::clamp(static_cast<int>(std::lround(z_end / (zmax_[k] / (Nz_ - 1)))), 1, Nz_ - 1);
-  nodes_[k][slot(k, j, arrival.state)].keep_if_better(arrival);
+  nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
 }
 
 bool Dp3::started() const {
   for (int k = 1; k <= reach_; ++k)
-    for (const Node& n : nodes_[k])
+    for (const Node& n : nodes(k))
       if (std::isfinite(n.time)) return true;
   return false;
 }
@@ -332,9 +340,9 @@ bool Dp3::advance_stage(int k, std::vector<StageWorker>& workers) {
   for (StageWorker& w : workers) w.arrivals.assign(slots_, Node{}), w.checked = 0;
   parallel_for(threads_, [&](int t) {
     for (int i = bins_ + t; i < slots_; i += threads_)
-      if (std::isfinite(nodes_[k][i].time)) continue_from({k, i, nodes_[k][i], dz_next, workers[t]});
+      if (std::isfinite(nodes(k)[i].time)) continue_from({k, i, nodes(k)[i], dz_next, workers[t]});
   });
-  std::vector<Node>& next = nodes_[k + 1];
+  const std::span<Node> next = nodes(k + 1);
   for (const StageWorker& w : workers) {
     checked_ += w.checked;
     for (int j = bins_; j < slots_; ++j)
@@ -434,7 +442,7 @@ Stop Dp3::come_to_rest() const {
     int n = 0;
     for (int k = first; k <= Ns_ - 2; ++k)
       for (int i = slots_ - 1; i >= bins_; --i) {
-        const Node& from = nodes_[k][i];
+        const Node& from = nodes(k)[i];
         if (!std::isfinite(from.time) || n++ % threads_ != t) continue;
         const double L = (Ns_ - 1 - k) * h_;
         if (from.time + std::max(L / (kStopSpeedMargin * v_cap[k]), rest_time[k]) >= best.time) continue;
@@ -484,13 +492,13 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   std::vector<std::pair<int, int>> chain;  // (stage, node) from the last before the stop back to the first
   for (int k = stop.stage, i = stop.node; k >= 1;) {
     chain.emplace_back(k, i);
-    const Node& n = nodes_[k][i];
+    const Node& n = nodes(k)[i];
     if (n.pred < 0) break;
     i = n.pred, k = n.pred_stage;
   }
   std::reverse(chain.begin(), chain.end());
   const auto [k1, i1] = chain.front();
-  const Node& first = nodes_[k1][i1];
+  const Node& first = nodes(k1)[i1];
   Segment opening = Segment::start(first.state.z, k1 * h_, first.start_jerk);
   if (first.start_boost > 1) opening.bend(first.state.z, first.start_boost, opening);
   prof.segments.push_back(opening);
@@ -498,15 +506,15 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
     const auto [k, i] = chain[c];
     const auto [kn, in] = chain[c + 1];
-    prof.segments.push_back(Segment::cubic(nodes_[k][i].state, nodes_[kn][in].state.z, h_));
+    prof.segments.push_back(Segment::cubic(nodes(k)[i].state, nodes(kn)[in].state.z, h_));
     prof.segment_start.push_back(k * h_);
   }
   Segment last;
-  Segment::stop(nodes_[stop.stage][stop.node].state, (Ns_ - 1 - stop.stage) * h_, last, stop.jerk);
+  Segment::stop(nodes(stop.stage)[stop.node].state, (Ns_ - 1 - stop.stage) * h_, last, stop.jerk);
   prof.segments.push_back(last);
   prof.segment_start.push_back(stop.stage * h_);
   prof.z.assign(Ns_, 0.0);
-  for (const auto& [k, i] : chain) prof.z[k] = nodes_[k][i].state.z;
+  for (const auto& [k, i] : chain) prof.z[k] = nodes(k)[i].state.z;
   return prof;
 }
 

@@ -47,6 +47,10 @@ constexpr double kInside = 1 - 1e-9;
 constexpr double kUnlimitedJerk = 1e12;
 // How far a bent start takes its acceleration beyond the plain opening's (Dp3::start_bent_into).
 constexpr double kStartBoosts[] = {1.2, 1.5, 2.0, 2.5, 3.5, 5.0};
+// The shares of the path's acceleration limit a cruise start or stop accelerates or brakes with
+// (Dp3::cruise_into, Dp3::come_to_rest): where the full one fails a torque or a curved path's
+// jerk terms, a smaller one may hold.
+constexpr double kCruiseShares[] = {1.0, 0.7, 0.5};
 
 enum class Outcome { outside, infeasible, feasible };  // of one end value tried
 
@@ -59,10 +63,11 @@ struct Node {
   double time = kInf;
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
   int pred_stage = -1;
-  ZState state;            // of the incoming segment at its end
-  bool safe = false;       // SafetyRanking::safe
-  double start_jerk = 0;   // from rest: the jerk its start segment was made with (Segment::start)
-  double start_boost = 1;  // and its bend (Segment::bend; 1: none)
+  ZState state;             // of the incoming segment at its end
+  bool safe = false;        // SafetyRanking::safe
+  double start_jerk = 0;    // from rest: the jerk its start segment was made with (Segment::start)
+  double start_boost = 1;   // and its bend (Segment::bend; 1: none)
+  double start_cruise = 0;  // or the acceleration of its cruise start (Segment::cruise_start; 0: none)
 
   // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
   // that the winner does not depend on which thread offered it first.
@@ -78,6 +83,7 @@ struct Node {
 
 struct Stop {
   double time = kInf, jerk = 0;
+  double cruise = 0;  // the braking acceleration of a cruise stop (Segment::cruise_stop; 0: none)
   int stage = -1, node = -1;
 };
 
@@ -130,6 +136,7 @@ class Dp3 {
   Infeasible infeasible_at(double s, const std::string& what, const Sample& x, double z_max) const;
   void start_into(int k, int j);
   void start_bent_into(int k, int j, const Segment& opening);
+  void cruise_into(int k, int j);
   void open_at_the_acceleration_limit(int k);
   bool started() const;
 
@@ -271,7 +278,7 @@ void Dp3::leave_rest() {
   rest_jerk_ = std::isfinite(jerk_at_rest) ? jerk_at_rest * kInside : 0.0;
   parallel_for(threads_, [&](int t) {
     for (int k = 1; k <= reach_; ++k)
-      for (int j = 1 + t; j < Nz_; j += threads_) start_into(k, j);
+      for (int j = 1 + t; j < Nz_; j += threads_) start_into(k, j), cruise_into(k, j);
   });
   if (rest_jerk_ > 0 && std::isfinite(path_acceleration_[0]))
     for (int k = 1; k <= reach_; ++k) open_at_the_acceleration_limit(k);
@@ -308,6 +315,25 @@ void Dp3::start_bent_into(int k, int j, const Segment& opening) {
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
     arrival.start_jerk = rest_jerk_, arrival.start_boost = boost;
     nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
+  }
+}
+
+// The opening that reaches the end value as a cruise inside stage k's last interval
+// (Segment::cruise_start): a time-optimal motion that reaches its cruise within a fraction of a
+// grid interval, where a start that still accelerates at the grid point must creep up to it.
+void Dp3::cruise_into(int k, int j) {
+  if (!(rest_jerk_ > 0) || !std::isfinite(path_acceleration_[0])) return;
+  for (const double share : kCruiseShares) {
+    const double a = share * path_acceleration_[0] * kInside;
+    Segment seg;
+    if (!Segment::cruise_start(z_of(k, j), k * h_, rest_jerk_, a, seg)) return;
+    // A cruise that begins before the last interval is a shorter one continued by a level cubic.
+    if (seg.junction() <= (k - 1) * h_) continue;
+    if (!segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
+    Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
+    arrival.start_jerk = rest_jerk_, arrival.start_cruise = a;
+    nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
+    return;  // the fastest that holds
   }
 }
 
@@ -433,6 +459,7 @@ Outcome Dp3::try_end_value(const Transition& tr, double z_end) const {
 Stop Dp3::come_to_rest() const {
   const double jerk_at_end = o_.check_jerk ? path_limit(p_, p_.samples.back(), &JointLimit::jerk) : kUnlimitedJerk;
   const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * kInside : 0.0;
+  const double end_acceleration = path_acceleration_[Ns_ - 1] * kInside;
   const int first = std::max(1, Ns_ - 1 - reach_);
   std::vector<double> v_cap, rest_time;
   stop_time_bounds(first, v_cap, rest_time);
@@ -451,7 +478,19 @@ Stop Dp3::come_to_rest() const {
           if (!Segment::stop(from.state, L, seg, jerk)) continue;
           if (from.time + seg.duration() >= best.time) continue;
           if (!segment_feasible(p_, k, Ns_ - 1 - k, seg, o_.check_jerk)) continue;
-          best = {from.time + seg.duration(), jerk, k, i};
+          best = {from.time + seg.duration(), jerk, 0.0, k, i};
+        }
+        for (const double share : kCruiseShares) {
+          Segment seg;
+          const double a = share * end_acceleration;
+          if (!(end_jerk > 0) || !Segment::cruise_stop(from.state, L, end_jerk, a, seg)) break;
+          // Braking over more than the last interval is the braking stop's, whose whole intervals
+          // the refinement takes into its chain.
+          if (seg.junction() <= L - h_) continue;
+          if (from.time + seg.duration() >= best.time) continue;
+          if (!segment_feasible(p_, k, Ns_ - 1 - k, seg, o_.check_jerk)) continue;
+          best = {from.time + seg.duration(), end_jerk, a, k, i};
+          break;
         }
       }
   });
@@ -501,6 +540,8 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   const Node& first = nodes(k1)[i1];
   Segment opening = Segment::start(first.state.z, k1 * h_, first.start_jerk);
   if (first.start_boost > 1) opening.bend(first.state.z, first.start_boost, opening);
+  if (first.start_cruise > 0)
+    Segment::cruise_start(first.state.z, k1 * h_, first.start_jerk, first.start_cruise, opening);
   prof.segments.push_back(opening);
   prof.segment_start.push_back(0.0);
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
@@ -510,7 +551,11 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
     prof.segment_start.push_back(k * h_);
   }
   Segment last;
-  Segment::stop(nodes(stop.stage)[stop.node].state, (Ns_ - 1 - stop.stage) * h_, last, stop.jerk);
+  const ZState& entry = nodes(stop.stage)[stop.node].state;
+  if (stop.cruise > 0)
+    Segment::cruise_stop(entry, (Ns_ - 1 - stop.stage) * h_, stop.jerk, stop.cruise, last);
+  else
+    Segment::stop(entry, (Ns_ - 1 - stop.stage) * h_, last, stop.jerk);
   prof.segments.push_back(last);
   prof.segment_start.push_back(stop.stage * h_);
   prof.z.assign(Ns_, 0.0);

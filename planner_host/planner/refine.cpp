@@ -41,7 +41,7 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
   if (last < n) {
     const Segment& stop = dp3.segments[last];
     tail = stop;
-    const bool braking = stop.shape() == Segment::Shape::stop && stop.junction() > 0;
+    const bool braking = stop.shape() == Segment::Shape::stop && !stop.cruising() && stop.junction() > 0;
     const int whole = braking ? std::min(static_cast<int>(std::floor(stop.junction() / c.h * (1 + 1e-12))),
                                          static_cast<int>(std::lround(stop.length() / c.h)) - 1)
                               : 0;
@@ -68,12 +68,13 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
 // once failed (kept in every later LP).
 struct Search {
   Chain chain;
-  Segment tail;                                               // the rest of the stop after the chain
-  double tail_time = 0;                                       // its duration
-  int tail_knot = 0, tail_intervals = 0;                      // where it begins, the grid intervals it spans
-  bool movable_exit = false;                                  // the LP may move the stop's entry (StopLinearisation)
-  double tail_time_dp3 = 0;                                   // DP3's stop after the chain
-  double merit = 0, rho = 0.2, t_dp3 = 0, variation_dp3 = 0;  // t_dp3: DP3's chain
+  Segment tail;                            // the rest of the stop after the chain
+  double tail_time = 0;                    // its duration
+  int tail_knot = 0, tail_intervals = 0;   // where it begins, the grid intervals it spans
+  bool movable_exit = false;               // the LP may move the stop's entry (StopLinearisation)
+  double tail_time_dp3 = 0;                // DP3's stop after the chain
+  double merit = 0, rho = 0.2, t_dp3 = 0;  // t_dp3: DP3's chain
+  double variation_price = 0;              // the merit's weight on ddz_variation (refine_profile)
   std::set<std::size_t> forced;
   std::optional<refinement::Linearisation> linearised;  // of `chain`, until a step is taken
   refinement::WarmStart warm;
@@ -81,9 +82,8 @@ struct Search {
 };
 
 // The merit of chain c followed by a stop of tail_time.
-double merit_of(const Search& s, const Chain& c, double tail_time, const RefineOptions& o) {
-  return (duration(c) + tail_time - s.tail_time_dp3) / s.t_dp3 +
-         o.smoothness_weight * ddz_variation(c) / s.variation_dp3;
+double merit_of(const Search& s, const Chain& c, double tail_time) {
+  return (duration(c) + tail_time - s.tail_time_dp3) / s.t_dp3 + s.variation_price * ddz_variation(c);
 }
 
 // The chain's exit moved by a and b (StopLinearisation).
@@ -94,7 +94,7 @@ ZState moved_exit(const Chain& c, double a, double b) {
 
 // The stop made again from the moved exit; false where no such stop exists.
 bool moved_stop(const Search& s, double a, double b, Segment& out) {
-  return Segment::stop(moved_exit(s.chain, a, b), s.tail.length(), out, s.tail.final_jerk());
+  return s.tail.stop_from(moved_exit(s.chain, a, b), out);
 }
 
 // The stop's time and constraints at its checkpoints (short of its rest point, which
@@ -149,14 +149,8 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
   if (!s.linearised) s.linearised = linearise(s.chain, e);
   const refinement::Linearisation& L = *s.linearised;
   const refinement::StopLinearisation stop = linearise_stop(s, e);
-  refinement::StepRequest q{rows_to_hold(L, s.forced),
-                            {},
-                            &s.forced,
-                            s.rho,
-                            1.0 / s.t_dp3,
-                            o.smoothness_weight / s.variation_dp3,
-                            &stop,
-                            0.25 * s.rho};
+  refinement::StepRequest q{rows_to_hold(L, s.forced), {},    &s.forced,   s.rho, 1.0 / s.t_dp3,
+                            s.variation_price,         &stop, 0.25 * s.rho};
   for (int attempt = 0; attempt < kTries; ++attempt) {
     const refinement::Step step = solve_step(s.chain, L, q, s.warm);
     if (!step.solved) return false;
@@ -187,7 +181,7 @@ bool iterate(Search& s, refinement::Evaluator& e, const RefineOptions& o, Refine
     const auto bad = violations(cand, e, L);
     if (bad.empty()) {
       const double tail_time = tail.duration();
-      const double m = merit_of(s, cand, tail_time, o);
+      const double m = merit_of(s, cand, tail_time);
       if (!(duration(cand) + tail_time <= s.t_dp3 + s.tail_time_dp3 && m < s.merit)) return false;
       s.chain = std::move(cand);
       s.linearised.reset();
@@ -222,14 +216,25 @@ SpeedProfile refine_profile(const Problem& p, const SpeedProfile& dp3, const Ref
     s.tail_intervals = static_cast<int>(std::lround(s.tail.length() / s.chain.h));
   }
   refinement::Evaluator e(p, o.check_jerk);
-  // DP3's cubics as rebuilt must hold (up to rounding), or nothing is refined.
+  // DP3's cubics as rebuilt must hold (up to rounding), and its start and stop, which stay, as DP3
+  // checked them; or nothing is refined.
+  bool ends_hold =
+      !has_stop || s.chain.m() < 4 || segment_feasible(p, s.tail_knot, s.tail_intervals, s.tail, o.check_jerk);
+  for (std::size_t k = 0; k < first && ends_hold; ++k) {
+    const Segment& seg = dp3.segments[k];
+    ends_hold = segment_feasible(p, static_cast<int>(std::lround(dp3.segment_start[k] / p.h())),
+                                 static_cast<int>(std::lround(seg.length() / p.h())), seg, o.check_jerk);
+  }
   if (s.chain.m() >= 4) s.linearised = linearise(s.chain, e);
-  if (s.chain.m() >= 4 && violations(s.chain, e, *s.linearised).empty()) {
+  if (s.chain.m() >= 4 && ends_hold && violations(s.chain, e, *s.linearised).empty()) {
     s.t_dp3 = duration(s.chain);
     s.tail_time_dp3 = s.tail_time;
-    s.variation_dp3 = std::max(ddz_variation(s.chain), 1e-300);
+    // Removing all of DP3's variation may buy at most smoothness_weight of t_e; a chain without
+    // any (a cruise at constant z) has none to remove, and no price.
+    const double variation = ddz_variation(s.chain);
+    s.variation_price = variation > 1e-12 * s.chain.zs() / s.chain.h ? o.smoothness_weight / variation : 0.0;
     rep.dp3_ddz_variation = rep.ddz_variation = ddz_variation(s.chain);
-    s.merit = merit_of(s, s.chain, s.tail_time, o);
+    s.merit = merit_of(s, s.chain, s.tail_time);
     // First against DP3's stop; then, from that optimum, with the stop's entry free too (a stop
     // made from a moved entry fails more often than it holds, and each failure costs an LP).
     for (const bool movable : {false, true}) {

@@ -154,11 +154,13 @@ class StepLp {
     obj_.assign(cols(), 0.0);
   }
   void trust_region(double rho, double exit_bound);
+  void bound_rates(double rho);
   void objective(const StepRequest& q, int N);
   void chain_rows();
   void constraint_rows(const Linearisation& L, const StepRequest& q);
   void stop_rows(const StepRequest& q);
   Step solve(WarmStart& warm);
+  bool unbounded() const { return unbounded_; }
 
  private:
   int knot_col(int k, int j) const {
@@ -181,6 +183,7 @@ class StepLp {
   int m_;
   double Zs_;
   bool movable_;
+  bool unbounded_ = false;
   double objective_at_zero_ = 0;
   std::vector<double> col_lo_, col_hi_, obj_, row_lo_, row_hi_, values_;
   std::vector<int> row_of_, col_of_;  // the matrix as triplets: appending rows one by one copies it
@@ -218,6 +221,21 @@ void StepLp::trust_region(double rho, double exit_bound) {
     col_lo_[exit_col(0)] = -exit_bound, col_hi_[exit_col(0)] = exit_bound;
     const double b = exit_bound * c_.exit.z / Zs_;
     col_lo_[exit_col(1)] = -b, col_hi_[exit_col(1)] = b;
+  }
+}
+
+// The trust region for z' and z'' at the knots and for d as well, in the scale of z over h: where
+// few constraints are held (a cruise far from every limit but the speed's) the LP can trade them
+// against each other without bound.
+void StepLp::bound_rates(double rho) {
+  const double h = c_.h;
+  for (int k = 0; k < m_; ++k) {
+    const ZState& x = c_.knot[k];
+    const double room[3] = {0, rho * (std::abs(x.dz) * h + x.z) / Zs_, rho * (std::abs(x.ddz) * h * h + x.z) / Zs_};
+    for (int j = 1; j < 3; ++j)
+      if (knot_col(k, j) >= 0) col_lo_[knot_col(k, j)] = -room[j], col_hi_[knot_col(k, j)] = room[j];
+    const double dr = rho * (std::abs(c_.d[k]) * h * h * h + x.z) / Zs_;
+    col_lo_[d_col(k)] = -dr, col_hi_[d_col(k)] = dr;
   }
 }
 
@@ -342,6 +360,7 @@ Step StepLp::solve(WarmStart& warm) {
     }
   }
   lp.dual();
+  unbounded_ = lp.status() == 2;  // dual infeasible
   if (lp.status() != 0) return step;
   const unsigned char* status = lp.statusArray();
   warm.columns.assign(status, status + cols());
@@ -365,7 +384,12 @@ Step solve_step(const Chain& c, const Linearisation& L, const StepRequest& reque
   lp.chain_rows();
   lp.constraint_rows(L, request);
   lp.stop_rows(request);
-  return lp.solve(warm);
+  Step step = lp.solve(warm);
+  if (!step.solved && lp.unbounded()) {  // bound the rates as well, and solve again
+    lp.bound_rates(request.rho);
+    step = lp.solve(warm);
+  }
+  return step;
 }
 
 }  // namespace cograsp::planner::refinement

@@ -83,6 +83,105 @@ Segment Segment::start(double z_end, double h, double jerk) {
 
 namespace {
 
+// The ramps and the hold of a change of speed by dv (> 0) under path jerk j and at most
+// acceleration a: ramps of t1 each, the acceleration held for t2 (a triangle where dv is too small
+// to reach a). The distance covered from speed v0 is (v0 + dv / 2) (2 t1 + t2) by symmetry.
+void trapezoid(double dv, double j, double a, double& t1, double& t2) {
+  t1 = a / j;
+  if (dv < a * t1) {
+    t1 = std::sqrt(dv / j);
+    t2 = 0;
+  } else {
+    t2 = dv / a - t1;
+  }
+}
+
+}  // namespace
+
+bool Segment::cruise_start(double z_end, double h, double jerk, double acceleration, Segment& out) {
+  const double v = std::sqrt(z_end);
+  if (!(v > 0 && jerk > 0 && acceleration > 0 && h > 0)) return false;
+  double t1 = 0, t2 = 0;
+  trapezoid(v, jerk, acceleration, t1, t2);
+  const double opening = 0.5 * v * (2 * t1 + t2);
+  if (!(opening <= h)) return false;
+  Segment s;
+  s.shape_ = Shape::start;
+  s.cruise_ = true;
+  s.h_ = h;
+  s.jerk_ = jerk, s.t1_ = t1;
+  s.c_ = {t2, (h - opening) / v, 0, 0};
+  s.sigma1_ = opening, s.v1_ = v;  // where the cruise begins
+  s.T_ = s.phases().duration();
+  out = s;
+  return true;
+}
+
+bool Segment::cruise_stop(const ZState& e, double h, double jerk, double acceleration, Segment& out) {
+  if (!(e.z > 0 && jerk > 0 && acceleration > 0 && h > 0)) return false;
+  const double v0 = std::sqrt(e.z), a0 = 0.5 * e.dz;
+  const double r = a0 > 0 ? -jerk : jerk, tau0 = std::abs(a0) / jerk;  // the entry's acceleration eased off
+  const double v = v0 + 0.5 * a0 * tau0;
+  if (!(v > 0)) return false;
+  const double ease = tau0 * (v0 + tau0 * (0.5 * a0 + tau0 * r / 6));
+  double t1 = 0, t2 = 0;
+  trapezoid(v, jerk, acceleration, t1, t2);
+  const double braking = 0.5 * v * (2 * t1 + t2), cruise = h - ease - braking;
+  if (!(cruise >= 0)) return false;
+  Segment s;
+  s.shape_ = Shape::stop;
+  s.cruise_ = true;
+  s.h_ = h;
+  s.jerk_ = jerk, s.t1_ = t1;
+  s.c_ = {v0, a0, r, tau0};
+  s.p_ = {cruise / v, t2, acceleration};
+  s.sigma1_ = ease + cruise, s.v1_ = v;
+  const JerkPhases ph = s.phases();
+  if (!(ph.lowest_speed() > -1e-9 * v)) return false;
+  s.T_ = ph.duration();
+  out = s;
+  return true;
+}
+
+bool Segment::stop_from(const ZState& entry, Segment& out) const {
+  if (cruise_) return cruise_stop(entry, h_, jerk_, p_[2], out);
+  return stop(entry, h_, out, final_jerk());
+}
+
+JerkPhases Segment::phases() const {
+  if (shape_ == Shape::start) {
+    JerkPhases ph(0, 0);
+    ph.add(jerk_, t1_);
+    ph.add(0, c_[0]);
+    ph.add(-jerk_, t1_);
+    ph.add(0, c_[1]);
+    return ph;
+  }
+  JerkPhases ph(c_[0], c_[1]);
+  ph.add(c_[2], c_[3]);
+  ph.add(0, p_[0]);
+  ph.add(-jerk_, t1_);
+  ph.add(0, p_[1]);
+  ph.add(jerk_, t1_);
+  return ph;
+}
+
+int Segment::jumps(std::array<double, 5>& sigma) const {
+  int n = 0;
+  if (cruise_) {
+    const JerkPhases ph = phases();
+    for (int i = 1; i < ph.phases() && n < 5; ++i) {
+      const double x = ph.phase_start_s(i);
+      if (x > 0 && x < h_) sigma[n++] = x;
+    }
+    return n;
+  }
+  if (shape_ != Shape::polynomial && sigma1_ > 0 && sigma1_ < h_) sigma[n++] = sigma1_;
+  return n;
+}
+
+namespace {
+
 // ∫_0^x dx / √(c0 + c1 x + c2 x²) for c2 < 0 and z > 0 on [0, x], in closed form.
 double quadratic_time(const std::array<double, 4>& c, double x) {
   const double a = c[2], b = c[1], root_d = std::sqrt(b * b - 4 * a * c[0]);
@@ -264,12 +363,19 @@ double Segment::tau_at(double d) const {
   return tau;
 }
 
+ZState Segment::cruise_state(double sigma) const {
+  const JerkPhases ph = phases();
+  const PathMotion m = ph.at_time(ph.time_at(sigma));
+  return {m.v * m.v, 2 * m.a, 2 * m.jerk / m.v};  // z'' = d(2 s̈)/ds = 2 s⃛ / ṡ
+}
+
 ZState Segment::at(double sigma) const {
   switch (shape_) {
     case Shape::polynomial:
       return cubic_state(c_, sigma);
     case Shape::start: {
       if (sigma <= 0) return {0, 0, INFINITY};
+      if (cruise_) return cruise_state(sigma);
       if (sigma > sigma1_ && bent_) return cubic_state(c_, sigma - sigma1_);
       if (sigma > sigma1_) {  // constant acceleration a1: z' = 2 a1, z'' = 0
         const double a1 = jerk_ * t1_;
@@ -282,6 +388,7 @@ ZState Segment::at(double sigma) const {
     case Shape::stop: {
       const double d = h_ - sigma;
       if (d <= 0) return {0, 0, INFINITY};
+      if (cruise_) return cruise_state(sigma);
       if (jerk_ > 0) {  // braking: the cubic, then the final jerk phase
         if (sigma <= sigma1_) return cubic_state(c_, sigma);
         const double tau = std::cbrt(6 * d / jerk_), v = 0.5 * jerk_ * tau * tau;
@@ -296,6 +403,10 @@ ZState Segment::at(double sigma) const {
 }
 
 double Segment::path_jerk(double sigma) const {
+  if (cruise_) {
+    const JerkPhases ph = phases();
+    return ph.at_time(ph.time_at(std::clamp(sigma, 0.0, h_))).jerk;
+  }
   if (shape_ == Shape::start && bent_ && sigma > sigma1_) return c_[2] * std::sqrt(at(sigma).z);  // z''√z/2
   if (shape_ == Shape::start) return sigma <= sigma1_ ? jerk_ : 0.0;
   if (shape_ == Shape::stop && jerk_ > 0) {
@@ -311,6 +422,7 @@ double Segment::path_jerk(double sigma) const {
 }
 
 double Segment::time_to(double sigma) const {
+  if (cruise_) return phases().time_at(std::clamp(sigma, 0.0, h_));
   if (shape_ == Shape::start) {
     if (sigma <= sigma1_) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
     if (bent_) return t1_ + quadratic_time(c_, std::min(sigma, h_) - sigma1_);
@@ -329,6 +441,7 @@ double Segment::duration() const {
 }
 
 double Segment::sigma_at_time(double t) const {
+  if (cruise_) return std::clamp(phases().at_time(t).s, 0.0, h_);
   if (shape_ == Shape::start) {
     if (t <= t1_) return jerk_ * t * t * t / 6;
     const double dt = t - t1_;

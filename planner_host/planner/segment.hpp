@@ -10,10 +10,16 @@
 //               with continuous z and z'. Smooth: the distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵,
 //               coefficients and duration T chosen so that z, z', z'' continue the incoming segment.
 //               Both durations are exact.
+//   cruise start and cruise stop (cruising()): the same, but where the speed is reached well
+//               inside the interval: from rest to the cruise at √z(h) under path jerk ±j and
+//               acceleration a, then cruising to σ = h; from the entry, its acceleration eased off,
+//               a cruise, then braking at a to rest at σ = h. In time, exact (jerk_phases.hpp).
 #pragma once
 
 #include <array>
 #include <cmath>
+
+#include "planner_host/planner/jerk_phases.hpp"
 
 namespace cograsp::planner {
 
@@ -36,6 +42,21 @@ class Segment {
   // is given (> 0), else smooth; false when no such segment matches the entry.
   static bool stop(const ZState& entry, double h, Segment& out, double jerk = 0);
 
+  // A cruise start: from rest under the path jerk `jerk` up to the path acceleration
+  // `acceleration` (less where the cruise comes first), easing it off with -jerk, then cruising at
+  // √z_end to σ = h; false where the cruise is not reached within h.
+  static bool cruise_start(double z_end, double h, double jerk, double acceleration, Segment& out);
+  // A cruise stop: from `entry`, its acceleration eased off with the path jerk ∓`jerk`, a cruise,
+  // then braking at `acceleration` with ramps of `jerk` to rest at σ = h (the path jerk may jump at
+  // the entry); false where that does not fit in h.
+  static bool cruise_stop(const ZState& entry, double h, double jerk, double acceleration, Segment& out);
+  bool cruising() const { return cruise_; }
+  // This stop made again from another entry: the same form, final jerk and braking acceleration.
+  bool stop_from(const ZState& entry, Segment& out) const;
+  // Where the path jerk jumps inside the segment (the ends of a start's or a braking stop's jerk
+  // phase, every phase of a cruise shape): up to 5 values of σ in (0, h), their count returned.
+  int jumps(std::array<double, 5>& sigma) const;
+
   // The rest of a braking stop from sigma0 (before its final jerk phase) on: the same motion, with
   // its cubic taken from sigma0.
   Segment braking_tail(double sigma0) const;
@@ -55,7 +76,8 @@ class Segment {
   double sigma_at_time(double t) const;  // inverse of time_to, t within [0, duration]
   Shape shape() const { return shape_; }
   // Where the path jerk jumps inside a start (the end of its jerk phase) or a braking stop (the
-  // start of its final jerk phase); length() or 0 when it does not.
+  // start of its final jerk phase); length() or 0 when it does not. A cruise start: where its
+  // cruise begins; a cruise stop: where its braking begins.
   double junction() const { return sigma1_; }
   double length() const { return h_; }
   // A braking stop's final path jerk (0: the smooth form), as Segment::stop takes it.
@@ -65,6 +87,8 @@ class Segment {
   static bool braking_stop(const ZState& entry, double h, double jerk, Segment& out);
   static bool smooth_stop(const ZState& entry, double h, Segment& out);
   double tau_at(double distance_to_go) const;  // stop: the time to go at that distance
+  JerkPhases phases() const;                   // a cruise shape's motion in time
+  ZState cruise_state(double sigma) const;
   Shape shape_ = Shape::polynomial;
   double h_ = 0;
   std::array<double, 4> c_{};            // polynomial: z = c0 + c1 σ + c2 σ² + c3 σ³
@@ -74,6 +98,7 @@ class Segment {
                                          // the final jerk phase's duration, its start σ, ṡ there
   double T_ = 0;                         // start, stop: duration
   bool bent_ = false;                    // start: z after the jerk phase is c_ in σ - σ1 (bend)
+  bool cruise_ = false;                  // cruise shapes: jerk_ and t1_ their ramps, c_ and p_ the rest (phases)
   std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };
 

@@ -1,6 +1,7 @@
 #include "planner_host/planner/segment_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace cograsp::planner {
@@ -13,10 +14,11 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
     if (!(zs.z > 0) && !(c == last && seg.shape() == Segment::Shape::stop)) return false;
     if (!p.feasible(p.samples[k * p.N_ch + c], zs.z, zs.dz, zs.ddz, jerk && std::isfinite(zs.ddz))) return false;
   }
-  // The jerk (with the terms in ṡ and s̈ of a curved path) is largest at a junction, which may lie
-  // between checkpoints: both sides of it, with the nearest checkpoint's coefficients.
-  const double s1 = seg.junction();
-  if (s1 > 0 && s1 < seg.length()) {
+  // The jerk (with the terms in ṡ and s̈ of a curved path) is largest where the path jerk jumps,
+  // which may lie between checkpoints: both sides of it, with the nearest checkpoint's coefficients.
+  std::array<double, 5> jumps{};
+  for (int i = 0, count = seg.jumps(jumps); i < count; ++i) {
+    const double s1 = jumps[static_cast<std::size_t>(i)];
     const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
     for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
       const ZState zs = seg.at(side);

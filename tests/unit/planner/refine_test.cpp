@@ -266,7 +266,7 @@ TEST(Refine, TheStopsEntryMovesWithTheChain) {
 // curvature takes acceleration away as the speed grows, so one constant acceleration over the first
 // grid interval after a vanishing jerk phase lost 40 ms there (+2.00 % above the second-order
 // bound). DP3's start bent down to its end value takes it within 1 % (+0.31 %).
-TEST(Refine, ABentStartFollowsACurvedPathOutOfRest) {
+TEST(Refine, AStartFollowsACurvedPathOutOfRest) {
   const std::string file =
       scenario("bent_start",
                {{0.0902675, -0.15306, -0.371666, 0.513928, 0.0473581, 0.521129},
@@ -283,7 +283,10 @@ TEST(Refine, ABentStartFollowsACurvedPathOutOfRest) {
   std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.2f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
               r.bound.duration_s, 100 * gap);
   EXPECT_EQ(r.profile.segments.front().shape(), Segment::Shape::start);
-  EXPECT_LT(r.profile.segments.front().end().ddz, 0.0);  // bent: the acceleration falls into the chain
+  // Bent (the acceleration falls into the chain) or a cruise start (eased off to a cruise within
+  // the interval), not the plain opening, whose acceleration is constant to its end.
+  const Segment& start = r.profile.segments.front();
+  EXPECT_TRUE(start.end().ddz < 0 || start.cruising());
   EXPECT_TRUE(holds(r.problem, r.profile));
   EXPECT_LE(gap, 0.01);
   // With the real jerk limits (4,000 rad/s³) the start bends too, and verify passes the plan.

@@ -298,6 +298,29 @@ TEST(Refine, AStartFollowsACurvedPathOutOfRest) {
   EXPECT_TRUE(v.passed()) << format_verify_report(v);
 }
 
+// A line that cruises at the velocity limit for 18 s on grid intervals of 0.19 s (the Racer 3's
+// wrist turns ±47 rad), jerk limits × 1000: its start reaches the cruise and its stop brakes within
+// a few hundredths of an interval. A start that still accelerates at the first grid point lost
+// 142 ms there and the stop 54 ms (+1.07 % above the bound, session 23); the cruise shapes lose
+// nothing the grid would not.
+TEST(Refine, ALongCruiseStartsAndStopsInsideItsIntervals) {
+  const std::string file = scenario(
+      "long_cruise", {{0.3, 0.2, -1.0, 0.5, 0.4, -20.0}, {0.6, 0.5, -0.7, -0.5, -0.4, 20.0}},
+      {3.0, 1.8, 1.0, 2.9, 1.9, 2.1}, {21.8, 5.0, 12.0, 9.6, 39.0, 34.7}, {4000, 4000, 4000, 4000, 4000, 4000});
+  auto task = load_plan_task(file);
+  PlanOptions o;
+  o.jerk_scale = 1000;
+  const PlanResult r = make_plan(*task, o);
+  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
+  std::printf("plan %.5f s, DP3 %.5f s, bound %.5f s: %+.3f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
+              r.bound.duration_s, 100 * gap);
+  EXPECT_GT(r.bound.duration_s, 15.0);
+  EXPECT_TRUE(r.profile.segments.front().cruising());
+  EXPECT_TRUE(r.profile.segments.back().cruising());
+  EXPECT_TRUE(holds(r.problem, r.profile));
+  EXPECT_LE(std::abs(gap), 1e-3);
+}
+
 // The progress hook sees every iteration and a t_e that never grows; one that throws stops the
 // refinement (how the plan's --time-limit ends it).
 TEST(Refine, ReportsEveryIterationAndStopsWhenItsHookThrows) {

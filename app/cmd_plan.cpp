@@ -4,7 +4,10 @@
 
 #include "app/commands.hpp"
 #include "app/plots.hpp"
+#include "planner_host/planner/joint_check_report.hpp"
 #include "planner_host/planner/plan.hpp"
+#include "planner_host/scenario/joint_scenario.hpp"
+#include "planner_host/scenario/scenario.hpp"
 
 namespace cograsp::cli {
 
@@ -58,6 +61,12 @@ void add_plan_command(CLI::App& app, Commands& commands) {
       require_output_directory(o->out, {"plan.json", "trajectory.csv", "trajectory.json", "plan.png", "speed.png"},
                                {o->scenario});
       auto task = planner::load_plan_task(o->scenario);
+      // A path that leaves a joint's range between its waypoints still plans (the planner limits
+      // speeds and torques, not positions); `check` fails it, and so will `verify`.
+      if (scenario::scenario_mode(o->scenario) == "joint_space")
+        for (const std::string& w :
+             planner::joint_range_warnings(planner::joint_check_report(scenario::load_joint_scenario(o->scenario))))
+          std::cerr << "plan: warning: the path leaves a joint's range: " << w << '\n';
       try {
         const planner::PlanResult r = planner::make_plan(*task, o->plan);
         const auto plan = planner::write_plan(o->out, *task, r, o->plan);

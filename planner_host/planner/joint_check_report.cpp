@@ -138,4 +138,18 @@ std::string format_joint_check_report(const nlohmann::json& r) {
   return t;
 }
 
+std::vector<std::string> joint_range_warnings(const nlohmann::json& report) {
+  std::vector<std::string> out;
+  for (const auto& j : report["robot"]["joints"]) {
+    if (j["leaves_its_range_at_s"].is_null()) continue;
+    char line[256];
+    std::snprintf(line, sizeof line, "%s goes %.3f .. %.3f rad, beyond its limits %.3f .. %.3f, first at s = %.3f",
+                  j["name"].get<std::string>().c_str(), j["min_rad"].get<double>(), j["max_rad"].get<double>(),
+                  j["limits_rad"][0].get<double>(), j["limits_rad"][1].get<double>(),
+                  j["leaves_its_range_at_s"].get<double>());
+    out.emplace_back(line);
+  }
+  return out;
+}
+
 }  // namespace cograsp::planner

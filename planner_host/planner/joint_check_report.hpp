@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "planner_host/scenario/joint_scenario.hpp"
 
@@ -15,5 +16,8 @@ namespace cograsp::planner {
 // "ok" is false when a joint leaves its range.
 nlohmann::json joint_check_report(const scenario::JointScenario& scenario);
 std::string format_joint_check_report(const nlohmann::json& report);
+// One line per joint that the path takes out of its range ("joint_2 goes -1.784 .. 0.666 rad,
+// beyond its limits -1.657 .. 2.355, first at s = 0.431"); none when every joint stays inside.
+std::vector<std::string> joint_range_warnings(const nlohmann::json& report);
 
 }  // namespace cograsp::planner

@@ -272,6 +272,10 @@ cograsp_cli_test(bad_replay_timing_cycles EXIT 2 OUTPUT "--timing-cycles: Value 
 cograsp_cli_test(check_joint_line EXIT 0 OUTPUT "joint space\\): OK" ARGS check ${PROJECT_SOURCE_DIR}/examples/joint_line.yaml)
 cograsp_cli_test(check_spline_leaves_range EXIT 1 OUTPUT "FAIL: a joint leaves its range.*joint_2 .*LEAVES IT"
                  ARGS check ${bad}/spline_leaves_range.yaml)
+# plan plans it (it limits speeds and torques), and warns first.
+cograsp_cli_test(plan_warns_of_a_joint_range EXIT 0
+                 OUTPUT "plan: warning: the path leaves a joint.s range: joint_2 goes .* first at s = 0.297"
+                 ARGS plan ${bad}/spline_leaves_range.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/plan_leaves_range --no-plots)
 # A URDF whose joints form a cycle is refused (the walk up from the tip ran for ever).
 cograsp_cli_test(bad_cyclic_urdf EXIT 2 OUTPUT "cyclic.urdf: <joint name=\"a_to_b\">: the joints form a cycle"
                  ARGS model ${bad}/cyclic.urdf --base base_link --tip b --q 0,0)

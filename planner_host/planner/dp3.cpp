@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <span>
 #include <tuple>
@@ -59,15 +61,19 @@ int slots_per_z(const Dp3Options& o) {
   return o.arrivals_per_node <= 1 ? 1 : 3;
 }
 
+// How a node from rest left it, so that backtrack makes the same start again: the constant jerk
+// alone, the double-S opening (Segment::start), the opening bent (Segment::bend), a cruise start.
+enum class StartShape : std::uint8_t { constant_jerk, opening, bent, cruise };
+
 struct Node {
   double time = kInf;
   int pred = -1;  // node index at stage pred_stage (-1: from rest)
   int pred_stage = -1;
-  ZState state;             // of the incoming segment at its end
-  bool safe = false;        // SafetyRanking::safe
-  double start_jerk = 0;    // from rest: the jerk its start segment was made with (Segment::start)
-  double start_boost = 1;   // and its bend (Segment::bend; 1: none)
-  double start_cruise = 0;  // or the acceleration of its cruise start (Segment::cruise_start; 0: none)
+  ZState state;       // of the incoming segment at its end
+  bool safe = false;  // SafetyRanking::safe
+  // From rest: the start segment's shape and its kStartBoosts or kCruiseShares entry (Dp3::start_of).
+  StartShape start = StartShape::opening;
+  std::uint8_t start_index = 0;
 
   // Safe arrivals win over unsafe ones, then the earlier one; exact ties by predecessor and z, so
   // that the winner does not depend on which thread offered it first.
@@ -137,6 +143,8 @@ class Dp3 {
   void start_into(int k, int j);
   void start_bent_into(int k, int j, const Segment& opening);
   void cruise_into(int k, int j);
+  double cruise_acceleration(int share) const { return kCruiseShares[share] * path_acceleration_[0] * kInside; }
+  Segment start_of(const Node& n, int k) const;
   void open_at_the_acceleration_limit(int k);
   bool started() const;
 
@@ -297,7 +305,7 @@ void Dp3::start_into(int k, int j) {
       return;  // it was the constant-jerk shape already: the fallback is the same segment
     }
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
-    arrival.start_jerk = jerk;
+    arrival.start = jerk > 0 ? StartShape::opening : StartShape::constant_jerk;
     nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
     if (jerk > 0) start_bent_into(k, j, seg);
     return;  // the first shape that holds is the faster one
@@ -308,12 +316,12 @@ void Dp3::start_into(int k, int j) {
 // jerk phase ends early in the first interval, and one constant acceleration over the rest of it
 // must suit its most demanding checkpoint.
 void Dp3::start_bent_into(int k, int j, const Segment& opening) {
-  for (const double boost : kStartBoosts) {
+  for (std::uint8_t i = 0; i < std::size(kStartBoosts); ++i) {
     Segment seg;
-    if (!opening.bend(z_of(k, j), boost, seg)) return;
+    if (!opening.bend(z_of(k, j), kStartBoosts[i], seg)) return;
     if (seg.junction() <= (k - 1) * h_ || !segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
-    arrival.start_jerk = rest_jerk_, arrival.start_boost = boost;
+    arrival.start = StartShape::bent, arrival.start_index = i;
     nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
   }
 }
@@ -323,15 +331,14 @@ void Dp3::start_bent_into(int k, int j, const Segment& opening) {
 // grid interval, where a start that still accelerates at the grid point must creep up to it.
 void Dp3::cruise_into(int k, int j) {
   if (!(rest_jerk_ > 0) || !std::isfinite(path_acceleration_[0])) return;
-  for (const double share : kCruiseShares) {
-    const double a = share * path_acceleration_[0] * kInside;
+  for (std::uint8_t i = 0; i < std::size(kCruiseShares); ++i) {
     Segment seg;
-    if (!Segment::cruise_start(z_of(k, j), k * h_, rest_jerk_, a, seg)) return;
+    if (!Segment::cruise_start(z_of(k, j), k * h_, rest_jerk_, cruise_acceleration(i), seg)) return;
     // A cruise that begins before the last interval is a shorter one continued by a level cubic.
     if (seg.junction() <= (k - 1) * h_) continue;
     if (!segment_feasible(p_, 0, k, seg, o_.check_jerk)) continue;
     Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
-    arrival.start_jerk = rest_jerk_, arrival.start_cruise = a;
+    arrival.start = StartShape::cruise, arrival.start_index = i;
     nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
     return;  // the fastest that holds
   }
@@ -347,9 +354,17 @@ void Dp3::open_at_the_acceleration_limit(int k) {
   const Segment seg = Segment::start(z_end, k * h_, J);
   if (!segment_feasible(p_, 0, k, seg, o_.check_jerk)) return;
   Node arrival{seg.duration(), -1, 0, seg.end(), safety_->safe(k * h_, seg.end())};
-  arrival.start_jerk = J;
   const int j = std::clamp(static_cast<int>(std::lround(z_end / (zmax_[k] / (Nz_ - 1)))), 1, Nz_ - 1);
   nodes(k)[slot(k, j, arrival.state)].keep_if_better(arrival);
+}
+
+// The start segment into node n at stage k, as leave_rest made it.
+Segment Dp3::start_of(const Node& n, int k) const {
+  Segment seg = Segment::start(n.state.z, k * h_, n.start == StartShape::constant_jerk ? 0.0 : rest_jerk_);
+  if (n.start == StartShape::bent) seg.bend(n.state.z, kStartBoosts[n.start_index], seg);
+  if (n.start == StartShape::cruise)
+    Segment::cruise_start(n.state.z, k * h_, rest_jerk_, cruise_acceleration(n.start_index), seg);
+  return seg;
 }
 
 bool Dp3::started() const {
@@ -485,8 +500,8 @@ Stop Dp3::come_to_rest() const {
           const double a = share * end_acceleration;
           if (!(end_jerk > 0) || !Segment::cruise_stop(from.state, L, end_jerk, a, seg)) break;
           // Braking over more than the last interval is the braking stop's, whose whole intervals
-          // the refinement takes into its chain.
-          if (seg.junction() <= L - h_) continue;
+          // the refinement takes into its chain (a smaller share brakes longer still).
+          if (seg.junction() <= L - h_) break;
           if (from.time + seg.duration() >= best.time) continue;
           if (!segment_feasible(p_, k, Ns_ - 1 - k, seg, o_.check_jerk)) continue;
           best = {from.time + seg.duration(), end_jerk, a, k, i};
@@ -538,11 +553,7 @@ SpeedProfile Dp3::backtrack(const Stop& stop) const {
   std::reverse(chain.begin(), chain.end());
   const auto [k1, i1] = chain.front();
   const Node& first = nodes(k1)[i1];
-  Segment opening = Segment::start(first.state.z, k1 * h_, first.start_jerk);
-  if (first.start_boost > 1) opening.bend(first.state.z, first.start_boost, opening);
-  if (first.start_cruise > 0)
-    Segment::cruise_start(first.state.z, k1 * h_, first.start_jerk, first.start_cruise, opening);
-  prof.segments.push_back(opening);
+  prof.segments.push_back(start_of(first, k1));
   prof.segment_start.push_back(0.0);
   for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
     const auto [k, i] = chain[c];

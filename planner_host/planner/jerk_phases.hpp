@@ -19,8 +19,6 @@ class JerkPhases {
   // Appends a phase (durations <= 0 are left out).
   void add(double jerk, double duration);
   double duration() const { return start_[n_].t; }
-  double length() const { return start_[n_].s; }
-  PathMotion end() const { return motion(start_[n_]); }
   // The motion at time t in [0, duration()] (the jerk of the phase that begins there).
   PathMotion at_time(double t) const;
   // The time at which σ is reached, for σ in [0, length()]: the speed must be positive inside.

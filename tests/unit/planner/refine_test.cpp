@@ -27,6 +27,18 @@ std::string scenario(const std::string& name, const std::vector<std::array<doubl
   return test::joint_space_scenario("refine_" + name, waypoints, {v, a, j, torque}, robot);
 }
 
+// The plan with every jerk limit × 1000 (jerk never active), and how far above its second-order
+// bound it is (gap, relative).
+PlanResult jerk_free_plan(PlanTask& task, double& gap) {
+  PlanOptions o;
+  o.jerk_scale = 1000;
+  PlanResult r = make_plan(task, o);
+  gap = r.profile.duration_s / r.bound.duration_s - 1;
+  std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.3f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
+              r.bound.duration_s, 100 * gap);
+  return r;
+}
+
 std::string random_case(std::mt19937& rng, int n, int waypoints) {
   std::uniform_real_distribution<double> q(-1.0, 1.0), v(2, 8), a(10, 60), j(200, 4000);
   std::vector<std::array<double, 6>> w(waypoints);
@@ -276,12 +288,8 @@ TEST(Refine, AStartFollowsACurvedPathOutOfRest) {
                {3.98608, 2.54275, 1.33656, 1.01445, 1.6431, 2.9477},
                {20.6828, 28.4576, 24.169, 28.1391, 27.2519, 10.1528}, {4000, 4000, 4000, 4000, 4000, 4000}, "puma560");
   auto task = load_plan_task(file);
-  PlanOptions o;
-  o.jerk_scale = 1000;
-  const PlanResult r = make_plan(*task, o);
-  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
-  std::printf("refined %.5f s, DP3 %.5f s, bound %.5f s: %+.2f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
-              r.bound.duration_s, 100 * gap);
+  double gap = 0;
+  const PlanResult r = jerk_free_plan(*task, gap);
   EXPECT_EQ(r.profile.segments.front().shape(), Segment::Shape::start);
   // Bent (the acceleration falls into the chain) or a cruise start (eased off to a cruise within
   // the interval), not the plain opening, whose acceleration is constant to its end.
@@ -308,12 +316,8 @@ TEST(Refine, ALongCruiseStartsAndStopsInsideItsIntervals) {
       "long_cruise", {{0.3, 0.2, -1.0, 0.5, 0.4, -20.0}, {0.6, 0.5, -0.7, -0.5, -0.4, 20.0}},
       {3.0, 1.8, 1.0, 2.9, 1.9, 2.1}, {21.8, 5.0, 12.0, 9.6, 39.0, 34.7}, {4000, 4000, 4000, 4000, 4000, 4000});
   auto task = load_plan_task(file);
-  PlanOptions o;
-  o.jerk_scale = 1000;
-  const PlanResult r = make_plan(*task, o);
-  const double gap = r.profile.duration_s / r.bound.duration_s - 1;
-  std::printf("plan %.5f s, DP3 %.5f s, bound %.5f s: %+.3f %%\n", r.profile.duration_s, r.dp3_profile.duration_s,
-              r.bound.duration_s, 100 * gap);
+  double gap = 0;
+  const PlanResult r = jerk_free_plan(*task, gap);
   EXPECT_GT(r.bound.duration_s, 15.0);
   EXPECT_TRUE(r.profile.segments.front().cruising());
   EXPECT_TRUE(r.profile.segments.back().cruising());

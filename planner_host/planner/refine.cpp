@@ -45,12 +45,13 @@ Chain chain_of(const Problem& p, const SpeedProfile& dp3, std::size_t& first, st
     const int whole = braking ? std::min(static_cast<int>(std::floor(stop.junction() / c.h * (1 + 1e-12))),
                                          static_cast<int>(std::lround(stop.length() / c.h)) - 1)
                               : 0;
-    // Only intervals that keep at least half their z: nearer rest a cubic's time needs the stop's
-    // own integration (eight Gauss points over the whole of it are 30 % short).
+    // Only intervals that keep at least a quarter of their z: eight Gauss points then meet a cubic's
+    // time to 5e-9 (z linear to a quarter: its root a third of an interval away). Nearer rest the
+    // time needs the stop's own integration (over the whole of a stop they are 30 % short).
     int taken = 0;
     for (; taken < whole; ++taken) {
       const ZState a = stop.at(taken * c.h), b = stop.at((taken + 1) * c.h);
-      if (!(b.z >= 0.5 * a.z)) break;
+      if (!(b.z >= 0.25 * a.z)) break;
       c.d.push_back((b.ddz - a.ddz) / c.h);
       c.ddz.push_back(a.ddz);
     }

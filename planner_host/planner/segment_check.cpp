@@ -20,7 +20,10 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
   for (int i = 0, count = seg.jumps(jumps); i < count; ++i) {
     const double s1 = jumps[static_cast<std::size_t>(i)];
     const int c1 = std::clamp(static_cast<int>(std::lround(s1 / (h / p.N_ch))), 0, last);
-    for (const double side : {s1, std::min(s1 * (1 + 1e-12) + 1e-15, seg.length())}) {
+    for (const double side : {s1, s1 * (1 + 1e-12) + 1e-15}) {
+      // A final jerk phase shorter than the rounding of σ (large jerk limits): its far side is the
+      // rest point, whose jerk the check below takes.
+      if (!(side < seg.length())) continue;
       const ZState zs = seg.at(side);
       if (!p.feasible(p.samples[k * p.N_ch + c1], zs.z, zs.dz, zs.ddz, jerk)) return false;
     }

@@ -12,7 +12,7 @@ add_library(cograsp_task STATIC math/so3.cpp path/quintic_spline.cpp path/object
                                 task/contact_loop.cpp task/admittance_choice.cpp)
 target_link_libraries(cograsp_task PUBLIC cograsp_robot Eigen3::Eigen PRIVATE cograsp_warnings)
 
-add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/segment_cruise.cpp planner/jerk_phases.cpp planner/segment_check.cpp planner/cubic_fan.cpp
+add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp planner/segment_cruise.cpp planner/segment_phased_start.cpp planner/jerk_phases.cpp planner/segment_check.cpp planner/cubic_fan.cpp
                                    planner/safety_ranking.cpp planner/dp3.cpp planner/task_problem.cpp
                                    planner/reachability.cpp planner/joint_problem.cpp planner/path_fit.cpp planner/plan_task.cpp
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp

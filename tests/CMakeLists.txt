@@ -32,7 +32,7 @@ cograsp_test(planner_test
           unit/planner/path_fit_test.cpp unit/planner/joint_count_test.cpp unit/planner/time_scale_test.cpp
           unit/planner/grid_test.cpp unit/planner/smoothness_price_test.cpp unit/planner/huge_pages_test.cpp
           unit/planner/cruise_shapes_test.cpp unit/planner/joint_range_warnings_test.cpp
-          unit/planner/segment_check_test.cpp
+          unit/planner/segment_check_test.cpp unit/planner/phased_start_test.cpp
   LIBS cograsp_planner LABELS unit)
 cograsp_test(tables_test
   SOURCES unit/tables/crc32_test.cpp unit/tables/table_reader_test.cpp unit/tables/plan_table_test.cpp

@@ -271,6 +271,8 @@ nlohmann::json write_plan(const std::string& dir, PlanTask& task, const PlanResu
   plan["refinement"] = {{"iterations", r.refine.iterations},
                         {"steps_taken", r.refine.steps_taken},
                         {"stop_raises", r.refine.stop_raises},
+                        {"start_moves", r.refine.start_moves},
+                        {"start_phased", r.refine.start_phased},
                         {"largest_lp_rows", r.refine.lp_rows_max},
                         {"time_s", r.refine.time_s},
                         {"dp3_ddz_variation", r.refine.dp3_ddz_variation},

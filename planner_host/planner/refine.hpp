@@ -24,6 +24,9 @@ struct RefineOptions {
   // Once the chain converged against DP3's stop, refine on with the stop's entry free (the stop
   // made again from wherever the chain ends).
   bool move_stop = true;
+  // With it, refine on with the start's end free too: DP3's start made again as a phased start
+  // (Segment::phased_start) that reaches wherever the chain begins.
+  bool move_start = true;
   // Called after every iteration with its number and the t_e then; may throw to stop the
   // refinement (the plan's --time-limit does).
   std::function<void(int iteration, double duration_s)> progress;
@@ -31,7 +34,9 @@ struct RefineOptions {
 
 struct RefineReport {
   int iterations = 0, steps_taken = 0, lp_rows_max = 0;
-  int stop_raises = 0;  // steps that moved the stop's entry (refine.cpp: StopLinearisation)
+  int stop_raises = 0;        // steps that moved the stop's entry (refine_step.hpp: EndLinearisation)
+  int start_moves = 0;        // steps that moved the start's end
+  bool start_phased = false;  // DP3's start was made again as a phased start (RefineOptions::move_start)
   double dp3_duration_s = 0, duration_s = 0;
   double dp3_ddz_variation = 0, ddz_variation = 0;  // total variation of z'' over the refined cubics
   double time_s = 0;

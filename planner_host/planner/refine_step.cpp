@@ -144,21 +144,29 @@ namespace {
 
 // The step's LP. Columns, scaled by Zs: per knot 1..m-1 the changes of z and z' h, per knot
 // 0..m-1 of the z'' h² leaving it, per interval of d h³ and a bound on |d h³|, per knot 0..m a
-// bound on its jump of z'' h²; with a movable stop, its a and b last. Knot 0's z, z' are fixed, and
-// knot m's whole state but for a and b.
+// bound on its jump of z'' h²; with a movable stop, its a and b, with a movable start its a, b and
+// c last (EndLinearisation). Knot 0's z, z' are fixed but for the start's columns, and knot m's
+// whole state but for the stop's.
 class StepLp {
  public:
-  StepLp(const Chain& c, bool movable_exit) : c_(c), m_(c.m()), Zs_(c.zs()), movable_(movable_exit) {
+  StepLp(const Chain& c, bool movable_exit, bool movable_entry)
+      : c_(c), m_(c.m()), Zs_(c.zs()), movable_(movable_exit), entry_(movable_entry) {
     col_lo_.assign(cols(), -COIN_DBL_MAX);
     col_hi_.assign(cols(), COIN_DBL_MAX);
     obj_.assign(cols(), 0.0);
   }
-  void trust_region(double rho, double exit_bound);
+  void trust_region(double rho, double exit_bound, double entry_bound);
   void bound_rates(double rho);
   void objective(const StepRequest& q, int N);
-  void chain_rows();
+  void chain_rows(const StepRequest& q);
   void constraint_rows(const Linearisation& L, const StepRequest& q);
-  void stop_rows(const StepRequest& q);
+  void end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const);
+  void stop_rows(const StepRequest& q) {
+    if (movable_) end_rows(*q.stop, &StepLp::exit_col);
+  }
+  void start_rows(const StepRequest& q) {
+    if (entry_) end_rows(*q.start, &StepLp::entry_col);
+  }
   Step solve(WarmStart& warm);
   bool unbounded() const { return unbounded_; }
 
@@ -171,8 +179,12 @@ class StepLp {
   int abs_d_col(int k) const { return 4 * m_ - 2 + k; }
   int abs_jump_col(int k) const { return 5 * m_ - 2 + k; }
   int chain_cols() const { return 6 * m_ - 1; }
-  int exit_col(int j) const { return movable_ ? chain_cols() + j : -1; }  // j = 0: a, 1: b
-  int cols() const { return chain_cols() + (movable_ ? 2 : 0); }
+  int exit_col(int j) const { return movable_ ? chain_cols() + j : -1; }                      // j = 0: a, 1: b
+  int entry_col(int j) const { return entry_ ? chain_cols() + (movable_ ? 2 : 0) + j : -1; }  // a, b, c
+  int cols() const { return chain_cols() + (movable_ ? 2 : 0) + (entry_ ? 3 : 0); }
+  // Adds coef times the change of knot k's z (j = 0), z' h (1) or z'' h² (2), scaled by Zs: its
+  // column, or at knot 0 the start's a and b.
+  void knot_terms(int k, int j, double coef, std::vector<std::pair<int, double>>& out) const;
   // Adds the coefficients of a checkpoint's (Δz, Δz', Δz'') at τ = σ/h in interval k.
   void checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
                         std::vector<std::pair<int, double>>& out) const;
@@ -182,7 +194,7 @@ class StepLp {
   const Chain& c_;
   int m_;
   double Zs_;
-  bool movable_;
+  bool movable_, entry_;
   bool unbounded_ = false;
   double objective_at_zero_ = 0;
   std::vector<double> col_lo_, col_hi_, obj_, row_lo_, row_hi_, values_;
@@ -190,13 +202,22 @@ class StepLp {
   std::vector<std::size_t> keys_;     // chain rows: SIZE_MAX - their number; constraints: their row
 };
 
+void StepLp::knot_terms(int k, int j, double coef, std::vector<std::pair<int, double>>& out) const {
+  if (knot_col(k, j) >= 0) {
+    out.push_back({knot_col(k, j), coef});
+  } else if (k == 0 && j < 2 && entry_) {  // Δz = a z, Δz' h = a z' h + b Zs
+    const ZState& x = c_.entry;
+    out.push_back({entry_col(0), coef * (j == 0 ? x.z : x.dz * c_.h) / Zs_});
+    if (j == 1) out.push_back({entry_col(1), coef});
+  }
+}
+
 void StepLp::checkpoint_terms(int k, double tau, const std::array<double, 3>& grad,
                               std::vector<std::pair<int, double>>& out) const {
   const double h = c_.h, gz = grad[0] * Zs_, gd = grad[1] * Zs_ / h, gdd = grad[2] * Zs_ / (h * h);
   const double coef[4] = {gz, gz * tau + gd, gz * tau * tau / 2 + gd * tau + gdd,
                           gz * tau * tau * tau / 6 + gd * tau * tau / 2 + gdd * tau};
-  for (int j = 0; j < 3; ++j)
-    if (knot_col(k, j) >= 0) out.push_back({knot_col(k, j), coef[j]});
+  for (int j = 0; j < 3; ++j) knot_terms(k, j, coef[j], out);
   out.push_back({d_col(k), coef[3]});
 }
 
@@ -211,7 +232,7 @@ void StepLp::add_row(const std::vector<std::pair<int, double>>& terms, double lo
   keys_.push_back(key);
 }
 
-void StepLp::trust_region(double rho, double exit_bound) {
+void StepLp::trust_region(double rho, double exit_bound, double entry_bound) {
   for (int k = 1; k < m_; ++k) {
     col_lo_[knot_col(k, 0)] = -rho * c_.knot[k].z / Zs_;
     col_hi_[knot_col(k, 0)] = rho * c_.knot[k].z / Zs_;
@@ -221,6 +242,10 @@ void StepLp::trust_region(double rho, double exit_bound) {
     col_lo_[exit_col(0)] = -exit_bound, col_hi_[exit_col(0)] = exit_bound;
     const double b = exit_bound * c_.exit.z / Zs_;
     col_lo_[exit_col(1)] = -b, col_hi_[exit_col(1)] = b;
+  }
+  if (entry_) {
+    const double room[3] = {entry_bound, entry_bound * (c_.entry.z + std::abs(c_.entry.dz) * c_.h) / Zs_, entry_bound};
+    for (int j = 0; j < 3; ++j) col_lo_[entry_col(j)] = -room[j], col_hi_[entry_col(j)] = room[j];
   }
 }
 
@@ -255,6 +280,8 @@ void StepLp::objective(const StepRequest& q, int N) {
   for (int k = 0; k <= m_; ++k) obj_[abs_jump_col(k)] = price;
   if (movable_)
     for (int j = 0; j < 2; ++j) obj_[exit_col(j)] = q.time_weight * q.stop->dtime[j];
+  if (entry_)
+    for (int j = 0; j < 3; ++j) obj_[entry_col(j)] = q.time_weight * q.start->dtime[j];
   objective_at_zero_ = q.variation_weight * ddz_variation(c_);
 }
 
@@ -267,7 +294,7 @@ void StepLp::add_abs_rows(int abs_col, const std::vector<std::pair<int, double>>
 }
 
 // Knot k+1's z and z' follow from knot k and d_k; the bounds on |d| and on the jumps of z''.
-void StepLp::chain_rows() {
+void StepLp::chain_rows(const StepRequest& q) {
   const double s3 = c_.h * c_.h * c_.h / Zs_, s2 = c_.h * c_.h / Zs_;
   for (int k = 0; k < m_; ++k) {
     const double rec[2][4] = {{1, 1, 0.5, 1.0 / 6}, {0, 1, 1, 0.5}};
@@ -275,7 +302,7 @@ void StepLp::chain_rows() {
       std::vector<std::pair<int, double>> t;
       if (knot_col(k + 1, j) >= 0) t.push_back({knot_col(k + 1, j), 1.0});
       for (int i = 0; i < 3; ++i)
-        if (knot_col(k, i) >= 0 && rec[j][i] != 0) t.push_back({knot_col(k, i), -rec[j][i]});
+        if (rec[j][i] != 0) knot_terms(k, i, -rec[j][i], t);
       t.push_back({d_col(k), -rec[j][3]});
       // Knot m moves with the exit: a times its z and z' h.
       if (k + 1 == m_ && movable_) t.push_back({exit_col(0), (j == 0 ? c_.exit.z : c_.exit.dz * c_.h) / Zs_});
@@ -294,6 +321,8 @@ void StepLp::chain_rows() {
     if (k > 0) {
       delta.push_back({knot_col(k - 1, 2), -1.0});
       delta.push_back({d_col(k - 1), -1.0});
+    } else if (entry_) {  // the z'' the moved start arrives with
+      for (int j = 0; j < 3; ++j) delta.push_back({entry_col(j), -q.start->dddz[j]});
     }
     add_abs_rows(abs_jump_col(k), delta, c_.jump(k) * s2, SIZE_MAX - 8 * static_cast<std::size_t>(k) - 4);
   }
@@ -326,15 +355,16 @@ void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
   }
 }
 
-// The stop's constraints that use more than 80 % of their limit, in a and b.
-void StepLp::stop_rows(const StepRequest& q) {
-  if (!movable_) return;
-  const StopLinearisation& st = *q.stop;
-  for (std::size_t i = 0; i < st.g.size(); ++i) {
-    if (!(st.g[i] / st.scale[i] > -0.2)) continue;
-    const double room = std::max(-st.g[i] / st.scale[i], 0.0);
-    add_row({{exit_col(0), st.grad[i][0] / st.scale[i]}, {exit_col(1), st.grad[i][1] / st.scale[i]}}, -COIN_DBL_MAX,
-            inside(room), (SIZE_MAX >> 1) + i);
+// An end's constraints that use more than 80 % of their limit, in its columns.
+void StepLp::end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const) {
+  const std::size_t key = (SIZE_MAX >> 1) + (col == &StepLp::entry_col ? SIZE_MAX >> 2 : 0);
+  std::vector<std::pair<int, double>> t;
+  for (std::size_t i = 0; i < end.g.size(); ++i) {
+    if (!(end.g[i] / end.scale[i] > -0.2)) continue;
+    const double room = std::max(-end.g[i] / end.scale[i], 0.0);
+    t.clear();
+    for (int j = 0; j < end.columns; ++j) t.push_back({(this->*col)(j), end.grad[i][j] / end.scale[i]});
+    add_row(t, -COIN_DBL_MAX, inside(room), key + i);
   }
 }
 
@@ -346,14 +376,19 @@ Step StepLp::solve(WarmStart& warm) {
   ClpSimplex lp;
   lp.setLogLevel(0);
   lp.loadProblem(A, col_lo_.data(), col_hi_.data(), obj_.data(), row_lo_.data(), row_hi_.data());
-  // The last basis; a stop's columns new to it start at a bound, as nonbasic columns do.
-  const std::size_t known = warm.columns.size();
-  if (known == static_cast<std::size_t>(cols()) || (movable_ && known == static_cast<std::size_t>(chain_cols()))) {
+  // The last basis; an end's columns new to it start at a bound, as nonbasic columns do.
+  const int exits = movable_ ? 2 : 0, entries = entry_ ? 3 : 0;
+  if (warm.columns.size() == static_cast<std::size_t>(chain_cols() + warm.exit_columns + warm.entry_columns) &&
+      !warm.columns.empty()) {
     lp.createStatus();
     unsigned char* status = lp.statusArray();
-    std::copy(warm.columns.begin(), warm.columns.end(), status);
-    for (int j = static_cast<int>(warm.columns.size()); j < cols(); ++j)
-      status[j] = static_cast<unsigned char>(ClpSimplex::atLowerBound);
+    const auto at_bound = static_cast<unsigned char>(ClpSimplex::atLowerBound);
+    std::copy(warm.columns.begin(), warm.columns.begin() + chain_cols(), status);
+    for (int j = 0; j < exits; ++j)
+      status[exit_col(j)] = warm.exit_columns == exits ? warm.columns[chain_cols() + j] : at_bound;
+    for (int j = 0; j < entries; ++j)
+      status[entry_col(j)] =
+          warm.entry_columns == entries ? warm.columns[chain_cols() + warm.exit_columns + j] : at_bound;
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       const auto w = warm.rows.find(keys_[i]);
       status[cols() + i] = w == warm.rows.end() ? static_cast<unsigned char>(ClpSimplex::basic) : w->second;
@@ -364,6 +399,7 @@ Step StepLp::solve(WarmStart& warm) {
   if (lp.status() != 0) return step;
   const unsigned char* status = lp.statusArray();
   warm.columns.assign(status, status + cols());
+  warm.exit_columns = exits, warm.entry_columns = entries;
   warm.rows.clear();
   for (std::size_t i = 0; i < keys_.size(); ++i) warm.rows[keys_[i]] = status[cols() + i];
   step.solved = true;
@@ -372,18 +408,21 @@ Step StepLp::solve(WarmStart& warm) {
   for (int k = 0; k < m_; ++k) step.delta_d.push_back(x[d_col(k)] * Zs_ / (c_.h * c_.h * c_.h));
   for (int k = 0; k < m_; ++k) step.delta_ddz.push_back(x[knot_col(k, 2)] * Zs_ / (c_.h * c_.h));
   if (movable_) step.delta_exit = x[exit_col(0)], step.delta_exit_ddz = x[exit_col(1)];
+  if (entry_)
+    for (int j = 0; j < 3; ++j) step.delta_entry[j] = x[entry_col(j)];
   return step;
 }
 
 }  // namespace
 
 Step solve_step(const Chain& c, const Linearisation& L, const StepRequest& request, WarmStart& warm) {
-  StepLp lp(c, request.stop && request.stop->movable);
-  lp.trust_region(request.rho, request.exit_bound);
+  StepLp lp(c, request.stop && request.stop->movable, request.start && request.start->movable);
+  lp.trust_region(request.rho, request.exit_bound, request.entry_bound);
   lp.objective(request, L.n_ch);
-  lp.chain_rows();
+  lp.chain_rows(request);
   lp.constraint_rows(L, request);
   lp.stop_rows(request);
+  lp.start_rows(request);
   Step step = lp.solve(warm);
   if (!step.solved && lp.unbounded()) {  // bound the rates as well, and solve again
     lp.bound_rates(request.rho);

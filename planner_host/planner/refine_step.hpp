@@ -72,20 +72,27 @@ std::vector<std::pair<std::size_t, double>> violations(const Chain& c, Evaluator
 
 // The simplex basis of the last step, by row: the next LP differs little and starts from it.
 struct WarmStart {
+  int exit_columns = 0, entry_columns = 0;  // of the ends, after the chain's
   std::vector<unsigned char> columns;
   std::map<std::size_t, unsigned char> rows;
 };
 
-// The stop after the chain, whose entry the LP may move: the chain's exit state scaled by 1 + a
-// (the same motion there a little faster or slower) and its z'' changed by b Zs / h² besides (z''
-// may jump where the stop begins), two more columns. The stop's duration and its constraints at
-// the checkpoints of the grid intervals it spans, linearised in a and b by forward differences of
-// the stop made again from the moved entry.
-struct StopLinearisation {
+// An end of the chain that the LP may move, its columns last.
+//   The stop after the chain: its entry, the chain's exit state, scaled by 1 + a (the same motion
+//   there a little faster or slower) and its z'' changed by b Zs / h² besides (z'' may jump where
+//   the stop begins): two columns.
+//   The start before it (a phased start, Segment::phased_start): its end, the chain's entry, with
+//   z and z' scaled by 1 + a and z' changed by b Zs / h besides, and the start's opening
+//   acceleration scaled by 1 + c: three columns. The z'' it arrives with moves along (dddz).
+// The end's duration and its constraints at the checkpoints of the grid intervals it spans,
+// linearised in its columns by forward differences of the end made again from the moved state.
+struct EndLinearisation {
   bool movable = false;
-  std::array<double, 2> dtime{};            // d(duration)/da, /db
+  int columns = 0;
+  std::array<double, 3> dtime{};            // d(duration)/d(column)
+  std::array<double, 3> dddz{};             // the start: d(arrival z'' h² / Zs)/d(column)
   std::vector<double> g, scale;             // value - limit, the row's scale
-  std::vector<std::array<double, 2>> grad;  // d(value)/da, /db
+  std::vector<std::array<double, 3>> grad;  // d(value)/d(column)
 };
 
 struct StepRequest {
@@ -95,14 +102,17 @@ struct StepRequest {
   double rho = 0;                                 // trust region: |Δz| <= rho z at every knot
   double time_weight = 0;                         // merit = time_weight t + variation_weight ddz_variation
   double variation_weight = 0;
-  const StopLinearisation* stop = nullptr;  // its column only when movable
+  const EndLinearisation* stop = nullptr;   // its columns only when movable
   double exit_bound = 0;                    // trust region: |a| <= exit_bound, |b| <= exit_bound exit z / Zs
+  const EndLinearisation* start = nullptr;  // its columns only when movable
+  double entry_bound = 0;  // trust region: |a|, |c| <= entry_bound, |b| <= entry_bound (z + |z'| h) / Zs
 };
 
 struct Step {
   bool solved = false;
   std::vector<double> delta_d, delta_ddz;
-  double delta_exit = 0, delta_exit_ddz = 0;  // a and b (StopLinearisation)
+  double delta_exit = 0, delta_exit_ddz = 0;  // the stop's a and b (EndLinearisation)
+  std::array<double, 3> delta_entry{};        // the start's a, b and c
   double predicted_gain = 0;                  // the decrease of the linearised merit
   int rows = 0;
 };

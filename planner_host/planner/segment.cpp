@@ -88,7 +88,7 @@ bool Segment::stop_from(const ZState& entry, Segment& out) const {
 
 int Segment::jumps(std::array<double, 5>& sigma) const {
   int n = 0;
-  if (cruise_) {
+  if (cruise_ || phased_) {
     const JerkPhases ph = phases();
     for (int i = 1; i < ph.phases() && n < 5; ++i) {
       const double x = ph.phase_start_s(i);
@@ -120,7 +120,8 @@ double quadratic_distance(const std::array<double, 4>& c, double t) {
 }  // namespace
 
 bool Segment::bend(double z_end, double boost, Segment& out) const {
-  if (shape_ != Shape::start || bent_ || !(jerk_ > 0) || !(boost > 1) || !(sigma1_ < h_)) return false;
+  if (shape_ != Shape::start || bent_ || phased_ || cruise_ || !(jerk_ > 0) || !(boost > 1) || !(sigma1_ < h_))
+    return false;
   const double a0 = boost * jerk_ * t1_, t1 = a0 / jerk_;
   const double v1 = 0.5 * jerk_ * t1 * t1, sigma1 = jerk_ * t1 * t1 * t1 / 6, rest = h_ - sigma1;
   if (!(rest > 0)) return false;
@@ -289,7 +290,7 @@ ZState Segment::at(double sigma) const {
       return cubic_state(c_, sigma);
     case Shape::start: {
       if (sigma <= 0) return {0, 0, INFINITY};
-      if (cruise_) return cruise_state(sigma);
+      if (cruise_ || phased_) return cruise_state(sigma);
       if (sigma > sigma1_ && bent_) return cubic_state(c_, sigma - sigma1_);
       if (sigma > sigma1_) {  // constant acceleration a1: z' = 2 a1, z'' = 0
         const double a1 = jerk_ * t1_;
@@ -317,7 +318,7 @@ ZState Segment::at(double sigma) const {
 }
 
 double Segment::path_jerk(double sigma) const {
-  if (cruise_) {
+  if (cruise_ || phased_) {
     const JerkPhases ph = phases();
     return ph.at_time(ph.time_at(std::clamp(sigma, 0.0, h_))).jerk;
   }
@@ -336,7 +337,7 @@ double Segment::path_jerk(double sigma) const {
 }
 
 double Segment::time_to(double sigma) const {
-  if (cruise_) return phases().time_at(std::clamp(sigma, 0.0, h_));
+  if (cruise_ || phased_) return phases().time_at(std::clamp(sigma, 0.0, h_));
   if (shape_ == Shape::start) {
     if (sigma <= sigma1_) return std::cbrt(6 * std::max(sigma, 0.0) / jerk_);
     if (bent_) return t1_ + quadratic_time(c_, std::min(sigma, h_) - sigma1_);
@@ -355,7 +356,7 @@ double Segment::duration() const {
 }
 
 double Segment::sigma_at_time(double t) const {
-  if (cruise_) return std::clamp(phases().at_time(t).s, 0.0, h_);
+  if (cruise_ || phased_) return std::clamp(phases().at_time(t).s, 0.0, h_);
   if (shape_ == Shape::start) {
     if (t <= t1_) return jerk_ * t * t * t / 6;
     const double dt = t - t1_;

@@ -10,6 +10,8 @@
 //               with continuous z and z'. Smooth: the distance to go is c3 τ³ + c4 τ⁴ + c5 τ⁵,
 //               coefficients and duration T chosen so that z, z', z'' continue the incoming segment.
 //               Both durations are exact.
+//   phased start (phased()): from rest under path jerk j, then two phases of constant path jerk
+//               that meet z and z' at σ = h. In time, exact (jerk_phases.hpp).
 //   cruise start and cruise stop (cruising()): the same, but where the speed is reached well
 //               inside the interval: from rest to the cruise at √z(h) under path jerk ±j and
 //               acceleration a, then cruising to σ = h; from the entry, its acceleration eased off,
@@ -51,6 +53,17 @@ class Segment {
   // the entry); false where that does not fit in h.
   static bool cruise_stop(const ZState& entry, double h, double jerk, double acceleration, Segment& out);
   bool cruising() const { return cruise_; }
+  // A phased start: from rest under the path jerk `jerk` up to the acceleration a0, then two
+  // phases of constant path jerk, the first `split` (in (0, 1)) of their time, that meet z and z'
+  // of `end` at σ = h: the acceleration falling (or rising) as a torque-limited or curved path's
+  // optimum asks where it leaves rest. False where no such motion keeps its speed positive. Exact
+  // in time.
+  static bool phased_start(const ZState& end, double h, double jerk, double a0, double split, Segment& out);
+  bool phased() const { return phased_; }
+  double phase_split() const { return phased_ ? c_[2] / (c_[2] + c_[3]) : 0.0; }
+  // A start's acceleration where its first jerk phase ends (0 for other shapes).
+  double opening_acceleration() const { return shape_ == Shape::start ? jerk_ * t1_ : 0.0; }
+  double opening_jerk() const { return shape_ == Shape::start ? jerk_ : 0.0; }  // its path jerk
   // This stop made again from another entry: the same form, final jerk and braking acceleration.
   bool stop_from(const ZState& entry, Segment& out) const;
   // Where the path jerk jumps inside the segment (the ends of a start's or a braking stop's jerk
@@ -99,6 +112,7 @@ class Segment {
   double T_ = 0;                         // start, stop: duration
   bool bent_ = false;                    // start: z after the jerk phase is c_ in σ - σ1 (bend)
   bool cruise_ = false;                  // cruise shapes: jerk_ and t1_ their ramps, c_ and p_ the rest (phases)
+  bool phased_ = false;                  // phased start: jerk_ and t1_ its ramp, c_ the phases' jerks and duration
   std::array<double, 3> p_{};            // stop: distance to go = p0 τ³ + p1 τ⁴ + p2 τ⁵
 };
 

@@ -70,6 +70,13 @@ bool Segment::cruise_stop(const ZState& e, double h, double jerk, double acceler
 }
 
 JerkPhases Segment::phases() const {
+  if (phased_) {
+    JerkPhases ph(0, 0);
+    ph.add(jerk_, t1_);
+    ph.add(c_[0], c_[2]);
+    ph.add(c_[1], c_[3]);
+    return ph;
+  }
   if (shape_ == Shape::start) {
     JerkPhases ph(0, 0);
     ph.add(jerk_, t1_);

@@ -87,9 +87,17 @@ def main():
     ap.add_argument("--range-limit", type=float, default=float("inf"),
                     help="rad: waypoints within +-this too (the Racer 3's wrist turns +-47 rad)")
     args = ap.parse_args()
+    if args.keep:
+        os.makedirs(args.keep, exist_ok=True)
+        study(args, args.keep)
+    else:
+        # Each plan's trajectory.csv is tens of MB for the long Racer 3 cases: removed afterwards.
+        with tempfile.TemporaryDirectory(prefix="cograsp_study_") as work:
+            study(args, work)
+
+
+def study(args, work):
     rng = random.Random(args.seed)
-    work = args.keep or tempfile.mkdtemp(prefix="cograsp_study_")
-    os.makedirs(work, exist_ok=True)
     prices, infeasible = [], 0
     for robot in ("racer3", "puma560"):
         for kind in ("torque_line", "spline"):

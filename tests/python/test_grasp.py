@@ -46,7 +46,8 @@ def test_a_slowed_plan_and_a_table_with_a_knot_at_every_sample_are_the_cli_s(pap
         with pytest.raises(ValueError, match=r"time_scale: must be a number from 1 to 100"):
             paper_plan.write(tmp_path / "bad", plots=False, time_scale=bad)
     every = cograsp.compile_table(tmp_path / "slow", max_gap=1)
-    assert every["largest_knot_gap"] == 1 and every["knots"] == len(paper_plan.t) * 3 - 2
+    samples = len(read(tmp_path / "slow" / "trajectory.csv").splitlines()) - 1  # a knot at each, but the header
+    assert every["largest_knot_gap"] == 1 and every["knots"] == samples
     small = cograsp.compile_table(tmp_path / "slow")
     assert 1 < small["largest_knot_gap"] <= 64 and small["bytes"] * 5 < every["bytes"]
     for bad in (0, 65):

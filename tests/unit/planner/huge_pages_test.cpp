@@ -21,15 +21,15 @@ TEST(HugePages, LargeBlocksStartOnATwoMegabyteBoundary) {
 }
 
 TEST(HugePages, SmallBlocksAreOrdinaryAndAllHoldTheirValues) {
-  // A small block is not padded to 2 MB: two of them are closer together than that.
-  void* a = allocate_large(64);
-  void* b = allocate_large(64);
-  const auto distance = reinterpret_cast<std::uintptr_t>(a) > reinterpret_cast<std::uintptr_t>(b)
-                            ? reinterpret_cast<std::uintptr_t>(a) - reinterpret_cast<std::uintptr_t>(b)
-                            : reinterpret_cast<std::uintptr_t>(b) - reinterpret_cast<std::uintptr_t>(a);
-  EXPECT_LT(distance, kTwoMb);
-  release_large(a, 64);
-  release_large(b, 64);
+  // A small block is ordinary: not aligned to 2 MB as a large one is (eight of them by chance: 2^-136).
+  std::vector<void*> small;
+  bool any_unaligned = false;
+  for (int i = 0; i < 8; ++i) {
+    small.push_back(allocate_large(64));
+    any_unaligned = any_unaligned || reinterpret_cast<std::uintptr_t>(small.back()) % kTwoMb != 0;
+  }
+  EXPECT_TRUE(any_unaligned);
+  for (void* p : small) release_large(p, 64);
   for (const std::size_t n : {std::size_t{10}, 3 * kTwoMb / sizeof(double) + 7}) {
     std::vector<double, HugePageAllocator<double>> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<double>(i);

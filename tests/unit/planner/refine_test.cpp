@@ -306,6 +306,43 @@ TEST(Refine, AStartFollowsACurvedPathOutOfRest) {
   EXPECT_TRUE(v.passed()) << format_verify_report(v);
 }
 
+// A torque-limited Puma 560 line (issue 21's jerk-never-active study, seed 1414), jerk limits x 1000:
+// the first joint's Coulomb friction leaves a tenth of its torque to accelerate with, and viscous
+// friction takes that as the speed grows, so the optimal acceleration falls steeply out of rest.
+// DP3's start (its acceleration constant, or falling linearly in σ) ends 21 % under the bound's z
+// at the first grid point: +2.2 % above the bound with that start kept. Made again as a phased
+// start whose end the LP moves with the chain: within 1 %.
+TEST(Refine, AStartMadeAgainMovesWithTheChain) {
+  const std::string file =
+      scenario("moving_start",
+               {{2.233914, -0.210524, -0.362498, 1.11416, 0.694918, 3.587916},
+                {1.853815, 2.855722, -1.308692, 1.134193, -0.772435, -1.066578}},
+               {1.6285, 3.5251, 2.4659, 1.4948, 1.83, 1.6713}, {22.9843, 16.2045, 26.296, 22.2824, 31.1036, 19.178},
+               {4000, 4000, 4000, 4000, 4000, 4000}, "puma560", std::vector<double>(6, 57.5351));
+  auto task = load_plan_task(file);
+  double gap = 0;
+  const PlanResult r = jerk_free_plan(*task, gap);
+  RefineOptions kept_start;
+  kept_start.move_start = false;
+  RefineReport kept_report, report;
+  const SpeedProfile kept = refine_profile(r.problem, r.dp3_profile, kept_start, &kept_report);
+  const SpeedProfile moved = refine_profile(r.problem, r.dp3_profile, RefineOptions{}, &report);
+  EXPECT_FALSE(kept_report.start_phased);
+  EXPECT_EQ(kept_report.start_moves, 0);
+  EXPECT_FALSE(kept.segments.front().phased());
+  EXPECT_TRUE(report.start_phased);
+  EXPECT_GT(report.start_moves, 0);
+  EXPECT_TRUE(moved.segments.front().phased());
+  EXPECT_EQ(moved.duration_s, r.profile.duration_s);  // what make_plan did
+  EXPECT_TRUE(holds(r.problem, moved));
+  expect_joined(moved.segments);
+  const double kept_gap = kept.duration_s / r.bound.duration_s - 1;
+  std::printf("start kept: %+.3f %%, moved: %+.3f %%\n", 100 * kept_gap, 100 * gap);
+  EXPECT_GT(kept_gap, 0.015);
+  EXPECT_LE(gap, 0.01);
+  EXPECT_LE(moved.duration_s, r.dp3_profile.duration_s);
+}
+
 // A line that cruises at the velocity limit for 18 s on grid intervals of 0.19 s (the Racer 3's
 // wrist turns ±47 rad), jerk limits × 1000: its start reaches the cruise and its stop brakes within
 // a few hundredths of an interval. A start that still accelerates at the first grid point lost

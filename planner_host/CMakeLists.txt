@@ -17,7 +17,7 @@ add_library(cograsp_planner STATIC planner/problem.cpp planner/segment.cpp plann
                                    planner/reachability.cpp planner/joint_problem.cpp planner/path_fit.cpp planner/plan_task.cpp
                                    planner/plan.cpp planner/plan_dir.cpp planner/verify.cpp planner/robot_limits.cpp
                                    planner/joint_check_report.cpp planner/refine.cpp
-                                   planner/refine_step.cpp planner/smoothness.cpp planner/sampled_trajectory.cpp planner/joint_trajectory_export.cpp planner/plan_grasp_force.cpp planner/plan_admittance.cpp
+                                   planner/refine_step.cpp planner/refine_ends.cpp planner/smoothness.cpp planner/sampled_trajectory.cpp planner/joint_trajectory_export.cpp planner/plan_grasp_force.cpp planner/plan_admittance.cpp
                                    planner/freed_memory.cpp
                                    planner/huge_pages.cpp)
 target_link_libraries(cograsp_planner PUBLIC cograsp_task nlohmann_json::nlohmann_json PRIVATE PkgConfig::CLP cograsp_warnings)

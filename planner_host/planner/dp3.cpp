@@ -45,8 +45,6 @@ constexpr double kStopSpeedMargin = 1.05;
 constexpr double kStopEnvelopeMargin = 1.05;
 // Limits are used a hair inside, so that rounding does not fail the segments made with them.
 constexpr double kInside = 1 - 1e-9;
-// The path jerk at rest when jerk is not checked: as good as unlimited.
-constexpr double kUnlimitedJerk = 1e12;
 // How far a bent start takes its acceleration beyond the plain opening's (Dp3::start_bent_into).
 constexpr double kStartBoosts[] = {1.2, 1.5, 2.0, 2.5, 3.5, 5.0};
 // The shares of the path's acceleration limit a cruise start or stop accelerates or brakes with
@@ -282,8 +280,7 @@ int Dp3::slot(int k, int j, const ZState& x) const {
 // length), with the largest path jerk the joints allow at rest, then constant acceleration: the
 // opening of the time-optimal double-S motion. On both threads, by end value.
 void Dp3::leave_rest() {
-  const double jerk_at_rest = o_.check_jerk ? path_limit(p_, p_.samples[0], &JointLimit::jerk) : kUnlimitedJerk;
-  rest_jerk_ = std::isfinite(jerk_at_rest) ? jerk_at_rest * kInside : 0.0;
+  rest_jerk_ = rest_path_jerk(p_, p_.samples[0], o_.check_jerk);
   parallel_for(threads_, [&](int t) {
     for (int k = 1; k <= reach_; ++k)
       for (int j = 1 + t; j < Nz_; j += threads_) start_into(k, j), cruise_into(k, j);
@@ -472,8 +469,7 @@ Outcome Dp3::try_end_value(const Transition& tr, double z_end) const {
 // braking (the end of a double-S, with the largest path jerk the joints allow at rest) or smooth;
 // the earliest that holds. Equal times by stage and node, so that the threads do not matter.
 Stop Dp3::come_to_rest() const {
-  const double jerk_at_end = o_.check_jerk ? path_limit(p_, p_.samples.back(), &JointLimit::jerk) : kUnlimitedJerk;
-  const double end_jerk = std::isfinite(jerk_at_end) ? jerk_at_end * kInside : 0.0;
+  const double end_jerk = rest_path_jerk(p_, p_.samples.back(), o_.check_jerk);
   const double end_acceleration = path_acceleration_[Ns_ - 1] * kInside;
   const int first = std::max(1, Ns_ - 1 - reach_);
   std::vector<double> v_cap, rest_time;

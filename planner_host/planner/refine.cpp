@@ -164,7 +164,7 @@ void refine_in_phases(Search& s, refinement::Evaluator& e, const RefineOptions& 
       s.movable_exit = stop_movable;
       if (start_movable) {
         first_phase.emplace(s, rep);
-        s.movable_entry = s.phased_head = phase_the_start(s, e, o.check_jerk);
+        s.movable_entry = phase_the_start(s, e, o.check_jerk);
       }
       if (!s.movable_exit && !s.movable_entry) break;
     }
@@ -178,7 +178,8 @@ void refine_in_phases(Search& s, refinement::Evaluator& e, const RefineOptions& 
       s.rho = taken ? std::min(2 * s.rho, 0.5) : 0.5 * s.rho;
     }
   }
-  if (s.phased_head && !(s.merit < first_phase->first.merit)) {
+  // (DP3 makes no phased starts: one is the refinement's.)
+  if (s.head.phased() && !(s.merit < first_phase->first.merit)) {
     const int iterations = rep.iterations;
     s = std::move(first_phase->first);
     rep = first_phase->second;
@@ -191,8 +192,8 @@ void refine_in_phases(Search& s, refinement::Evaluator& e, const RefineOptions& 
 SpeedProfile assemble(const SpeedProfile& dp3, const Search& s, std::size_t first, bool has_stop, RefineReport& rep) {
   SpeedProfile out = dp3;
   out.segments.assign(dp3.segments.begin(), dp3.segments.begin() + static_cast<std::ptrdiff_t>(first));
-  if (s.phased_head) out.segments[0] = s.head;
-  rep.start_phased = s.phased_head;
+  rep.start_phased = s.head.phased();
+  if (rep.start_phased) out.segments[0] = s.head;
   out.segments.insert(out.segments.end(), s.chain.cubic.begin(), s.chain.cubic.end());
   if (has_stop) out.segments.push_back(s.tail);
   out.segment_start.clear();

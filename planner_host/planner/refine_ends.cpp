@@ -148,9 +148,9 @@ EndLinearisation linearise_start(const Search& s, Evaluator& e) {
 bool phase_the_start(Search& s, Evaluator& e, bool check_jerk) {
   const Problem& p = e.p;
   if (s.head.shape() != Segment::Shape::start || s.head.cruising() || s.head.phased()) return false;
-  const double J = check_jerk ? path_limit(p, p.samples[0], &JointLimit::jerk) * (1 - 1e-9) : 1e12;
+  const double J = rest_path_jerk(p, p.samples[0], check_jerk);
   const double a_ref = std::max(s.head.opening_acceleration(), 0.5 * s.chain.entry.dz);
-  if (!std::isfinite(J) || !(J > 0) || !(a_ref > 0)) return false;
+  if (!(J > 0) || !(a_ref > 0)) return false;
   Segment best;
   bool found = false;
   for (const double split : kSplits)

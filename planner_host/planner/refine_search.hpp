@@ -24,7 +24,6 @@ struct Search {
   double head_time = 0, head_time_dp3 = 0;  // its duration, and DP3's start's
   int head_intervals = 0;
   bool movable_entry = false;              // the LP may move the start's end (a phased start)
-  bool phased_head = false;                // head is DP3's start made again as a phased start
   double tail_time_dp3 = 0;                // DP3's stop after the chain
   double merit = 0, rho = 0.2, t_dp3 = 0;  // t_dp3: DP3's chain
   double variation_price = 0;              // the merit's weight on ddz_variation (refine_profile)

@@ -150,7 +150,7 @@ namespace {
 class StepLp {
  public:
   StepLp(const Chain& c, bool movable_exit, bool movable_entry)
-      : c_(c), m_(c.m()), Zs_(c.zs()), movable_(movable_exit), entry_(movable_entry) {
+      : c_(c), m_(c.m()), Zs_(c.zs()), exit_(movable_exit), entry_(movable_entry) {
     col_lo_.assign(cols(), -COIN_DBL_MAX);
     col_hi_.assign(cols(), COIN_DBL_MAX);
     obj_.assign(cols(), 0.0);
@@ -160,12 +160,13 @@ class StepLp {
   void objective(const StepRequest& q, int N);
   void chain_rows(const StepRequest& q);
   void constraint_rows(const Linearisation& L, const StepRequest& q);
-  void end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const);
+  // Keys of the ends' rows: after the constraints' (2 × their row), before the chain's.
+  void end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const, std::size_t first_key);
   void stop_rows(const StepRequest& q) {
-    if (movable_) end_rows(*q.stop, &StepLp::exit_col);
+    if (exit_) end_rows(*q.stop, &StepLp::exit_col, SIZE_MAX >> 1);
   }
   void start_rows(const StepRequest& q) {
-    if (entry_) end_rows(*q.start, &StepLp::entry_col);
+    if (entry_) end_rows(*q.start, &StepLp::entry_col, (SIZE_MAX >> 1) + (SIZE_MAX >> 2));
   }
   Step solve(WarmStart& warm);
   bool unbounded() const { return unbounded_; }
@@ -179,9 +180,9 @@ class StepLp {
   int abs_d_col(int k) const { return 4 * m_ - 2 + k; }
   int abs_jump_col(int k) const { return 5 * m_ - 2 + k; }
   int chain_cols() const { return 6 * m_ - 1; }
-  int exit_col(int j) const { return movable_ ? chain_cols() + j : -1; }                      // j = 0: a, 1: b
-  int entry_col(int j) const { return entry_ ? chain_cols() + (movable_ ? 2 : 0) + j : -1; }  // a, b, c
-  int cols() const { return chain_cols() + (movable_ ? 2 : 0) + (entry_ ? 3 : 0); }
+  int exit_col(int j) const { return exit_ ? chain_cols() + j : -1; }                      // j = 0: a, 1: b
+  int entry_col(int j) const { return entry_ ? chain_cols() + (exit_ ? 2 : 0) + j : -1; }  // a, b, c
+  int cols() const { return chain_cols() + (exit_ ? 2 : 0) + (entry_ ? 3 : 0); }
   // Adds coef times the change of knot k's z (j = 0), z' h (1) or z'' h² (2), scaled by Zs: its
   // column, or at knot 0 the start's a and b.
   void knot_terms(int k, int j, double coef, std::vector<std::pair<int, double>>& out) const;
@@ -194,7 +195,7 @@ class StepLp {
   const Chain& c_;
   int m_;
   double Zs_;
-  bool movable_, entry_;
+  bool exit_, entry_;
   bool unbounded_ = false;
   double objective_at_zero_ = 0;
   std::vector<double> col_lo_, col_hi_, obj_, row_lo_, row_hi_, values_;
@@ -238,7 +239,7 @@ void StepLp::trust_region(double rho, double exit_bound, double entry_bound) {
     col_hi_[knot_col(k, 0)] = rho * c_.knot[k].z / Zs_;
   }
   std::fill(col_lo_.begin() + abs_d_col(0), col_lo_.begin() + chain_cols(), 0.0);  // the bounds on |d| and the jumps
-  if (movable_) {
+  if (exit_) {
     col_lo_[exit_col(0)] = -exit_bound, col_hi_[exit_col(0)] = exit_bound;
     const double b = exit_bound * c_.exit.z / Zs_;
     col_lo_[exit_col(1)] = -b, col_hi_[exit_col(1)] = b;
@@ -278,7 +279,7 @@ void StepLp::objective(const StepRequest& q, int N) {
   const double price = q.variation_weight * Zs_ / (c_.h * c_.h);  // per unit of a scaled z'' change
   for (int k = 0; k < m_; ++k) obj_[abs_d_col(k)] = price;
   for (int k = 0; k <= m_; ++k) obj_[abs_jump_col(k)] = price;
-  if (movable_)
+  if (exit_)
     for (int j = 0; j < 2; ++j) obj_[exit_col(j)] = q.time_weight * q.stop->dtime[j];
   if (entry_)
     for (int j = 0; j < 3; ++j) obj_[entry_col(j)] = q.time_weight * q.start->dtime[j];
@@ -305,7 +306,7 @@ void StepLp::chain_rows(const StepRequest& q) {
         if (rec[j][i] != 0) knot_terms(k, i, -rec[j][i], t);
       t.push_back({d_col(k), -rec[j][3]});
       // Knot m moves with the exit: a times its z and z' h.
-      if (k + 1 == m_ && movable_) t.push_back({exit_col(0), (j == 0 ? c_.exit.z : c_.exit.dz * c_.h) / Zs_});
+      if (k + 1 == m_ && exit_) t.push_back({exit_col(0), (j == 0 ? c_.exit.z : c_.exit.dz * c_.h) / Zs_});
       add_row(t, 0, 0, SIZE_MAX - 8 * static_cast<std::size_t>(k) - j);
     }
     add_abs_rows(abs_d_col(k), {{d_col(k), 1.0}}, c_.d[k] * s3, SIZE_MAX - 8 * static_cast<std::size_t>(k) - 2);
@@ -314,7 +315,7 @@ void StepLp::chain_rows(const StepRequest& q) {
   for (int k = 0; k <= m_; ++k) {
     std::vector<std::pair<int, double>> delta;
     if (knot_col(k, 2) >= 0) delta.push_back({knot_col(k, 2), 1.0});
-    if (k == m_ && movable_) {
+    if (k == m_ && exit_) {
       delta.push_back({exit_col(0), c_.exit.ddz * c_.h * c_.h / Zs_});
       delta.push_back({exit_col(1), 1.0});
     }
@@ -356,15 +357,14 @@ void StepLp::constraint_rows(const Linearisation& L, const StepRequest& q) {
 }
 
 // An end's constraints that use more than 80 % of their limit, in its columns.
-void StepLp::end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const) {
-  const std::size_t key = (SIZE_MAX >> 1) + (col == &StepLp::entry_col ? SIZE_MAX >> 2 : 0);
+void StepLp::end_rows(const EndLinearisation& end, int (StepLp::*col)(int) const, std::size_t first_key) {
   std::vector<std::pair<int, double>> t;
   for (std::size_t i = 0; i < end.g.size(); ++i) {
     if (!(end.g[i] / end.scale[i] > -0.2)) continue;
     const double room = std::max(-end.g[i] / end.scale[i], 0.0);
     t.clear();
     for (int j = 0; j < end.columns; ++j) t.push_back({(this->*col)(j), end.grad[i][j] / end.scale[i]});
-    add_row(t, -COIN_DBL_MAX, inside(room), key + i);
+    add_row(t, -COIN_DBL_MAX, inside(room), first_key + i);
   }
 }
 
@@ -377,7 +377,7 @@ Step StepLp::solve(WarmStart& warm) {
   lp.setLogLevel(0);
   lp.loadProblem(A, col_lo_.data(), col_hi_.data(), obj_.data(), row_lo_.data(), row_hi_.data());
   // The last basis; an end's columns new to it start at a bound, as nonbasic columns do.
-  const int exits = movable_ ? 2 : 0, entries = entry_ ? 3 : 0;
+  const int exits = exit_ ? 2 : 0, entries = entry_ ? 3 : 0;
   if (warm.columns.size() == static_cast<std::size_t>(chain_cols() + warm.exit_columns + warm.entry_columns) &&
       !warm.columns.empty()) {
     lp.createStatus();
@@ -407,7 +407,7 @@ Step StepLp::solve(WarmStart& warm) {
   const double* x = lp.getColSolution();
   for (int k = 0; k < m_; ++k) step.delta_d.push_back(x[d_col(k)] * Zs_ / (c_.h * c_.h * c_.h));
   for (int k = 0; k < m_; ++k) step.delta_ddz.push_back(x[knot_col(k, 2)] * Zs_ / (c_.h * c_.h));
-  if (movable_) step.delta_exit = x[exit_col(0)], step.delta_exit_ddz = x[exit_col(1)];
+  if (exit_) step.delta_exit = x[exit_col(0)], step.delta_exit_ddz = x[exit_col(1)];
   if (entry_)
     for (int j = 0; j < 3; ++j) step.delta_entry[j] = x[entry_col(j)];
   return step;

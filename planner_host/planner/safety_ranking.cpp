@@ -25,6 +25,11 @@ double path_limit(const Problem& p, const Sample& x, double JointLimit::*limit) 
   return L;
 }
 
+double rest_path_jerk(const Problem& p, const Sample& x, bool check_jerk) {
+  const double limit = check_jerk ? path_limit(p, x, &JointLimit::jerk) : 1e12;
+  return std::isfinite(limit) ? limit * (1 - 1e-9) : 0.0;
+}
+
 double jerk_limited_stopping_distance(double v, double d, double A, double J) {
   if (d * d / (2 * J) > v) return kInf;
   double dp = std::sqrt(J * v + 0.5 * d * d);  // the peak deceleration without the limit A

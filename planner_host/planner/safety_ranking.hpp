@@ -20,6 +20,11 @@ namespace cograsp::planner {
 // limit / |q'| of the joints that move (infinite when none moves).
 double path_limit(const Problem& problem, const Sample& x, double JointLimit::*limit);
 
+// The path jerk a start or a stop takes at the rest point x: the joints' limit there, a hair inside
+// so that rounding does not fail the segments made with it; as good as unlimited where jerk is not
+// checked; 0 where no joint moves (no jerk phase).
+double rest_path_jerk(const Problem& problem, const Sample& x, bool check_jerk);
+
 // The shortest distance to rest from path speed v and deceleration d >= 0 under deceleration limit A
 // and jerk limit J: raise the deceleration (to A at most), hold it, lower it to zero as the speed
 // reaches zero. Infinite when the deceleration cannot be removed before the speed is gone.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
+#include "planner_host/planner/bisect_root.hpp"
+
 namespace cograsp::planner {
 namespace {
 
@@ -167,21 +169,6 @@ double braking_residual(const ZState& e, double h, double j, double tb, std::arr
   const double sa = h - j * tb * tb * tb / 6, vb = 0.5 * j * tb * tb;
   c = {e.z, e.dz, 0.5 * e.ddz, (-2 * j * tb - e.dz - e.ddz * sa) / (3 * sa * sa)};
   return cubic_value(c, sa) - vb * vb;
-}
-
-// The root of f in [lo, hi], where f(lo) = f_lo and f(hi) has the other sign, by bisection.
-template <class F>
-double bisect_root(const F& f, double lo, double hi, double f_lo) {
-  for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    const double f_mid = f(mid);
-    if ((f_mid > 0) == (f_lo > 0)) {
-      lo = mid, f_lo = f_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
 }
 
 }  // namespace

@@ -41,20 +41,17 @@ bool segment_feasible(const Problem& p, int k, int n, const Segment& seg, bool j
   }
   if (jerk && seg.shape() != Segment::Shape::polynomial) {
     const bool at_end = seg.shape() == Segment::Shape::stop;
+    const Sample& rest = p.samples[k * p.N_ch + (at_end ? last : 0)];
+    const double sj = std::abs(seg.path_jerk(at_end ? seg.length() : 0.0));
+    for (int j = 0; j < p.n_joints; ++j)
+      if (std::abs(rest.joints[j].dq) * sj > p.limits[j].jerk) return false;
     // Between a rest point and the checkpoint next to it the jerk's terms in ṡ and s̈ may take a
     // joint's jerk beyond what both ends show (a smooth stop's path jerk grows towards rest): the
     // joints' jerk at seven points evenly in time there, with the rest sample's coefficients.
     const double t_a = at_end ? seg.time_to(seg.length() - h / p.N_ch) : 0.0;
     const double t_b = at_end ? seg.duration() : seg.time_to(h / p.N_ch);
-    const Sample& rest = p.samples[k * p.N_ch + (at_end ? last : 0)];
-    for (int i = 1; i <= 7; ++i) {
-      const ZState zs = seg.at(seg.sigma_at_time(t_a + (t_b - t_a) * i / 8));
-      if (!jerk_holds(p, rest, zs)) return false;
-    }
-    const Sample& x = p.samples[k * p.N_ch + (at_end ? last : 0)];
-    const double sj = std::abs(seg.path_jerk(at_end ? seg.length() : 0.0));
-    for (int j = 0; j < p.n_joints; ++j)
-      if (std::abs(x.joints[j].dq) * sj > p.limits[j].jerk) return false;
+    for (int i = 1; i <= 7; ++i)
+      if (!jerk_holds(p, rest, seg.at(seg.sigma_at_time(t_a + (t_b - t_a) * i / 8)))) return false;
   }
   return true;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner_host/planner/bisect_root.hpp"
 #include "planner_host/planner/segment.hpp"
 
 namespace cograsp::planner {
@@ -44,16 +45,8 @@ bool Segment::phased_start(const ZState& end, double h, double jerk, double a0, 
   for (int i = 1; i <= n; ++i) {
     const double hi = lo * ratio, r_hi = f.residual(hi, j2, j3);
     if ((r_lo > 0) != (r_hi > 0)) {
-      double a = lo, b = hi, ra = r_lo;
-      for (int it = 0; it < 100 && b - a > 1e-15 * b; ++it) {
-        const double mid = 0.5 * (a + b), rm = f.residual(mid, j2, j3);
-        if ((rm > 0) == (ra > 0)) {
-          a = mid, ra = rm;
-        } else {
-          b = mid;
-        }
-      }
-      const double P = 0.5 * (a + b), t2 = split * P, t3 = P - t2;
+      const double P = bisect_root([&](double x) { return f.residual(x, j2, j3); }, lo, hi, r_lo);
+      const double t2 = split * P, t3 = P - t2;
       f.residual(P, j2, j3);
       Segment s;
       s.shape_ = Shape::start;
